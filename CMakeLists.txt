@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(ogsgg_studio VERSION 0.1.0 LANGUAGES CXX)
+
+option(OGSGG_BUILD_GUI "Build the Qt studio (ogsgg-studio) and its tests" ON)
+option(OGSGG_BUILD_TESTS "Build the unit tests" ON)
+option(OGSGG_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+option(OGSGG_NATIVE "Compile for this machine's CPU (-march=native); Eigen is several times faster with it" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(OGSGG_CCACHE ccache)
+if(OGSGG_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${OGSGG_CCACHE}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(OgsggHelpers)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
+pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Every target links this: language level, warnings, Qt hygiene.
+add_library(ogsgg_defaults INTERFACE)
+target_compile_features(ogsgg_defaults INTERFACE cxx_std_20)
+target_compile_options(ogsgg_defaults INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast)
+target_compile_definitions(ogsgg_defaults INTERFACE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+target_include_directories(ogsgg_defaults INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+if(OGSGG_NATIVE)
+  target_compile_options(ogsgg_defaults INTERFACE -march=native)
+endif()
+
+if(OGSGG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(core)
+if(OGSGG_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+  add_subdirectory(widgets)
+else()
+  message(STATUS "OGSGG_BUILD_GUI=OFF: building the core, the CLI and their tests only")
+endif()
+add_subdirectory(app)
+
+if(OGSGG_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+add_executable(ogsgg cli/main.cpp cli/ontology_command.cpp)
+target_link_libraries(ogsgg PRIVATE ogsgg_defaults ogsgg_ontology ogsgg_scene CLI11::CLI11)
+
+if(OGSGG_BUILD_GUI)
+  add_executable(ogsgg-studio studio/main.cpp)
+  target_link_libraries(ogsgg-studio PRIVATE ogsgg_defaults ogsgg_widgets Qt6::Widgets)
+  set_target_properties(ogsgg-studio PROPERTIES AUTOMOC ON)
+endif()

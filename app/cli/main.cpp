@@ -1,0 +1,22 @@
+// ogsgg: the headless command line of OG-SGG Studio.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli/ontology_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ogsgg: ontology-guided scene graph generation (OG-SGG) tools"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "ogsgg 0.1.0");
+  int exitCode = 0;
+  ogsgg::cli::addOntologyCommand(app, exitCode);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 1;
+  }
+  return exitCode;
+}

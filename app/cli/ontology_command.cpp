@@ -1,0 +1,159 @@
+#include "app/cli/ontology_command.h"
+
+#include <cstring>
+#include <iostream>
+#include <memory>
+
+#include "core/ontology/constraint_tensor.h"
+#include "core/ontology/dataset_reasoning.h"
+#include "core/ontology/ontology_report.h"
+#include "core/scene/formats/ogsgg_json.h"
+#include "core/util/text.h"
+
+namespace ogsgg::cli {
+namespace {
+
+struct Options {
+  std::string file;
+  std::string base;
+  std::string syntax = "auto";
+  std::string classes = "all";
+  std::string output;
+  std::string scene;
+  std::string names;
+  bool reflexive = false;
+};
+
+int fail(const Error& e) {
+  std::cerr << "ogsgg: " << e.what() << "\n";
+  return 1;
+}
+
+Result<Ontology> loadOntology(const Options& o) {
+  OntologyLoadOptions options;
+  options.rdf.baseIri = o.base;
+  if (o.syntax == "rdfxml") options.rdf.syntax = RdfSyntax::RdfXml;
+  else if (o.syntax == "turtle") options.rdf.syntax = RdfSyntax::Turtle;
+  else if (o.syntax == "ntriples") options.rdf.syntax = RdfSyntax::NTriples;
+  return Ontology::load(o.file, options);
+}
+
+Result<ClassSelection> classSelection(const std::string& spec) {
+  if (spec == "all") return ClassSelection::all();
+  if (spec == "leaves") return ClassSelection::leaves();
+  std::string text;
+  if (!readFile(spec, text)) return makeFileError(spec, "--classes must be all, leaves or a file of class names (one a line); cannot read it");
+  std::vector<std::string> names;
+  std::string line;
+  for (char c : text + "\n") {
+    if (c != '\n') { line += c; continue; }
+    if (!trim(line).empty()) names.push_back(trim(line));
+    line.clear();
+  }
+  if (names.empty()) return makeFileError(spec, "holds no class names");
+  return ClassSelection::byNames(std::move(names));
+}
+
+Result<Dataset> loadScene(const Options& o) {
+  return readOgsggJson(o.scene, o.names.empty() ? defaultNamesPath(o.scene) : o.names);
+}
+
+int runInfo(const Options& o) {
+  auto onto = loadOntology(o);
+  if (!onto) return fail(onto.error());
+  std::cout << ontologyInfoText(*onto);
+  return 0;
+}
+
+int runConstraints(const Options& o) {
+  auto onto = loadOntology(o);
+  if (!onto) return fail(onto.error());
+  auto selection = classSelection(o.classes);
+  if (!selection) return fail(selection.error());
+  auto tensor = ConstraintTensor::build(*onto, *selection);
+  if (!tensor) return fail(tensor.error());
+  if (o.output.empty()) {
+    std::cout << constraintsJson(*onto, *tensor);
+    return 0;
+  }
+  if (auto s = writeConstraints(*onto, *tensor, o.output); !s) return fail(s.error());
+  std::cerr << "wrote " << o.output << ": " << tensor->classCount() << " classes x " << tensor->classCount() << " x "
+            << tensor->predicateCount() << " predicates, " << tensor->countAllowed() << " allowed cells\n";
+  return 0;
+}
+
+int runCheck(const Options& o) {
+  auto onto = loadOntology(o);
+  if (!onto) return fail(onto.error());
+  auto scene = loadScene(o);
+  if (!scene) return fail(scene.error());
+  Reasoner reasoner(*onto, SceneBinding::bind(*onto, scene->classes, scene->predicates));
+  std::cout << violationsText(checkDataset(reasoner, *scene), reasoner.binding());
+  return 0;
+}
+
+int runClosure(const Options& o) {
+  auto onto = loadOntology(o);
+  if (!onto) return fail(onto.error());
+  auto scene = loadScene(o);
+  if (!scene) return fail(scene.error());
+  Reasoner reasoner(*onto, SceneBinding::bind(*onto, scene->classes, scene->predicates));
+  for (const std::string& p : reasoner.binding().problems) std::cerr << "ogsgg: vocabulary: " << p << "\n";
+  ClosureOptions options;
+  options.reflexiveLoops = o.reflexive;
+  ClosureStats stats;
+  const Dataset closed = closeDataset(reasoner, *scene, options, &stats);
+  if (o.output.empty()) {
+    std::cout << writeOgsggJsonImages(closed);
+  } else {
+    std::string names = o.output;
+    for (const char* ext : {".xz", ".json"})
+      if (names.ends_with(ext)) names.resize(names.size() - std::strlen(ext));
+    names += "-names.json";
+    if (auto s = writeOgsggJson(closed, o.output, names); !s) return fail(s.error());
+    std::cerr << "wrote " << o.output << " and " << names << "\n";
+  }
+  std::cerr << stats.asserted << " asserted triplets, " << stats.implied << " implied added\n";
+  return 0;
+}
+
+}  // namespace
+
+void addOntologyCommand(CLI::App& app, int& exitCode) {
+  auto opts = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("ontology", "Inspect an OWL ontology, export its constraint tensor, reason over scenes");
+  cmd->require_subcommand(1);
+  auto common = [opts](CLI::App* sub) {
+    sub->add_option("FILE", opts->file, "OWL ontology (RDF/XML, Turtle or N-Triples)")->required();
+    sub->add_option("--base", opts->base, "Base IRI for relative IRIs (default: the file's file:// IRI)");
+    sub->add_option("--syntax", opts->syntax, "auto, rdfxml, turtle or ntriples")
+        ->check(CLI::IsMember({"auto", "rdfxml", "turtle", "ntriples"}));
+  };
+  CLI::App* info = cmd->add_subcommand("info", "Classes, predicates with their axioms, and unsupported constructs");
+  common(info);
+  info->callback([opts, &exitCode] { exitCode = runInfo(*opts); });
+
+  CLI::App* constraints = cmd->add_subcommand("constraints", "Write the domain/range tensor C (OG-SGG §3.3)");
+  common(constraints);
+  constraints->add_option("--classes", opts->classes, "all, leaves, or a file of class names (one a line)");
+  constraints->add_option("-o,--output", opts->output, "OUT.json, OUT.npy or OUT.npy.xz (default: JSON on stdout)");
+  constraints->callback([opts, &exitCode] { exitCode = runConstraints(*opts); });
+
+  for (const char* name : {"check", "closure"}) {
+    const bool isCheck = std::string(name) == "check";
+    CLI::App* sub = cmd->add_subcommand(name, isCheck ? "List the axiom violations of each image of an og-sgg JSON dataset"
+                                                      : "Add every implied triplet to each image (OG-SGG §3.2 augmentation)");
+    common(sub);
+    sub->add_option("SCENE", opts->scene, "og-sgg JSON dataset (.json or .json.xz)")->required();
+    sub->add_option("--names", opts->names, "names file (default: <SCENE stem>-names.json or names.json beside it)");
+    if (isCheck) {
+      sub->callback([opts, &exitCode] { exitCode = runCheck(*opts); });
+    } else {
+      sub->add_option("-o,--output", opts->output, "write the augmented dataset here (and its names file beside it)");
+      sub->add_flag("--reflexive-loops", opts->reflexive, "emit p(a,a) for reflexive predicates when implied");
+      sub->callback([opts, &exitCode] { exitCode = runClosure(*opts); });
+    }
+  }
+}
+
+}  // namespace ogsgg::cli

@@ -1,0 +1,5 @@
+# One library per folder; dependencies read like DESIGN.md's layer list:
+# util <- scene (plain scene graph types) <- ontology (engine, tensor, reasoner over those types).
+add_subdirectory(util)
+add_subdirectory(scene)
+add_subdirectory(ontology)

@@ -1,0 +1,12 @@
+add_library(ogsgg_ontology
+  constraint_tensor.cpp
+  dataset_reasoning.cpp
+  ontology.cpp
+  ontology_builder.cpp
+  ontology_report.cpp
+  rdf_graph.cpp
+  reasoner.cpp
+  scene_binding.cpp)
+target_link_libraries(ogsgg_ontology
+  PUBLIC ogsgg_util ogsgg_scene
+  PRIVATE PkgConfig::RAPTOR2 nlohmann_json::nlohmann_json)

@@ -1,0 +1,275 @@
+#include "core/ontology/ontology.h"
+
+#include <algorithm>
+#include <deque>
+#include <set>
+
+#include "core/ontology/ontology_builder.h"
+#include "core/util/text.h"
+
+namespace ogsgg {
+namespace {
+
+bool testBit(const std::vector<uint64_t>& bits, int i) { return (bits[static_cast<size_t>(i) >> 6] >> (i & 63)) & 1u; }
+void setBit(std::vector<uint64_t>& bits, int i) { bits[static_cast<size_t>(i) >> 6] |= uint64_t{1} << (i & 63); }
+
+template <typename Entity>
+NameMatch matchByLabel(const std::vector<Entity>& entities, const std::string& name, bool (*usable)(const Entity&)) {
+  NameMatch m;
+  const std::string key = matchKey(name);
+  if (key.empty()) return m;
+  for (size_t i = 0; i < entities.size(); ++i) {
+    if (!usable(entities[i])) continue;
+    bool hit = false;
+    for (const std::string& l : entities[i].labels) hit = hit || matchKey(l) == key;
+    if (entities[i].labels.empty()) hit = matchKey(entities[i].label) == key;
+    if (hit) m.candidates.push_back(static_cast<int>(i));
+  }
+  if (m.candidates.empty()) {
+    // No label matches: fall back to IRI fragments (ontologies labelled in another language).
+    for (size_t i = 0; i < entities.size(); ++i)
+      if (usable(entities[i]) && matchKey(iriFragment(entities[i].iri)) == key) m.candidates.push_back(static_cast<int>(i));
+  }
+  if (m.candidates.size() == 1) m.index = m.candidates.front();
+  return m;
+}
+
+}  // namespace
+
+const char* characteristicName(Characteristic c) {
+  switch (c) {
+    case Characteristic::Functional: return "functional";
+    case Characteristic::InverseFunctional: return "inverse functional";
+    case Characteristic::Transitive: return "transitive";
+    case Characteristic::Symmetric: return "symmetric";
+    case Characteristic::Asymmetric: return "asymmetric";
+    case Characteristic::Reflexive: return "reflexive";
+    case Characteristic::Irreflexive: return "irreflexive";
+  }
+  return "?";
+}
+
+std::string OntologyNote::text() const {
+  std::string where = file;
+  if (!where.empty() && line > 0) where += ":" + std::to_string(line);
+  std::string out = where.empty() ? "" : where + ": ";
+  out += kind == Kind::Unsupported ? "unsupported: " : "warning: ";
+  if (!entity.empty()) out += entity + ": ";
+  return out + message;
+}
+
+Result<Ontology> Ontology::load(const std::string& path, const OntologyLoadOptions& options) {
+  auto graph = RdfGraph::parseFile(path, options.rdf);
+  if (!graph) return graph.error();
+  return fromGraph(*graph);
+}
+
+Result<Ontology> Ontology::fromGraph(const RdfGraph& graph) {
+  OntologyBuilder builder(graph);
+  return builder.build();
+}
+
+// Everything derived from the asserted axioms: ancestor sets and effective domains/ranges.
+void Ontology::finish() {
+  const int n = classCount();
+  const size_t words = (static_cast<size_t>(n) + 63) / 64;
+  m_ancestors.assign(static_cast<size_t>(n), std::vector<uint64_t>(words, 0));
+  for (int c = 0; c < n; ++c) {
+    std::vector<uint64_t>& bits = m_ancestors[static_cast<size_t>(c)];
+    std::deque<int> queue{c};
+    setBit(bits, c);
+    while (!queue.empty()) {  // cycles are harmless: a visited class is never queued again
+      const int x = queue.front();
+      queue.pop_front();
+      auto visit = [&](int y) {
+        if (!testBit(bits, y)) {
+          setBit(bits, y);
+          queue.push_back(y);
+        }
+      };
+      for (int y : m_classes[static_cast<size_t>(x)].parents) visit(y);
+      for (int y : m_classes[static_cast<size_t>(x)].equivalents) visit(y);
+    }
+  }
+
+  // OG-SGG §3.3 / DESIGN.md: several domain axioms intersect; p inverseOf q passes q's range to p's
+  // domain and q's domain to p's range; a subproperty inherits its superproperties' axioms. A symmetric
+  // property is its own inverse, so its domain and range constrain each other the same way.
+  for (ObjectProperty& p : m_properties) {
+    p.domains.clear();
+    p.ranges.clear();
+  }
+  for (int i = 0; i < propertyCount(); ++i) {
+    ObjectProperty& p = m_properties[static_cast<size_t>(i)];
+    for (ExprId e : p.declaredDomains) p.domains.push_back({e, i, false, ""});
+    for (ExprId e : p.declaredRanges) p.ranges.push_back({e, i, true, ""});
+  }
+  auto add = [](std::vector<AxiomSource>& into, const AxiomSource& src, const std::string& step) {
+    for (const AxiomSource& have : into)
+      if (have.expr == src.expr && have.fromProperty == src.fromProperty && have.fromRange == src.fromRange) return false;
+    AxiomSource copy = src;
+    copy.via = src.via.empty() ? step : src.via + ", " + step;
+    into.push_back(std::move(copy));
+    return true;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < propertyCount(); ++i) {
+      std::vector<int> inverses = m_properties[static_cast<size_t>(i)].inverses;
+      if (m_properties[static_cast<size_t>(i)].has(Characteristic::Symmetric)) inverses.push_back(i);
+      for (int q : inverses) {
+        const std::string step = q == i ? "symmetric" : "inverse of " + m_properties[static_cast<size_t>(q)].label;
+        const std::vector<AxiomSource> qd = m_properties[static_cast<size_t>(q)].domains;
+        const std::vector<AxiomSource> qr = m_properties[static_cast<size_t>(q)].ranges;
+        for (const AxiomSource& s : qr) changed |= add(m_properties[static_cast<size_t>(i)].domains, s, step);
+        for (const AxiomSource& s : qd) changed |= add(m_properties[static_cast<size_t>(i)].ranges, s, step);
+      }
+      for (int q : m_properties[static_cast<size_t>(i)].superProperties) {
+        const std::string step = "subproperty of " + m_properties[static_cast<size_t>(q)].label;
+        const std::vector<AxiomSource> qd = m_properties[static_cast<size_t>(q)].domains;
+        const std::vector<AxiomSource> qr = m_properties[static_cast<size_t>(q)].ranges;
+        for (const AxiomSource& s : qd) changed |= add(m_properties[static_cast<size_t>(i)].domains, s, step);
+        for (const AxiomSource& s : qr) changed |= add(m_properties[static_cast<size_t>(i)].ranges, s, step);
+      }
+    }
+  }
+}
+
+std::optional<int> Ontology::classByIri(const std::string& iri) const {
+  for (size_t i = 0; i < m_classes.size(); ++i)
+    if (m_classes[i].iri == iri) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> Ontology::propertyByIri(const std::string& iri) const {
+  for (size_t i = 0; i < m_properties.size(); ++i)
+    if (m_properties[i].iri == iri) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+NameMatch Ontology::matchClass(const std::string& name) const {
+  return matchByLabel<OntologyClass>(m_classes, name, [](const OntologyClass& c) { return c.declared; });
+}
+
+NameMatch Ontology::matchProperty(const std::string& name) const {
+  return matchByLabel<ObjectProperty>(m_properties, name, [](const ObjectProperty&) { return true; });
+}
+
+bool Ontology::isSubClassOf(int sub, int super) const { return testBit(m_ancestors.at(static_cast<size_t>(sub)), super); }
+
+std::vector<int> Ontology::declaredClasses() const {
+  std::vector<int> out;
+  for (int i = 0; i < classCount(); ++i)
+    if (m_classes[static_cast<size_t>(i)].declared) out.push_back(i);
+  return out;
+}
+
+std::vector<int> Ontology::leafClasses() const {
+  std::vector<int> out;
+  for (int c : declaredClasses()) {
+    bool hasStrictSub = false;
+    for (int d : declaredClasses())
+      if (d != c && isSubClassOf(d, c) && !isSubClassOf(c, d)) {
+        hasStrictSub = true;
+        break;
+      }
+    if (!hasStrictSub) out.push_back(c);
+  }
+  return out;
+}
+
+bool Ontology::areDisjoint(int a, int b) const {
+  for (int x = 0; x < classCount(); ++x) {
+    if (!isSubClassOf(a, x)) continue;
+    for (int y : m_classes[static_cast<size_t>(x)].disjoints)
+      if (isSubClassOf(b, y)) return true;
+  }
+  return false;
+}
+
+std::optional<std::pair<int, int>> Ontology::incoherence(int c) const {
+  for (int x = 0; x < classCount(); ++x) {
+    if (!isSubClassOf(c, x)) continue;
+    for (int y : m_classes[static_cast<size_t>(x)].disjoints)
+      if (isSubClassOf(c, y)) return std::make_pair(std::min(x, y), std::max(x, y));
+  }
+  return std::nullopt;
+}
+
+bool Ontology::satisfies(int c, ExprId e) const {
+  const ClassExpression& x = expr(e);
+  switch (x.kind) {
+    case ClassExpression::Kind::Thing: return true;
+    case ClassExpression::Kind::Nothing: return false;
+    case ClassExpression::Kind::Named: return isSubClassOf(c, x.cls);
+    case ClassExpression::Kind::Union:
+      return std::any_of(x.operands.begin(), x.operands.end(), [&](ExprId o) { return satisfies(c, o); });
+    case ClassExpression::Kind::Intersection:
+      return std::all_of(x.operands.begin(), x.operands.end(), [&](ExprId o) { return satisfies(c, o); });
+    case ClassExpression::Kind::Complement: return !satisfies(c, x.operands.at(0));
+  }
+  return false;
+}
+
+bool Ontology::satisfiesAll(int c, const std::vector<AxiomSource>& axioms) const {
+  return std::all_of(axioms.begin(), axioms.end(), [&](const AxiomSource& a) { return satisfies(c, a.expr); });
+}
+
+std::string Ontology::describe(ExprId e) const {
+  const ClassExpression& x = expr(e);
+  auto operand = [&](ExprId o) {
+    const ClassExpression& y = expr(o);
+    const bool compound = (y.kind == ClassExpression::Kind::Union || y.kind == ClassExpression::Kind::Intersection) &&
+                          y.operands.size() > 1;
+    return compound ? "(" + describe(o) + ")" : describe(o);
+  };
+  auto joined = [&](const char* op) {
+    std::vector<std::string> parts;
+    for (ExprId o : x.operands) parts.push_back(operand(o));
+    return join(parts, op);
+  };
+  switch (x.kind) {
+    case ClassExpression::Kind::Thing: return "anything";
+    case ClassExpression::Kind::Nothing: return "nothing";
+    case ClassExpression::Kind::Named: return cls(x.cls).label;
+    case ClassExpression::Kind::Union: return x.operands.empty() ? "nothing (an empty union)" : joined(" or ");
+    case ClassExpression::Kind::Intersection: return x.operands.empty() ? "anything" : joined(" and ");
+    case ClassExpression::Kind::Complement: return "not " + operand(x.operands.at(0));
+  }
+  return "?";
+}
+
+std::string Ontology::describe(const std::vector<AxiomSource>& axioms) const {
+  std::vector<std::string> parts;
+  for (const AxiomSource& a : axioms) {
+    std::string d = describe(a.expr);
+    if (std::find(parts.begin(), parts.end(), d) == parts.end()) parts.push_back(std::move(d));
+  }
+  if (parts.empty()) return "anything";
+  if (parts.size() > 1)
+    for (std::string& d : parts)
+      if (d.find(" or ") != std::string::npos || d.find(" and ") != std::string::npos) d = "(" + d + ")";
+  return join(parts, " and ");
+}
+
+std::string Ontology::hierarchyPath(int c) const {
+  std::vector<std::string> path{cls(c).label};
+  std::set<int> seen{c};
+  for (int x = c; !cls(x).parents.empty();) {
+    x = cls(x).parents.front();
+    if (!seen.insert(x).second) break;
+    path.push_back(cls(x).label);
+  }
+  std::reverse(path.begin(), path.end());
+  return join(path, " > ");
+}
+
+std::vector<int> Ontology::superPropertiesOf(int p) const {
+  std::vector<int> out{p};
+  for (size_t i = 0; i < out.size(); ++i)
+    for (int q : property(out[i]).superProperties)
+      if (std::find(out.begin(), out.end(), q) == out.end()) out.push_back(q);
+  return out;
+}
+
+}  // namespace ogsgg

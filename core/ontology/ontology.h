@@ -1,0 +1,152 @@
+#pragma once
+// Ontology: what OG-SGG reads from an OWL 2 file (DESIGN.md "Ontology"): named classes with labels,
+// the class hierarchy, equivalence and disjointness, object properties with their seven
+// characteristics, inverses, subproperties, and domain/range class expressions, including those
+// derived through inverse and subproperty axioms. Anything else is listed in report(), never dropped
+// silently.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ontology/class_expression.h"
+#include "core/ontology/rdf_graph.h"
+#include "core/util/result.h"
+
+namespace ogsgg {
+
+enum class Characteristic : uint8_t {
+  Functional = 1 << 0,
+  InverseFunctional = 1 << 1,
+  Transitive = 1 << 2,
+  Symmetric = 1 << 3,
+  Asymmetric = 1 << 4,
+  Reflexive = 1 << 5,
+  Irreflexive = 1 << 6,
+};
+inline constexpr Characteristic kAllCharacteristics[] = {
+    Characteristic::Functional, Characteristic::InverseFunctional, Characteristic::Transitive, Characteristic::Symmetric,
+    Characteristic::Asymmetric, Characteristic::Reflexive,        Characteristic::Irreflexive};
+const char* characteristicName(Characteristic c);
+
+struct OntologyClass {
+  std::string iri;
+  std::string label;                // display label: untagged or English rdfs:label, else any, else the IRI fragment
+  std::vector<std::string> labels;  // every rdfs:label, for matching
+  std::vector<int> parents;         // direct named superclasses (subClassOf, and named conjuncts of superclass expressions)
+  std::vector<int> equivalents;     // named classes declared equivalent (both directions)
+  std::vector<int> disjoints;       // declared disjoint (both directions)
+  bool declared = true;             // false: used in an axiom but never declared as a class
+  int file = 0;
+  int line = 0;
+};
+
+/** One domain or range restriction that applies to a property, and where it comes from. */
+struct AxiomSource {
+  ExprId expr = -1;
+  int fromProperty = -1;  // the property whose axiom it is
+  bool fromRange = false; // it was that property's range (true) or domain (false)
+  std::string via;        // "" when declared on the property itself; else e.g. "inverse of on top of"
+};
+
+struct ObjectProperty {
+  std::string iri;
+  std::string label;
+  std::vector<std::string> labels;
+  uint8_t characteristics = 0;
+  std::vector<int> inverses;          // both directions, whichever side declared it
+  std::vector<int> superProperties;   // direct, owl:topObjectProperty excluded
+  std::vector<ExprId> declaredDomains;
+  std::vector<ExprId> declaredRanges;
+  std::vector<AxiomSource> domains;   // effective: intersection of all of them
+  std::vector<AxiomSource> ranges;
+  int file = 0;
+  int line = 0;
+
+  bool has(Characteristic c) const { return characteristics & static_cast<uint8_t>(c); }
+};
+
+/** Something in the file the engine could not use as written, or a likely mistake. */
+struct OntologyNote {
+  enum class Kind { Unsupported, Warning };
+  Kind kind = Kind::Warning;
+  std::string entity;   // label of the class or property it affects ("" for the file as a whole)
+  std::string message;
+  std::string file;
+  int line = 0;
+  std::string text() const;
+};
+
+struct OntologyLoadOptions {
+  RdfParseOptions rdf;
+};
+
+/** Result of matching a dataset name to an ontology entity. */
+struct NameMatch {
+  int index = -1;                      // -1: no match or ambiguous
+  std::vector<int> candidates;         // more than one: ambiguous
+  bool ok() const { return index >= 0; }
+};
+
+class Ontology {
+ public:
+  static Result<Ontology> load(const std::string& path, const OntologyLoadOptions& options = {});
+  /** Builds from an already parsed graph; `name` stands for it in messages. */
+  static Result<Ontology> fromGraph(const RdfGraph& graph);
+
+  const std::string& iri() const { return m_iri; }
+  const std::vector<std::string>& files() const { return m_files; }
+  const std::vector<OntologyClass>& classes() const { return m_classes; }
+  const std::vector<ObjectProperty>& properties() const { return m_properties; }
+  const OntologyClass& cls(int i) const { return m_classes.at(static_cast<size_t>(i)); }
+  const ObjectProperty& property(int i) const { return m_properties.at(static_cast<size_t>(i)); }
+  int classCount() const { return static_cast<int>(m_classes.size()); }
+  int propertyCount() const { return static_cast<int>(m_properties.size()); }
+  const ClassExpression& expr(ExprId id) const { return m_exprs.at(static_cast<size_t>(id)); }
+  const std::vector<OntologyNote>& report() const { return m_report; }
+
+  std::optional<int> classByIri(const std::string& iri) const;
+  std::optional<int> propertyByIri(const std::string& iri) const;
+  /** Label matching rule of DESIGN.md: any rdfs:label (else the IRI fragment), by matchKey(). */
+  NameMatch matchClass(const std::string& name) const;
+  NameMatch matchProperty(const std::string& name) const;
+
+  /** Reflexive, transitive subclass test (equivalent classes count both ways). */
+  bool isSubClassOf(int sub, int super) const;
+  /** Named classes with no strict subclass (equivalent classes do not count). */
+  std::vector<int> leafClasses() const;
+  /** Declared classes, in the ontology's order. */
+  std::vector<int> declaredClasses() const;
+  /** True if some superclass of a is declared disjoint with some superclass of b. */
+  bool areDisjoint(int a, int b) const;
+  /** Pairs of disjoint superclasses of c: a class below both is unsatisfiable. */
+  std::optional<std::pair<int, int>> incoherence(int c) const;
+
+  /** Closed-world test of DESIGN.md: does class c satisfy expression e? */
+  bool satisfies(int c, ExprId e) const;
+  bool satisfiesAll(int c, const std::vector<AxiomSource>& axioms) const;
+  /** Manchester-like text of an expression with labels: "appliance or counter or table". */
+  std::string describe(ExprId e) const;
+  /** Text of the intersection of axioms; "anything" when empty. */
+  std::string describe(const std::vector<AxiomSource>& axioms) const;
+  /** Direct, named superclass path from a root to c, by labels ("furniture > chair"). */
+  std::string hierarchyPath(int c) const;
+
+  /** p and every superproperty above it (reflexive, transitive). */
+  std::vector<int> superPropertiesOf(int p) const;
+
+ private:
+  friend class OntologyBuilder;
+  void finish();
+
+  std::string m_iri;
+  std::vector<std::string> m_files;
+  std::vector<OntologyClass> m_classes;
+  std::vector<ObjectProperty> m_properties;
+  std::vector<ClassExpression> m_exprs;
+  std::vector<OntologyNote> m_report;
+  std::vector<std::vector<uint64_t>> m_ancestors;  // per class, bitset over classes (reflexive)
+};
+
+}  // namespace ogsgg

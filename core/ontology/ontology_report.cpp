@@ -1,0 +1,112 @@
+#include "core/ontology/ontology_report.h"
+
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/atomic_file.h"
+#include "core/util/npy.h"
+#include "core/util/text.h"
+#include "core/util/xz.h"
+
+namespace ogsgg {
+
+std::string characteristicsText(const ObjectProperty& property) {
+  std::vector<std::string> parts;
+  for (Characteristic c : kAllCharacteristics)
+    if (property.has(c)) parts.push_back(characteristicName(c));
+  return parts.empty() ? "-" : join(parts, ", ");
+}
+
+std::string ontologyInfoText(const Ontology& onto) {
+  std::ostringstream out;
+  out << "Ontology " << (onto.iri().empty() ? "(no owl:Ontology IRI)" : onto.iri()) << "\n";
+  for (const std::string& f : onto.files()) out << "  file " << f << "\n";
+  const std::vector<int> declared = onto.declaredClasses();
+  out << "\nClasses (" << declared.size() << "):\n";
+  // Tree by direct parents; a class with several parents appears under each.
+  std::function<void(int, int, std::set<int>&)> print = [&](int c, int depth, std::set<int>& path) {
+    out << std::string(static_cast<size_t>(2 + 2 * depth), ' ') << onto.cls(c).label;
+    if (!onto.cls(c).equivalents.empty()) {
+      std::vector<std::string> eq;
+      for (int e : onto.cls(c).equivalents) eq.push_back(onto.cls(e).label);
+      out << "  (equivalent to " << join(eq, ", ") << ")";
+    }
+    out << "\n";
+    if (!path.insert(c).second) return;
+    for (int d : declared) {
+      const auto& parents = onto.cls(d).parents;
+      if (std::find(parents.begin(), parents.end(), c) != parents.end() && !path.count(d)) print(d, depth + 1, path);
+    }
+    path.erase(c);
+  };
+  for (int c : declared) {
+    bool root = true;
+    for (int p : onto.cls(c).parents) root = root && !onto.cls(p).declared;
+    if (root) {
+      std::set<int> path;
+      print(c, 0, path);
+    }
+  }
+  std::set<std::pair<int, int>> disjoint;
+  for (int c : declared)
+    for (int d : onto.cls(c).disjoints) disjoint.insert({std::min(c, d), std::max(c, d)});
+  out << "\nDisjoint pairs: " << disjoint.size() << "\n";
+
+  out << "\nPredicates (" << onto.propertyCount() << "):\n";
+  for (const ObjectProperty& p : onto.properties()) {
+    out << "  " << p.label << "\n";
+    out << "    characteristics: " << characteristicsText(p) << "\n";
+    if (!p.inverses.empty()) {
+      std::vector<std::string> inv;
+      for (int q : p.inverses) inv.push_back(onto.property(q).label);
+      out << "    inverse of: " << join(inv, ", ") << "\n";
+    }
+    if (!p.superProperties.empty()) {
+      std::vector<std::string> sup;
+      for (int q : p.superProperties) sup.push_back(onto.property(q).label);
+      out << "    subproperty of: " << join(sup, ", ") << "\n";
+    }
+    out << "    domain: " << onto.describe(p.domains) << "\n";
+    out << "    range: " << onto.describe(p.ranges) << "\n";
+  }
+  size_t unsupported = 0, warnings = 0;
+  for (const OntologyNote& n : onto.report()) (n.kind == OntologyNote::Kind::Unsupported ? unsupported : warnings)++;
+  out << "\nUnsupported constructs (" << unsupported << ", treated as no restriction) and warnings (" << warnings << "):\n";
+  for (const OntologyNote& n : onto.report()) out << "  " << n.text() << "\n";
+  return out.str();
+}
+
+std::string constraintsJson(const Ontology& onto, const ConstraintTensor& tensor) {
+  nlohmann::json j;
+  j["classes"] = nlohmann::json::array();
+  for (int c : tensor.ontologyClasses()) j["classes"].push_back(onto.cls(c).label);
+  j["predicates"] = nlohmann::json::array();
+  for (const ObjectProperty& p : onto.properties()) j["predicates"].push_back(p.label);
+  j["allowed"] = nlohmann::json::array();
+  for (int s = 0; s < tensor.classCount(); ++s)
+    for (int o = 0; o < tensor.classCount(); ++o)
+      for (int p = 0; p < tensor.predicateCount(); ++p)
+        if (tensor.allowed(s, o, p))
+          j["allowed"].push_back({onto.cls(tensor.ontologyClass(s)).label, onto.property(p).label, onto.cls(tensor.ontologyClass(o)).label});
+  return j.dump(1) + "\n";
+}
+
+Status writeConstraints(const Ontology& onto, const ConstraintTensor& tensor, const std::string& path) {
+  if (path.ends_with(".json")) return writeFileAtomic(path, constraintsJson(onto, tensor));
+  const bool xz = path.ends_with(".npy.xz");
+  if (!xz && !path.ends_with(".npy"))
+    return makeFileError(path, "unknown output type: use .json, .npy or .npy.xz");
+  const size_t n = static_cast<size_t>(tensor.classCount());
+  std::string bytes = encodeNpyBool(tensor.toBytes(), {n, n, static_cast<size_t>(tensor.predicateCount())});
+  if (xz) {
+    auto packed = compressXz(bytes);
+    if (!packed) return makeFileError(path, packed.error().message);
+    bytes = std::move(packed).value();
+  }
+  return writeFileAtomic(path, bytes);
+}
+
+}  // namespace ogsgg

@@ -1,0 +1,305 @@
+#include "core/ontology/rdf_graph.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <unordered_set>
+
+#include <raptor2.h>
+
+#include "core/util/text.h"
+
+namespace ogsgg {
+namespace {
+
+// One parse: Raptor delivers statements and messages here. Nothing reaches the graph until the
+// whole input parsed without error.
+struct ParseState {
+  struct Raw {
+    RdfTerm s, p, o;
+    int line = 0;
+  };
+  std::vector<Raw> triples;
+  std::vector<RdfDiagnostic> warnings;
+  std::string firstError;
+  int firstErrorLine = 0;
+  std::string file;
+  std::string blankPrefix;
+  raptor_parser* parser = nullptr;
+};
+
+RdfTerm convertTerm(const raptor_term* t, const std::string& blankPrefix) {
+  RdfTerm out;
+  switch (t->type) {
+    case RAPTOR_TERM_TYPE_URI:
+      out.kind = RdfTerm::Kind::Iri;
+      out.value = reinterpret_cast<const char*>(raptor_uri_as_string(t->value.uri));
+      break;
+    case RAPTOR_TERM_TYPE_BLANK:
+      out.kind = RdfTerm::Kind::Blank;
+      out.value = blankPrefix + reinterpret_cast<const char*>(t->value.blank.string);
+      break;
+    case RAPTOR_TERM_TYPE_LITERAL:
+      out.kind = RdfTerm::Kind::Literal;
+      out.value = reinterpret_cast<const char*>(t->value.literal.string);
+      if (t->value.literal.language) out.language = reinterpret_cast<const char*>(t->value.literal.language);
+      if (t->value.literal.datatype)
+        out.datatype = reinterpret_cast<const char*>(raptor_uri_as_string(t->value.literal.datatype));
+      break;
+    default:
+      break;
+  }
+  return out;
+}
+
+void onStatement(void* user, raptor_statement* st) {
+  auto* state = static_cast<ParseState*>(user);
+  ParseState::Raw raw;
+  raw.s = convertTerm(st->subject, state->blankPrefix);
+  raw.p = convertTerm(st->predicate, state->blankPrefix);
+  raw.o = convertTerm(st->object, state->blankPrefix);
+  if (raptor_locator* loc = raptor_parser_get_locator(state->parser)) raw.line = std::max(0, loc->line);
+  state->triples.push_back(std::move(raw));
+}
+
+void onLog(void* user, raptor_log_message* message) {
+  auto* state = static_cast<ParseState*>(user);
+  const int line = message->locator ? std::max(0, message->locator->line) : 0;
+  const std::string text = message->text ? message->text : "unknown parser error";
+  if (message->level >= RAPTOR_LOG_LEVEL_ERROR) {
+    if (state->firstError.empty()) {
+      state->firstError = text;
+      state->firstErrorLine = line;
+    }
+  } else if (message->level >= RAPTOR_LOG_LEVEL_WARN) {
+    state->warnings.push_back({state->file, line, text});
+  }
+}
+
+const char* raptorParserName(RdfSyntax syntax) {
+  switch (syntax) {
+    case RdfSyntax::RdfXml: return "rdfxml";
+    case RdfSyntax::Turtle: return "turtle";
+    case RdfSyntax::NTriples: return "ntriples";
+    case RdfSyntax::Auto: break;
+  }
+  return "guess";
+}
+
+std::string termKey(const RdfTerm& t) {
+  std::string key(1, static_cast<char>('0' + static_cast<int>(t.kind)));
+  key += t.value;
+  if (t.kind == RdfTerm::Kind::Literal) {
+    key += '\x1f';
+    key += t.language;
+    key += '\x1f';
+    key += t.datatype;
+  }
+  return key;
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+const char* rdfSyntaxName(RdfSyntax syntax) {
+  switch (syntax) {
+    case RdfSyntax::RdfXml: return "RDF/XML";
+    case RdfSyntax::Turtle: return "Turtle";
+    case RdfSyntax::NTriples: return "N-Triples";
+    case RdfSyntax::Auto: break;
+  }
+  return "auto";
+}
+
+RdfSyntax RdfGraph::detectSyntax(const std::string& path, std::string_view content) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".ttl") return RdfSyntax::Turtle;
+  if (ext == ".nt") return RdfSyntax::NTriples;
+  // .owl and .rdf files may hold RDF/XML or Turtle (Protégé saves either under .owl): look inside.
+  size_t i = 0;
+  if (content.size() >= 3 && content.substr(0, 3) == "\xEF\xBB\xBF") i = 3;  // UTF-8 byte order mark
+  while (i < content.size() && std::isspace(static_cast<unsigned char>(content[i]))) ++i;
+  if (i < content.size() && content[i] == '<') {
+    const std::string_view rest = content.substr(i, 512);
+    if (rest.starts_with("<?xml") || rest.starts_with("<!") || rest.starts_with("<rdf:RDF") || rest.starts_with("<RDF"))
+      return RdfSyntax::RdfXml;
+  }
+  if (ext == ".rdf" || ext == ".xml") return RdfSyntax::RdfXml;
+  return RdfSyntax::Turtle;  // N-Triples is a subset of Turtle
+}
+
+Result<RdfGraph> RdfGraph::parseFile(const std::string& path, const RdfParseOptions& options) {
+  RdfGraph graph;
+  if (auto status = graph.addFile(path, options); !status) return status.error();
+  return graph;
+}
+
+Status RdfGraph::addFile(const std::string& path, const RdfParseOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return makeFileError(path, "no such file");
+  if (fs::is_directory(path, ec)) return makeFileError(path, "is a folder, not an RDF file");
+  std::string content;
+  if (!readFile(path, content)) return makeFileError(path, "cannot be read (permission denied?)");
+  RdfParseOptions opts = options;
+  if (opts.baseIri.empty()) opts.baseIri = "file://" + fs::absolute(path).lexically_normal().string();
+  if (opts.syntax == RdfSyntax::Auto) opts.syntax = detectSyntax(path, content);
+  return addText(content, path, opts);
+}
+
+Status RdfGraph::addText(std::string_view text, const std::string& name, const RdfParseOptions& options) {
+  if (trim(text).empty()) return makeFileError(name, "is empty: expected an RDF/XML, Turtle or N-Triples ontology");
+  const RdfSyntax syntax = options.syntax == RdfSyntax::Auto ? detectSyntax(name, text) : options.syntax;
+  const std::string probe(text.substr(0, 4096));
+  if (syntax == RdfSyntax::RdfXml && probe.find("<Ontology") != std::string::npos &&
+      probe.find("rdf:RDF") == std::string::npos)
+    return makeFileError(name, "is OWL/XML, which is not supported: save it as RDF/XML or Turtle (Protégé: File > Save as)");
+
+  ParseState state;
+  state.file = name;
+  state.blankPrefix = "f" + std::to_string(m_files.size()) + "_";
+
+  raptor_world* world = raptor_new_world();
+  if (!world || raptor_world_open(world) != 0) {
+    if (world) raptor_free_world(world);
+    return makeFileError(name, "cannot start the Raptor RDF library");
+  }
+  raptor_world_set_log_handler(world, &state, onLog);
+  raptor_parser* parser = raptor_new_parser(world, raptorParserName(syntax));
+  if (!parser) {
+    raptor_free_world(world);
+    return makeFileError(name, std::string("Raptor has no ") + rdfSyntaxName(syntax) + " parser");
+  }
+  state.parser = parser;
+  raptor_parser_set_option(parser, RAPTOR_OPTION_NO_NET, nullptr, 1);
+  raptor_parser_set_option(parser, RAPTOR_OPTION_NO_FILE, nullptr, 1);
+  raptor_parser_set_option(parser, RAPTOR_OPTION_LOAD_EXTERNAL_ENTITIES, nullptr, 0);
+  raptor_parser_set_statement_handler(parser, &state, onStatement);
+
+  const std::string base = options.baseIri.empty() ? "urn:ogsgg:text:" + name : options.baseIri;
+  raptor_uri* baseUri = raptor_new_uri(world, reinterpret_cast<const unsigned char*>(base.c_str()));
+  int rc = baseUri ? raptor_parser_parse_start(parser, baseUri) : 1;
+  if (rc == 0)
+    rc = raptor_parser_parse_chunk(parser, reinterpret_cast<const unsigned char*>(text.data()), text.size(), 1);
+  if (baseUri) raptor_free_uri(baseUri);
+  raptor_free_parser(parser);
+  raptor_free_world(world);
+
+  if (rc != 0 || !state.firstError.empty()) {
+    const std::string reason = state.firstError.empty() ? "the parser stopped without saying why" : state.firstError;
+    return makeFileError(name, std::string("not valid ") + rdfSyntaxName(syntax) + ": " + reason, state.firstErrorLine);
+  }
+
+  const int fileIndex = static_cast<int>(m_files.size());
+  m_files.push_back(name);
+  m_triples.reserve(m_triples.size() + state.triples.size());
+  for (auto& raw : state.triples) {
+    RdfTriple t;
+    t.s = intern(std::move(raw.s));
+    t.p = intern(std::move(raw.p));
+    t.o = intern(std::move(raw.o));
+    t.file = fileIndex;
+    t.line = raw.line;
+    m_triples.push_back(t);
+  }
+  m_parseWarnings.insert(m_parseWarnings.end(), state.warnings.begin(), state.warnings.end());
+  rebuildIndex();
+  return okStatus();
+}
+
+TermId RdfGraph::intern(RdfTerm term) {
+  std::string key = termKey(term);
+  auto it = m_termIndex.find(key);
+  if (it != m_termIndex.end()) return it->second;
+  const TermId id = static_cast<TermId>(m_terms.size());
+  m_terms.push_back(std::move(term));
+  m_termIndex.emplace(std::move(key), id);
+  return id;
+}
+
+TermId RdfGraph::findIri(std::string_view iri) const {
+  std::string key(1, static_cast<char>('0' + static_cast<int>(RdfTerm::Kind::Iri)));
+  key += iri;
+  auto it = m_termIndex.find(key);
+  return it == m_termIndex.end() ? kNoTerm : it->second;
+}
+
+const std::vector<int>& RdfGraph::triplesAbout(TermId s) const {
+  static const std::vector<int> none;
+  auto it = m_bySubject.find(s);
+  return it == m_bySubject.end() ? none : it->second;
+}
+
+std::vector<TermId> RdfGraph::objects(TermId s, TermId p) const {
+  std::vector<TermId> out;
+  if (p == kNoTerm) return out;
+  for (int i : triplesAbout(s))
+    if (m_triples[static_cast<size_t>(i)].p == p) out.push_back(m_triples[static_cast<size_t>(i)].o);
+  return out;
+}
+
+std::vector<RdfDiagnostic> RdfGraph::warnings() const {
+  std::vector<RdfDiagnostic> all = m_parseWarnings;
+  all.insert(all.end(), m_listWarnings.begin(), m_listWarnings.end());
+  return all;
+}
+
+const std::vector<TermId>* RdfGraph::list(TermId head) const {
+  auto it = m_lists.find(head);
+  return it == m_lists.end() ? nullptr : &it->second;
+}
+
+// Lists are resolved only once every triple is in: Turtle writes a list's cells before the triple that
+// uses it, and RDF/XML collections may be split across the file.
+void RdfGraph::rebuildIndex() {
+  m_bySubject.clear();
+  for (size_t i = 0; i < m_triples.size(); ++i) m_bySubject[m_triples[i].s].push_back(static_cast<int>(i));
+
+  m_lists.clear();
+  m_listWarnings.clear();
+  const std::string rdf(vocab::kRdf);
+  const TermId first = findIri(rdf + "first"), rest = findIri(rdf + "rest"), nil = findIri(rdf + "nil");
+  if (nil != kNoTerm) m_lists[nil] = {};
+  if (first == kNoTerm) return;
+  std::unordered_map<TermId, std::pair<TermId, TermId>> cells;  // node -> (first, rest)
+  std::unordered_map<TermId, int> cellLine;
+  std::unordered_set<TermId> bad;
+  for (const RdfTriple& t : m_triples) {
+    if (t.p != first && t.p != rest) continue;
+    auto [it, fresh] = cells.try_emplace(t.s, kNoTerm, kNoTerm);
+    TermId& slot = t.p == first ? it->second.first : it->second.second;
+    if (slot != kNoTerm && slot != t.o) bad.insert(t.s);
+    slot = t.o;
+    if (fresh) cellLine[t.s] = t.line;
+  }
+  for (const auto& [head, cell] : cells) {
+    std::vector<TermId> items;
+    std::unordered_set<TermId> seen;
+    TermId node = head;
+    std::string problem;
+    while (node != nil) {
+      auto c = cells.find(node);
+      if (c == cells.end()) { problem = "a list cell without rdf:first/rdf:rest"; break; }
+      if (bad.count(node)) { problem = "a list cell with two rdf:first or rdf:rest values"; break; }
+      if (!seen.insert(node).second) { problem = "a list that loops back on itself"; break; }
+      if (c->second.first == kNoTerm) { problem = "a list cell without rdf:first"; break; }
+      if (c->second.second == kNoTerm) { problem = "a list cell without rdf:rest"; break; }
+      items.push_back(c->second.first);
+      node = c->second.second;
+    }
+    if (problem.empty()) {
+      m_lists.emplace(head, std::move(items));
+    } else {
+      const RdfTriple* where = nullptr;
+      for (int i : triplesAbout(head)) { where = &m_triples[static_cast<size_t>(i)]; break; }
+      m_listWarnings.push_back({where ? m_files[static_cast<size_t>(where->file)] : std::string(), cellLine[head],
+                            "malformed RDF list: " + problem + "; the construct that uses it is ignored"});
+    }
+  }
+}
+
+}  // namespace ogsgg

@@ -1,0 +1,69 @@
+#pragma once
+// Reasoner over one scene graph (DESIGN.md "Reasoning"): its closure under the symmetric, inverse,
+// transitive and subproperty rules (the augmentation of OG-SGG §3.2), and the list of axiom
+// violations an annotator should see, each with the axiom, the objects and a one-line explanation.
+
+#include <string>
+#include <vector>
+
+#include "core/ontology/ontology.h"
+#include "core/ontology/scene_binding.h"
+#include "core/scene/scene_graph.h"
+
+namespace ogsgg {
+
+/** A triplet in ontology terms: objects of the scene, an ontology property. */
+struct Fact {
+  int s = -1;
+  int property = -1;
+  int o = -1;
+  bool asserted = true;
+  bool operator==(const Fact& f) const { return s == f.s && property == f.property && o == f.o; }
+};
+
+/** An implied triplet and the rule that gave it. */
+struct Implication {
+  Triplet triplet;   // in the vocabulary's predicate ids
+  std::string rule;  // "symmetric", "inverse of on top of", "transitive", "subproperty of near"
+  Fact from;         // the fact it was derived from (ontology terms)
+};
+
+struct ClosureOptions {
+  /** Emit p(a,a) for a reflexive p when the rules derive it. Off: never emit self-loops. */
+  bool reflexiveLoops = false;
+};
+
+struct Violation {
+  enum class Kind { Domain, Range, Functional, InverseFunctional, Asymmetric, Irreflexive, DisjointTyping, UnknownPredicate, UnknownClass };
+  Kind kind = Kind::Domain;
+  int property = -1;           // ontology property involved, if any
+  std::vector<int> objects;    // scene object indices involved
+  std::vector<Fact> facts;     // the triplets involved (asserted or implied)
+  std::string axiom;           // "domain of sitting on", "sitting on is functional", ...
+  std::string explanation;     // one human sentence
+};
+const char* violationKindName(Violation::Kind kind);
+
+class Reasoner {
+ public:
+  Reasoner(const Ontology& ontology, SceneBinding binding);
+
+  const SceneBinding& binding() const { return m_binding; }
+
+  /** The scene with every implied triplet added (predicates of the vocabulary only; asserted ones kept as they are). */
+  SceneGraph closure(const SceneGraph& scene, const ClosureOptions& options = {}, std::vector<Implication>* implied = nullptr) const;
+  /** Every violation, asserted triplets first; one report per conflict. */
+  std::vector<Violation> violations(const SceneGraph& scene) const;
+
+  /** "chair 2": the object's class name and its number among objects of that class (1-based). */
+  std::string objectName(const SceneGraph& scene, int object) const;
+
+ private:
+  struct FactSet;
+  void saturate(FactSet& facts) const;
+
+  const Ontology& m_onto;
+  SceneBinding m_binding;
+};
+
+}  // namespace ogsgg

@@ -1,0 +1,43 @@
+#pragma once
+// The scene graph of one image: objects (a class and a box) and relation triplets.
+// Class and predicate ids index the dataset's Vocabulary; the ontology is bound separately.
+
+#include <string>
+#include <vector>
+
+namespace ogsgg {
+
+/** Axis-aligned box in image pixels: top-left corner, width and height. */
+struct Box {
+  double x = 0, y = 0, w = 0, h = 0;
+  bool operator==(const Box&) const = default;
+};
+
+struct SceneObject {
+  int cls = -1;  // index into the class vocabulary
+  Box box;
+  bool operator==(const SceneObject&) const = default;
+};
+
+/** (subject, predicate, object): object indices into SceneGraph::objects, predicate into the vocabulary. */
+struct Triplet {
+  int s = -1;
+  int p = -1;
+  int o = -1;
+  bool operator==(const Triplet&) const = default;
+  auto operator<=>(const Triplet&) const = default;
+};
+
+struct SceneGraph {
+  std::string id;
+  int width = 0;
+  int height = 0;
+  std::vector<SceneObject> objects;
+  std::vector<Triplet> triplets;
+
+  bool hasTriplet(const Triplet& t) const;
+  /** Adds t unless present; returns whether it was added. */
+  bool addTriplet(const Triplet& t);
+};
+
+}  // namespace ogsgg

@@ -1,0 +1,7 @@
+add_library(ogsgg_util
+  atomic_file.cpp
+  npy.cpp
+  result.cpp
+  text.cpp
+  xz.cpp)
+target_link_libraries(ogsgg_util PUBLIC ogsgg_defaults PRIVATE PkgConfig::LZMA)

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package OG-SGG Studio needs to build, test and run.
+# Idempotent, non-interactive; run as root (or through sudo). Nothing else is downloaded.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build ccache pkg-config clang-format git
+  # core libraries
+  libraptor2-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
+  liblzma-dev libhdf5-dev libopencv-dev libgraphviz-dev
+  # training engine, and the BLAS that keeps it fast (see NOTES.md)
+  libtorch-dev libopenblas0-pthread
+  # GUI
+  qt6-base-dev qt6-svg-dev qt6-charts-dev libgl-dev
+  # tests, benchmarks, screenshots
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth imagemagick
+  # lexical resource for the default word vectors
+  wordnet-base
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
