@@ -4,5 +4,5 @@ target_link_libraries(ogsgg PRIVATE ogsgg_defaults ogsgg_ontology ogsgg_scene CL
 if(OGSGG_BUILD_GUI)
   add_executable(ogsgg-studio studio/main.cpp)
   target_link_libraries(ogsgg-studio PRIVATE ogsgg_defaults ogsgg_widgets Qt6::Widgets)
-  set_target_properties(ogsgg-studio PROPERTIES AUTOMOC ON)
+  target_compile_definitions(ogsgg-studio PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
 endif()

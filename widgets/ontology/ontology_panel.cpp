@@ -1,0 +1,126 @@
+#include "widgets/ontology/ontology_panel.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QListWidget>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include "widgets/ontology/class_tree_model.h"
+#include "widgets/ontology/constraint_matrix_model.h"
+#include "widgets/ontology/predicate_table_model.h"
+#include "widgets/ontology/rotated_header_view.h"
+
+namespace ogsgg {
+
+OntologyPanel::OntologyPanel(QWidget* parent)
+    : QWidget(parent),
+      m_classModel(new ClassTreeModel(this)),
+      m_predicateModel(new PredicateTableModel(this)),
+      m_matrixModel(new ConstraintMatrixModel(this)),
+      m_classView(new QTreeView),
+      m_predicateView(new QTableView),
+      m_matrixView(new QTableView),
+      m_predicateBox(new QComboBox),
+      m_matrixSummary(new QLabel),
+      m_notes(new QListWidget),
+      m_tabs(new QTabWidget) {
+  m_classView->setObjectName(QStringLiteral("classTree"));
+  m_classView->setModel(m_classModel);
+  m_classView->setColumnHidden(ClassTreeModel::Iri, true);
+  m_classView->setHeaderHidden(false);
+
+  m_predicateView->setObjectName(QStringLiteral("predicateTable"));
+  m_predicateView->setModel(m_predicateModel);
+  m_predicateView->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_predicateView->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_predicateView->horizontalHeader()->setStretchLastSection(true);
+  m_predicateView->verticalHeader()->hide();
+
+  m_matrixView->setObjectName(QStringLiteral("constraintMatrix"));
+  m_matrixView->setHorizontalHeader(new RotatedHeaderView(m_matrixView));
+  m_matrixView->setModel(m_matrixModel);
+  m_matrixView->horizontalHeader()->setDefaultSectionSize(24);
+  m_matrixView->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  m_matrixView->verticalHeader()->setDefaultSectionSize(22);
+  m_matrixView->setToolTip(tr("Rows: subject class. Columns: object class."));
+  m_predicateBox->setObjectName(QStringLiteral("matrixPredicate"));
+  m_notes->setObjectName(QStringLiteral("ontologyNotes"));
+  m_notes->setWordWrap(true);
+
+  auto* matrixPane = new QWidget;
+  auto* matrixLayout = new QVBoxLayout(matrixPane);
+  auto* pickRow = new QHBoxLayout;
+  pickRow->addWidget(new QLabel(tr("Constraint tensor C for")));
+  pickRow->addWidget(m_predicateBox);
+  pickRow->addWidget(m_matrixSummary, 1);
+  matrixLayout->addLayout(pickRow);
+  matrixLayout->addWidget(m_matrixView, 1);
+  matrixLayout->setContentsMargins(0, 0, 0, 0);
+
+  auto* predicatesSplit = new QSplitter(Qt::Vertical);
+  predicatesSplit->addWidget(m_predicateView);
+  predicatesSplit->addWidget(matrixPane);
+  predicatesSplit->setStretchFactor(1, 2);
+  m_tabs->addTab(predicatesSplit, tr("Predicates"));
+  m_tabs->addTab(m_notes, tr("Notes"));
+
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(m_classView);
+  split->addWidget(m_tabs);
+  split->setStretchFactor(1, 3);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(split);
+  layout->setContentsMargins(0, 0, 0, 0);
+
+  connect(m_predicateBox, &QComboBox::currentIndexChanged, this, &OntologyPanel::selectPredicate);
+  connect(m_predicateView->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& current) { selectPredicate(current.row()); });
+}
+
+void OntologyPanel::setOntology(std::shared_ptr<const Ontology> ontology) {
+  auto tensor = ontology ? std::make_shared<const ConstraintTensor>(ConstraintTensor::build(*ontology, ontology->declaredClasses()))
+                         : std::shared_ptr<const ConstraintTensor>();
+  m_classModel->setOntology(ontology);
+  m_classView->expandAll();
+  m_classView->resizeColumnToContents(ClassTreeModel::Label);
+  m_predicateModel->setOntology(ontology);
+  m_predicateView->resizeColumnsToContents();
+  m_matrixModel->setTensor(ontology, tensor);
+  m_matrixView->horizontalHeader()->updateGeometry();
+  {
+    const QSignalBlocker block(m_predicateBox);
+    m_predicateBox->clear();
+    if (ontology)
+      for (const ObjectProperty& p : ontology->properties()) m_predicateBox->addItem(QString::fromStdString(p.label));
+  }
+  m_notes->clear();
+  if (ontology)
+    for (const OntologyNote& n : ontology->report()) {
+      auto* item = new QListWidgetItem(QString::fromStdString(n.text()));
+      item->setForeground(n.kind == OntologyNote::Kind::Warning ? QColor(0xb0, 0x50, 0x00) : QColor(0x50, 0x50, 0x50));
+      m_notes->addItem(item);
+    }
+  m_tabs->setTabText(1, tr("Notes (%1)").arg(m_notes->count()));
+  selectPredicate(ontology && ontology->propertyCount() > 0 ? 0 : -1);
+}
+
+void OntologyPanel::selectPredicate(int predicate) {
+  if (predicate < 0 || predicate >= m_predicateModel->rowCount()) {
+    m_matrixSummary->clear();
+    return;
+  }
+  m_matrixModel->setPredicate(predicate);
+  if (m_predicateBox->currentIndex() != predicate) m_predicateBox->setCurrentIndex(predicate);
+  if (m_predicateView->currentIndex().row() != predicate) m_predicateView->selectRow(predicate);
+  const int n = m_matrixModel->rowCount();
+  m_matrixSummary->setText(tr("%1 of %2 subject-object pairs allowed").arg(m_matrixModel->allowedCount()).arg(n * n));
+}
+
+}  // namespace ogsgg
