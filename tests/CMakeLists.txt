@@ -1,4 +1,25 @@
-# Support code shared by the tests: paths to the reference files, scene builders, the seeded main.
+# Support code shared by the tests: paths to the reference files and the seeded main.
 add_library(ogsgg_test_support STATIC support/test_main.cpp support/test_paths.cpp)
-target_link_libraries(ogsgg_test_support PUBLIC ogsgg_defaults GTest::gtest)
+target_link_libraries(ogsgg_test_support PUBLIC ogsgg_defaults GTest::gtest GTest::gmock)
 target_compile_definitions(ogsgg_test_support PUBLIC OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+ogsgg_add_test(ontology rdf_graph SOURCES ontology/rdf_graph_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology class_expression SOURCES ontology/class_expression_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology constraint_tensor SOURCES ontology/constraint_tensor_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology reasoner SOURCES ontology/reasoner_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology bad_input SOURCES ontology/bad_input_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology syntax_equivalence SOURCES ontology/syntax_equivalence_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology teresa SOURCES ontology/teresa_ontology_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology pizza SOURCES ontology/pizza_ontology_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(scene ogsgg_json SOURCES scene/ogsgg_json_test.cpp LIBS ogsgg_scene)
+
+ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
+target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
+add_dependencies(test_cli_ogsgg ogsgg)
+
+if(OGSGG_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+if(OGSGG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

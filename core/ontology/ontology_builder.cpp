@@ -350,6 +350,24 @@ void OntologyBuilder::readClassAxioms() {
         }
         continue;
       }
+      // C ⊑ A ⊓ R (and C ≡ A ⊓ R) make C a subclass of every named conjunct A, whatever R is.
+      TermId conjunction = kNoTerm;
+      for (TermId head : m_graph.objects(t.o, I.intersectionOf)) conjunction = head;
+      if (const std::vector<TermId>* items = conjunction != kNoTerm ? m_graph.list(conjunction) : nullptr) {
+        for (TermId item : *items) {
+          if (m_graph.isIri(item) && item != I.thing) {
+            addUnique(cls(sub).parents, classFor(item, t));
+            continue;
+          }
+          std::string why;
+          auto part = parseExpr(item, t, why);
+          note(OntologyNote::Kind::Unsupported, cls(sub).label,
+               std::string(axiom) + " conjunct " + (part ? "\"" + m_onto.describe(*part) + "\"" : why) +
+                   " adds nothing to the named hierarchy",
+               t);
+        }
+        continue;
+      }
       std::string why;
       auto e = parseExpr(t.o, t, why);
       if (!e) {
@@ -357,12 +375,7 @@ void OntologyBuilder::readClassAxioms() {
         continue;
       }
       const ClassExpression ex = m_onto.m_exprs[static_cast<size_t>(*e)];
-      if (ex.kind == ClassExpression::Kind::Intersection) {
-        // C ⊑ A ⊓ B (and C ≡ A ⊓ B) make C a subclass of every named conjunct.
-        for (ExprId op : ex.operands)
-          if (m_onto.m_exprs[static_cast<size_t>(op)].kind == ClassExpression::Kind::Named)
-            addUnique(cls(sub).parents, m_onto.m_exprs[static_cast<size_t>(op)].cls);
-      } else if (equivalent && ex.kind == ClassExpression::Kind::Union) {
+      if (equivalent && ex.kind == ClassExpression::Kind::Union) {
         // C ≡ A ⊔ B makes every named disjunct a subclass of C.
         for (ExprId op : ex.operands)
           if (m_onto.m_exprs[static_cast<size_t>(op)].kind == ClassExpression::Kind::Named)

@@ -63,7 +63,10 @@ void onStatement(void* user, raptor_statement* st) {
 
 void onLog(void* user, raptor_log_message* message) {
   auto* state = static_cast<ParseState*>(user);
-  const int line = message->locator ? std::max(0, message->locator->line) : 0;
+  int line = message->locator ? message->locator->line : 0;
+  if (line <= 0 && state->parser)  // some parsers leave the message's locator empty: ask the parser
+    if (raptor_locator* loc = raptor_parser_get_locator(state->parser)) line = loc->line;
+  line = std::max(0, line);
   const std::string text = message->text ? message->text : "unknown parser error";
   if (message->level >= RAPTOR_LOG_LEVEL_ERROR) {
     if (state->firstError.empty()) {

@@ -181,8 +181,13 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
   auto involvesAsserted = [&](const std::vector<Fact>& facts) {
     return std::any_of(facts.begin(), facts.end(), [](const Fact& f) { return f.asserted; });
   };
-  // Pass 0 reports conflicts that involve an asserted triplet; pass 1 the rest.
+  // Pass 0 reports conflicts that involve an asserted triplet; pass 1 those among implied triplets
+  // only, for predicates pass 0 found nothing wrong with (otherwise they are echoes of that conflict).
+  std::set<int> conflicted;
   for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1)
+      for (const Violation& v : out) conflicted.insert(v.property);
+    auto skip = [&](int p) { return pass == 1 && conflicted.count(p) > 0; };
     std::map<std::pair<int, int>, std::vector<Fact>> bySubject, byObject;
     for (const Fact& f : set.facts) {
       if (f.s == f.o) continue;
@@ -191,7 +196,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     }
     for (const auto& [keyPair, facts] : bySubject) {
       const int p = keyPair.first;
-      if (!m_onto.property(p).has(Characteristic::Functional) || facts.size() < 2) continue;
+      if (!m_onto.property(p).has(Characteristic::Functional) || facts.size() < 2 || skip(p)) continue;
       if ((pass == 0) != involvesAsserted(facts)) continue;
       Violation v{Violation::Kind::Functional, p, {keyPair.second}, facts, label(p) + " is functional", ""};
       std::vector<std::string> others;
@@ -205,7 +210,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     }
     for (const auto& [keyPair, facts] : byObject) {
       const int p = keyPair.first;
-      if (!m_onto.property(p).has(Characteristic::InverseFunctional) || facts.size() < 2) continue;
+      if (!m_onto.property(p).has(Characteristic::InverseFunctional) || facts.size() < 2 || skip(p)) continue;
       if ((pass == 0) != involvesAsserted(facts)) continue;
       Violation v{Violation::Kind::InverseFunctional, p, {keyPair.second}, facts, label(p) + " is inverse functional", ""};
       std::vector<std::string> others;
@@ -219,6 +224,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     }
     for (const Fact& f : set.facts) {
       const ObjectProperty& p = m_onto.property(f.property);
+      if (skip(f.property)) continue;
       if (f.s == f.o && (p.has(Characteristic::Irreflexive) || p.has(Characteristic::Asymmetric))) {
         if ((pass == 0) != f.asserted) continue;
         const bool irr = p.has(Characteristic::Irreflexive);

@@ -1,0 +1,122 @@
+#include "core/ontology/constraint_tensor.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/ontology/ontology_report.h"
+#include "core/util/npy.h"
+#include "tests/ontology/turtle_fixture.h"
+#include "tests/support/test_paths.h"
+
+namespace ogsgg {
+namespace {
+
+using ::testing::HasSubstr;
+
+// n classes C0..C(n-1) and m properties P0..P(m-1); Pk has domain C(k mod n) and range C((k+1) mod n).
+std::string generated(int n, int m) {
+  std::string ttl;
+  for (int i = 0; i < n; ++i) ttl += ":C" + std::to_string(i) + " a owl:Class .\n";
+  for (int k = 0; k < m; ++k)
+    ttl += ":P" + std::to_string(k) + " a owl:ObjectProperty ; rdfs:domain :C" + std::to_string(k % n) + " ; rdfs:range :C" +
+           std::to_string((k + 1) % n) + " .\n";
+  return ttl;
+}
+
+TEST(ConstraintTensor, PackedCellsMatchTheOntologyForManyPredicates) {
+  // 70 predicates: rows straddle 64-bit words at every offset.
+  auto onto = test::turtleOntology(generated(5, 70));
+  ASSERT_TRUE(onto) << onto.error().what();
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  ASSERT_EQ(c.predicateCount(), 70);
+  EXPECT_LE(c.storageBytes() * 8, c.cellCount() + 128);  // one bit per cell (+ at most two spare words)
+  uint64_t expected = 0;
+  for (int s = 0; s < c.classCount(); ++s)
+    for (int o = 0; o < c.classCount(); ++o) {
+      const std::vector<uint64_t> words = c.rowWords(s, o);
+      for (int p = 0; p < 70; ++p) {
+        const bool want = onto->satisfiesAll(c.ontologyClass(s), onto->property(p).domains) &&
+                          onto->satisfiesAll(c.ontologyClass(o), onto->property(p).ranges);
+        ASSERT_EQ(c.allowed(s, o, p), want) << s << "," << o << "," << p;
+        ASSERT_EQ(((words[static_cast<size_t>(p) / 64] >> (p % 64)) & 1u) != 0, want);
+        expected += want;
+      }
+    }
+  EXPECT_EQ(c.countAllowed(), expected);
+}
+
+TEST(ConstraintTensor, RowHoldsEveryPredicateOfAPair) {
+  auto onto = test::turtleOntology(generated(3, 7));
+  ASSERT_TRUE(onto);
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  for (int s = 0; s < 3; ++s)
+    for (int o = 0; o < 3; ++o) {
+      uint64_t want = 0;
+      for (int p = 0; p < 7; ++p) want |= uint64_t{c.allowed(s, o, p)} << p;
+      EXPECT_EQ(c.row(s, o), want);
+    }
+  EXPECT_NE(c.row(0, 1), 0u);
+}
+
+TEST(ConstraintTensor, ClassSelections) {
+  auto onto = Ontology::load(test::repoPath("ontologies/teresa.owl"));
+  ASSERT_TRUE(onto);
+  auto all = ConstraintTensor::build(*onto, ClassSelection::all());
+  auto leaves = ConstraintTensor::build(*onto, ClassSelection::leaves());
+  ASSERT_TRUE(all && leaves);
+  EXPECT_EQ(all->classCount(), 18);
+  EXPECT_EQ(leaves->classCount(), 16);
+  auto named = ConstraintTensor::build(*onto, ClassSelection::byNames({"Person", "walking_frame", "cup"}));
+  ASSERT_TRUE(named) << named.error().what();
+  ASSERT_EQ(named->classCount(), 3);
+  EXPECT_EQ(onto->cls(named->ontologyClass(1)).label, "walking frame");
+  const int holding = onto->matchProperty("holding").index;
+  EXPECT_TRUE(named->allowed(0, 2, holding));
+  EXPECT_FALSE(named->allowed(0, 1, holding));
+  auto bad = ConstraintTensor::build(*onto, ClassSelection::byNames({"person", "sofa", "lamp"}));
+  ASSERT_FALSE(bad);
+  EXPECT_THAT(bad.error().message, HasSubstr("\"sofa\", \"lamp\""));
+}
+
+TEST(ConstraintTensor, AmbiguousNameIsAnError) {
+  auto onto = test::turtleOntology(":A a owl:Class ; rdfs:label \"seat\" . :B a owl:Class ; rdfs:label \"Seat\" .\n");
+  ASSERT_TRUE(onto);
+  auto t = ConstraintTensor::build(*onto, ClassSelection::byNames({"seat"}));
+  ASSERT_FALSE(t);
+  EXPECT_THAT(t.error().message, HasSubstr("ambiguous class names \"seat\""));
+}
+
+TEST(ConstraintTensor, NpyExportLayout) {
+  auto onto = Ontology::load(test::repoPath("ontologies/teresa.owl"));
+  ASSERT_TRUE(onto);
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  const std::vector<uint8_t> bytes = c.toBytes();
+  const std::string npy = encodeNpyBool(bytes, {18, 18, 8});
+  ASSERT_GE(npy.size(), 128u);
+  EXPECT_EQ(npy.substr(0, 6), "\x93NUMPY");
+  const size_t headerLen = static_cast<unsigned char>(npy[8]) | (static_cast<unsigned char>(npy[9]) << 8);
+  EXPECT_EQ((10 + headerLen) % 64, 0u);
+  EXPECT_THAT(npy.substr(10, headerLen), HasSubstr("'descr': '|b1', 'fortran_order': False, 'shape': (18, 18, 8)"));
+  EXPECT_EQ(npy.size(), 10 + headerLen + 18 * 18 * 8);
+  // C order: cell (s, o, p) at (s*18 + o)*8 + p.
+  const int person = onto->matchClass("person").index, chair = onto->matchClass("chair").index;
+  const int sittingOn = onto->matchProperty("sitting on").index;
+  const size_t at = (static_cast<size_t>(person) * 18 + static_cast<size_t>(chair)) * 8 + static_cast<size_t>(sittingOn);
+  EXPECT_EQ(npy[10 + headerLen + at], 1);
+  const size_t reverse = (static_cast<size_t>(chair) * 18 + static_cast<size_t>(person)) * 8 + static_cast<size_t>(sittingOn);
+  EXPECT_EQ(npy[10 + headerLen + reverse], 0);
+}
+
+TEST(ConstraintTensor, JsonListsEveryAllowedCell) {
+  auto onto = Ontology::load(test::repoPath("ontologies/teresa.owl"));
+  ASSERT_TRUE(onto);
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  const std::string json = constraintsJson(*onto, c);
+  EXPECT_THAT(json, HasSubstr("\"person\",\n   \"sitting on\",\n   \"chair\""));
+  size_t count = 0;
+  for (size_t pos = json.find("\n  [\n"); pos != std::string::npos; pos = json.find("\n  [\n", pos + 1)) ++count;
+  EXPECT_EQ(count, c.countAllowed());
+}
+
+}  // namespace
+}  // namespace ogsgg
