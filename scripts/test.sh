@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Set-up and tests on a fresh Debian 12 machine: installs the packages, builds with and without
+# the GUI, and runs every test (GUI tests offscreen). Run from anywhere; needs root or sudo for apt.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc)
+
+cmake -S . -B build/gui -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build/gui -j"$jobs"
+QT_QPA_PLATFORM=offscreen ctest --test-dir build/gui --output-on-failure -j"$jobs"
+
+# The core alone, as a robot links it: no Qt anywhere.
+cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF
+cmake --build build/headless -j"$jobs"
+ctest --test-dir build/headless --output-on-failure -j"$jobs"

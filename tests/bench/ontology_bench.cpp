@@ -1,0 +1,101 @@
+// Ontology engine benchmarks: load + tensor for teresa.owl and pizza.owl, and the tensor of a
+// generated 2,000-class ontology (goals: teresa under 5 ms; 2,000 classes under 1 s, <= 1 bit per cell).
+
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "core/ontology/constraint_tensor.h"
+#include "tests/bench/generated_ontology.h"
+
+namespace {
+
+using namespace ogsgg;
+
+void loadAndBuild(benchmark::State& state, const std::string& path) {
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError((path + " is absent").c_str());
+    return;
+  }
+  for (auto _ : state) {
+    auto onto = Ontology::load(path);
+    if (!onto) {
+      state.SkipWithError(onto.error().what().c_str());
+      return;
+    }
+    ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+    benchmark::DoNotOptimize(c.countAllowed());
+    state.counters["classes"] = c.classCount();
+    state.counters["predicates"] = c.predicateCount();
+  }
+}
+
+void BM_TeresaLoadAndTensor(benchmark::State& state) { loadAndBuild(state, OGSGG_SOURCE_DIR "/ontologies/teresa.owl"); }
+void BM_TeleportaLoadAndTensor(benchmark::State& state) { loadAndBuild(state, OGSGG_SOURCE_DIR "/../shared/reference/TeleportaOnto.owl"); }
+void BM_PizzaLoadAndTensor(benchmark::State& state) { loadAndBuild(state, OGSGG_SOURCE_DIR "/../shared/reference/pizza.owl"); }
+
+const Ontology& generated() {
+  static const Ontology onto = [] {
+    RdfGraph g;
+    RdfParseOptions o{RdfSyntax::Turtle, "http://example.org/gen"};
+    if (!g.addText(bench::generatedOntologyTurtle(2000, 6, 50, 7), "generated.ttl", o)) std::abort();
+    auto loaded = Ontology::fromGraph(g);
+    if (!loaded) std::abort();
+    return std::move(loaded).value();
+  }();
+  return onto;
+}
+
+void BM_Generated2000ParseAndLoad(benchmark::State& state) {
+  const std::string ttl = bench::generatedOntologyTurtle(2000, 6, 50, 7);
+  for (auto _ : state) {
+    RdfGraph g;
+    RdfParseOptions o{RdfSyntax::Turtle, "http://example.org/gen"};
+    if (!g.addText(ttl, "generated.ttl", o)) std::abort();
+    auto onto = Ontology::fromGraph(g);
+    benchmark::DoNotOptimize(onto.ok());
+  }
+  state.counters["turtle_bytes"] = static_cast<double>(ttl.size());
+}
+
+void BM_Generated2000Tensor(benchmark::State& state) {
+  const Ontology& onto = generated();
+  const std::vector<int> classes = onto.declaredClasses();
+  uint64_t bytes = 0, cells = 0, allowed = 0;
+  for (auto _ : state) {
+    ConstraintTensor c = ConstraintTensor::build(onto, classes);
+    bytes = c.storageBytes();
+    cells = c.cellCount();
+    allowed = c.countAllowed();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["classes"] = static_cast<double>(classes.size());
+  state.counters["predicates"] = onto.propertyCount();
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["bits_per_cell"] = 8.0 * static_cast<double>(bytes) / static_cast<double>(cells);
+  state.counters["allowed_fraction"] = static_cast<double>(allowed) / static_cast<double>(cells);
+}
+
+void BM_Generated2000RowLookup(benchmark::State& state) {
+  const Ontology& onto = generated();
+  static const ConstraintTensor c = ConstraintTensor::build(onto, onto.declaredClasses());
+  uint64_t acc = 0;
+  int s = 0, o = 1;
+  for (auto _ : state) {
+    acc ^= c.row(s, o);
+    s = (s + 7) % c.classCount();
+    o = (o + 13) % c.classCount();
+  }
+  benchmark::DoNotOptimize(acc);
+}
+
+BENCHMARK(BM_TeresaLoadAndTensor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TeleportaLoadAndTensor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PizzaLoadAndTensor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Generated2000ParseAndLoad)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Generated2000Tensor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Generated2000RowLookup);
+
+}  // namespace
+
+BENCHMARK_MAIN();

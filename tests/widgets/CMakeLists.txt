@@ -1,0 +1,18 @@
+# QtTest GUI tests, run offscreen.
+function(ogsgg_add_gui_test name)
+  set(target "test_widgets_${name}")
+  add_executable(${target} ${name}_test.cpp)
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${target} PRIVATE ogsgg_defaults ogsgg_widgets Qt6::Test)
+  target_compile_definitions(${target} PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME widgets/${name} COMMAND ${target} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(widgets/${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+ogsgg_add_gui_test(ontology_window)
+
+# One smoke launch of the real app: it starts, loads the sample ontology, saves a screenshot and exits.
+set(smoke_png "${CMAKE_CURRENT_BINARY_DIR}/smoke.png")
+add_test(NAME widgets/studio_smoke
+  COMMAND sh -c "rm -f '${smoke_png}' && '$<TARGET_FILE:ogsgg-studio>' '${PROJECT_SOURCE_DIR}/ontologies/teresa.owl' --screenshot '${smoke_png}' && test -s '${smoke_png}'")
+set_tests_properties(widgets/studio_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,0 +1,121 @@
+// The studio's ontology window, driven as a user would: open teresa.owl, read the class tree,
+// the predicate table, and the constraint matrix of a chosen predicate.
+
+#include <QAbstractItemModelTester>
+#include <QComboBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QTableView>
+#include <QTest>
+
+#include "widgets/ontology/class_tree_model.h"
+#include "widgets/ontology/constraint_matrix_model.h"
+#include "widgets/ontology/ontology_panel.h"
+#include "widgets/ontology/predicate_table_model.h"
+#include "widgets/shell/main_window.h"
+
+using namespace ogsgg;
+
+namespace {
+
+QString repo(const char* relative) { return QStringLiteral(OGSGG_SOURCE_DIR "/") + QString::fromUtf8(relative); }
+
+int countItems(const QAbstractItemModel* m, const QModelIndex& parent = {}) {
+  int n = 0;
+  for (int r = 0; r < m->rowCount(parent); ++r) n += 1 + countItems(m, m->index(r, 0, parent));
+  return n;
+}
+
+int rowOf(const QAbstractItemModel* m, const QString& text) {
+  for (int r = 0; r < m->rowCount(); ++r)
+    if (m->index(r, 0).data().toString() == text) return r;
+  return -1;
+}
+
+}  // namespace
+
+class OntologyWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void opensTeresaAndShowsClassesAndPredicates() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.openOntology(repo("ontologies/teresa.owl")), qPrintable(w.lastError()));
+    OntologyPanel* panel = w.ontologyPanel();
+    QAbstractItemModelTester classTester(panel->classModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QAbstractItemModelTester predTester(panel->predicateModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QAbstractItemModelTester matrixTester(panel->matrixModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+
+    QCOMPARE(panel->classModel()->classCount(), 18);
+    QCOMPARE(countItems(panel->classModel()), 18);  // a tree: every class once
+    QCOMPARE(panel->classModel()->rowCount(), 3);   // furniture, grabbable object, person
+    const QModelIndex furniture = panel->classModel()->index(0, 0);
+    QCOMPARE(furniture.data().toString(), QStringLiteral("furniture"));
+    QCOMPARE(panel->classModel()->rowCount(furniture), 10);
+
+    QCOMPARE(panel->predicateModel()->rowCount(), 8);
+    const int sittingOn = rowOf(panel->predicateModel(), QStringLiteral("sitting on"));
+    QVERIFY(sittingOn >= 0);
+    auto cell = [&](int col) { return panel->predicateModel()->index(sittingOn, col).data().toString(); };
+    QCOMPARE(cell(PredicateTableModel::Characteristics), QStringLiteral("functional, inverse functional"));
+    QCOMPARE(cell(PredicateTableModel::Domain), QStringLiteral("person"));
+    QCOMPARE(cell(PredicateTableModel::Range), QStringLiteral("chair"));
+    const int behind = rowOf(panel->predicateModel(), QStringLiteral("behind"));
+    QCOMPARE(panel->predicateModel()->index(behind, PredicateTableModel::Inverse).data().toString(), QStringLiteral("in front of"));
+    QCOMPARE(w.findChild<QListWidget*>(QStringLiteral("ontologyNotes"))->count(), 0);
+  }
+
+  void clickingAPredicateShowsItsMatrix() {
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openOntology(repo("ontologies/teresa.owl")));
+    auto* table = w.findChild<QTableView*>(QStringLiteral("predicateTable"));
+    QVERIFY(table);
+    const int sittingOn = rowOf(table->model(), QStringLiteral("sitting on"));
+    const QRect rect = table->visualRect(table->model()->index(sittingOn, 0));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, rect.center());
+    ConstraintMatrixModel* matrix = w.ontologyPanel()->matrixModel();
+    QCOMPARE(matrix->predicate(), sittingOn);
+    QCOMPARE(w.findChild<QComboBox*>(QStringLiteral("matrixPredicate"))->currentText(), QStringLiteral("sitting on"));
+    QCOMPARE(matrix->allowedCount(), 1);  // person sitting on chair, and nothing else
+    int personRow = -1, chairCol = -1;
+    for (int i = 0; i < matrix->rowCount(); ++i) {
+      if (matrix->headerData(i, Qt::Vertical).toString() == QStringLiteral("person")) personRow = i;
+      if (matrix->headerData(i, Qt::Horizontal).toString() == QStringLiteral("chair")) chairCol = i;
+    }
+    QVERIFY(personRow >= 0 && chairCol >= 0);
+    QCOMPARE(matrix->index(personRow, chairCol).data().toString(), QStringLiteral("\u2713"));
+    QVERIFY(matrix->index(chairCol, personRow).data().toString().isEmpty());
+
+    // The predicate picker drives the same matrix.
+    auto* box = w.findChild<QComboBox*>(QStringLiteral("matrixPredicate"));
+    box->setCurrentIndex(rowOf(table->model(), QStringLiteral("next to")));
+    QCOMPARE(matrix->allowedCount(), 18 * 18);
+  }
+
+  void badFileShowsAnErrorAndKeepsTheOntology() {
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openOntology(repo("ontologies/teresa.owl")));
+    QVERIFY(!w.openOntology(QStringLiteral("/nonexistent/file.owl")));
+    QVERIFY(w.lastError().contains(QStringLiteral("no such file")));
+    auto* banner = w.findChild<QLabel*>(QStringLiteral("errorBanner"));
+    QVERIFY(banner->isVisible());
+    QVERIFY(banner->text().contains(QStringLiteral("/nonexistent/file.owl")));
+    QCOMPARE(w.ontologyPanel()->predicateModel()->rowCount(), 8);
+  }
+
+  void showsWarningsOfAFlawedOntology() {
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openOntology(repo("tests/data/ontology/flawed.ttl")));
+    auto* notes = w.findChild<QListWidget*>(QStringLiteral("ontologyNotes"));
+    QCOMPARE(notes->count(), 2);
+    QVERIFY(notes->item(0)->text().contains(QStringLiteral("never declared")) ||
+            notes->item(1)->text().contains(QStringLiteral("never declared")));
+  }
+};
+
+QTEST_MAIN(OntologyWindowTest)
+#include "ontology_window_test.moc"
