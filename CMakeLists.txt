@@ -21,6 +21,7 @@ include(OgsggHelpers)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
 pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 

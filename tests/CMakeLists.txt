@@ -10,6 +10,7 @@ ogsgg_add_test(ontology reasoner SOURCES ontology/reasoner_test.cpp LIBS ogsgg_o
 ogsgg_add_test(ontology bad_input SOURCES ontology/bad_input_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology syntax_equivalence SOURCES ontology/syntax_equivalence_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology teresa SOURCES ontology/teresa_ontology_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology imports SOURCES ontology/imports_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology pizza SOURCES ontology/pizza_ontology_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(scene ogsgg_json SOURCES scene/ogsgg_json_test.cpp LIBS ogsgg_scene)
 

@@ -22,6 +22,9 @@ struct Options {
   std::string scene;
   std::string names;
   bool reflexive = false;
+  std::string imports = "follow";
+  std::vector<std::string> importPaths;
+  bool strictImports = false;
 };
 
 int fail(const Error& e) {
@@ -35,14 +38,18 @@ Result<Ontology> loadOntology(const Options& o) {
   if (o.syntax == "rdfxml") options.rdf.syntax = RdfSyntax::RdfXml;
   else if (o.syntax == "turtle") options.rdf.syntax = RdfSyntax::Turtle;
   else if (o.syntax == "ntriples") options.rdf.syntax = RdfSyntax::NTriples;
+  options.imports = o.imports == "none" ? ImportMode::None : ImportMode::Follow;
+  options.importPaths = o.importPaths;
+  options.strictImports = o.strictImports;
   return Ontology::load(o.file, options);
 }
 
 Result<ClassSelection> classSelection(const std::string& spec) {
   if (spec == "all") return ClassSelection::all();
+  if (spec == "all-loaded") return ClassSelection::allLoaded();
   if (spec == "leaves") return ClassSelection::leaves();
   std::string text;
-  if (!readFile(spec, text)) return makeFileError(spec, "--classes must be all, leaves or a file of class names (one a line); cannot read it");
+  if (!readFile(spec, text)) return makeFileError(spec, "--classes must be all, all-loaded, leaves or a file of class names (one a line); cannot read it");
   std::vector<std::string> names;
   std::string line;
   for (char c : text + "\n") {
@@ -128,6 +135,10 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
     sub->add_option("--base", opts->base, "Base IRI for relative IRIs (default: the file's file:// IRI)");
     sub->add_option("--syntax", opts->syntax, "auto, rdfxml, turtle or ntriples")
         ->check(CLI::IsMember({"auto", "rdfxml", "turtle", "ntriples"}));
+    sub->add_option("--imports", opts->imports, "follow owl:imports (offline) or none: the file alone")
+        ->check(CLI::IsMember({"follow", "none"}));
+    sub->add_option("--import-path", opts->importPaths, "folder searched for imported ontologies (repeatable; also $OGSGG_IMPORT_PATH)");
+    sub->add_flag("--strict-imports", opts->strictImports, "an import that cannot be resolved is an error, not a warning");
   };
   CLI::App* info = cmd->add_subcommand("info", "Classes, predicates with their axioms, and unsupported constructs");
   common(info);
@@ -135,7 +146,8 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
 
   CLI::App* constraints = cmd->add_subcommand("constraints", "Write the domain/range tensor C (OG-SGG §3.3)");
   common(constraints);
-  constraints->add_option("--classes", opts->classes, "all, leaves, or a file of class names (one a line)");
+  constraints->add_option("--classes", opts->classes,
+                          "all (the main file's classes), all-loaded (with imported ones), leaves, or a file of class names (one a line)");
   constraints->add_option("-o,--output", opts->output, "OUT.json, OUT.npy or OUT.npy.xz (default: JSON on stdout)");
   constraints->callback([opts, &exitCode] { exitCode = runConstraints(*opts); });
 

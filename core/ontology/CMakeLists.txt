@@ -2,11 +2,13 @@ add_library(ogsgg_ontology
   constraint_tensor.cpp
   dataset_reasoning.cpp
   ontology.cpp
+  import_resolver.cpp
   ontology_builder.cpp
+  ontology_loader.cpp
   ontology_report.cpp
   rdf_graph.cpp
   reasoner.cpp
   scene_binding.cpp)
 target_link_libraries(ogsgg_ontology
   PUBLIC ogsgg_util ogsgg_scene
-  PRIVATE PkgConfig::RAPTOR2 nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::RAPTOR2 PkgConfig::LIBXML2 nlohmann_json::nlohmann_json)

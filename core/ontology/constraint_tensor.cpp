@@ -73,7 +73,8 @@ bool test(const Bits& b, int i) { return (b[static_cast<size_t>(i) >> 6] >> (i &
 
 Result<ConstraintTensor> ConstraintTensor::build(const Ontology& ontology, const ClassSelection& selection) {
   switch (selection.kind) {
-    case ClassSelection::Kind::All: return build(ontology, ontology.declaredClasses());
+    case ClassSelection::Kind::All: return build(ontology, ontology.ownClasses());
+    case ClassSelection::Kind::AllLoaded: return build(ontology, ontology.declaredClasses());
     case ClassSelection::Kind::Leaves: return build(ontology, ontology.leafClasses());
     case ClassSelection::Kind::Names: break;
   }

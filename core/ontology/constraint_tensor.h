@@ -15,11 +15,12 @@ namespace ogsgg {
 
 /** Which classes index the first two axes. */
 struct ClassSelection {
-  enum class Kind { All, Leaves, Names };
+  enum class Kind { All, AllLoaded, Leaves, Names };  // All: the main file's own classes; AllLoaded: imports' too
   Kind kind = Kind::All;
   std::vector<std::string> names;  // Kind::Names: matched to the ontology by label, in this order
 
   static ClassSelection all() { return {Kind::All, {}}; }
+  static ClassSelection allLoaded() { return {Kind::AllLoaded, {}}; }
   static ClassSelection leaves() { return {Kind::Leaves, {}}; }
   static ClassSelection byNames(std::vector<std::string> names) { return {Kind::Names, std::move(names)}; }
 };

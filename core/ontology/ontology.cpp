@@ -58,12 +58,6 @@ std::string OntologyNote::text() const {
   return out + message;
 }
 
-Result<Ontology> Ontology::load(const std::string& path, const OntologyLoadOptions& options) {
-  auto graph = RdfGraph::parseFile(path, options.rdf);
-  if (!graph) return graph.error();
-  return fromGraph(*graph);
-}
-
 Result<Ontology> Ontology::fromGraph(const RdfGraph& graph) {
   OntologyBuilder builder(graph);
   return builder.build();
@@ -161,6 +155,13 @@ std::vector<int> Ontology::declaredClasses() const {
   std::vector<int> out;
   for (int i = 0; i < classCount(); ++i)
     if (m_classes[static_cast<size_t>(i)].declared) out.push_back(i);
+  return out;
+}
+
+std::vector<int> Ontology::ownClasses() const {
+  std::vector<int> out;
+  for (int i = 0; i < classCount(); ++i)
+    if (m_classes[static_cast<size_t>(i)].declared && m_classes[static_cast<size_t>(i)].file == 0) out.push_back(i);
   return out;
 }
 

@@ -38,7 +38,7 @@ struct OntologyClass {
   std::vector<int> equivalents;     // named classes declared equivalent (both directions)
   std::vector<int> disjoints;       // declared disjoint (both directions)
   bool declared = true;             // false: used in an axiom but never declared as a class
-  int file = 0;
+  int file = 0;                     // file of its declaration (the main file, 0, if it declares it)
   int line = 0;
 };
 
@@ -78,9 +78,28 @@ struct OntologyNote {
   std::string text() const;
 };
 
+enum class ImportMode { Follow, None };
+
 struct OntologyLoadOptions {
-  RdfParseOptions rdf;
+  RdfParseOptions rdf;  // syntax and base IRI of the main file; imported files are detected and based on their own
+  ImportMode imports = ImportMode::Follow;
+  std::vector<std::string> importPaths;  // searched after the importing file's folder (see import_resolver.h)
+  bool strictImports = false;            // an unresolved import is an error instead of a warning
+  bool useEnvironment = true;            // also read OGSGG_IMPORT_PATH and ROS_PACKAGE_PATH
 };
+
+/** One owl:imports edge of the import tree (the first record is the main file itself). */
+struct ImportRecord {
+  enum class Status { Main, Loaded, AlreadyLoaded, Unresolved, NotFollowed };
+  std::string iri;                    // the import IRI (for the main file: its owl:Ontology IRI)
+  int parent = -1;                    // index of the importing record
+  Status status = Status::Main;
+  std::string path;                   // resolved file
+  std::string how;                    // how it was resolved
+  std::vector<std::string> searched;  // where it looked, when unresolved
+  int file = -1;                      // index into Ontology::files() once loaded
+};
+const char* importStatusName(ImportRecord::Status status);
 
 /** Result of matching a dataset name to an ontology entity. */
 struct NameMatch {
@@ -105,6 +124,8 @@ class Ontology {
   int propertyCount() const { return static_cast<int>(m_properties.size()); }
   const ClassExpression& expr(ExprId id) const { return m_exprs.at(static_cast<size_t>(id)); }
   const std::vector<OntologyNote>& report() const { return m_report; }
+  /** The import tree in load order; empty when built from a graph directly. */
+  const std::vector<ImportRecord>& imports() const { return m_imports; }
 
   std::optional<int> classByIri(const std::string& iri) const;
   std::optional<int> propertyByIri(const std::string& iri) const;
@@ -116,8 +137,10 @@ class Ontology {
   bool isSubClassOf(int sub, int super) const;
   /** Named classes with no strict subclass (equivalent classes do not count). */
   std::vector<int> leafClasses() const;
-  /** Declared classes, in the ontology's order. */
+  /** Declared classes of every loaded file, in the ontology's order. */
   std::vector<int> declaredClasses() const;
+  /** Declared classes of the main file (all of declaredClasses() when nothing was imported). */
+  std::vector<int> ownClasses() const;
   /** True if some superclass of a is declared disjoint with some superclass of b. */
   bool areDisjoint(int a, int b) const;
   /** Pairs of disjoint superclasses of c: a class below both is unsatisfiable. */
@@ -138,6 +161,7 @@ class Ontology {
 
  private:
   friend class OntologyBuilder;
+  friend class OntologyLoader;
   void finish();
 
   std::string m_iri;
@@ -146,6 +170,7 @@ class Ontology {
   std::vector<ObjectProperty> m_properties;
   std::vector<ClassExpression> m_exprs;
   std::vector<OntologyNote> m_report;
+  std::vector<ImportRecord> m_imports;
   std::vector<std::vector<uint64_t>> m_ancestors;  // per class, bitset over classes (reflexive)
 };
 

@@ -117,19 +117,25 @@ void OntologyBuilder::collectTypes() {
 void OntologyBuilder::declareEntities() {
   const Iris& I = *m_iri;
   std::vector<std::pair<TermId, const RdfTriple*>> classTerms, propertyTerms;
-  std::set<TermId> seenClass, seenProperty;
+  std::map<TermId, size_t> seenClass, seenProperty;  // term -> position in classTerms / propertyTerms
+  // An entity declared in several files belongs to the first file that declares it, the main file first.
+  auto remember = [](auto& seen, auto& terms, TermId term, const RdfTriple* where) {
+    auto [it, fresh] = seen.emplace(term, terms.size());
+    if (fresh) terms.emplace_back(term, where);
+    else if (where->file < terms[it->second].second->file) terms[it->second].second = where;
+  };
   for (const RdfTriple& t : m_graph.triples()) {
     if (t.p != I.type || !m_graph.isIri(t.s)) continue;
     if (t.o == I.ontology && m_onto.m_iri.empty()) m_onto.m_iri = m_graph.term(t.s).value;
     if ((t.o == I.owlClass || t.o == I.rdfsClass) && t.s != I.thing && t.s != I.nothing) {
-      if (seenClass.insert(t.s).second) classTerms.emplace_back(t.s, &t);
+      remember(seenClass, classTerms, t.s, &t);
       continue;
     }
     const bool objectType = t.o == I.objectProperty || t.o == I.inverseFunctional || t.o == I.transitive ||
                             t.o == I.symmetric || t.o == I.asymmetric || t.o == I.reflexive || t.o == I.irreflexive;
     const bool functionalOnly = t.o == I.functional && !hasType(t.s, I.datatypeProperty) && !hasType(t.s, I.annotationProperty);
     if ((objectType || functionalOnly) && t.s != I.topObjectProperty && t.s != I.bottomObjectProperty) {
-      if (seenProperty.insert(t.s).second) propertyTerms.emplace_back(t.s, &t);
+      remember(seenProperty, propertyTerms, t.s, &t);
     } else if (t.o == I.datatypeProperty) {
       note(OntologyNote::Kind::Unsupported, entityName(t.s),
            "is a datatype property; scene graphs relate objects, so it is not a predicate", t);

@@ -1,5 +1,6 @@
 #include "core/ontology/ontology_report.h"
 
+#include <filesystem>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -23,12 +24,32 @@ std::string characteristicsText(const ObjectProperty& property) {
 std::string ontologyInfoText(const Ontology& onto) {
   std::ostringstream out;
   out << "Ontology " << (onto.iri().empty() ? "(no owl:Ontology IRI)" : onto.iri()) << "\n";
-  for (const std::string& f : onto.files()) out << "  file " << f << "\n";
+  auto fromFile = [&](int file) {
+    return file > 0 && file < static_cast<int>(onto.files().size()) ? "  [from " + std::filesystem::path(onto.files()[static_cast<size_t>(file)]).filename().string() + "]" : std::string();
+  };
+  if (onto.imports().size() > 1) {
+    out << "\nImports:\n";
+    std::function<void(int, int)> printImport = [&](int r, int depth) {
+      const ImportRecord& rec = onto.imports()[static_cast<size_t>(r)];
+      out << std::string(static_cast<size_t>(2 + 2 * depth), ' ') << (rec.iri.empty() ? "(no ontology IRI)" : "<" + rec.iri + ">") << "  "
+          << importStatusName(rec.status);
+      if (!rec.path.empty()) out << ": " << rec.path;
+      if (!rec.how.empty() && rec.status == ImportRecord::Status::Loaded) out << " (" << rec.how << ")";
+      out << "\n";
+      for (size_t c = 0; c < onto.imports().size(); ++c)
+        if (onto.imports()[c].parent == r) printImport(static_cast<int>(c), depth + 1);
+    };
+    printImport(0, 0);
+  } else {
+    for (const std::string& f : onto.files()) out << "  file " << f << "\n";
+  }
   const std::vector<int> declared = onto.declaredClasses();
-  out << "\nClasses (" << declared.size() << "):\n";
+  out << "\nClasses (" << declared.size();
+  if (onto.ownClasses().size() != declared.size()) out << ", " << onto.ownClasses().size() << " in the main file";
+  out << "):\n";
   // Tree by direct parents; a class with several parents appears under each.
   std::function<void(int, int, std::set<int>&)> print = [&](int c, int depth, std::set<int>& path) {
-    out << std::string(static_cast<size_t>(2 + 2 * depth), ' ') << onto.cls(c).label;
+    out << std::string(static_cast<size_t>(2 + 2 * depth), ' ') << onto.cls(c).label << fromFile(onto.cls(c).file);
     if (!onto.cls(c).equivalents.empty()) {
       std::vector<std::string> eq;
       for (int e : onto.cls(c).equivalents) eq.push_back(onto.cls(e).label);
@@ -57,7 +78,7 @@ std::string ontologyInfoText(const Ontology& onto) {
 
   out << "\nPredicates (" << onto.propertyCount() << "):\n";
   for (const ObjectProperty& p : onto.properties()) {
-    out << "  " << p.label << "\n";
+    out << "  " << p.label << fromFile(p.file) << "\n";
     out << "    characteristics: " << characteristicsText(p) << "\n";
     if (!p.inverses.empty()) {
       std::vector<std::string> inv;

@@ -85,7 +85,7 @@ OntologyPanel::OntologyPanel(QWidget* parent)
 }
 
 void OntologyPanel::setOntology(std::shared_ptr<const Ontology> ontology) {
-  auto tensor = ontology ? std::make_shared<const ConstraintTensor>(ConstraintTensor::build(*ontology, ontology->declaredClasses()))
+  auto tensor = ontology ? std::make_shared<const ConstraintTensor>(ConstraintTensor::build(*ontology, ontology->ownClasses()))
                          : std::shared_ptr<const ConstraintTensor>();
   m_classModel->setOntology(ontology);
   m_classView->expandAll();
