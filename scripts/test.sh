@@ -8,9 +8,12 @@ jobs=$(nproc)
 
 cmake -S . -B build/gui -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build/gui -j"$jobs"
-QT_QPA_PLATFORM=offscreen ctest --test-dir build/gui --output-on-failure -j"$jobs"
+# Without a network: nothing the project does may reach for one (owl:imports included).
+offline=()
+if unshare -n true 2>/dev/null; then offline=(unshare -n); else echo "test.sh: unshare -n unavailable; tests run with the network present"; fi
+QT_QPA_PLATFORM=offscreen "${offline[@]}" ctest --test-dir build/gui --output-on-failure -j"$jobs"
 
 # The core alone, as a robot links it: no Qt anywhere.
 cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF
 cmake --build build/headless -j"$jobs"
-ctest --test-dir build/headless --output-on-failure -j"$jobs"
+"${offline[@]}" ctest --test-dir build/headless --output-on-failure -j"$jobs"

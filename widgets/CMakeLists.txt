@@ -2,6 +2,7 @@
 add_library(ogsgg_widgets
   ontology/class_tree_model.cpp
   ontology/constraint_matrix_model.cpp
+  ontology/import_tree_widget.cpp
   ontology/ontology_panel.cpp
   ontology/predicate_table_model.cpp
   ontology/rotated_header_view.cpp

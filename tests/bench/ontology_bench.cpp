@@ -2,6 +2,7 @@
 // generated 2,000-class ontology (goals: teresa under 5 ms; 2,000 classes under 1 s, <= 1 bit per cell).
 
 #include <filesystem>
+#include <fstream>
 
 #include <benchmark/benchmark.h>
 
@@ -89,12 +90,60 @@ void BM_Generated2000RowLookup(benchmark::State& state) {
   benchmark::DoNotOptimize(acc);
 }
 
+// A chain of 5 files of 1,000 classes each: file k imports file k+1 (found by the same-name rule);
+// its classes sit under classes of file k+1 and its 10 predicates use classes of several files.
+std::string writeImportChain() {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ogsgg-bench-import-chain";
+  std::filesystem::create_directories(dir);
+  const int files = 5, perFile = 1000, predicates = 10;
+  for (int k = 0; k < files; ++k) {
+    std::string ttl = "@prefix : <http://example.org/chain#> .\n@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
+                      "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n";
+    ttl += "<http://example.org/chain/chain_" + std::to_string(k) + "> a owl:Ontology";
+    if (k + 1 < files) ttl += " ; owl:imports <http://example.org/chain/chain_" + std::to_string(k + 1) + ">";
+    ttl += " .\n";
+    auto name = [](int file, int i) { return ":C" + std::to_string(file) + "_" + std::to_string(i); };
+    for (int i = 0; i < perFile; ++i) {
+      ttl += name(k, i) + " a owl:Class";
+      if (k + 1 < files) ttl += " ; rdfs:subClassOf " + name(k + 1, (i * 7) % perFile);
+      else if (i >= 10) ttl += " ; rdfs:subClassOf " + name(k, i % 10);
+      ttl += " .\n";
+    }
+    for (int p = 0; p < predicates; ++p) {
+      const int other = (k + 1 + p) % files;
+      ttl += ":p" + std::to_string(k) + "_" + std::to_string(p) + " a owl:ObjectProperty ; rdfs:domain [ owl:unionOf ( " +
+             name(other, p) + " " + name(files - 1, p % 10) + " ) ] ; rdfs:range [ owl:complementOf " + name(other, p + 1) + " ] .\n";
+    }
+    std::ofstream(dir / ("chain_" + std::to_string(k) + ".ttl")) << ttl;
+  }
+  return (dir / "chain_0.ttl").string();
+}
+
+void BM_ImportChain5x1000LoadAndMainTensor(benchmark::State& state) {
+  const std::string path = writeImportChain();
+  OntologyLoadOptions options;
+  options.useEnvironment = false;
+  for (auto _ : state) {
+    auto onto = Ontology::load(path, options);
+    if (!onto || onto->files().size() != 5) {
+      state.SkipWithError("the import chain did not load");
+      return;
+    }
+    ConstraintTensor c = ConstraintTensor::build(*onto, onto->ownClasses());
+    benchmark::DoNotOptimize(c.countAllowed());
+    state.counters["loaded_classes"] = static_cast<double>(onto->declaredClasses().size());
+    state.counters["main_classes"] = c.classCount();
+    state.counters["predicates"] = c.predicateCount();
+  }
+}
+
 BENCHMARK(BM_TeresaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TeleportaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PizzaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Generated2000ParseAndLoad)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Generated2000Tensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Generated2000RowLookup);
+BENCHMARK(BM_ImportChain5x1000LoadAndMainTensor)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

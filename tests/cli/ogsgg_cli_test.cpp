@@ -96,6 +96,28 @@ TEST(Cli, ClosureWritesTheAugmentedDataset) {
   EXPECT_TRUE(ds->images[0].hasTriplet({2, 2, 1}));
 }
 
+TEST(Cli, ImportsFollowedNoneAndStrict) {
+  const std::string top = test::repoPath("tests/data/ontology/modular/top.ttl");
+  CliRun r = ogsgg("ontology info " + top);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("<http://example.org/modular/middle>  loaded: "));
+  EXPECT_THAT(r.out, HasSubstr("<http://example.org/nowhere/missing.owl>  unresolved"));
+  EXPECT_THAT(r.out, HasSubstr("chair  [from core.ttl]"));
+  r = ogsgg("ontology constraints " + top + " --classes all-loaded");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("\"agent\""));
+  r = ogsgg("ontology constraints " + top);
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.find("\"agent\""), std::string::npos);  // the main file's own classes only
+  EXPECT_THAT(r.out, HasSubstr("\"mug\",\n   \"on top of\",\n   \"desk\""));
+  r = ogsgg("ontology constraints " + top + " --imports none");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.find("\"on top of\""), std::string::npos);
+  r = ogsgg("ontology info " + top + " --strict-imports");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("missing.owl> could not be resolved offline"));
+}
+
 TEST(Cli, UserErrorsExitOneWithAMessage) {
   CliRun r = ogsgg("ontology info /nonexistent.owl");
   EXPECT_EQ(r.code, 1);

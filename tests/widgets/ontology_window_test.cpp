@@ -10,6 +10,7 @@
 
 #include "widgets/ontology/class_tree_model.h"
 #include "widgets/ontology/constraint_matrix_model.h"
+#include "widgets/ontology/import_tree_widget.h"
 #include "widgets/ontology/ontology_panel.h"
 #include "widgets/ontology/predicate_table_model.h"
 #include "widgets/shell/main_window.h"
@@ -114,6 +115,26 @@ class OntologyWindowTest : public QObject {
     QCOMPARE(notes->count(), 2);
     QVERIFY(notes->item(0)->text().contains(QStringLiteral("never declared")) ||
             notes->item(1)->text().contains(QStringLiteral("never declared")));
+  }
+
+  void showsTheImportTreeAndTheUnresolvedImport() {
+    MainWindow w;
+    w.show();
+    QVERIFY2(w.openOntology(repo("tests/data/ontology/modular/top.ttl")), qPrintable(w.lastError()));
+    ImportTreeWidget* tree = w.ontologyPanel()->importTree();
+    QCOMPARE(tree->topLevelItemCount(), 1);
+    QTreeWidgetItem* top = tree->topLevelItem(0);
+    QCOMPARE(top->text(0), QStringLiteral("http://example.org/modular/top"));
+    QCOMPARE(top->childCount(), 3);  // middle, extra, missing
+    QCOMPARE(tree->unresolvedCount(), 1);
+    QTreeWidgetItem* missing = top->child(2);
+    QCOMPARE(missing->text(1), QStringLiteral("unresolved"));
+    QVERIFY(missing->childCount() >= 2);  // the places searched
+    QVERIFY(missing->child(0)->text(2).contains(QStringLiteral("catalog-v001.xml")));
+    QCOMPARE(top->child(0)->child(0)->text(0), QStringLiteral("http://example.org/modular/core-ontology"));
+    // The class tree shows imported classes too; the matrix uses the main file's own classes.
+    QCOMPARE(w.ontologyPanel()->classModel()->classCount(), 14);
+    QCOMPARE(w.ontologyPanel()->matrixModel()->rowCount(), 3);
   }
 };
 

@@ -14,6 +14,7 @@
 
 #include "widgets/ontology/class_tree_model.h"
 #include "widgets/ontology/constraint_matrix_model.h"
+#include "widgets/ontology/import_tree_widget.h"
 #include "widgets/ontology/predicate_table_model.h"
 #include "widgets/ontology/rotated_header_view.h"
 
@@ -30,6 +31,7 @@ OntologyPanel::OntologyPanel(QWidget* parent)
       m_predicateBox(new QComboBox),
       m_matrixSummary(new QLabel),
       m_notes(new QListWidget),
+      m_imports(new ImportTreeWidget),
       m_tabs(new QTabWidget) {
   m_classView->setObjectName(QStringLiteral("classTree"));
   m_classView->setModel(m_classModel);
@@ -70,6 +72,7 @@ OntologyPanel::OntologyPanel(QWidget* parent)
   predicatesSplit->setStretchFactor(1, 2);
   m_tabs->addTab(predicatesSplit, tr("Predicates"));
   m_tabs->addTab(m_notes, tr("Notes"));
+  m_tabs->addTab(m_imports, tr("Imports"));
 
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(m_classView);
@@ -108,6 +111,10 @@ void OntologyPanel::setOntology(std::shared_ptr<const Ontology> ontology) {
       m_notes->addItem(item);
     }
   m_tabs->setTabText(1, tr("Notes (%1)").arg(m_notes->count()));
+  m_imports->setOntology(ontology.get());
+  const int importCount = ontology ? static_cast<int>(ontology->imports().size()) - 1 : 0;
+  m_tabs->setTabText(2, m_imports->unresolvedCount() > 0 ? tr("Imports (%1, %2 unresolved)").arg(importCount).arg(m_imports->unresolvedCount())
+                                                         : tr("Imports (%1)").arg(importCount));
   selectPredicate(ontology && ontology->propertyCount() > 0 ? 0 : -1);
 }
 

@@ -20,6 +20,7 @@ namespace ogsgg {
 
 class ClassTreeModel;
 class ConstraintMatrixModel;
+class ImportTreeWidget;
 class PredicateTableModel;
 
 class OntologyPanel : public QWidget {
@@ -34,6 +35,7 @@ class OntologyPanel : public QWidget {
   PredicateTableModel* predicateModel() const { return m_predicateModel; }
   ConstraintMatrixModel* matrixModel() const { return m_matrixModel; }
   QListWidget* notesList() const { return m_notes; }
+  ImportTreeWidget* importTree() const { return m_imports; }
 
  private:
   ClassTreeModel* m_classModel;
@@ -45,6 +47,7 @@ class OntologyPanel : public QWidget {
   QComboBox* m_predicateBox;
   QLabel* m_matrixSummary;
   QListWidget* m_notes;
+  ImportTreeWidget* m_imports;
   QTabWidget* m_tabs;
 };
 
