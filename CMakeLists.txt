@@ -24,6 +24,9 @@ pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(simdjson REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+find_package(tomlplusplus REQUIRED)
 
 # Every target links this: language level, warnings, Qt hygiene.
 add_library(ogsgg_defaults INTERFACE)

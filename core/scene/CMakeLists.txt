@@ -1,5 +1,11 @@
 add_library(ogsgg_scene
   scene_graph.cpp
   vocabulary.cpp
-  formats/ogsgg_json.cpp)
-target_link_libraries(ogsgg_scene PUBLIC ogsgg_util PRIVATE nlohmann_json::nlohmann_json)
+  formats/dataset_format.cpp
+  formats/gqa_tags.cpp
+  formats/ogsgg_json.cpp
+  formats/teresa_format.cpp
+  formats/vgsgg_h5.cpp)
+target_link_libraries(ogsgg_scene PUBLIC ogsgg_util
+  PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson PkgConfig::HDF5)
+target_compile_definitions(ogsgg_scene PRIVATE H5_USE_110_API_DEFAULT)

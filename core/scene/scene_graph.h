@@ -2,6 +2,7 @@
 // The scene graph of one image: objects (a class and a box) and relation triplets.
 // Class and predicate ids index the dataset's Vocabulary; the ontology is bound separately.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct SceneGraph {
   int height = 0;
   std::vector<SceneObject> objects;
   std::vector<Triplet> triplets;
+  std::map<std::string, std::string> tags;  // optional per-image tags, e.g. GQA's location = indoors
 
   bool hasTriplet(const Triplet& t) const;
   /** Adds t unless present; returns whether it was added. */

@@ -1,0 +1,48 @@
+#pragma once
+// Dataset file formats behind one interface, registered in one table that also builds file-dialog
+// filters (STYLE.md "Formats"). Readers reject inconsistent input with the file and the field.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/scene/dataset.h"
+#include "core/util/result.h"
+
+namespace ogsgg {
+
+enum class DatasetSplit { Train, Test, All };
+
+struct DatasetReadOptions {
+  std::string namesPath;       // og-sgg JSON: the names file (default: beside the dataset)
+  DatasetSplit split = DatasetSplit::Train;  // VG-SGG: which rows of the h5 `split` array
+  std::string dictsPath;       // VG-SGG: VG-SGG-dicts.json (default: beside the h5)
+  std::string imageDataPath;   // VG-SGG: image_data.json (default: beside the h5)
+};
+
+class DatasetFormat {
+ public:
+  virtual ~DatasetFormat() = default;
+  virtual std::string name() const = 0;         // "ogsgg-json", "teresa", "vg-sgg"
+  virtual std::string description() const = 0;  // for humans and file dialogs
+  virtual std::string fileFilter() const = 0;    // "*.json *.json.xz"
+  virtual bool canRead(const std::string& path) const = 0;
+  virtual bool canWrite() const { return false; }
+  virtual Result<Dataset> read(const std::string& path, const DatasetReadOptions& options) const = 0;
+  /** Writes atomically (each file written whole, then renamed into place). */
+  virtual Status write(const Dataset& dataset, const std::string& path) const;
+};
+
+/** Every format, in the order readers are tried. */
+const std::vector<const DatasetFormat*>& datasetFormats();
+const DatasetFormat* datasetFormatByName(const std::string& name);
+/** The first format that can read `path`, or nullptr. */
+const DatasetFormat* datasetFormatFor(const std::string& path);
+/** "og-sgg JSON (*.json *.json.xz);;TERESA folder (labels.txt);;..." */
+std::string datasetFileFilters(bool writableOnly);
+
+Result<Dataset> readDataset(const std::string& path, const DatasetReadOptions& options = {});
+/** Writes with the named format, or by path (a folder or .txt: TERESA; otherwise og-sgg JSON). */
+Status writeDataset(const Dataset& dataset, const std::string& path, const std::string& formatName = "");
+
+}  // namespace ogsgg
