@@ -1,5 +1,6 @@
 # One library per folder; dependencies read like DESIGN.md's layer list:
-# util <- scene (plain scene graph types) <- ontology (engine, tensor, reasoner over those types).
+# util <- scene (plain scene graph types) <- ontology (engine, tensor, reasoner over those types) <- pipeline.
 add_subdirectory(util)
 add_subdirectory(scene)
 add_subdirectory(ontology)
+add_subdirectory(pipeline)

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli/dataset_command.h"
 #include "app/cli/ontology_command.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ogsgg 0.1.0");
   int exitCode = 0;
   ogsgg::cli::addOntologyCommand(app, exitCode);
+  ogsgg::cli::addDatasetCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

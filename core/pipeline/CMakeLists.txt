@@ -1,0 +1,8 @@
+add_library(ogsgg_pipeline
+  augmenter.cpp
+  dataset_filter.cpp
+  dataset_stats.cpp
+  prepare.cpp
+  predicate_map.cpp
+  stratifier.cpp)
+target_link_libraries(ogsgg_pipeline PUBLIC ogsgg_ontology ogsgg_scene PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
