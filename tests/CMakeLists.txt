@@ -13,6 +13,9 @@ ogsgg_add_test(ontology teresa SOURCES ontology/teresa_ontology_test.cpp LIBS og
 ogsgg_add_test(ontology imports SOURCES ontology/imports_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology pizza SOURCES ontology/pizza_ontology_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(scene ogsgg_json SOURCES scene/ogsgg_json_test.cpp LIBS ogsgg_scene)
+ogsgg_add_test(scene format_roundtrip SOURCES scene/format_roundtrip_test.cpp LIBS ogsgg_scene)
+ogsgg_add_test(scene teresa_format SOURCES scene/teresa_format_test.cpp LIBS ogsgg_scene)
+ogsgg_add_test(scene vgsgg SOURCES scene/vgsgg_test.cpp LIBS ogsgg_scene PkgConfig::HDF5)
 
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")

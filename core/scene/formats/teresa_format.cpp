@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -117,7 +118,9 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
         return makeFileError(file.string(), "class id " + std::to_string(cls) + " is outside the " + std::to_string(ds.classes.size()) +
                                                 " classes of labels.txt", lineNo);
       if (v[2] <= 0 || v[3] <= 0) return makeFileError(file.string(), "box width and height must be positive", lineNo);
-      Box b{(v[0] - v[2] / 2) * g.width, (v[1] - v[3] / 2) * g.height, v[2] * g.width, v[3] * g.height};
+      // Micro-pixel rounding removes the float noise of normalised coordinates (80.00000000000001 -> 80).
+      auto px = [](double x) { return std::round(x * 1e6) / 1e6; };
+      Box b{px((v[0] - v[2] / 2) * g.width), px((v[1] - v[3] / 2) * g.height), px(v[2] * g.width), px(v[3] * g.height)};
       g.objects.push_back({cls, b});
     }
     imageIndex[g.id] = ds.images.size();
