@@ -17,6 +17,10 @@ ogsgg_add_test(scene format_roundtrip SOURCES scene/format_roundtrip_test.cpp LI
 ogsgg_add_test(scene teresa_format SOURCES scene/teresa_format_test.cpp LIBS ogsgg_scene)
 ogsgg_add_test(scene vgsgg SOURCES scene/vgsgg_test.cpp LIBS ogsgg_scene PkgConfig::HDF5)
 
+ogsgg_add_test(pipeline predicate_map SOURCES pipeline/predicate_map_test.cpp LIBS ogsgg_pipeline)
+ogsgg_add_test(pipeline augment_golden SOURCES pipeline/augment_golden_test.cpp LIBS ogsgg_pipeline nlohmann_json::nlohmann_json)
+ogsgg_add_test(pipeline stratifier SOURCES pipeline/stratifier_test.cpp LIBS ogsgg_pipeline)
+
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_ogsgg ogsgg)

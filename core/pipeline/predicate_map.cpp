@@ -68,18 +68,20 @@ Result<PredicateMap> PredicateMap::bind(const NameMapTable& table, const Ontolog
   std::map<int, std::vector<std::string>> listedUnder;  // source id -> targets it appears under
   for (const MapEntry& e : table.entries) {
     const NameMatch match = ontology.matchProperty(e.target);
+    int target = -1;
     if (!match.ok()) {
       unknownTargets.push_back("\"" + e.target + "\"" + (match.candidates.empty() ? "" : " (ambiguous)"));
-      continue;
+    } else {
+      target = m.targets.add(ontology.property(match.index).label);
+      if (target == static_cast<int>(m.targetProperty.size())) m.targetProperty.push_back(match.index);
     }
-    const int target = m.targets.add(ontology.property(match.index).label);
-    if (target == static_cast<int>(m.targetProperty.size())) m.targetProperty.push_back(match.index);
     for (const std::string& s : e.sources) {
       auto it = sources.find(matchKey(s));
       if (it == sources.end()) {
         unknownSources.push_back("\"" + s + "\"");
         continue;
       }
+      if (target < 0) continue;
       auto& list = m.targetsOf[static_cast<size_t>(it->second)];
       if (std::find(list.begin(), list.end(), target) == list.end()) list.push_back(target);
       listedUnder[it->second].push_back(m.targets.name(target));
@@ -116,16 +118,14 @@ Result<ClassBinding> ClassBinding::fromMap(const NameMapTable& table, const Onto
   std::vector<std::string> unknownTargets, unknownSources;
   for (const MapEntry& e : table.entries) {
     const NameMatch match = ontology.matchClass(e.target);
-    if (!match.ok()) {
-      unknownTargets.push_back("\"" + e.target + "\"");
-      continue;
-    }
+    if (!match.ok()) unknownTargets.push_back("\"" + e.target + "\"");
     for (const std::string& s : e.sources) {
       auto it = sources.find(matchKey(s));
       if (it == sources.end()) {
         unknownSources.push_back("\"" + s + "\"");
         continue;
       }
+      if (!match.ok()) continue;
       int& slot = b.ontologyClass[static_cast<size_t>(it->second)];
       if (slot >= 0 && slot != match.index)
         b.warnings.push_back("source class \"" + s + "\" is mapped to both " + ontology.cls(slot).label + " and " + ontology.cls(match.index).label +
