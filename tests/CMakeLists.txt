@@ -3,6 +3,7 @@ add_library(ogsgg_test_support STATIC support/test_main.cpp support/test_paths.c
 target_link_libraries(ogsgg_test_support PUBLIC ogsgg_defaults GTest::gtest GTest::gmock)
 target_compile_definitions(ogsgg_test_support PUBLIC OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+ogsgg_add_test(util util SOURCES util/util_test.cpp LIBS ogsgg_util)
 ogsgg_add_test(ontology rdf_graph SOURCES ontology/rdf_graph_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology class_expression SOURCES ontology/class_expression_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology constraint_tensor SOURCES ontology/constraint_tensor_test.cpp LIBS ogsgg_ontology)
@@ -24,6 +25,9 @@ ogsgg_add_test(pipeline stratifier SOURCES pipeline/stratifier_test.cpp LIBS ogs
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_ogsgg ogsgg)
+ogsgg_add_test(cli dataset SOURCES cli/dataset_cli_test.cpp LIBS ogsgg_scene)
+target_compile_definitions(test_cli_dataset PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
+add_dependencies(test_cli_dataset ogsgg)
 
 if(OGSGG_BUILD_GUI)
   add_subdirectory(widgets)

@@ -1,5 +1,7 @@
 #include "core/util/xz.h"
 
+#include <algorithm>
+
 #include <lzma.h>
 
 namespace ogsgg {
@@ -33,14 +35,23 @@ Result<std::string> runStream(lzma_stream& strm, std::string_view data, const ch
 
 Result<std::string> compressXz(std::string_view data, int preset) {
   lzma_stream strm = LZMA_STREAM_INIT;
-  if (lzma_easy_encoder(&strm, static_cast<uint32_t>(preset), LZMA_CHECK_CRC64) != LZMA_OK)
-    return makeError("cannot start the xz encoder");
+  // Multi-threaded (blocks compressed in parallel); the output is a standard .xz stream.
+  lzma_mt mt{};
+  mt.threads = std::max(1u, std::min(lzma_cputhreads(), 16u));
+  mt.preset = static_cast<uint32_t>(preset);
+  mt.check = LZMA_CHECK_CRC64;
+  if (lzma_stream_encoder_mt(&strm, &mt) != LZMA_OK) return makeError("cannot start the xz encoder");
   return runStream(strm, data, "xz compression");
 }
 
 Result<std::string> decompressXz(std::string_view data) {
   lzma_stream strm = LZMA_STREAM_INIT;
-  if (lzma_stream_decoder(&strm, UINT64_MAX, 0) != LZMA_OK) return makeError("cannot start the xz decoder");
+  // Multi-threaded where the stream has several blocks (as compressXz writes them); one thread otherwise.
+  lzma_mt mt{};
+  mt.threads = std::max(1u, std::min(lzma_cputhreads(), 16u));
+  mt.memlimit_threading = uint64_t{1} << 32;
+  mt.memlimit_stop = UINT64_MAX;
+  if (lzma_stream_decoder_mt(&strm, &mt) != LZMA_OK) return makeError("cannot start the xz decoder");
   return runStream(strm, data, "xz decompression");
 }
 

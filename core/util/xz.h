@@ -8,7 +8,9 @@
 
 namespace ogsgg {
 
-Result<std::string> compressXz(std::string_view data, int preset = 6);
+/** Preset 0-9 as xz's -0..-9. The default, 2, compresses VG-sized JSON ~4.5x at tens of MB/s; 6 (xz's
+ *  default) gains ~20% in size at a twentieth of the speed. Uses every core. */
+Result<std::string> compressXz(std::string_view data, int preset = 2);
 /** Decompresses a complete .xz stream; a truncated or corrupt stream is an error. */
 Result<std::string> decompressXz(std::string_view data);
 bool hasXzMagic(std::string_view data);

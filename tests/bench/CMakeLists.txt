@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_ontology ontology_bench.cpp generated_ontology.cpp)
 target_link_libraries(bench_ontology PRIVATE ogsgg_defaults ogsgg_ontology benchmark::benchmark)
 target_compile_definitions(bench_ontology PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_dataset dataset_bench.cpp vg_like.cpp)
+target_link_libraries(bench_dataset PRIVATE ogsgg_defaults ogsgg_pipeline benchmark::benchmark)
+target_compile_definitions(bench_dataset PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

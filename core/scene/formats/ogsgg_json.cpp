@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
@@ -17,18 +18,18 @@ namespace ogsgg {
 namespace {
 
 namespace fs = std::filesystem;
-using simdjson::dom::array;
-using simdjson::dom::element;
-using simdjson::dom::object;
 
 Result<std::string> readMaybeXz(const std::string& path) {
   std::string bytes;
   if (!fs::exists(path)) return makeFileError(path, "no such file");
   if (!readFile(path, bytes)) return makeFileError(path, "cannot be read");
-  if (!hasXzMagic(bytes)) return bytes;
-  auto plain = decompressXz(bytes);
-  if (!plain) return makeFileError(path, plain.error().message);
-  return std::move(plain).value();
+  if (hasXzMagic(bytes)) {
+    auto plain = decompressXz(bytes);
+    if (!plain) return makeFileError(path, plain.error().message);
+    bytes = std::move(plain).value();
+  }
+  bytes.reserve(bytes.size() + simdjson::SIMDJSON_PADDING);  // lets the parser read it in place
+  return bytes;
 }
 
 Error fieldError(const std::string& file, const std::string& field, const std::string& message) {
@@ -72,18 +73,162 @@ Result<Vocabulary> readNames(const nlohmann::json& names, const std::string& fil
   return vocab;
 }
 
-// Reads one integer field; error text names the field path.
-bool intField(object obj, const char* key, int64_t& out) {
-  element e;
-  if (obj[key].get(e) != simdjson::SUCCESS) return false;
-  if (e.get_int64().get(out) == simdjson::SUCCESS) return true;
-  double d;
-  if (e.get_double().get(d) == simdjson::SUCCESS && d == static_cast<double>(static_cast<int64_t>(d))) {
-    out = static_cast<int64_t>(d);
-    return true;
+// Reads one image object; every inconsistency is an error naming the field.
+struct ImageReader {
+  const Dataset& ds;
+  const std::string& file;
+  const std::string& namesName;
+
+  static bool integer(simdjson::ondemand::value v, int64_t& out) {
+    if (v.get_int64().get(out) == simdjson::SUCCESS) return true;
+    double d;
+    if (v.get_double().get(d) == simdjson::SUCCESS && d == static_cast<double>(static_cast<int64_t>(d))) {
+      out = static_cast<int64_t>(d);
+      return true;
+    }
+    return false;
   }
-  return false;
-}
+
+  Result<SceneGraph> image(simdjson::ondemand::object img, size_t index) const {
+    const auto where = [&] { return "[" + std::to_string(index) + "]"; };
+    SceneGraph g;
+    int64_t w = -1, h = -1;
+    bool haveId = false, haveObjs = false;
+    struct Rel {
+      int64_t si, di, sv = -1, dv = -1;
+      std::vector<int64_t> preds;
+      bool hasSv = false, hasDv = false;
+    };
+    std::vector<Rel> rels;
+    for (auto field : img) {
+      std::string_view key;
+      if (field.unescaped_key().get(key) != simdjson::SUCCESS) return fieldError(file, where(), "has a malformed key");
+      simdjson::ondemand::value v = field.value();
+      if (key == "id") {
+        int64_t n;
+        std::string_view text;
+        if (v.get_int64().get(n) == simdjson::SUCCESS) g.id = std::to_string(n);
+        else if (v.get_string().get(text) == simdjson::SUCCESS) g.id = std::string(text);
+        else return fieldError(file, where() + ".id", "missing or not an integer or string");
+        haveId = true;
+      } else if (key == "w") {
+        if (!integer(v, w)) return fieldError(file, where() + ".w", "missing or not an integer");
+      } else if (key == "h") {
+        if (!integer(v, h)) return fieldError(file, where() + ".h", "missing or not an integer");
+      } else if (key == "objs") {
+        simdjson::ondemand::array objs;
+        if (v.get_array().get(objs) != simdjson::SUCCESS) return fieldError(file, where() + ".objs", "missing list");
+        haveObjs = true;
+        size_t k = 0;
+        for (auto ov : objs) {
+          const auto ow = [&] { return where() + ".objs[" + std::to_string(k) + "]"; };
+          simdjson::ondemand::object o;
+          if (ov.get_object().get(o) != simdjson::SUCCESS) return fieldError(file, ow(), "is not an object");
+          int64_t cls = -1;
+          bool haveClass = false;
+          double c[4];
+          int n = -1;
+          for (auto of : o) {
+            std::string_view ok;
+            if (of.unescaped_key().get(ok) != simdjson::SUCCESS) return fieldError(file, ow(), "has a malformed key");
+            if (ok == "v") {
+              if (!integer(of.value(), cls)) return fieldError(file, ow() + ".v", "missing or not an integer");
+              haveClass = true;
+            } else if (ok == "bb") {
+              simdjson::ondemand::array bb;
+              if (of.value().get_array().get(bb) != simdjson::SUCCESS) return fieldError(file, ow() + ".bb", "must be [x, y, w, h]");
+              n = 0;
+              for (auto cv : bb) {
+                if (n == 4) return fieldError(file, ow() + ".bb", "must be [x, y, w, h]");
+                if (cv.get_double().get(c[n]) != simdjson::SUCCESS) return fieldError(file, ow() + ".bb", "must hold four numbers");
+                ++n;
+              }
+            }
+          }
+          if (!haveClass) return fieldError(file, ow() + ".v", "missing or not an integer");
+          if (cls < 0 || cls >= ds.classes.size()) {
+            return fieldError(file, ow() + ".v",
+                              "class id " + std::to_string(cls) + " is outside the " + std::to_string(ds.classes.size()) + " classes of " + namesName);
+          }
+          if (n != 4) return fieldError(file, ow() + ".bb", "must be [x, y, w, h]");
+          if (c[2] <= 0 || c[3] <= 0) return fieldError(file, ow() + ".bb", "box width and height must be positive");
+          g.objects.push_back({static_cast<int>(cls), {c[0], c[1], c[2], c[3]}});
+          ++k;
+        }
+      } else if (key == "rels") {
+        simdjson::ondemand::array list;
+        if (v.get_array().get(list) != simdjson::SUCCESS) return fieldError(file, where() + ".rels", "is not a list");
+        for (auto rv : list) {
+          const auto rw = [&] { return where() + ".rels[" + std::to_string(rels.size()) + "]"; };
+          simdjson::ondemand::object r;
+          if (rv.get_object().get(r) != simdjson::SUCCESS) return fieldError(file, rw(), "is not an object");
+          Rel rel{-1, -1};
+          bool haveSi = false, haveDi = false, haveV = false;
+          for (auto rf : r) {
+            std::string_view rk;
+            if (rf.unescaped_key().get(rk) != simdjson::SUCCESS) return fieldError(file, rw(), "has a malformed key");
+            if (rk == "si") haveSi = integer(rf.value(), rel.si);
+            else if (rk == "di") haveDi = integer(rf.value(), rel.di);
+            else if (rk == "sv") {
+              rel.hasSv = true;
+              if (!integer(rf.value(), rel.sv)) rel.sv = -2;  // not a class id: reported as a mismatch
+            } else if (rk == "dv") {
+              rel.hasDv = true;
+              if (!integer(rf.value(), rel.dv)) rel.dv = -2;
+            }
+            else if (rk == "v") {
+              simdjson::ondemand::array preds;
+              if (rf.value().get_array().get(preds) != simdjson::SUCCESS) return fieldError(file, rw() + ".v", "missing list of predicates");
+              haveV = true;
+              for (auto pv : preds) {
+                int64_t p;
+                if (!integer(pv.value(), p)) p = -1;
+                rel.preds.push_back(p);
+              }
+            }
+          }
+          if (!haveSi) return fieldError(file, rw() + ".si", "missing or not an integer");
+          if (!haveDi) return fieldError(file, rw() + ".di", "missing or not an integer");
+          if (!haveV) return fieldError(file, rw() + ".v", "missing list of predicates");
+          rels.push_back(std::move(rel));
+        }
+      } else if (key == "tags") {
+        simdjson::ondemand::object tags;
+        if (v.get_object().get(tags) != simdjson::SUCCESS) continue;
+        for (auto tf : tags) {
+          std::string_view tk, tv;
+          if (tf.unescaped_key().get(tk) == simdjson::SUCCESS && tf.value().get_string().get(tv) == simdjson::SUCCESS)
+            g.tags.emplace(std::string(tk), std::string(tv));
+        }
+      }
+    }
+    if (!haveId) return fieldError(file, where() + ".id", "missing or not an integer or string");
+    if (w < 0) return fieldError(file, where() + ".w", "missing or not an integer");
+    if (h < 0) return fieldError(file, where() + ".h", "missing or not an integer");
+    if (w == 0 || h == 0) return fieldError(file, where(), "image size must be positive");
+    if (!haveObjs) return fieldError(file, where() + ".objs", "missing list");
+    g.width = static_cast<int>(w);
+    g.height = static_cast<int>(h);
+    const int64_t n = static_cast<int64_t>(g.objects.size());
+    g.triplets.reserve(rels.size());
+    for (size_t k = 0; k < rels.size(); ++k) {
+      const Rel& rel = rels[k];
+      const std::string rw = where() + ".rels[" + std::to_string(k) + "]";
+      if (rel.si < 0 || rel.si >= n || rel.di < 0 || rel.di >= n)
+        return fieldError(file, rw, "object index out of range (the image has " + std::to_string(n) + " objects)");
+      if (rel.hasSv && rel.sv != g.objects[static_cast<size_t>(rel.si)].cls)
+        return fieldError(file, rw + ".sv", "does not match the class of object " + std::to_string(rel.si));
+      if (rel.hasDv && rel.dv != g.objects[static_cast<size_t>(rel.di)].cls)
+        return fieldError(file, rw + ".dv", "does not match the class of object " + std::to_string(rel.di));
+      for (int64_t p : rel.preds) {
+        if (p < 0 || p >= ds.predicates.size())
+          return fieldError(file, rw + ".v", "predicate id outside the " + std::to_string(ds.predicates.size()) + " predicates of " + namesName);
+        g.addTriplet({static_cast<int>(rel.si), static_cast<int>(p), static_cast<int>(rel.di)});
+      }
+    }
+    return g;
+  }
+};
 
 void appendNumber(std::string& out, double v) {
   char buf[32];
@@ -139,102 +284,40 @@ Result<Dataset> parseOgsggJson(const std::string& datasetText, const std::string
   ds.classes = std::move(classes).value();
   ds.predicates = std::move(predicates).value();
 
-  simdjson::dom::parser parser;
-  element doc;
-  if (parser.parse(datasetText).get(doc) != simdjson::SUCCESS) return syntaxError(datasetText, datasetName);
-  array images;
-  if (doc.get_array().get(images) != simdjson::SUCCESS) return makeFileError(datasetName, "must hold a JSON list of images");
-  ds.images.reserve(images.size());
-  size_t i = 0;
-  for (element imgElement : images) {
-    const std::string where = "[" + std::to_string(i++) + "]";
-    object img;
-    if (imgElement.get_object().get(img) != simdjson::SUCCESS) return fieldError(datasetName, where, "is not an object");
-    SceneGraph g;
-    element idElement;
-    int64_t idNumber;
-    std::string_view idText;
-    if (img["id"].get(idElement) != simdjson::SUCCESS) return fieldError(datasetName, where + ".id", "missing or not an integer or string");
-    if (idElement.get_int64().get(idNumber) == simdjson::SUCCESS) g.id = std::to_string(idNumber);
-    else if (idElement.get_string().get(idText) == simdjson::SUCCESS) g.id = std::string(idText);
-    else return fieldError(datasetName, where + ".id", "missing or not an integer or string");
-    int64_t w, h;
-    if (!intField(img, "w", w)) return fieldError(datasetName, where + ".w", "missing or not an integer");
-    if (!intField(img, "h", h)) return fieldError(datasetName, where + ".h", "missing or not an integer");
-    if (w <= 0 || h <= 0) return fieldError(datasetName, where, "image size must be positive");
-    g.width = static_cast<int>(w);
-    g.height = static_cast<int>(h);
-    array objs;
-    if (img["objs"].get_array().get(objs) != simdjson::SUCCESS) return fieldError(datasetName, where + ".objs", "missing list");
-    g.objects.reserve(objs.size());
-    size_t k = 0;
-    for (element oe : objs) {
-      const auto ow = [&] { return where + ".objs[" + std::to_string(k) + "]"; };
-      object o;
-      int64_t v;
-      if (oe.get_object().get(o) != simdjson::SUCCESS || !intField(o, "v", v))
-        return fieldError(datasetName, ow() + ".v", "missing or not an integer");
-      if (v < 0 || v >= ds.classes.size())
-        return fieldError(datasetName, ow() + ".v",
-                          "class id " + std::to_string(v) + " is outside the " + std::to_string(ds.classes.size()) + " classes of " + namesName);
-      array bb;
-      if (o["bb"].get_array().get(bb) != simdjson::SUCCESS || bb.size() != 4) return fieldError(datasetName, ow() + ".bb", "must be [x, y, w, h]");
-      double c[4];
-      int n = 0;
-      for (element ce : bb) {
-        if (ce.get_double().get(c[n]) != simdjson::SUCCESS) {
-          int64_t asInt;
-          if (ce.get_int64().get(asInt) != simdjson::SUCCESS) return fieldError(datasetName, ow() + ".bb", "must hold four numbers");
-          c[n] = static_cast<double>(asInt);
-        }
-        ++n;
+  // simdjson on-demand: the images are walked once, field by field, in any field order. The text is
+  // used in place when it has simdjson's padding spare (readOgsggJson makes sure), else copied.
+  thread_local simdjson::ondemand::parser parser;
+  std::optional<simdjson::padded_string> copy;
+  simdjson::padded_string_view view;
+  if (datasetText.capacity() - datasetText.size() >= simdjson::SIMDJSON_PADDING) {
+    view = simdjson::padded_string_view(datasetText.data(), datasetText.size(), datasetText.capacity());
+  } else {
+    copy.emplace(datasetText);
+    view = *copy;
+  }
+  ImageReader reader{ds, datasetName, namesName};
+  auto walk = [&]() -> Status {
+    try {
+      simdjson::ondemand::document doc = parser.iterate(view);
+      simdjson::ondemand::array images;
+      if (doc.get_array().get(images) != simdjson::SUCCESS) return makeFileError(datasetName, "must hold a JSON list of images");
+      size_t i = 0;
+      for (auto imageValue : images) {
+        simdjson::ondemand::object img;
+        if (imageValue.get_object().get(img) != simdjson::SUCCESS) return fieldError(datasetName, "[" + std::to_string(i) + "]", "is not an object");
+        auto g = reader.image(img, i++);
+        if (!g) return g.error();
+        ds.images.push_back(std::move(g).value());
       }
-      if (c[2] <= 0 || c[3] <= 0) return fieldError(datasetName, ow() + ".bb", "box width and height must be positive");
-      g.objects.push_back({static_cast<int>(v), {c[0], c[1], c[2], c[3]}});
-      ++k;
+      return okStatus();
+    } catch (const simdjson::simdjson_error& e) {
+      return makeFileError(datasetName, std::string("has a value of the wrong type near image ") + std::to_string(ds.images.size()) + ": " + e.what());
     }
-    array rels;
-    const auto relsResult = img["rels"];
-    if (relsResult.error() == simdjson::SUCCESS) {
-      if (relsResult.get_array().get(rels) != simdjson::SUCCESS) return fieldError(datasetName, where + ".rels", "is not a list");
-      k = 0;
-      const int n = static_cast<int>(g.objects.size());
-      for (element re : rels) {
-        const auto rw = [&] { return where + ".rels[" + std::to_string(k) + "]"; };
-        object r;
-        int64_t si, di;
-        if (re.get_object().get(r) != simdjson::SUCCESS) return fieldError(datasetName, rw(), "is not an object");
-        if (!intField(r, "si", si)) return fieldError(datasetName, rw() + ".si", "missing or not an integer");
-        if (!intField(r, "di", di)) return fieldError(datasetName, rw() + ".di", "missing or not an integer");
-        if (si < 0 || si >= n || di < 0 || di >= n)
-          return fieldError(datasetName, rw(), "object index out of range (the image has " + std::to_string(n) + " objects)");
-        for (const char* key : {"sv", "dv"}) {
-          element ve;
-          if (r[key].get(ve) != simdjson::SUCCESS) continue;
-          const int64_t idx = key[0] == 's' ? si : di;
-          int64_t cls;
-          if (!intField(r, key, cls) || cls != g.objects[static_cast<size_t>(idx)].cls)
-            return fieldError(datasetName, rw() + "." + key, "does not match the class of object " + std::to_string(idx));
-        }
-        array preds;
-        if (r["v"].get_array().get(preds) != simdjson::SUCCESS) return fieldError(datasetName, rw() + ".v", "missing list of predicates");
-        for (element pe : preds) {
-          int64_t p;
-          if (pe.get_int64().get(p) != simdjson::SUCCESS || p < 0 || p >= ds.predicates.size())
-            return fieldError(datasetName, rw() + ".v",
-                              "predicate id outside the " + std::to_string(ds.predicates.size()) + " predicates of " + namesName);
-          g.addTriplet({static_cast<int>(si), static_cast<int>(p), static_cast<int>(di)});
-        }
-        ++k;
-      }
-    }
-    object tags;
-    if (img["tags"].get_object().get(tags) == simdjson::SUCCESS)
-      for (auto field : tags) {
-        std::string_view value;
-        if (field.value.get_string().get(value) == simdjson::SUCCESS) g.tags.emplace(std::string(field.key), std::string(value));
-      }
-    ds.images.push_back(std::move(g));
+  };
+  if (auto s = walk(); !s) {
+    // On-demand parsing meets syntax errors lazily: tell a malformed file from a wrong value.
+    if (!nlohmann::json::accept(datasetText)) return syntaxError(datasetText, datasetName);
+    return s.error();
   }
   return ds;
 }
