@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config clang-format git
   # core libraries
   libraptor2-dev libxml2-dev libeigen3-dev nlohmann-json3-dev libsimdjson-dev libcli11-dev libtomlplusplus-dev
-  liblzma-dev libhdf5-dev libopencv-dev libgraphviz-dev
+  liblzma-dev libzip-dev libhdf5-dev libopencv-dev libgraphviz-dev
   # training engine, and the BLAS that keeps it fast (see NOTES.md)
   libtorch-dev libopenblas0-pthread
   # GUI

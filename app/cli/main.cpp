@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/dataset_command.h"
+#include "app/cli/evaluate_command.h"
 #include "app/cli/ontology_command.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   ogsgg::cli::addOntologyCommand(app, exitCode);
   ogsgg::cli::addDatasetCommand(app, exitCode);
+  ogsgg::cli::addEvaluateCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,29 +1,116 @@
 #include "core/util/npy.h"
 
 #include <cassert>
+#include <cctype>
+#include <cstring>
 
 namespace ogsgg {
 
-std::string encodeNpyBool(const std::vector<uint8_t>& values, const std::vector<size_t>& shape) {
-  size_t count = 1;
+namespace {
+
+std::string npyHeader(const std::string& descr, const std::vector<size_t>& shape, size_t count) {
   std::string dims;
+  size_t total = 1;
   for (size_t i = 0; i < shape.size(); ++i) {
-    count *= shape[i];
+    total *= shape[i];
     if (i) dims += ", ";
     dims += std::to_string(shape[i]);
   }
-  if (shape.size() == 1) dims += ",";  // Python's one-element tuple
-  assert(count == values.size());
+  if (shape.size() == 1) dims += ",";
+  assert(total == count);
+  (void)total;
   (void)count;
-  std::string header = "{'descr': '|b1', 'fortran_order': False, 'shape': (" + dims + "), }";
-  // Magic (6) + version (2) + header length (2) + header, padded with spaces to a multiple of 64, ending in '\n'.
+  std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
   const size_t unpadded = 10 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
   header.push_back('\n');
   std::string out("\x93NUMPY\x01\x00", 8);
   out.push_back(static_cast<char>(header.size() & 0xFF));
   out.push_back(static_cast<char>((header.size() >> 8) & 0xFF));
-  out += header;
+  return out + header;
+}
+
+}  // namespace
+
+std::string encodeNpyFloat32(const std::vector<float>& values, const std::vector<size_t>& shape) {
+  std::string out = npyHeader("<f4", shape, values.size());
+  const size_t at = out.size();
+  out.resize(at + values.size() * 4);
+  std::memcpy(out.data() + at, values.data(), values.size() * 4);  // x86/ARM hosts are little-endian
+  return out;
+}
+
+Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name) {
+  if (bytes.size() < 10 || bytes.substr(0, 6) != std::string_view("\x93NUMPY", 6)) return makeFileError(name, "is not a .npy array");
+  const int major = static_cast<unsigned char>(bytes[6]);
+  size_t headerLen = 0, start = 0;
+  if (major == 1) {
+    headerLen = static_cast<unsigned char>(bytes[8]) | (static_cast<size_t>(static_cast<unsigned char>(bytes[9])) << 8);
+    start = 10;
+  } else if (major == 2 || major == 3) {
+    if (bytes.size() < 12) return makeFileError(name, "has a truncated .npy header");
+    for (int i = 0; i < 4; ++i) headerLen |= static_cast<size_t>(static_cast<unsigned char>(bytes[8 + i])) << (8 * i);
+    start = 12;
+  } else {
+    return makeFileError(name, "has .npy format version " + std::to_string(major) + " (1 to 3 are read)");
+  }
+  if (bytes.size() < start + headerLen) return makeFileError(name, "has a truncated .npy header");
+  const std::string header(bytes.substr(start, headerLen));
+  auto value = [&](const std::string& key) -> std::string {
+    const size_t k = header.find("'" + key + "'");
+    if (k == std::string::npos) return {};
+    size_t v = header.find(':', k);
+    if (v == std::string::npos) return {};
+    ++v;
+    while (v < header.size() && header[v] == ' ') ++v;
+    if (v < header.size() && header[v] == '(') return header.substr(v, header.find(')', v) - v + 1);
+    if (v < header.size() && header[v] == '\'') return header.substr(v + 1, header.find('\'', v + 1) - v - 1);
+    size_t e = v;
+    while (e < header.size() && header[e] != ',' && header[e] != '}') ++e;
+    return header.substr(v, e - v);
+  };
+  const std::string descr = value("descr"), fortran = value("fortran_order"), shapeText = value("shape");
+  size_t width = 0;
+  if (descr == "<f4" || descr == "=f4") width = 4;
+  else if (descr == "<f8" || descr == "=f8") width = 8;
+  else return makeFileError(name, "holds dtype '" + descr + "'; little-endian float32 or float64 is expected");
+  NpyArray a;
+  std::string digits;
+  for (char c : shapeText) {
+    if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
+    else if (!digits.empty()) {
+      a.shape.push_back(std::stoul(digits));
+      digits.clear();
+    }
+  }
+  size_t count = 1;
+  for (size_t d : a.shape) count *= d;
+  const std::string_view body = bytes.substr(start + headerLen);
+  if (body.size() != count * width)
+    return makeFileError(name, "holds " + std::to_string(body.size()) + " data bytes, but its shape " + shapeText + " needs " +
+                                   std::to_string(count * width));
+  a.data.resize(count);
+  if (width == 4) {
+    std::memcpy(a.data.data(), body.data(), count * 4);
+  } else {
+    for (size_t i = 0; i < count; ++i) {
+      double d;
+      std::memcpy(&d, body.data() + 8 * i, 8);
+      a.data[i] = static_cast<float>(d);
+    }
+  }
+  if (fortran == "True" && a.shape.size() == 2) {  // column-major: transpose into C order
+    std::vector<float> c(count);
+    const size_t rows = a.shape[0], cols = a.shape[1];
+    for (size_t r = 0; r < rows; ++r)
+      for (size_t k = 0; k < cols; ++k) c[r * cols + k] = a.data[k * rows + r];
+    a.data = std::move(c);
+  }
+  return a;
+}
+
+std::string encodeNpyBool(const std::vector<uint8_t>& values, const std::vector<size_t>& shape) {
+  std::string out = npyHeader("|b1", shape, values.size());
   out.reserve(out.size() + values.size());
   for (uint8_t v : values) out.push_back(v ? 1 : 0);
   return out;

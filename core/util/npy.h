@@ -3,11 +3,25 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "core/util/result.h"
 
 namespace ogsgg {
 
 /** Serialises a C-order boolean array ('|b1') of the given shape. values.size() must equal the product of shape. */
 std::string encodeNpyBool(const std::vector<uint8_t>& values, const std::vector<size_t>& shape);
+/** Serialises a C-order little-endian float32 array ('<f4'). */
+std::string encodeNpyFloat32(const std::vector<float>& values, const std::vector<size_t>& shape);
+
+/** A numeric array read from .npy, converted to float, in C order. */
+struct NpyArray {
+  std::vector<size_t> shape;
+  std::vector<float> data;
+};
+
+/** Reads .npy versions 1-3 holding little-endian float32 or float64 (C or Fortran order); `name` is for messages. */
+Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name);
 
 }  // namespace ogsgg

@@ -1,0 +1,177 @@
+#include "app/cli/evaluate_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/progress_bar.h"
+#include "core/eval/evaluation.h"
+#include "core/pipeline/predicate_map.h"
+#include "core/scene/formats/dataset_format.h"
+#include "core/util/atomic_file.h"
+#include "core/util/text.h"
+
+namespace ogsgg::cli {
+namespace {
+
+struct Options {
+  std::string ontology, test, scores, train, names, trainNames;
+  std::string predicateMap, mapName = "teresa", sourceNames;
+  std::string post = "none,constraints,axioms";
+  std::string Ks = "20,50,100", ks = "1,P";
+  std::string divisor = "min";
+  std::string variant;
+  std::string output;
+  int threads = 0;
+};
+
+int fail(const Error& e) {
+  std::cerr << "ogsgg: " << e.what() << "\n";
+  return 1;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item = trim(item);
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+Result<std::vector<int>> intList(const std::string& text, const char* option, int P) {
+  std::vector<int> out;
+  for (const std::string& item : splitList(text)) {
+    if (item == "P") {
+      out.push_back(P);
+      continue;
+    }
+    try {
+      size_t used = 0;
+      const int v = std::stoi(item, &used);
+      if (used != item.size() || v < 1) throw std::invalid_argument(item);
+      out.push_back(v);
+    } catch (...) {
+      return makeError(std::string(option) + ": \"" + item + "\" is not a positive integer" + (std::string(option) == "--k" ? " or P" : ""));
+    }
+  }
+  if (out.empty()) return makeError(std::string(option) + " is empty");
+  return out;
+}
+
+Result<std::vector<std::string>> sourcePredicateNames(const Options& o, const ScoreSet& scores) {
+  if (!scores.predicates.empty()) return scores.predicates;
+  if (o.sourceNames.empty())
+    return makeError("--predicate-map needs the score columns' predicate names: --source-names NAMES.json (the training set's names file)");
+  std::string text;
+  if (!readFile(o.sourceNames, text)) return makeFileError(o.sourceNames, "cannot be read");
+  try {
+    const auto j = nlohmann::json::parse(text);
+    return j.at("rels").get<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    return makeFileError(o.sourceNames, std::string("is not an og-sgg names file with \"rels\": ") + e.what());
+  }
+}
+
+int run(const Options& o) {
+  auto onto = Ontology::load(o.ontology);
+  if (!onto) return fail(onto.error());
+  DatasetReadOptions readOptions;
+  readOptions.namesPath = o.names;
+  readOptions.split = DatasetSplit::Test;
+  auto test = readDataset(o.test, readOptions);
+  if (!test) return fail(test.error());
+  auto scores = readScores(o.scores);
+  if (!scores) return fail(scores.error());
+  const int P = test->predicates.size();
+
+  if (!o.predicateMap.empty()) {
+    // Scores over source predicates: adapt each table to the test set's (ontology) predicates.
+    auto names = sourcePredicateNames(o, *scores);
+    if (!names) return fail(names.error());
+    auto table = readNameMap(o.predicateMap, o.mapName, "predicate_map");
+    if (!table) return fail(table.error());
+    auto map = PredicateMap::bind(*table, *onto, Vocabulary(*names));
+    if (!map) return fail(map.error());
+    std::vector<std::vector<int>> sourcesOf(static_cast<size_t>(P));
+    for (int j = 0; j < P; ++j)
+      for (size_t s = 0; s < map->targetsOf.size(); ++s)
+        for (int t : map->targetsOf[s])
+          if (matchKey(map->targets.name(t)) == matchKey(test->predicates.name(j))) sourcesOf[static_cast<size_t>(j)].push_back(static_cast<int>(s));
+    for (auto& [id, t] : scores->images) {
+      if (t.predicates() != static_cast<int>(names->size()))
+        return fail(makeFileError(o.scores, "image " + id + ": " + std::to_string(t.predicates()) + " score columns, but " +
+                                                std::to_string(names->size()) + " source predicates are named"));
+      t = adaptScores(t, sourcesOf);
+    }
+    scores->predicates = test->predicates.names();
+  }
+  if (auto s = checkScores(*scores, *test, P, o.scores); !s) return fail(s.error());
+
+  EvaluationOptions options;
+  options.levels.clear();
+  for (const std::string& name : splitList(o.post)) {
+    auto level = parsePostLevel(name);
+    if (!level) return fail(level.error());
+    options.levels.push_back(*level);
+  }
+  auto Ks = intList(o.Ks, "--K", P);
+  if (!Ks) return fail(Ks.error());
+  auto ks = intList(o.ks, "--k", P);
+  if (!ks) return fail(ks.error());
+  options.Ks = *Ks;
+  options.ks = *ks;
+  options.divisor = o.divisor == "gt" ? RecallDivisor::Gt : RecallDivisor::MinKGt;
+  options.run = {o.threads, progressBar("evaluate")};
+
+  std::optional<TrainingTriplets> train;
+  if (!o.train.empty()) {
+    DatasetReadOptions tr;
+    tr.namesPath = o.trainNames;
+    auto trainSet = readDataset(o.train, tr);
+    if (!trainSet) return fail(trainSet.error());
+    train = trainingTriplets(*trainSet);
+  }
+  const SceneBinding binding = SceneBinding::bind(*onto, test->classes, test->predicates);
+  for (const std::string& p : binding.problems) std::cerr << "ogsgg: vocabulary: " << p << "\n";
+  EvaluationReport report;
+  const std::string variant = o.variant.empty() ? std::filesystem::path(o.scores).stem().string() : o.variant;
+  if (auto s = evaluate(*test, *scores, *onto, binding, train ? &*train : nullptr, options, variant, report); !s) return fail(s.error());
+  std::cout << formatReport(report, ReportFormat::Text);
+  if (!o.output.empty()) {
+    if (auto s = writeFileAtomic(o.output, formatReport(report, reportFormatFor(o.output))); !s) return fail(s.error());
+    std::cerr << "wrote " << o.output << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "R@K / mR@K / zR@K of a model's scores, with ontology post-processing (OG-SGG §3.3, §4.4)");
+  cmd->add_option("--ontology", o->ontology, "OWL ontology")->required();
+  cmd->add_option("--test", o->test, "annotated test set (any readable dataset; VG-SGG reads its test split)")->required();
+  cmd->add_option("--names", o->names, "names file of an og-sgg JSON test set (default: beside it)");
+  cmd->add_option("--scores", o->scores, "score file: zip of <image id>.npy (n(n-1) x P float32) or JSON")->required();
+  cmd->add_option("--predicate-map", o->predicateMap, "scores are over source predicates: adapt them through this map (TOML)");
+  cmd->add_option("--map-name", o->mapName, "which [<name>.predicate_map] (default: teresa)");
+  cmd->add_option("--source-names", o->sourceNames, "names file whose \"rels\" name the score columns (with --predicate-map)");
+  cmd->add_option("--post", o->post, "post-processing levels, comma-separated: none, constraints, axioms (one row each)");
+  cmd->add_option("--train", o->train, "training set, for zR@K (triplet class combinations never seen in training)");
+  cmd->add_option("--train-names", o->trainNames, "names file of the training set (default: beside it)");
+  cmd->add_option("--K", o->Ks, "top-K values (default 20,50,100)");
+  cmd->add_option("--k", o->ks, "graph constraints: predicates kept per pair (default 1,P)");
+  cmd->add_option("--divisor", o->divisor, "recall divisor: min = min(K, |GT|) as the paper, gt = |GT|")->check(CLI::IsMember({"min", "gt"}));
+  cmd->add_option("--variant", o->variant, "row name (default: the score file's name)");
+  cmd->add_option("-o,--output", o->output, "also write the report: .md, .csv, .json or text");
+  cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
+  cmd->callback([o, &exitCode] { exitCode = run(*o); });
+}
+
+}  // namespace ogsgg::cli

@@ -1,0 +1,76 @@
+#pragma once
+// OG-SGG §3.3 output post-processing, on the scores of any scene graph model (DESIGN.md):
+//   none         rank the scores as they are;
+//   constraints  NaN where C[class(i)][class(j)][p] is false (the paper's tables);
+//   axioms       constraints, then a walk of the triplets best first that culls a functional p whose
+//                subject already has an accepted p, an inverse-functional p whose object has one, an
+//                asymmetric p whose reverse was accepted; an accepted triplet also accepts its implied
+//                inverse / symmetric triplet, which does not count towards K (the paper's figures).
+// Every removed triplet can carry its reason and the accepted triplet it conflicts with.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/eval/score_table.h"
+#include "core/ontology/constraint_tensor.h"
+#include "core/ontology/ontology.h"
+#include "core/scene/scene_graph.h"
+
+namespace ogsgg {
+
+enum class PostLevel { None, Constraints, Axioms };
+const char* postLevelName(PostLevel level);
+Result<PostLevel> parsePostLevel(const std::string& name);
+
+struct RankedTriplet {
+  int s = -1, p = -1, o = -1;  // p: score column
+  float score = 0;
+  bool implied = false;        // accepted as the inverse/symmetric of a counted one; not counted towards K
+};
+
+struct PrunedTriplet {
+  int s = -1, p = -1, o = -1;
+  float score = 0;
+  std::string axiom;                      // "domain of sitting on", "sitting on is functional", ...
+  std::optional<RankedTriplet> conflict;  // the accepted triplet it conflicts with (axioms level)
+};
+
+struct PostResult {
+  std::vector<RankedTriplet> ranked;  // best first; implied ones right after the triplet that implied them
+  std::vector<PrunedTriplet> pruned;  // only when explaining
+  int counted() const;
+};
+
+/** How the score columns and the image's classes meet the ontology. */
+struct PostBinding {
+  std::vector<int> columnProperty;  // score column -> ontology property (-1: none; never pruned, no axioms)
+  std::vector<int> classOf;         // dataset class id -> ontology class (-1: unknown class, never pruned by C)
+  std::vector<int> columnOf;        // ontology property -> score column (-1), for implied triplets
+};
+
+class PostProcessor {
+ public:
+  PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level);
+
+  PostLevel level() const { return m_level; }
+  /**
+   * Ranks the image's triplets under graph constraint k (each pair's k best finite scores), keeping
+   * at most `limit` counted triplets (0: all). Ties break by pair row, then column (deterministic).
+   * `explain` fills out.pruned with the reason of every removal.
+   */
+  void run(const SceneGraph& image, const ScoreTable& scores, int k, int limit, PostResult& out, bool explain = false) const;
+
+ private:
+  bool allowed(int sClass, int oClass, int column) const;
+  std::string constraintReason(int sClass, int oClass, int column) const;
+
+  const Ontology& m_onto;
+  PostBinding m_binding;
+  PostLevel m_level;
+  ConstraintTensor m_tensor;           // over every ontology class
+  std::vector<uint8_t> m_functional, m_inverseFunctional, m_asymmetric;  // per column
+  std::vector<int> m_impliedColumn;    // per column: the column of its inverse (or itself when symmetric), -1
+};
+
+}  // namespace ogsgg

@@ -1,0 +1,68 @@
+#pragma once
+// Scores of a scene graph model for one image (DESIGN.md "Scores"): n(n−1) rows, one per ordered
+// object pair in the order (0,1),(0,2),…,(1,0),(1,2),…, and P columns of raw ranking values; NaN
+// means "not allowed". Files: the paper's zip of <image id>.npy (float32 n(n−1)×P), or JSON.
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/scene/dataset.h"
+#include "core/util/result.h"
+
+namespace ogsgg {
+
+class ScoreTable {
+ public:
+  ScoreTable() = default;
+  ScoreTable(int objects, int predicates, float fill = std::nanf(""));
+
+  int objects() const { return m_objects; }
+  int predicates() const { return m_predicates; }
+  int rows() const { return m_objects * (m_objects - 1); }
+  float at(int row, int p) const { return m_scores[static_cast<size_t>(row) * static_cast<size_t>(m_predicates) + static_cast<size_t>(p)]; }
+  float& at(int row, int p) { return m_scores[static_cast<size_t>(row) * static_cast<size_t>(m_predicates) + static_cast<size_t>(p)]; }
+  float score(int s, int o, int p) const { return at(rowOf(s, o, m_objects), p); }
+  const std::vector<float>& data() const { return m_scores; }
+  std::vector<float>& data() { return m_scores; }
+
+  /** Row of the ordered pair (s, o), s != o, among n objects. */
+  static int rowOf(int s, int o, int n) { return s * (n - 1) + (o < s ? o : o - 1); }
+  static std::pair<int, int> pairOf(int row, int n) {
+    const int s = row / (n - 1), r = row % (n - 1);
+    return {s, r < s ? r : r + 1};
+  }
+
+ private:
+  int m_objects = 0, m_predicates = 0;
+  std::vector<float> m_scores;
+};
+
+/** Scores for the images of a dataset, by image id. `predicates` names the columns when known. */
+struct ScoreSet {
+  std::vector<std::string> predicates;
+  std::map<std::string, ScoreTable> images;
+};
+
+/**
+ * Reads a zip of <image id>.npy (any .npy version 1-3, little-endian float32/float64, stored or deflated)
+ * or the JSON form {"predicates": [...], "images": [{"id", "objects", "scores": [[...]]}]} (null = NaN).
+ * A zip's tables take their object count from the row count; checkAgainst() verifies it per image.
+ */
+Result<ScoreSet> readScores(const std::string& path);
+/** Writes the paper's zip layout (.zip) or the JSON form (.json), atomically. */
+Status writeScores(const ScoreSet& scores, const std::string& path);
+
+/** Every image of `dataset` with two or more objects must have a table of n(n−1) rows and `predicates` columns. */
+Status checkScores(const ScoreSet& scores, const Dataset& dataset, int predicates, const std::string& file);
+
+/**
+ * OG-SGG §3.3 / DESIGN.md score adaptation: a table over source predicates becomes one over target
+ * predicates; target score = mean of the finite scores of its mapped sources, NaN if none.
+ * sourcesOf[t] lists the source columns of target t.
+ */
+ScoreTable adaptScores(const ScoreTable& source, const std::vector<std::vector<int>>& sourcesOf);
+
+}  // namespace ogsgg
