@@ -22,6 +22,12 @@ ogsgg_add_test(pipeline predicate_map SOURCES pipeline/predicate_map_test.cpp LI
 ogsgg_add_test(pipeline augment_golden SOURCES pipeline/augment_golden_test.cpp LIBS ogsgg_pipeline nlohmann_json::nlohmann_json)
 ogsgg_add_test(pipeline stratifier SOURCES pipeline/stratifier_test.cpp LIBS ogsgg_pipeline)
 
+ogsgg_add_test(eval metrics SOURCES eval/metrics_test.cpp LIBS ogsgg_eval)
+ogsgg_add_test(eval metric_properties SOURCES eval/metrics_property_test.cpp LIBS ogsgg_eval)
+ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogsgg_eval)
+ogsgg_add_test(eval score_io SOURCES eval/score_io_test.cpp LIBS ogsgg_eval PkgConfig::LIBZIP)
+ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval nlohmann_json::nlohmann_json)
+
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_ogsgg ogsgg)
