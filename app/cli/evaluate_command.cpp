@@ -44,11 +44,13 @@ std::vector<std::string> splitList(const std::string& text) {
   return out;
 }
 
-Result<std::vector<int>> intList(const std::string& text, const char* option, int P) {
+constexpr int kAllPredicates = -1;  // "P" in --k, resolved once the test set is read
+
+Result<std::vector<int>> intList(const std::string& text, const char* option, bool allowP) {
   std::vector<int> out;
   for (const std::string& item : splitList(text)) {
-    if (item == "P") {
-      out.push_back(P);
+    if (item == "P" && allowP) {
+      out.push_back(kAllPredicates);
       continue;
     }
     try {
@@ -57,7 +59,7 @@ Result<std::vector<int>> intList(const std::string& text, const char* option, in
       if (used != item.size() || v < 1) throw std::invalid_argument(item);
       out.push_back(v);
     } catch (...) {
-      return makeError(std::string(option) + ": \"" + item + "\" is not a positive integer" + (std::string(option) == "--k" ? " or P" : ""));
+      return makeError(std::string(option) + ": \"" + item + "\" is not a positive integer" + (allowP ? " or P" : ""));
     }
   }
   if (out.empty()) return makeError(std::string(option) + " is empty");
@@ -79,6 +81,22 @@ Result<std::vector<std::string>> sourcePredicateNames(const Options& o, const Sc
 }
 
 int run(const Options& o) {
+  EvaluationOptions options;
+  options.levels.clear();
+  for (const std::string& name : splitList(o.post)) {
+    auto level = parsePostLevel(name);
+    if (!level) return fail(level.error());
+    options.levels.push_back(*level);
+  }
+  auto Ks = intList(o.Ks, "--K", false);
+  if (!Ks) return fail(Ks.error());
+  auto ks = intList(o.ks, "--k", true);
+  if (!ks) return fail(ks.error());
+  options.Ks = *Ks;
+  options.ks = *ks;
+  options.divisor = o.divisor == "gt" ? RecallDivisor::Gt : RecallDivisor::MinKGt;
+  options.run = {o.threads, progressBar("evaluate")};
+
   auto onto = Ontology::load(o.ontology);
   if (!onto) return fail(onto.error());
   DatasetReadOptions readOptions;
@@ -89,6 +107,8 @@ int run(const Options& o) {
   auto scores = readScores(o.scores);
   if (!scores) return fail(scores.error());
   const int P = test->predicates.size();
+  for (int& k : options.ks)
+    if (k == kAllPredicates) k = P;
 
   if (!o.predicateMap.empty()) {
     // Scores over source predicates: adapt each table to the test set's (ontology) predicates.
@@ -112,22 +132,6 @@ int run(const Options& o) {
     scores->predicates = test->predicates.names();
   }
   if (auto s = checkScores(*scores, *test, P, o.scores); !s) return fail(s.error());
-
-  EvaluationOptions options;
-  options.levels.clear();
-  for (const std::string& name : splitList(o.post)) {
-    auto level = parsePostLevel(name);
-    if (!level) return fail(level.error());
-    options.levels.push_back(*level);
-  }
-  auto Ks = intList(o.Ks, "--K", P);
-  if (!Ks) return fail(Ks.error());
-  auto ks = intList(o.ks, "--k", P);
-  if (!ks) return fail(ks.error());
-  options.Ks = *Ks;
-  options.ks = *ks;
-  options.divisor = o.divisor == "gt" ? RecallDivisor::Gt : RecallDivisor::MinKGt;
-  options.run = {o.threads, progressBar("evaluate")};
 
   std::optional<TrainingTriplets> train;
   if (!o.train.empty()) {

@@ -61,6 +61,16 @@ Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ont
   for (const SceneGraph& g : test.images) (g.objects.size() >= 2 && !g.triplets.empty() ? report.imagesEvaluated : report.imagesSkipped)++;
 
   PostBinding pb{binding.predicates, binding.classes, binding.predicateOf};
+  std::vector<const ScoreTable*> tables(test.images.size(), nullptr);
+  for (size_t i = 0; i < test.images.size(); ++i) {
+    const SceneGraph& g = test.images[i];
+    if (g.objects.size() < 2 || g.triplets.empty()) continue;
+    auto it = scores.images.find(g.id);
+    if (it == scores.images.end() || it->second.objects() != static_cast<int>(g.objects.size()) || it->second.predicates() != P)
+      return makeError("image " + g.id + " has no score table of " + std::to_string(g.objects.size()) + " objects x " + std::to_string(P) +
+                       " predicates (run checkScores first)");
+    tables[i] = &it->second;
+  }
   const int maxK = Ks.back();
   for (PostLevel level : options.levels) {
     const PostProcessor post(ontology, pb, level);
@@ -74,8 +84,7 @@ Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ont
         for (size_t i = c * chunk; i < std::min(test.images.size(), (c + 1) * chunk); ++i) {
           const SceneGraph& g = test.images[i];
           if (g.objects.size() < 2 || g.triplets.empty()) continue;
-          const ScoreTable& t = scores.images.at(g.id);
-          post.run(g, t, k, maxK, ranked);
+          post.run(g, *tables[i], k, maxK, ranked);
           parts[c].add(static_cast<int>(g.objects.size()), g.triplets, zero[i], ranked);
         }
       });

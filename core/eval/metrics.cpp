@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/util/text.h"
 
@@ -24,25 +23,38 @@ void MetricsAccumulator::add(int objects, const std::vector<Triplet>& gt, const 
   const bool hasZero = std::find(zeroShot.begin(), zeroShot.end(), true) != zeroShot.end();
   if (hasZero) ++m_zeroImages;
 
-  // GT by triplet, and per annotated pair (capped at k predicates).
-  auto tkey = [&](int s, int p, int o) { return (static_cast<uint64_t>(s) * static_cast<uint64_t>(objects) + static_cast<uint64_t>(o)) * 4096u + static_cast<uint64_t>(p); };
-  auto pkey = [&](int s, int o) { return static_cast<uint64_t>(s) * static_cast<uint64_t>(objects) + static_cast<uint64_t>(o); };
-  std::unordered_map<uint64_t, int> gtIndex;
-  std::unordered_map<uint64_t, int> pairGt, pairZeroGt;
-  std::vector<int> predicateGt(static_cast<size_t>(m_predicates), 0);
+  // Flat per-image tables (reset after use): GT by triplet, counts per annotated pair.
+  const size_t n = static_cast<size_t>(objects), P = static_cast<size_t>(m_predicates);
+  thread_local std::vector<int> gtIndex;                       // (s*n + o)*P + p -> GT index, -1
+  thread_local std::vector<int> pairGt, pairZeroGt, pairMatched, pairZeroMatched;  // s*n + o
+  thread_local std::vector<int> predicateGt, predicateMatched;
+  if (gtIndex.size() < n * n * P) gtIndex.resize(n * n * P, -1);
+  for (auto* v : {&pairGt, &pairZeroGt, &pairMatched, &pairZeroMatched})
+    if (v->size() < n * n) v->resize(n * n, 0);
+  predicateGt.assign(P, 0);
+  predicateMatched.assign(P, 0);
+  auto tkey = [&](int s, int p, int o) { return (static_cast<size_t>(s) * n + static_cast<size_t>(o)) * P + static_cast<size_t>(p); };
+  auto pkey = [&](int s, int o) { return static_cast<size_t>(s) * n + static_cast<size_t>(o); };
   for (size_t i = 0; i < gt.size(); ++i) {
-    if (!gtIndex.emplace(tkey(gt[i].s, gt[i].p, gt[i].o), static_cast<int>(i)).second) continue;
+    int& slot = gtIndex[tkey(gt[i].s, gt[i].p, gt[i].o)];
+    if (slot >= 0) continue;  // a duplicate GT triplet counts once
+    slot = static_cast<int>(i);
     ++pairGt[pkey(gt[i].s, gt[i].o)];
     if (hasZero && zeroShot[i]) ++pairZeroGt[pkey(gt[i].s, gt[i].o)];
     ++predicateGt[static_cast<size_t>(gt[i].p)];
   }
   double gtSize = 0, zeroSize = 0;
-  for (const auto& [pair, n] : pairGt) gtSize += std::min(n, m_k);
-  for (const auto& [pair, n] : pairZeroGt) zeroSize += std::min(n, m_k);
+  for (const Triplet& t : gt) {  // each annotated pair once, capped at k
+    const size_t pk = pkey(t.s, t.o);
+    if (pairGt[pk] > 0) {
+      gtSize += std::min(pairGt[pk], m_k);
+      zeroSize += std::min(pairZeroGt[pk], m_k);
+      pairGt[pk] = -pairGt[pk];  // mark as summed; restored below
+    }
+  }
+  for (const Triplet& t : gt) pairGt[pkey(t.s, t.o)] = std::abs(pairGt[pkey(t.s, t.o)]);
 
   // Walk the ranking once; at each K boundary, score what was matched so far.
-  std::unordered_map<uint64_t, int> pairMatched, pairZeroMatched;
-  std::vector<int> predicateMatched(static_cast<size_t>(m_predicates), 0);
   double matched = 0, zeroMatched = 0;
   size_t kIndex = 0, counted = 0;
   auto close = [&](size_t idx) {
@@ -58,12 +70,12 @@ void MetricsAccumulator::add(int objects, const std::vector<Triplet>& gt, const 
       acc.zeroMatchedTotal += zeroMatched;
       acc.zeroDivisorTotal += zdiv;
     }
-    for (int p = 0; p < m_predicates; ++p) {
-      const int n = predicateGt[static_cast<size_t>(p)];
-      if (n == 0) continue;
-      const double pdiv = m_divisor == RecallDivisor::MinKGt ? std::min(K, static_cast<double>(n)) : n;
-      acc.predicateSum[static_cast<size_t>(p)] += predicateMatched[static_cast<size_t>(p)] / pdiv;
-      ++acc.predicateImages[static_cast<size_t>(p)];
+    for (size_t p = 0; p < P; ++p) {
+      const int count = predicateGt[p];
+      if (count == 0) continue;
+      const double pdiv = m_divisor == RecallDivisor::MinKGt ? std::min(K, static_cast<double>(count)) : count;
+      acc.predicateSum[p] += predicateMatched[p] / pdiv;
+      ++acc.predicateImages[p];
     }
   };
   for (const RankedTriplet& t : ranked.ranked) {
@@ -72,19 +84,25 @@ void MetricsAccumulator::add(int objects, const std::vector<Triplet>& gt, const 
       if (kIndex == m_Ks.size()) break;
       ++counted;
     }
-    auto it = gtIndex.find(tkey(t.s, t.p, t.o));
-    if (it == gtIndex.end()) continue;
-    const uint64_t pk = pkey(t.s, t.o);
+    const int gi = gtIndex[tkey(t.s, t.p, t.o)];
+    if (gi < 0) continue;
+    const size_t pk = pkey(t.s, t.o);
     if (pairMatched[pk] >= m_k) continue;  // a pair's matches count up to k, as its GT does
     ++pairMatched[pk];
     ++matched;
     ++predicateMatched[static_cast<size_t>(t.p)];
-    if (hasZero && zeroShot[static_cast<size_t>(it->second)] && pairZeroMatched[pk] < m_k) {
+    if (hasZero && zeroShot[static_cast<size_t>(gi)] && pairZeroMatched[pk] < m_k) {
       ++pairZeroMatched[pk];
       ++zeroMatched;
     }
   }
   while (kIndex < m_Ks.size()) close(kIndex++);
+
+  for (const Triplet& t : gt) {
+    gtIndex[tkey(t.s, t.p, t.o)] = -1;
+    const size_t pk = pkey(t.s, t.o);
+    pairGt[pk] = pairZeroGt[pk] = pairMatched[pk] = pairZeroMatched[pk] = 0;
+  }
 }
 
 void MetricsAccumulator::merge(const MetricsAccumulator& other) {

@@ -1,8 +1,9 @@
 #include "core/eval/post_processor.h"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
-#include <unordered_set>
+#include <stdexcept>
 
 namespace ogsgg {
 
@@ -73,102 +74,142 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
   const int n = static_cast<int>(image.objects.size());
   if (n < 2 || scores.objects() != n) return;
   const int P = scores.predicates();
-  auto ontoClass = [&](int obj) {
-    const int c = image.objects[static_cast<size_t>(obj)].cls;
-    return c >= 0 && c < static_cast<int>(m_binding.classOf.size()) ? m_binding.classOf[static_cast<size_t>(c)] : -1;
-  };
-  std::vector<int> cls(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) cls[static_cast<size_t>(i)] = ontoClass(i);
+  thread_local std::vector<int> cls;
+  cls.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const int c = image.objects[static_cast<size_t>(i)].cls;
+    cls[static_cast<size_t>(i)] = c >= 0 && c < static_cast<int>(m_binding.classOf.size()) ? m_binding.classOf[static_cast<size_t>(c)] : -1;
+  }
 
-  // Candidates: each pair's k best finite (and, from "constraints" up, allowed) scores.
+  // Candidates: each pair's k best finite (and, from "constraints" up, allowed) scores, as one sortable
+  // key each: the score's bits flipped so that ascending keys are descending scores, then the pair's
+  // row and the column (the deterministic tie order).
+  if (scores.rows() >= (1 << 23) || P >= 256) throw std::length_error("PostProcessor: at most 2^23 pairs and 255 predicates");
+  auto keyOf = [](float score, int row, int p) {
+    if (score == 0.0f) score = 0.0f;  // -0 and +0 are one score
+    uint32_t bits;
+    std::memcpy(&bits, &score, 4);
+    const uint32_t ascending = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);  // order-preserving
+    return (static_cast<uint64_t>(~ascending) << 32) | (static_cast<uint64_t>(row) << 8) | static_cast<uint64_t>(p);
+  };
+  thread_local std::vector<uint64_t> candidates, pairBest;
+  candidates.clear();
+  const bool useC = m_level != PostLevel::None;
+  const int perPair = std::max(k, 0);
+  candidates.reserve(static_cast<size_t>(scores.rows()) * static_cast<size_t>(std::min(perPair, P)));
+  int row = 0;
+  for (int s = 0; s < n; ++s) {
+    for (int o = 0; o < n; ++o) {
+      if (o == s) continue;
+      const int sc = cls[static_cast<size_t>(s)], oc = cls[static_cast<size_t>(o)];
+      const bool checkC = useC && sc >= 0 && oc >= 0;
+      const float* rowScores = &scores.data()[static_cast<size_t>(row) * static_cast<size_t>(P)];
+      if (perPair == 1) {  // the common graph constraint: one best per pair, no sorting
+        uint64_t best = UINT64_MAX;
+        for (int p = 0; p < P; ++p) {
+          const float v = rowScores[p];
+          if (!std::isfinite(v)) continue;
+          if (checkC && !allowed(sc, oc, p)) {
+            if (explain) out.pruned.push_back({s, p, o, v, constraintReason(sc, oc, p), std::nullopt});
+            continue;
+          }
+          best = std::min(best, keyOf(v, row, p));
+        }
+        if (best != UINT64_MAX) candidates.push_back(best);
+      } else {
+        pairBest.clear();
+        for (int p = 0; p < P; ++p) {
+          const float v = rowScores[p];
+          if (!std::isfinite(v)) continue;
+          if (checkC && !allowed(sc, oc, p)) {
+            if (explain) out.pruned.push_back({s, p, o, v, constraintReason(sc, oc, p), std::nullopt});
+            continue;
+          }
+          pairBest.push_back(keyOf(v, row, p));
+        }
+        if (static_cast<int>(pairBest.size()) > perPair) {
+          std::nth_element(pairBest.begin(), pairBest.begin() + perPair, pairBest.end());
+          pairBest.resize(static_cast<size_t>(perPair));
+        }
+        candidates.insert(candidates.end(), pairBest.begin(), pairBest.end());
+      }
+      ++row;
+    }
+  }
   struct Candidate {
     float score;
     int row, p;
   };
-  thread_local std::vector<Candidate> candidates;
-  thread_local std::vector<Candidate> pairBest;
-  candidates.clear();
-  const bool useC = m_level != PostLevel::None;
-  for (int row = 0; row < scores.rows(); ++row) {
-    const auto [s, o] = ScoreTable::pairOf(row, n);
-    pairBest.clear();
-    for (int p = 0; p < P; ++p) {
-      const float v = scores.at(row, p);
-      if (!std::isfinite(v)) continue;
-      if (useC && !allowed(cls[static_cast<size_t>(s)], cls[static_cast<size_t>(o)], p)) {
-        if (explain) out.pruned.push_back({s, p, o, v, constraintReason(cls[static_cast<size_t>(s)], cls[static_cast<size_t>(o)], p), std::nullopt});
-        continue;
-      }
-      pairBest.push_back({v, row, p});
-    }
-    const size_t keep = std::min(pairBest.size(), static_cast<size_t>(std::max(k, 0)));
-    std::partial_sort(pairBest.begin(), pairBest.begin() + static_cast<std::ptrdiff_t>(keep), pairBest.end(),
-                      [](const Candidate& a, const Candidate& b) { return a.score > b.score || (a.score == b.score && a.p < b.p); });
-    candidates.insert(candidates.end(), pairBest.begin(), pairBest.begin() + static_cast<std::ptrdiff_t>(keep));
-  }
-  auto better = [](const Candidate& a, const Candidate& b) {
-    if (a.score != b.score) return a.score > b.score;
-    if (a.row != b.row) return a.row < b.row;
-    return a.p < b.p;
+  auto decode = [&](uint64_t key) {
+    const int row = static_cast<int>((key >> 8) & 0xFFFFFF), p = static_cast<int>(key & 0xFF);
+    return Candidate{scores.at(row, p), row, p};
   };
   const size_t want = limit > 0 ? static_cast<size_t>(limit) : candidates.size();
+  // Sorts the best `count` candidates from `from` on into place (the rest stay unordered after them).
+  auto sortBest = [&](size_t from, size_t count) {
+    const size_t end = std::min(candidates.size(), from + count);
+    if (end < candidates.size())
+      std::nth_element(candidates.begin() + static_cast<std::ptrdiff_t>(from), candidates.begin() + static_cast<std::ptrdiff_t>(end), candidates.end());
+    std::sort(candidates.begin() + static_cast<std::ptrdiff_t>(from), candidates.begin() + static_cast<std::ptrdiff_t>(end));
+    return end;
+  };
   if (m_level != PostLevel::Axioms) {
-    const size_t take = std::min(want, candidates.size());
-    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(take), candidates.end(), better);
+    const size_t take = sortBest(0, want);
     out.ranked.reserve(take);
     for (size_t i = 0; i < take; ++i) {
-      const auto [s, o] = ScoreTable::pairOf(candidates[i].row, n);
-      out.ranked.push_back({s, candidates[i].p, o, candidates[i].score, false});
+      const Candidate c = decode(candidates[i]);
+      const auto [s, o] = ScoreTable::pairOf(c.row, n);
+      out.ranked.push_back({s, c.p, o, c.score, false});
     }
     return;
   }
 
-  // Axiom walk, best first.
-  std::sort(candidates.begin(), candidates.end(), better);
+  // Axiom walk, best first; candidates are sorted in batches, as culls may need more than `want`.
   const size_t columns = static_cast<size_t>(P);
   thread_local std::vector<int> subjectTaken, objectTaken;  // (object * P + column) -> index into out.ranked, or -1
+  thread_local std::vector<int> acceptedAt;                 // (s * n + o) * P + column -> index into out.ranked, or -1
   subjectTaken.assign(static_cast<size_t>(n) * columns, -1);
   objectTaken.assign(static_cast<size_t>(n) * columns, -1);
-  thread_local std::unordered_set<uint64_t> accepted;
-  accepted.clear();
-  auto key = [&](int s, int p, int o) { return (static_cast<uint64_t>(s) * static_cast<uint64_t>(n) + static_cast<uint64_t>(o)) * columns + static_cast<uint64_t>(p); };
+  acceptedAt.assign(static_cast<size_t>(n) * static_cast<size_t>(n) * columns, -1);
+  auto key = [&](int s, int p, int o) { return (static_cast<size_t>(s) * static_cast<size_t>(n) + static_cast<size_t>(o)) * columns + static_cast<size_t>(p); };
   auto accept = [&](int s, int p, int o, float score, bool implied) {
-    accepted.insert(key(s, p, o));
     const int at = static_cast<int>(out.ranked.size());
+    acceptedAt[key(s, p, o)] = at;
     out.ranked.push_back({s, p, o, score, implied});
     int& subj = subjectTaken[static_cast<size_t>(s) * columns + static_cast<size_t>(p)];
     if (subj < 0) subj = at;
     int& obj = objectTaken[static_cast<size_t>(o) * columns + static_cast<size_t>(p)];
     if (obj < 0) obj = at;
   };
-  size_t counted = 0;
-  for (const Candidate& c : candidates) {
-    if (counted >= want) break;
+  size_t counted = 0, sorted = sortBest(0, want + want / 2 + 8);
+  for (size_t i = 0; i < candidates.size() && counted < want; ++i) {
+    if (i == sorted) sorted = sortBest(sorted, want);
+    const Candidate c = decode(candidates[i]);
     const auto [s, o] = ScoreTable::pairOf(c.row, n);
     const int p = c.p;
-    if (accepted.count(key(s, p, o))) continue;  // already accepted as an implied triplet
+    if (acceptedAt[key(s, p, o)] >= 0) continue;  // already accepted as an implied triplet
     const size_t col = static_cast<size_t>(p);
     int conflict = -1;
-    std::string axiom;
+    const char* rule = nullptr;
     if (m_functional[col] && subjectTaken[static_cast<size_t>(s) * columns + col] >= 0) {
       conflict = subjectTaken[static_cast<size_t>(s) * columns + col];
-      axiom = m_onto.property(m_binding.columnProperty[col]).label + " is functional";
+      rule = " is functional";
     } else if (m_inverseFunctional[col] && objectTaken[static_cast<size_t>(o) * columns + col] >= 0) {
       conflict = objectTaken[static_cast<size_t>(o) * columns + col];
-      axiom = m_onto.property(m_binding.columnProperty[col]).label + " is inverse functional";
-    } else if (m_asymmetric[col] && accepted.count(key(o, p, s))) {
-      for (size_t i = 0; i < out.ranked.size(); ++i)
-        if (out.ranked[i].s == o && out.ranked[i].o == s && out.ranked[i].p == p) conflict = static_cast<int>(i);
-      axiom = m_onto.property(m_binding.columnProperty[col]).label + " is asymmetric";
+      rule = " is inverse functional";
+    } else if (m_asymmetric[col] && acceptedAt[key(o, p, s)] >= 0) {
+      conflict = acceptedAt[key(o, p, s)];
+      rule = " is asymmetric";
     }
     if (conflict >= 0) {
-      if (explain) out.pruned.push_back({s, p, o, c.score, axiom, out.ranked[static_cast<size_t>(conflict)]});
+      if (explain)
+        out.pruned.push_back({s, p, o, c.score, m_onto.property(m_binding.columnProperty[col]).label + rule, out.ranked[static_cast<size_t>(conflict)]});
       continue;
     }
     accept(s, p, o, c.score, false);
     ++counted;
     const int implied = m_impliedColumn[col];
-    if (implied >= 0 && !accepted.count(key(o, implied, s))) accept(o, implied, s, c.score, true);
+    if (implied >= 0 && acceptedAt[key(o, implied, s)] < 0) accept(o, implied, s, c.score, true);
   }
 }
 
