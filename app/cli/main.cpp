@@ -7,6 +7,8 @@
 #include "app/cli/dataset_command.h"
 #include "app/cli/evaluate_command.h"
 #include "app/cli/ontology_command.h"
+#include "app/cli/synth_command.h"
+#include "app/cli/vectors_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ogsgg: ontology-guided scene graph generation (OG-SGG) tools"};
@@ -16,6 +18,8 @@ int main(int argc, char** argv) {
   ogsgg::cli::addOntologyCommand(app, exitCode);
   ogsgg::cli::addDatasetCommand(app, exitCode);
   ogsgg::cli::addEvaluateCommand(app, exitCode);
+  ogsgg::cli::addVectorsCommand(app, exitCode);
+  ogsgg::cli::addSynthCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,84 @@
+#include "app/cli/synth_command.h"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/progress_bar.h"
+#include "core/pipeline/dataset_stats.h"
+#include "core/scene/formats/ogsgg_json.h"
+#include "core/scene/formats/teresa_format.h"
+#include "core/synth/renderer.h"
+
+namespace ogsgg::cli {
+namespace {
+
+struct Options {
+  std::string profile = "teresa-like";
+  size_t images = 25;
+  unsigned seed = 1;
+  std::string out;
+  bool render = false, boxes = false;
+  int threads = 0;
+};
+
+int run(const Options& o) {
+  namespace fs = std::filesystem;
+  const auto start = std::chrono::steady_clock::now();
+  const synth::Profile profile = o.profile == "vg-like" ? synth::Profile::VgLike : synth::Profile::TeresaLike;
+  const synth::SceneGenerator gen(profile, o.seed);
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) {
+    std::cerr << "ogsgg: " << o.out << ": cannot create the folder: " << ec.message() << "\n";
+    return 1;
+  }
+  const RunOptions run{o.threads, progressBar("synth")};
+  const Dataset ds = gen.dataset(o.images, run);
+  const std::string stem = (fs::path(o.out) / synth::profileName(profile)).string();
+  if (auto s = writeOgsggJson(ds, stem + ".json", stem + "-names.json"); !s) {
+    std::cerr << "ogsgg: " << s.error().what() << "\n";
+    return 1;
+  }
+  if (profile == synth::Profile::TeresaLike)
+    if (auto s = TeresaFormat().write(ds, (fs::path(o.out) / "teresa").string()); !s) {
+      std::cerr << "ogsgg: " << s.error().what() << "\n";
+      return 1;
+    }
+  if (o.render) {
+    fs::create_directories(fs::path(o.out) / "images");
+    std::atomic<bool> failed{false};
+    parallelFor(o.images, {o.threads, progressBar("render")}, [&](size_t i) {
+      const synth::SynthScene sc = gen.scene(i);
+      const std::string path = (fs::path(o.out) / "images" / (sc.graph.id + ".png")).string();
+      if (!synth::writePng(sc, profile, path, o.boxes)) failed = true;
+    });
+    if (failed) {
+      std::cerr << "ogsgg: could not write every image under " << o.out << "/images\n";
+      return 1;
+    }
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "wrote " << o.images << " " << synth::profileName(profile) << " images to " << o.out << " in " << secs << " s\n";
+  std::cout << statsTable({{synth::profileName(profile), computeStats(ds)}});
+  return 0;
+}
+
+}  // namespace
+
+void addSynthCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("synth", "Generate a synthetic dataset: vg-like (source) or teresa-like (robot test set)");
+  cmd->add_option("--profile", o->profile, "vg-like or teresa-like")->check(CLI::IsMember({"vg-like", "teresa-like"}));
+  cmd->add_option("--images", o->images, "number of images");
+  cmd->add_option("--seed", o->seed, "seed: the same seed gives the same files");
+  cmd->add_option("--out", o->out, "output folder: <profile>.json + names (and teresa/ for the robot profile)")->required();
+  cmd->add_flag("--render", o->render, "also draw images/<id>.png");
+  cmd->add_flag("--boxes", o->boxes, "draw the annotated boxes and labels on the images");
+  cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
+  cmd->callback([o, &exitCode] { exitCode = run(*o); });
+}
+
+}  // namespace ogsgg::cli
