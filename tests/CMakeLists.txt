@@ -28,6 +28,9 @@ ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogs
 ogsgg_add_test(eval score_io SOURCES eval/score_io_test.cpp LIBS ogsgg_eval PkgConfig::LIBZIP)
 ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval nlohmann_json::nlohmann_json)
 
+ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LIBS ogsgg_model)
+ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
+
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_ogsgg ogsgg)
