@@ -201,6 +201,12 @@ cv::Mat draw(const SynthScene& scene, Profile profile, bool withBoxes) {
     const cv::Scalar c = bgr(wall ? w.wallRgb : w.floorRgb, t);
     img.row(y).setTo(c);
   }
+  // Floor boards (indoors): lines converging to the horizon, and joints spaced by perspective.
+  if (!w.outdoor) {
+    const cv::Scalar joint = bgr(w.floorRgb, 0.7);
+    for (double x = -6; x <= 6; x += 0.8)
+      cv::line(img, pt(kWidth / 2.0 + kFocal * x / w.wallZ, wallBottom), pt(kWidth / 2.0 + kFocal * x / 1.2, kHorizonV + kFocal * kCameraHeight / 1.2), joint, 1, cv::LINE_AA);
+  }
   // Stable per-scene randomness for textures.
   uint64_t seed = 0x2545F4914F6CDD1Dull;
   for (const Object3& o : w.objects) seed = seed * 31 + static_cast<uint64_t>(o.x * 1000) + static_cast<uint64_t>(o.cls);
@@ -210,13 +216,22 @@ cv::Mat draw(const SynthScene& scene, Profile profile, bool withBoxes) {
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return w.objects[a].depth > w.objects[b].depth; });
   const auto& classes = classesOf(profile);
   for (size_t i : order) drawObject(img, w.objects[i], classes[static_cast<size_t>(w.objects[i].cls)], rng);
-  // Sensor noise and a soft vignette.
-  cv::Mat noise(img.size(), CV_16SC3);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 6);
-  cv::Mat img16;
-  img.convertTo(img16, CV_16SC3);
-  img16 += noise;
-  img16.convertTo(img, CV_8UC3);
+  // Light: brighter in the middle of the image, falling off to the corners (compresses well, unlike noise).
+  cv::Mat light(img.size(), CV_32FC1);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const double dx = (x - kWidth / 2.0) / kWidth, dy = (y - kHeight / 2.0) / kHeight;
+      light.at<float>(y, x) = static_cast<float>(1.08 - 0.45 * (dx * dx + dy * dy));
+    }
+  std::vector<cv::Mat> channels;
+  cv::split(img, channels);
+  for (cv::Mat& c : channels) {
+    cv::Mat f;
+    c.convertTo(f, CV_32F);
+    f = f.mul(light);
+    f.convertTo(c, CV_8U);
+  }
+  cv::merge(channels, img);
   if (withBoxes) {
     std::vector<int> count(classes.size(), 0);
     for (const SceneObject& o : scene.graph.objects) {
