@@ -104,8 +104,8 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
       const int sc = cls[static_cast<size_t>(s)], oc = cls[static_cast<size_t>(o)];
       const bool checkC = useC && sc >= 0 && oc >= 0;
       const float* rowScores = &scores.data()[static_cast<size_t>(row) * static_cast<size_t>(P)];
-      if (perPair == 1) {  // the common graph constraint: one best per pair, no sorting
-        uint64_t best = UINT64_MAX;
+      // Calls take(key) for each finite, allowed score of the pair; records the C-pruned ones.
+      auto forEachScore = [&](auto&& take) {
         for (int p = 0; p < P; ++p) {
           const float v = rowScores[p];
           if (!std::isfinite(v)) continue;
@@ -113,20 +113,16 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
             if (explain) out.pruned.push_back({s, p, o, v, constraintReason(sc, oc, p), std::nullopt});
             continue;
           }
-          best = std::min(best, keyOf(v, row, p));
+          take(keyOf(v, row, p));
         }
+      };
+      if (perPair == 1) {  // the common graph constraint: one best per pair, no sorting
+        uint64_t best = UINT64_MAX;
+        forEachScore([&](uint64_t key) { best = std::min(best, key); });
         if (best != UINT64_MAX) candidates.push_back(best);
       } else {
         pairBest.clear();
-        for (int p = 0; p < P; ++p) {
-          const float v = rowScores[p];
-          if (!std::isfinite(v)) continue;
-          if (checkC && !allowed(sc, oc, p)) {
-            if (explain) out.pruned.push_back({s, p, o, v, constraintReason(sc, oc, p), std::nullopt});
-            continue;
-          }
-          pairBest.push_back(keyOf(v, row, p));
-        }
+        forEachScore([&](uint64_t key) { pairBest.push_back(key); });
         if (static_cast<int>(pairBest.size()) > perPair) {
           std::nth_element(pairBest.begin(), pairBest.begin() + perPair, pairBest.end());
           pairBest.resize(static_cast<size_t>(perPair));

@@ -157,22 +157,18 @@ void OntologyBuilder::declareEntities() {
   auto byLabel = [&](const auto& a, const auto& b) { return sortKey(a.first) < sortKey(b.first); };
   std::sort(classTerms.begin(), classTerms.end(), byLabel);
   std::sort(propertyTerms.begin(), propertyTerms.end(), byLabel);
-  for (auto [term, where] : classTerms) {
-    OntologyClass c;
-    c.iri = m_graph.term(term).value;
-    c.file = where->file;
-    c.line = where->line;
-    m_classOf[term] = static_cast<int>(m_onto.m_classes.size());
-    m_onto.m_classes.push_back(std::move(c));
-  }
-  for (auto [term, where] : propertyTerms) {
-    ObjectProperty p;
-    p.iri = m_graph.term(term).value;
-    p.file = where->file;
-    p.line = where->line;
-    m_propertyOf[term] = static_cast<int>(m_onto.m_properties.size());
-    m_onto.m_properties.push_back(std::move(p));
-  }
+  auto declare = [](const auto& terms, auto& entities, auto& indexOf, const RdfGraph& graph) {
+    for (auto [term, where] : terms) {
+      typename std::decay_t<decltype(entities)>::value_type e;
+      e.iri = graph.term(term).value;
+      e.file = where->file;
+      e.line = where->line;
+      indexOf[term] = static_cast<int>(entities.size());
+      entities.push_back(std::move(e));
+    }
+  };
+  declare(classTerms, m_onto.m_classes, m_classOf, m_graph);
+  declare(propertyTerms, m_onto.m_properties, m_propertyOf, m_graph);
 }
 
 std::string OntologyBuilder::entityName(TermId t) const {

@@ -1,9 +1,6 @@
 // `ogsgg dataset` as a user runs it, on tests/data/scenes/vg-mini.json (VG predicate names).
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <sys/wait.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,6 +8,7 @@
 #include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/util/text.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -18,21 +16,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun ogsgg(const std::string& args) {
-  CliRun r;
-  FILE* pipe = popen((std::string(OGSGG_CLI) + " " + args + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::ogsgg;
 
 const std::string kVg = test::repoPath("tests/data/scenes/vg-mini.json");
 const std::string kTeresa = test::repoPath("ontologies/teresa.owl");

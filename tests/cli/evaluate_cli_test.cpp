@@ -1,10 +1,7 @@
 // `ogsgg evaluate` on scores written by the test: direct ontology-predicate scores, and source
 // (VG) predicate scores adapted through the predicate map.
 
-#include <array>
 #include <fstream>
-#include <cstdio>
-#include <sys/wait.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,6 +9,7 @@
 #include "core/eval/score_table.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/util/text.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -19,21 +17,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun ogsgg(const std::string& args) {
-  CliRun r;
-  FILE* pipe = popen((std::string(OGSGG_CLI) + " " + args + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::ogsgg;
 
 const std::string kTeresa = test::repoPath("ontologies/teresa.owl");
 const std::string kTest = test::repoPath("tests/data/scenes/teresa-check.json");  // predicates: sitting on, on top of, next to

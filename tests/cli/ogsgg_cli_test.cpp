@@ -1,8 +1,5 @@
 // The `ogsgg` executable as a user runs it: output, files written, exit codes and messages.
 
-#include <array>
-#include <cstdio>
-#include <sys/wait.h>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +9,7 @@
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/util/text.h"
 #include "core/util/xz.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -19,23 +17,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun ogsgg(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(OGSGG_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::ogsgg;
 
 const std::string kTeresa = test::repoPath("ontologies/teresa.owl");
 
