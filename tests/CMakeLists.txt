@@ -31,6 +31,10 @@ ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval 
 ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LIBS ogsgg_model)
 ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
 
+if(OGSGG_WITH_TORCH)
+  ogsgg_add_test(train train SOURCES train/train_test.cpp LIBS ogsgg_train ogsgg_synth ogsgg_eval)
+endif()
+
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_ogsgg ogsgg)

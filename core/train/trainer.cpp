@@ -1,0 +1,307 @@
+#include "core/train/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <numeric>
+#include <limits>
+#include <optional>
+#include <random>
+#include <thread>
+
+#include <torch/torch.h>
+
+#include "core/model/box_mask.h"
+
+namespace ogsgg {
+namespace {
+
+struct NetImpl : torch::nn::Module {
+  explicit NetImpl(const ModelSpec& s) : spec(s) {
+    const int64_t V = s.vectorDim, H = s.hidden, P = static_cast<int64_t>(s.predicates.size());
+    const int64_t Md = s.positional() ? s.maskDense : 0;
+    fc1 = register_module("fc1", torch::nn::Linear(2 * V + Md, H));
+    bn1 = register_module("bn1", torch::nn::BatchNorm1d(torch::nn::BatchNorm1dOptions(H).eps(s.bnEps)));
+    fc2 = register_module("fc2", torch::nn::Linear(H, P));
+    if (s.positional()) {
+      const auto& c = s.maskChannels;
+      conv1 = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(2, c[0], 5).stride(2).padding(2)));
+      conv2 = register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(c[0], c[1], 5).stride(2).padding(2)));
+      conv3 = register_module("conv3", torch::nn::Conv2d(torch::nn::Conv2dOptions(c[1], c[2], 8)));
+      maskfc = register_module("maskfc", torch::nn::Linear(static_cast<int64_t>(c[2]) * s.maskFeature() * s.maskFeature(), s.maskDense));
+    }
+  }
+  torch::Tensor forward(const torch::Tensor& s1, const torch::Tensor& s2, const torch::Tensor& masks) {
+    torch::Tensor x = torch::cat({s1, s2}, 1);
+    if (spec.positional()) {
+      torch::Tensor m = torch::relu(conv1->forward(masks));
+      m = torch::relu(conv2->forward(m));
+      m = torch::relu(conv3->forward(m));
+      m = torch::relu(maskfc->forward(m.flatten(1)));
+      x = torch::cat({x, m}, 1);
+    }
+    return fc2->forward(bn1->forward(torch::relu(fc1->forward(x))));
+  }
+  ModelSpec spec;
+  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, maskfc{nullptr};
+  torch::nn::BatchNorm1d bn1{nullptr};
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr};
+};
+TORCH_MODULE(Net);
+
+SafeTensors toSafeTensors(Net& net) {
+  SafeTensors st;
+  st.metadata["ogsgg"] = net->spec.toJson();
+  auto put = [&](const std::string& name, const torch::Tensor& t) {
+    const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+    Tensor out;
+    for (int64_t d : c.sizes()) out.shape.push_back(static_cast<size_t>(d));
+    out.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    st.tensors[name] = std::move(out);
+  };
+  for (const auto& p : net->named_parameters()) put(p.key(), p.value());
+  for (const auto& b : net->named_buffers())
+    if (b.key().find("num_batches_tracked") == std::string::npos) put(b.key(), b.value());
+  return st;
+}
+
+Status fromSafeTensors(Net& net, const SafeTensors& st) {
+  torch::NoGradGuard guard;
+  auto load = [&](const std::string& name, torch::Tensor& t) -> Status {
+    auto it = st.tensors.find(name);
+    if (it == st.tensors.end()) return makeError("weights have no tensor " + name);
+    if (static_cast<int64_t>(it->second.numel()) != t.numel()) return makeError("tensor " + name + " has the wrong size");
+    t.copy_(torch::from_blob(const_cast<float*>(it->second.data.data()), t.sizes(), torch::kFloat32));
+    return okStatus();
+  };
+  for (auto& p : net->named_parameters())
+    if (auto s = load(p.key(), p.value()); !s) return s;
+  for (auto& b : net->named_buffers())
+    if (b.key().find("num_batches_tracked") == std::string::npos)
+      if (auto s = load(b.key(), b.value()); !s) return s;
+  return okStatus();
+}
+
+// Inputs of chosen pair rows of one image.
+struct Batch {
+  torch::Tensor s1, s2, masks, targets;
+};
+
+Batch makeBatch(const ModelSpec& spec, const std::vector<std::vector<float>>& vecs, const std::vector<std::vector<float>>& masks,
+                const SceneGraph& g, const std::vector<int>& rows, int predicates) {
+  const int n = static_cast<int>(g.objects.size());
+  const int64_t N = static_cast<int64_t>(rows.size()), V = spec.vectorDim;
+  Batch b;
+  b.s1 = torch::empty({N, V});
+  b.s2 = torch::empty({N, V});
+  b.targets = torch::zeros({N, predicates});
+  const int M = spec.maskSize;
+  if (spec.positional()) b.masks = torch::empty({N, 2, M, M});
+  for (int64_t k = 0; k < N; ++k) {
+    const auto [s, o] = ScoreTable::pairOf(rows[static_cast<size_t>(k)], n);
+    std::copy(vecs[static_cast<size_t>(s)].begin(), vecs[static_cast<size_t>(s)].end(), b.s1[k].data_ptr<float>());
+    std::copy(vecs[static_cast<size_t>(o)].begin(), vecs[static_cast<size_t>(o)].end(), b.s2[k].data_ptr<float>());
+    if (spec.positional()) {
+      float* dst = b.masks[k].data_ptr<float>();
+      std::copy(masks[static_cast<size_t>(s)].begin(), masks[static_cast<size_t>(s)].end(), dst);
+      std::copy(masks[static_cast<size_t>(o)].begin(), masks[static_cast<size_t>(o)].end(), dst + M * M);
+    }
+    for (const Triplet& t : g.triplets)
+      if (t.s == s && t.o == o) b.targets[k][t.p] = 1.0f;
+  }
+  if (!spec.positional()) b.masks = torch::empty({0});
+  return b;
+}
+
+torch::Tensor torchRankingLoss(const torch::Tensor& scores, const torch::Tensor& targets) {
+  const torch::Tensor flat = scores.flatten(), t = targets.flatten();
+  const torch::Tensor pos = flat.masked_select(t > 0.5), neg = flat.masked_select(t < 0.5);
+  if (pos.numel() == 0 || neg.numel() == 0) return (flat * 0).sum();
+  // Σ over (negative i, positive j) of max(0, 1 − (ŷj − ŷi)), divided by the number of cells.
+  return torch::relu(1 - (pos.unsqueeze(1) - neg.unsqueeze(0))).sum() / static_cast<double>(flat.numel());
+}
+
+struct Prepared {
+  std::vector<std::vector<std::vector<float>>> vectors, masks;  // per image, per object
+};
+
+Result<Prepared> prepare(const Dataset& ds, const SemanticVectors& vectors, const ModelSpec& spec) {
+  Prepared p;
+  for (const SceneGraph& g : ds.images) {
+    auto v = classVectors(g, ds.classes.names(), vectors);
+    if (!v) return v.error();
+    p.vectors.push_back(std::move(v).value());
+    std::vector<std::vector<float>> m;
+    if (spec.positional())
+      for (const SceneObject& o : g.objects) m.push_back(boxMask(o.box, g.width, g.height, spec.maskSize));
+    p.masks.push_back(std::move(m));
+  }
+  return p;
+}
+
+}  // namespace
+
+Status TrainOptions::check() const {
+  if (epochs < 1) return makeError("epochs must be at least 1");
+  if (!(learningRate > 0)) return makeError("learningRate must be positive");
+  if (patience < 1) return makeError("patience must be at least 1");
+  return okStatus();
+}
+
+std::vector<int> sampleMinibatch(const SceneGraph& g, unsigned seed, int size, int positives) {
+  const int n = static_cast<int>(g.objects.size());
+  std::vector<int> out;
+  if (n < 2) return out;
+  std::vector<int> pos, neg;
+  std::vector<bool> annotated(static_cast<size_t>(n * (n - 1)), false);
+  for (const Triplet& t : g.triplets)
+    if (t.s != t.o) annotated[static_cast<size_t>(ScoreTable::rowOf(t.s, t.o, n))] = true;
+  for (int r = 0; r < n * (n - 1); ++r) (annotated[static_cast<size_t>(r)] ? pos : neg).push_back(r);
+  std::mt19937 rng(seed);
+  std::shuffle(pos.begin(), pos.end(), rng);
+  std::shuffle(neg.begin(), neg.end(), rng);
+  for (int r : pos)
+    if (static_cast<int>(out.size()) < positives) out.push_back(r);
+  for (int r : neg)
+    if (static_cast<int>(out.size()) < size) out.push_back(r);
+  // Still short (a small image): random duplicates of the pairs already in.
+  const size_t distinct = out.size();
+  std::uniform_int_distribution<size_t> any(0, distinct - 1);
+  while (static_cast<int>(out.size()) < size) out.push_back(out[any(rng)]);
+  return out;
+}
+
+double rankingLoss(const std::vector<float>& scores, const std::vector<float>& targets, int pairs, int predicates, std::vector<float>* gradient) {
+  const size_t cells = static_cast<size_t>(pairs) * static_cast<size_t>(predicates);
+  if (gradient) gradient->assign(cells, 0.f);
+  double loss = 0;
+  for (size_t j = 0; j < cells; ++j) {
+    if (targets[j] < 0.5f) continue;
+    for (size_t i = 0; i < cells; ++i) {
+      if (targets[i] > 0.5f) continue;
+      const double margin = 1.0 - (static_cast<double>(scores[j]) - scores[i]);
+      if (margin <= 0) continue;
+      loss += margin;
+      if (gradient) {
+        (*gradient)[j] -= 1.0f / static_cast<float>(cells);
+        (*gradient)[i] += 1.0f / static_cast<float>(cells);
+      }
+    }
+  }
+  return loss / static_cast<double>(cells);
+}
+
+SafeTensors randomWeights(const ModelSpec& spec, unsigned seed) {
+  torch::manual_seed(seed);
+  Net net(spec);
+  torch::NoGradGuard guard;
+  net->bn1->running_mean.normal_(0, 0.1);
+  net->bn1->running_var.uniform_(0.5, 1.5);
+  net->bn1->weight.uniform_(0.5, 1.5);
+  net->bn1->bias.normal_(0, 0.1);
+  return toSafeTensors(net);
+}
+
+ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width,
+                        int height, int threads) {
+  torch::set_num_threads(std::max(1, threads));
+  auto spec = ModelSpec::fromJson(weights.metadata.at("ogsgg"), "weights");
+  Net net(*spec);
+  (void)fromSafeTensors(net, weights);
+  net->eval();
+  torch::NoGradGuard guard;
+  const int n = static_cast<int>(vectors.size());
+  ScoreTable out(n, static_cast<int>(spec->predicates.size()), 0.f);
+  if (n < 2) return out;
+  std::vector<int> rows(static_cast<size_t>(n * (n - 1)));
+  std::iota(rows.begin(), rows.end(), 0);
+  std::vector<std::vector<float>> masks;
+  if (spec->positional())
+    for (const Box& b : boxes) masks.push_back(boxMask(b, width, height, spec->maskSize));
+  SceneGraph g;
+  g.objects.resize(static_cast<size_t>(n));
+  const Batch b = makeBatch(*spec, vectors, masks, g, rows, static_cast<int>(spec->predicates.size()));
+  const torch::Tensor y = net->forward(b.s1, b.s2, b.masks).contiguous();
+  std::copy(y.data_ptr<float>(), y.data_ptr<float>() + y.numel(), out.data().begin());
+  return out;
+}
+
+Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const SemanticVectors& vectors, const TrainOptions& options,
+                               const std::function<void(const EpochReport&)>& progress) {
+  if (auto s = options.check(); !s) return s.error();
+  ModelSpec spec = options.spec;
+  spec.predicates = train.predicates.names();
+  spec.vectorDim = vectors.dim();
+  if (auto s = spec.check(); !s) return s.error();
+  auto trainIn = prepare(train, vectors, spec);
+  if (!trainIn) return trainIn.error();
+  auto valIn = prepare(val, vectors, spec);
+  if (!valIn) return valIn.error();
+  torch::manual_seed(options.seed);
+  torch::set_num_threads(options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  Net net(spec);
+  torch::optim::AdamW optimizer(net->parameters(), torch::optim::AdamWOptions(options.learningRate).weight_decay(options.weightDecay));
+  const int P = static_cast<int>(spec.predicates.size());
+  std::vector<size_t> order;
+  for (size_t i = 0; i < train.images.size(); ++i)
+    if (train.images[i].objects.size() >= 2 && !train.images[i].triplets.empty()) order.push_back(i);
+  if (order.empty()) return makeError("the training set has no image with two objects and a triplet");
+  std::mt19937 rng(options.seed);
+  auto validationLoss = [&]() {
+    net->eval();
+    torch::NoGradGuard guard;
+    double sum = 0;
+    int count = 0;
+    for (size_t i = 0; i < val.images.size(); ++i) {
+      const SceneGraph& g = val.images[i];
+      if (g.objects.size() < 2 || g.triplets.empty()) continue;
+      const auto rows = sampleMinibatch(g, options.seed ^ static_cast<unsigned>(i * 7919));
+      const Batch b = makeBatch(spec, valIn->vectors[i], valIn->masks[i], g, rows, P);
+      sum += torchRankingLoss(net->forward(b.s1, b.s2, b.masks), b.targets).item<double>();
+      ++count;
+    }
+    net->train();
+    return count ? sum / count : 0.0;
+  };
+  std::optional<SafeTensors> best;
+  double bestLoss = std::numeric_limits<double>::infinity();
+  int sinceBest = 0;
+  std::ofstream csv;
+  if (!options.lossCsv.empty()) {
+    csv.open(options.lossCsv);
+    csv << "epoch,train_loss,val_loss\n";
+  }
+  net->train();
+  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+    const auto start = std::chrono::steady_clock::now();
+    std::shuffle(order.begin(), order.end(), rng);
+    double sum = 0;
+    for (size_t i : order) {
+      const SceneGraph& g = train.images[i];
+      const auto rows = sampleMinibatch(g, static_cast<unsigned>(rng()));
+      const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], g, rows, P);
+      optimizer.zero_grad();
+      torch::Tensor loss = torchRankingLoss(net->forward(b.s1, b.s2, b.masks), b.targets);
+      loss.backward();
+      optimizer.step();
+      sum += loss.item<double>();
+    }
+    EpochReport r;
+    r.epoch = epoch;
+    r.trainLoss = sum / static_cast<double>(order.size());
+    r.valLoss = validationLoss();
+    r.imagesPerSecond = static_cast<double>(order.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (csv) csv << epoch << "," << r.trainLoss << "," << r.valLoss << "\n";
+    if (progress) progress(r);
+    if (r.valLoss < bestLoss) {
+      bestLoss = r.valLoss;
+      best = toSafeTensors(net);
+      sinceBest = 0;
+    } else if (++sinceBest >= options.patience) {
+      break;  // early stopping: the best weights are returned
+    }
+  }
+  return std::move(*best);
+}
+
+}  // namespace ogsgg

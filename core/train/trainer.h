@@ -1,0 +1,54 @@
+#pragma once
+// core/train: LibTorch twins of the embedded networks and their trainer (DESIGN.md "Networks",
+// OG-SGG §4.2-4.3): one minibatch per image of 32 pairs (16 with ground truth, then unannotated
+// pairs, then random duplicates), the pairwise ranking loss, AdamW, early stopping with patience 2
+// restoring the best weights; seeded. LibTorch stays inside this library's .cpp files.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/model/safetensors.h"
+#include "core/model/scene_graph_model.h"
+#include "core/scene/dataset.h"
+
+namespace ogsgg {
+
+struct TrainOptions {
+  ModelSpec spec;            // architecture and sizes; predicates are taken from the training set
+  int epochs = 20;
+  double learningRate = 1e-5;  // the paper's; short runs want more
+  double weightDecay = 1e-5;
+  int patience = 2;
+  unsigned seed = 3135134162u;
+  int threads = 0;           // 0: every core
+  std::string lossCsv;       // when set: epoch, train loss, validation loss per line
+  Status check() const;
+};
+
+struct EpochReport {
+  int epoch = 0;
+  double trainLoss = 0, valLoss = 0, imagesPerSecond = 0;
+};
+
+/** Which pairs of an image go into its minibatch (DESIGN.md): indices into the image's n(n−1) pair rows. */
+std::vector<int> sampleMinibatch(const SceneGraph& image, unsigned seed, int size = 32, int positives = 16);
+
+/** The ranking loss of DESIGN.md on a [pairs × P] score block and its 0/1 targets, and its gradient. */
+double rankingLoss(const std::vector<float>& scores, const std::vector<float>& targets, int pairs, int predicates,
+                   std::vector<float>* gradient = nullptr);
+
+/**
+ * Trains on `train`, early-stopping on `val` (same vocabularies). `vectors` gives every class a vector.
+ * Returns the best weights as safetensors (with the model header). `progress` gets each epoch.
+ */
+Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const SemanticVectors& vectors, const TrainOptions& options,
+                               const std::function<void(const EpochReport&)>& progress = {});
+
+/** Random weights of an architecture (BatchNorm with random running statistics), for parity tests. */
+SafeTensors randomWeights(const ModelSpec& spec, unsigned seed);
+/** LibTorch's forward pass (eval mode) on the same inputs SceneGraphModel::predict takes. */
+ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes,
+                        int width, int height, int threads = 1);
+
+}  // namespace ogsgg

@@ -1,0 +1,226 @@
+// LibTorch twins vs the Eigen engine, the minibatch sampler, the ranking loss, and a short training run.
+
+#include "core/train/trainer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/eval/evaluation.h"
+#include "core/pipeline/dataset_filter.h"
+#include "core/synth/scene_generator.h"
+#include "tests/support/test_paths.h"
+
+namespace ogsgg {
+namespace {
+
+using ::testing::HasSubstr;
+
+ModelSpec spec(const std::string& arch) {
+  ModelSpec s;
+  s.architecture = arch;
+  s.vectorDim = 20;
+  s.hidden = arch == "simple-semantic" ? 64 : 48;
+  s.predicates = {"a", "b", "c", "d", "e"};
+  s.maskSize = 32;
+  s.maskChannels = {8, 12, 6};
+  s.maskDense = 16;
+  return s;
+}
+
+struct Inputs {
+  std::vector<std::vector<float>> vectors;
+  std::vector<Box> boxes;
+};
+
+Inputs randomInputs(int n, int dim, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  Inputs in;
+  for (int i = 0; i < n; ++i) {
+    std::vector<float> v(static_cast<size_t>(dim));
+    for (float& x : v) x = g(rng);
+    in.vectors.push_back(v);
+    const double x = u(rng) * 500, y = u(rng) * 380;
+    in.boxes.push_back({x, y, 10 + u(rng) * (630 - x), 10 + u(rng) * (470 - y)});
+  }
+  return in;
+}
+
+class Parity : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Parity, EigenMatchesLibTorch) {
+  for (unsigned seed : {1u, 2u}) {
+    const SafeTensors w = randomWeights(spec(GetParam()), seed);
+    auto model = SceneGraphModel::fromTensors(w, "random");
+    ASSERT_TRUE(model) << model.error().what();
+    const Inputs in = randomInputs(7, 20, seed + 10);
+    const ScoreTable a = model->predict(in.vectors, in.boxes, 640, 480, {2, {}});
+    const ScoreTable b = torchPredict(w, in.vectors, in.boxes, 640, 480);
+    ASSERT_EQ(a.data().size(), b.data().size());
+    float worst = 0;
+    for (size_t i = 0; i < a.data().size(); ++i) worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]));
+    std::printf("  %s seed %u: max |eigen - torch| = %g\n", GetParam().c_str(), seed, worst);
+    EXPECT_LE(worst, 1e-4f);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Architectures, Parity, ::testing::Values("simple-semantic", "simple-semantic-positional"),
+                         [](const auto& info) { return info.param == "simple-semantic" ? std::string("SimpleSemantic") : std::string("SemanticPositional"); });
+
+TEST(Weights, SafetensorsRoundTripAndHalf) {
+  const SafeTensors w = randomWeights(spec("simple-semantic-positional"), 3);
+  const std::string dir = test::scratchDir("weights");
+  ASSERT_TRUE(w.write(dir + "/m.safetensors"));
+  ASSERT_TRUE(w.write(dir + "/h.safetensors", true));
+  auto full = SceneGraphModel::load(dir + "/m.safetensors");
+  auto half = SceneGraphModel::load(dir + "/h.safetensors");
+  ASSERT_TRUE(full && half);
+  const Inputs in = randomInputs(4, 20, 9);
+  const ScoreTable a = full->predict(in.vectors, in.boxes, 640, 480), b = half->predict(in.vectors, in.boxes, 640, 480);
+  for (size_t i = 0; i < a.data().size(); ++i) EXPECT_NEAR(a.data()[i], b.data()[i], 5e-2);
+}
+
+TEST(Weights, BadFilesAreClearErrors) {
+  const std::string dir = test::scratchDir("weights-bad");
+  SafeTensors w = randomWeights(spec("simple-semantic"), 4);
+  ASSERT_TRUE(w.write(dir + "/m.safetensors"));
+  std::string bytes;
+  {
+    std::ifstream in(dir + "/m.safetensors", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir + "/truncated.safetensors", std::ios::binary) << bytes.substr(0, bytes.size() - 100);
+  auto t = SceneGraphModel::load(dir + "/truncated.safetensors");
+  ASSERT_FALSE(t);
+  EXPECT_THAT(t.error().what(), HasSubstr("lies outside the file (truncated?)"));
+  // The header says semantic-positional, the tensors are simple-semantic.
+  ModelSpec other = spec("simple-semantic-positional");
+  w.metadata["ogsgg"] = other.toJson();
+  ASSERT_TRUE(w.write(dir + "/mismatch.safetensors"));
+  auto m = SceneGraphModel::load(dir + "/mismatch.safetensors");
+  ASSERT_FALSE(m);
+  EXPECT_THAT(m.error().what(), HasSubstr("tensor fc1.weight has shape [64, 40], the header's architecture needs [48, 56]"));
+  w.metadata.clear();
+  ASSERT_TRUE(w.write(dir + "/plain.safetensors"));
+  EXPECT_THAT(SceneGraphModel::load(dir + "/plain.safetensors").error().message, HasSubstr("has no OG-SGG model header"));
+}
+
+TEST(Sampler, CountsFollowDesign) {
+  auto image = [](int n, int positives) {
+    SceneGraph g;
+    g.objects.resize(static_cast<size_t>(n));
+    for (int s = 0; s < n; ++s)
+      for (int o = 0; o < n; ++o)
+        if (s != o && static_cast<int>(g.triplets.size()) < positives) g.triplets.push_back({s, 0, o});
+    return g;
+  };
+  auto count = [](const SceneGraph& g, const std::vector<int>& rows) {
+    const int n = static_cast<int>(g.objects.size());
+    std::set<int> pos;
+    for (const Triplet& t : g.triplets) pos.insert(ScoreTable::rowOf(t.s, t.o, n));
+    int p = 0;
+    for (int r : rows) p += pos.count(r) > 0;
+    return std::make_pair(p, static_cast<int>(std::set<int>(rows.begin(), rows.end()).size()));
+  };
+  // Many pairs and many positives: 16 positives, 16 negatives, no duplicates.
+  const SceneGraph many = image(10, 40);
+  auto rows = sampleMinibatch(many, 1);
+  ASSERT_EQ(rows.size(), 32u);
+  EXPECT_EQ(count(many, rows), std::make_pair(16, 32));
+  // Few positives: all of them, the rest negatives.
+  const SceneGraph few = image(10, 3);
+  EXPECT_EQ(count(few, sampleMinibatch(few, 2)), std::make_pair(3, 32));
+  // Few pairs (3 objects: 6 pairs): every pair once, then duplicates up to 32.
+  const SceneGraph small = image(3, 2);
+  rows = sampleMinibatch(small, 3);
+  EXPECT_EQ(rows.size(), 32u);
+  EXPECT_EQ(count(small, rows).second, 6);
+  EXPECT_EQ(sampleMinibatch(small, 3), rows);  // seeded
+}
+
+TEST(RankingLoss, MatchesFiniteDifferences) {
+  std::mt19937 rng(5);
+  std::normal_distribution<float> g(0, 0.7f);
+  const int pairs = 6, P = 4;
+  std::vector<float> scores(pairs * P), targets(pairs * P, 0.f);
+  for (float& s : scores) s = g(rng);
+  for (int k : {1, 6, 11, 17}) targets[static_cast<size_t>(k)] = 1.f;
+  std::vector<float> grad;
+  const double base = rankingLoss(scores, targets, pairs, P, &grad);
+  EXPECT_GT(base, 0);
+  for (size_t i = 0; i < scores.size(); ++i) {
+    const float h = 1e-3f;
+    std::vector<float> up = scores, down = scores;
+    up[i] += h;
+    down[i] -= h;
+    const double numeric = (rankingLoss(up, targets, pairs, P) - rankingLoss(down, targets, pairs, P)) / (2 * h);
+    EXPECT_NEAR(grad[i], numeric, 1e-3) << "cell " << i;
+  }
+  // By hand: one positive at 1, one negative at 0.5: max(0, 1 - 0.5) over 2 cells.
+  EXPECT_DOUBLE_EQ(rankingLoss({1.f, 0.5f}, {1.f, 0.f}, 1, 2), 0.25);
+}
+
+TEST(Training, ShortRunLearnsSomething) {
+  auto onto = Ontology::load(test::repoPath("ontologies/teresa.owl"));
+  ASSERT_TRUE(onto);
+  auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
+  ASSERT_TRUE(vectors);
+  // Robot-profile scenes (already in ontology predicates) for training, validation and test.
+  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 77);
+  Dataset all = gen.dataset(420);
+  Dataset train = all, val = all, test = all;
+  train.images.assign(all.images.begin(), all.images.begin() + 300);
+  val.images.assign(all.images.begin() + 300, all.images.begin() + 360);
+  test.images.assign(all.images.begin() + 360, all.images.end());
+  TrainOptions o;
+  o.spec.architecture = "simple-semantic";
+  o.epochs = 6;
+  o.learningRate = 1e-3;
+  std::vector<EpochReport> epochs;
+  auto w = trainModel(train, val, *vectors, o, [&](const EpochReport& r) {
+    std::printf("  epoch %d: train %.4f, val %.4f, %.0f images/s\n", r.epoch, r.trainLoss, r.valLoss, r.imagesPerSecond);
+    epochs.push_back(r);
+  });
+  ASSERT_TRUE(w) << w.error().what();
+  ASSERT_GE(epochs.size(), 2u);
+  EXPECT_LT(std::min_element(epochs.begin(), epochs.end(), [](auto& a, auto& b) { return a.valLoss < b.valLoss; })->valLoss, epochs[0].valLoss + 1e-9);
+  EXPECT_LT(epochs.back().trainLoss, epochs.front().trainLoss);
+  auto model = SceneGraphModel::fromTensors(*w, "trained");
+  ASSERT_TRUE(model);
+  // R@20 (k = 1, no post-processing) of the model vs a seeded random scorer on the held-out scenes.
+  ScoreSet trained, random;
+  std::mt19937 rng(1);
+  std::normal_distribution<float> noise(0, 1);
+  for (const SceneGraph& g : test.images) {
+    auto v = classVectors(g, test.classes.names(), *vectors);
+    ASSERT_TRUE(v);
+    std::vector<Box> boxes;
+    for (const auto& ob : g.objects) boxes.push_back(ob.box);
+    trained.images[g.id] = model->predict(*v, boxes, g.width, g.height);
+    ScoreTable r(static_cast<int>(g.objects.size()), test.predicates.size());
+    for (float& x : r.data()) x = noise(rng);
+    random.images[g.id] = r;
+  }
+  EvaluationOptions eo;
+  eo.levels = {PostLevel::None};
+  eo.Ks = {20};
+  eo.ks = {1};
+  const SceneBinding b = SceneBinding::bind(*onto, test.classes, test.predicates);
+  EvaluationReport rt, rr;
+  ASSERT_TRUE(evaluate(test, trained, *onto, b, nullptr, eo, "trained", rt));
+  ASSERT_TRUE(evaluate(test, random, *onto, b, nullptr, eo, "random", rr));
+  const double r20 = rt.rows[0].values[1][20].recall, rand20 = rr.rows[0].values[1][20].recall;
+  std::printf("  R@20 (k=1): trained %.3f, random %.3f\n", r20, rand20);
+  EXPECT_GT(r20, rand20 + 0.15);
+}
+
+}  // namespace
+}  // namespace ogsgg
