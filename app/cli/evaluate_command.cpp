@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli/model_commands.h"
 #include "app/cli/progress_bar.h"
+#include "core/model/model_scores.h"
 #include "core/eval/evaluation.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/formats/dataset_format.h"
@@ -18,7 +20,7 @@ namespace ogsgg::cli {
 namespace {
 
 struct Options {
-  std::string ontology, test, scores, train, names, trainNames;
+  std::string ontology, test, scores, model, vectors, train, names, trainNames;
   std::string predicateMap, mapName = "teresa", sourceNames;
   std::string post = "none,constraints,axioms";
   std::string Ks = "20,50,100", ks = "1,P";
@@ -104,7 +106,15 @@ int run(const Options& o) {
   readOptions.split = DatasetSplit::Test;
   auto test = readDataset(o.test, readOptions);
   if (!test) return fail(test.error());
-  auto scores = readScores(o.scores);
+  if (o.scores.empty() == o.model.empty()) return fail(makeError("give --scores or --model (one of them)"));
+  auto scores = [&]() -> Result<ScoreSet> {
+    if (o.model.empty()) return readScores(o.scores);
+    auto model = SceneGraphModel::load(o.model);
+    if (!model) return model.error();
+    auto vectors = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
+    if (!vectors) return vectors.error();
+    return predictDataset(*model, *test, *vectors, {o.threads, {}});
+  }();
   if (!scores) return fail(scores.error());
   const int P = test->predicates.size();
   for (int& k : options.ks)
@@ -130,6 +140,18 @@ int run(const Options& o) {
       t = adaptScores(t, sourcesOf);
     }
     scores->predicates = test->predicates.names();
+  } else if (!scores->predicates.empty() && scores->predicates != test->predicates.names()) {
+    // Named columns in another order (a model's, a JSON file's): put them in the test set's order.
+    std::vector<std::vector<int>> columnOf(static_cast<size_t>(P));
+    for (int j = 0; j < P; ++j) {
+      for (size_t c = 0; c < scores->predicates.size(); ++c)
+        if (matchKey(scores->predicates[c]) == matchKey(test->predicates.name(j))) columnOf[static_cast<size_t>(j)] = {static_cast<int>(c)};
+      if (columnOf[static_cast<size_t>(j)].empty())
+        return fail(makeError("the scores have no column for the test predicate \"" + test->predicates.name(j) +
+                              "\"; give --predicate-map to adapt source predicates"));
+    }
+    for (auto& [id, t] : scores->images) t = adaptScores(t, columnOf);
+    scores->predicates = test->predicates.names();
   }
   if (auto s = checkScores(*scores, *test, P, o.scores); !s) return fail(s.error());
 
@@ -144,7 +166,7 @@ int run(const Options& o) {
   const SceneBinding binding = SceneBinding::bind(*onto, test->classes, test->predicates);
   for (const std::string& p : binding.problems) std::cerr << "ogsgg: vocabulary: " << p << "\n";
   EvaluationReport report;
-  const std::string variant = o.variant.empty() ? std::filesystem::path(o.scores).stem().string() : o.variant;
+  const std::string variant = !o.variant.empty() ? o.variant : std::filesystem::path(o.model.empty() ? o.scores : o.model).stem().string();
   if (auto s = evaluate(*test, *scores, *onto, binding, train ? &*train : nullptr, options, variant, report); !s) return fail(s.error());
   std::cout << formatReport(report, ReportFormat::Text);
   if (!o.output.empty()) {
@@ -162,7 +184,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--ontology", o->ontology, "OWL ontology")->required();
   cmd->add_option("--test", o->test, "annotated test set (any readable dataset; VG-SGG reads its test split)")->required();
   cmd->add_option("--names", o->names, "names file of an og-sgg JSON test set (default: beside it)");
-  cmd->add_option("--scores", o->scores, "score file: zip of <image id>.npy (n(n-1) x P float32) or JSON")->required();
+  cmd->add_option("--scores", o->scores, "score file: zip of <image id>.npy (n(n-1) x P float32) or JSON");
+  cmd->add_option("--model", o->model, "or run this model (.safetensors) on the test set's boxes");
+  cmd->add_option("--vectors", o->vectors, "word vectors for --model (default: the shipped WordNet vectors)");
   cmd->add_option("--predicate-map", o->predicateMap, "scores are over source predicates: adapt them through this map (TOML)");
   cmd->add_option("--map-name", o->mapName, "which [<name>.predicate_map] (default: teresa)");
   cmd->add_option("--source-names", o->sourceNames, "names file whose \"rels\" name the score columns (with --predicate-map)");

@@ -6,6 +6,7 @@
 
 #include "app/cli/dataset_command.h"
 #include "app/cli/evaluate_command.h"
+#include "app/cli/model_commands.h"
 #include "app/cli/ontology_command.h"
 #include "app/cli/synth_command.h"
 #include "app/cli/vectors_command.h"
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   ogsgg::cli::addEvaluateCommand(app, exitCode);
   ogsgg::cli::addVectorsCommand(app, exitCode);
   ogsgg::cli::addSynthCommand(app, exitCode);
+  ogsgg::cli::addPredictCommand(app, exitCode);
+#ifdef OGSGG_WITH_TORCH
+  ogsgg::cli::addTrainCommand(app, exitCode);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

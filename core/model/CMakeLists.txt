@@ -1,6 +1,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(ogsgg_model
   box_mask.cpp
+  model_scores.cpp
   safetensors.cpp
   scene_graph_model.cpp
   semantic_vectors.cpp

@@ -1,0 +1,16 @@
+#pragma once
+// `ogsgg train` (with LibTorch) and `ogsgg predict`: argument glue over core/train and core/model.
+
+#include <CLI/CLI.hpp>
+
+namespace ogsgg::cli {
+
+void addPredictCommand(CLI::App& app, int& exitCode);
+#ifdef OGSGG_WITH_TORCH
+void addTrainCommand(CLI::App& app, int& exitCode);
+#endif
+
+/** The shipped vectors, beside the executable's source tree. */
+std::string defaultVectorsPath();
+
+}  // namespace ogsgg::cli

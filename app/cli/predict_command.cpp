@@ -1,0 +1,70 @@
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/model_commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/model/model_scores.h"
+#include "core/scene/formats/dataset_format.h"
+
+namespace ogsgg::cli {
+
+std::string defaultVectorsPath() { return OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"; }
+
+namespace {
+
+struct Options {
+  std::string model, test, names, vectors = defaultVectorsPath(), output;
+  int threads = 0;
+};
+
+int run(const Options& o) {
+  auto model = SceneGraphModel::load(o.model);
+  if (!model) {
+    std::cerr << "ogsgg: " << model.error().what() << "\n";
+    return 1;
+  }
+  auto vectors = SemanticVectors::load(o.vectors);
+  if (!vectors) {
+    std::cerr << "ogsgg: " << vectors.error().what() << "\n";
+    return 1;
+  }
+  DatasetReadOptions r;
+  r.namesPath = o.names;
+  r.split = DatasetSplit::Test;
+  auto test = readDataset(o.test, r);
+  if (!test) {
+    std::cerr << "ogsgg: " << test.error().what() << "\n";
+    return 1;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto scores = predictDataset(*model, *test, *vectors, {o.threads, progressBar("predict")});
+  if (!scores) {
+    std::cerr << "ogsgg: " << scores.error().what() << "\n";
+    return 1;
+  }
+  if (auto s = writeScores(*scores, o.output); !s) {
+    std::cerr << "ogsgg: " << s.error().what() << "\n";
+    return 1;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "wrote " << o.output << ": " << scores->images.size() << " images, " << scores->predicates.size() << " predicates ("
+            << model->spec().architecture << "), " << 1000 * secs / std::max<size_t>(1, scores->images.size()) << " ms per image\n";
+  return 0;
+}
+
+}  // namespace
+
+void addPredictCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("predict", "Run a scene graph model on a dataset's annotated boxes (predicate detection); write a score file");
+  cmd->add_option("--model", o->model, "weights (.safetensors)")->required();
+  cmd->add_option("--test", o->test, "dataset with boxes (any readable format)")->required();
+  cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");
+  cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
+  cmd->add_option("-o,--output", o->output, "scores: .zip of <image id>.npy, or .json")->required();
+  cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
+  cmd->callback([o, &exitCode] { exitCode = run(*o); });
+}
+
+}  // namespace ogsgg::cli

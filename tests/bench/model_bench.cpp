@@ -1,0 +1,117 @@
+// Scene graph network inference, one image of 10 objects (90 pairs): the Eigen engine vs LibTorch on
+// the same weights, at 1 and 2 threads, for each architecture; the Eigen engine's GFLOP/s beside a
+// plain Eigen matrix product. Goals: simple-semantic < 1 ms and >= 1.5x LibTorch; the embedded model
+// < 20 ms; the full-size mask model at least as fast as LibTorch and >= half the GEMM throughput.
+
+#include <map>
+#include <random>
+
+#include <Eigen/Dense>
+#include <benchmark/benchmark.h>
+
+#include "core/train/trainer.h"
+
+namespace {
+
+using namespace ogsgg;
+
+ModelSpec specFor(int which) {
+  ModelSpec s;
+  s.predicates = {"a", "b", "c", "d", "e", "f", "g", "h"};
+  s.vectorDim = 250;
+  if (which == 0) {
+    s.architecture = "simple-semantic";
+    s.hidden = 800;
+  } else if (which == 1) {  // the paper's full size
+    s.architecture = "simple-semantic-positional";
+    s.hidden = 1200;
+  } else {  // the embedded, CPU-sized variant
+    s.architecture = "simple-semantic-positional";
+    s.hidden = 512;
+    s.maskSize = 32;
+    s.maskChannels = {32, 64, 32};
+    s.maskDense = 128;
+  }
+  return s;
+}
+
+const char* nameFor(int which) { return which == 0 ? "simple-semantic" : which == 1 ? "semantic-positional-64" : "embedded-32"; }
+
+struct Case {
+  SafeTensors weights;
+  std::vector<std::vector<float>> vectors;
+  std::vector<Box> boxes;
+};
+
+const Case& caseFor(int which) {
+  static std::map<int, Case> cases;
+  auto it = cases.find(which);
+  if (it != cases.end()) return it->second;
+  Case c;
+  c.weights = randomWeights(specFor(which), 3);
+  std::mt19937 rng(4);
+  std::normal_distribution<float> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 10; ++i) {
+    std::vector<float> v(250);
+    for (float& x : v) x = g(rng);
+    c.vectors.push_back(v);
+    c.boxes.push_back({u(rng) * 400, u(rng) * 300, 40 + u(rng) * 200, 40 + u(rng) * 150});
+  }
+  return cases.emplace(which, std::move(c)).first->second;
+}
+
+// Multiply-adds ×2 of one forward pass over the 90 pairs.
+double flops(const ModelSpec& s, int n) {
+  const double pairs = n * (n - 1), V = s.vectorDim, H = s.hidden, P = static_cast<double>(s.predicates.size());
+  double f = 2 * H * V * 2 * n + 2 * P * H * pairs + H * pairs;
+  if (s.positional()) {
+    const double M = s.maskSize, c1 = s.maskChannels[0], c2 = s.maskChannels[1], c3 = s.maskChannels[2], ff = s.maskFeature(), Md = s.maskDense;
+    f += 2 * c1 * 25 * (M / 2) * (M / 2) * 2 * n;        // conv1, per object and channel
+    f += 2 * c2 * c1 * 25 * (M / 4) * (M / 4) * pairs;  // conv2
+    f += 2 * c3 * c2 * 64 * ff * ff * pairs;            // conv3
+    f += 2 * Md * c3 * ff * ff * pairs + 2 * H * Md * pairs;
+  }
+  return f;
+}
+
+void BM_Eigen(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const Case& c = caseFor(which);
+  auto model = SceneGraphModel::fromTensors(c.weights, "bench");
+  if (!model) std::abort();
+  for (auto _ : state) benchmark::DoNotOptimize(model->predict(c.vectors, c.boxes, 640, 480, {threads, {}}).data().data());
+  state.SetLabel(nameFor(which));
+  state.counters["GFLOP/s"] = benchmark::Counter(flops(model->spec(), 10) / 1e9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Torch(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const Case& c = caseFor(which);
+  for (auto _ : state) benchmark::DoNotOptimize(torchPredict(c.weights, c.vectors, c.boxes, 640, 480, threads).data().data());
+  state.SetLabel(nameFor(which));
+}
+
+void BM_EigenGemm(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(n, n), b = Eigen::MatrixXf::Random(n, n);
+  Eigen::MatrixXf c(n, n);
+  for (auto _ : state) {
+    c.noalias() = a * b;
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * n * n * n / 1e9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void args(benchmark::internal::Benchmark* b) {
+  for (int which : {0, 1, 2})
+    for (int threads : {1, 2}) b->Args({which, threads});
+}
+
+BENCHMARK(BM_Eigen)->Apply(args)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Torch)->Apply(args)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EigenGemm)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
