@@ -65,11 +65,12 @@ Result<ScoreSet> readZip(const std::string& path) {
     }
     const std::string id = fs::path(name).stem().string();
     const int n = objectsForRows(array->shape[0]);
-    // A row count that is no n(n−1) is kept as a 1-object table with the raw size; checkScores() names it.
-    ScoreTable t(n > 0 ? n : 0, static_cast<int>(array->shape[1]));
-    if (n > 0) t.data() = std::move(array->data);
-    else t.data().assign(array->shape[0] * array->shape[1], std::nanf(""));
-    if (n < 0) t.data().resize(array->shape[0]);  // remember the row count for the message
+    if (n < 0) {
+      set.unshapedRows[id] = array->shape[0];
+      continue;
+    }
+    ScoreTable t(n, static_cast<int>(array->shape[1]));
+    t.data() = std::move(array->data);
     set.images[id] = std::move(t);
   }
   zip_close(z);
@@ -180,15 +181,16 @@ Status checkScores(const ScoreSet& scores, const Dataset& dataset, int predicate
   for (const SceneGraph& g : dataset.images) {
     const int n = static_cast<int>(g.objects.size());
     if (n < 2) continue;
+    const auto odd = scores.unshapedRows.find(g.id);
     auto it = scores.images.find(g.id);
-    if (it == scores.images.end()) return makeFileError(file, "has no scores for image " + g.id);
-    const ScoreTable& t = it->second;
-    const size_t rows = t.objects() > 0 ? static_cast<size_t>(t.rows()) : t.data().size();
-    if (t.objects() != n)
+    if (it == scores.images.end() && odd == scores.unshapedRows.end()) return makeFileError(file, "has no scores for image " + g.id);
+    const size_t rows = odd != scores.unshapedRows.end() ? odd->second : static_cast<size_t>(it->second.rows());
+    const ScoreTable* t = it != scores.images.end() ? &it->second : nullptr;
+    if (!t || t->objects() != n)
       return makeFileError(file, "image " + g.id + ": " + std::to_string(rows) + " score rows, but its " + std::to_string(n) +
                                      " objects make n(n-1) = " + std::to_string(n * (n - 1)) + " pairs");
-    if (t.predicates() != predicates)
-      return makeFileError(file, "image " + g.id + ": " + std::to_string(t.predicates()) + " score columns, expected " +
+    if (t->predicates() != predicates)
+      return makeFileError(file, "image " + g.id + ": " + std::to_string(t->predicates()) + " score columns, expected " +
                                      std::to_string(predicates) + " predicates");
   }
   return okStatus();

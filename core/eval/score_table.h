@@ -44,6 +44,8 @@ class ScoreTable {
 struct ScoreSet {
   std::vector<std::string> predicates;
   std::map<std::string, ScoreTable> images;
+  /** Arrays whose row count is no n(n−1): image id -> rows; checkScores() reports them against the image. */
+  std::map<std::string, size_t> unshapedRows;
 };
 
 /**
