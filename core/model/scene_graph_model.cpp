@@ -1,6 +1,7 @@
 #include "core/model/scene_graph_model.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
@@ -20,22 +21,34 @@ Mat asMatrix(const Tensor& t, Eigen::Index rows, Eigen::Index cols) {
 }
 Vec asVector(const Tensor& t) { return Eigen::Map<const Vec>(t.data.data(), static_cast<Eigen::Index>(t.data.size())); }
 
-// im2col of a C × (H·W) feature map (column = one pixel) for a k×k kernel, stride s, padding p.
-// Rows follow PyTorch's weight layout: c·k·k + ky·k + kx. Writes `out` from column `at`.
+// im2col of a C × (H·W) feature map (column = one pixel, its C channels contiguous) for a k×k kernel,
+// stride s, padding p. Rows are ordered (ky·k + kx)·C + c, so each kernel tap copies C contiguous
+// floats; weights are permuted to match at load (permuteConvWeights). Writes `out` from column `at`.
 void im2col(const float* in, int C, int H, int W, int k, int s, int p, Mat& out, Eigen::Index at) {
   const int Ho = (H + 2 * p - k) / s + 1, Wo = (W + 2 * p - k) / s + 1;
+  const size_t bytes = static_cast<size_t>(C) * sizeof(float);
   for (int oy = 0; oy < Ho; ++oy)
     for (int ox = 0; ox < Wo; ++ox) {
       float* col = out.col(at + oy * Wo + ox).data();
-      for (int c = 0; c < C; ++c)
-        for (int ky = 0; ky < k; ++ky) {
-          const int y = oy * s - p + ky;
-          for (int kx = 0; kx < k; ++kx) {
-            const int x = ox * s - p + kx;
-            col[(c * k + ky) * k + kx] = (y >= 0 && y < H && x >= 0 && x < W) ? in[static_cast<size_t>(y * W + x) * static_cast<size_t>(C) + static_cast<size_t>(c)] : 0.f;
-          }
+      for (int ky = 0; ky < k; ++ky) {
+        const int y = oy * s - p + ky;
+        for (int kx = 0; kx < k; ++kx, col += C) {
+          const int x = ox * s - p + kx;
+          if (y >= 0 && y < H && x >= 0 && x < W) std::memcpy(col, in + static_cast<size_t>(y * W + x) * static_cast<size_t>(C), bytes);
+          else std::memset(col, 0, bytes);
         }
+      }
     }
+}
+
+// PyTorch's conv weight [out, C, k, k] as a matrix whose columns follow im2col's (ky·k + kx)·C + c.
+Mat permuteConvWeights(const Tensor& t, int out, int C, int k) {
+  Mat w(out, C * k * k);
+  for (int o = 0; o < out; ++o)
+    for (int c = 0; c < C; ++c)
+      for (int tap = 0; tap < k * k; ++tap)
+        w(o, tap * C + c) = t.data[(static_cast<size_t>(o) * static_cast<size_t>(C) + static_cast<size_t>(c)) * static_cast<size_t>(k * k) + static_cast<size_t>(tap)];
+  return w;
 }
 
 }  // namespace
@@ -149,9 +162,9 @@ Result<SceneGraphModel> SceneGraphModel::fromTensors(const SafeTensors& w, const
     I.c1a = conv1.leftCols(25);
     I.c1b = conv1.rightCols(25);
     I.cb1 = asVector(*c[1]);
-    I.c2 = asMatrix(*c[2], static_cast<Eigen::Index>(c2), static_cast<Eigen::Index>(c1 * 25));
+    I.c2 = permuteConvWeights(*c[2], static_cast<int>(c2), static_cast<int>(c1), 5);
     I.cb2 = asVector(*c[3]);
-    I.c3 = asMatrix(*c[4], static_cast<Eigen::Index>(c3), static_cast<Eigen::Index>(c2 * 64));
+    I.c3 = permuteConvWeights(*c[4], static_cast<int>(c3), static_cast<int>(c2), 8);
     I.cb3 = asVector(*c[5]);
     I.wm = asMatrix(*c[6], static_cast<Eigen::Index>(Md), static_cast<Eigen::Index>(c3 * f * f));
     I.bm = asVector(*c[7]);
@@ -189,28 +202,31 @@ ScoreTable SceneGraphModel::predict(const std::vector<std::vector<float>>& vecto
   const size_t chunks = static_cast<size_t>((rows + chunk - 1) / chunk);
   parallelFor(chunks, run, [&](size_t c) {
     const int r0 = static_cast<int>(c) * chunk, r1 = std::min(rows, r0 + chunk), count = r1 - r0;
-    Mat H(I.b1.size(), count);
-    Mat maskVec;
+    // Buffers live per thread: at full size they are tens of MB, and fresh ones would page-fault every chunk.
+    thread_local Mat H, cols2, x1, y2, cols3, y3, flat, maskVec;
+    H.resize(I.b1.size(), count);
     if (m_spec.positional()) {
       // conv1 (summed per pair) -> conv2 -> conv3 -> dense, batched over the chunk's pairs.
-      Mat cols2(c1 * 25, count * M4 * M4);
-      Mat x1(c1, M2 * M2);
-      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic> x1t;
+      cols2.resize(c1 * 25, count * M4 * M4);
       for (int k = 0; k < count; ++k) {
         const auto [s, o] = ScoreTable::pairOf(r0 + k, n);
-        x1 = ((subj[static_cast<size_t>(s)] + obj[static_cast<size_t>(o)]).colwise() + I.cb1).cwiseMax(0.f);
+        x1.noalias() = subj[static_cast<size_t>(s)] + obj[static_cast<size_t>(o)];
+        x1 = (x1.colwise() + I.cb1).cwiseMax(0.f);
         im2col(x1.data(), c1, M2, M2, 5, 2, 2, cols2, static_cast<Eigen::Index>(k) * M4 * M4);
       }
-      const Mat y2 = ((I.c2 * cols2).colwise() + I.cb2).cwiseMax(0.f);  // [c2, count·M4²]
-      Mat cols3(c2 * 64, count * f * f);
+      y2.noalias() = I.c2 * cols2;  // [c2, count·M4²]
+      y2 = (y2.colwise() + I.cb2).cwiseMax(0.f);
+      cols3.resize(c2 * 64, count * f * f);
       for (int k = 0; k < count; ++k) im2col(y2.data() + static_cast<Eigen::Index>(k) * M4 * M4 * c2, c2, M4, M4, 8, 1, 0, cols3, static_cast<Eigen::Index>(k) * f * f);
-      const Mat y3 = ((I.c3 * cols3).colwise() + I.cb3).cwiseMax(0.f);  // [c3, count·f²]
-      Mat flat(c3 * f * f, count);
+      y3.noalias() = I.c3 * cols3;  // [c3, count·f²]
+      y3 = (y3.colwise() + I.cb3).cwiseMax(0.f);
+      flat.resize(c3 * f * f, count);
       for (int k = 0; k < count; ++k)
         for (int ch = 0; ch < c3; ++ch)
           for (int p = 0; p < f * f; ++p) flat(ch * f * f + p, k) = y3(ch, k * f * f + p);  // channel-major, as torch's flatten
-      maskVec = ((I.wm * flat).colwise() + I.bm).cwiseMax(0.f);
-      H = I.w1m * maskVec;
+      maskVec.noalias() = I.wm * flat;
+      maskVec = (maskVec.colwise() + I.bm).cwiseMax(0.f);
+      H.noalias() = I.w1m * maskVec;
     } else {
       H.setZero();
     }
@@ -218,7 +234,9 @@ ScoreTable SceneGraphModel::predict(const std::vector<std::vector<float>>& vecto
       const auto [s, o] = ScoreTable::pairOf(r0 + k, n);
       H.col(k) = (H.col(k) + A.col(s) + B.col(o) + I.b1).cwiseMax(0.f);
     }
-    const Mat Y = (I.w2 * H).colwise() + I.b2;  // [P, count]
+    thread_local Mat Y;
+    Y.noalias() = I.w2 * H;  // [P, count]
+    Y.colwise() += I.b2;
     for (int k = 0; k < count; ++k)
       for (int p = 0; p < P; ++p) out.at(r0 + k, p) = Y(p, k);
   });

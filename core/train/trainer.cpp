@@ -202,28 +202,44 @@ SafeTensors randomWeights(const ModelSpec& spec, unsigned seed) {
   return toSafeTensors(net);
 }
 
-ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width,
-                        int height, int threads) {
+struct TorchPredictor::Impl {
+  ModelSpec spec;
+  Net net{nullptr};
+};
+
+TorchPredictor::TorchPredictor(const SafeTensors& weights) : m_impl(std::make_unique<Impl>()) {
+  m_impl->spec = *ModelSpec::fromJson(weights.metadata.at("ogsgg"), "weights");
+  m_impl->net = Net(m_impl->spec);
+  (void)fromSafeTensors(m_impl->net, weights);
+  m_impl->net->eval();
+}
+
+TorchPredictor::~TorchPredictor() = default;
+
+ScoreTable TorchPredictor::predict(const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width, int height,
+                                   int threads) const {
   torch::set_num_threads(std::max(1, threads));
-  auto spec = ModelSpec::fromJson(weights.metadata.at("ogsgg"), "weights");
-  Net net(*spec);
-  (void)fromSafeTensors(net, weights);
-  net->eval();
   torch::NoGradGuard guard;
+  const ModelSpec& spec = m_impl->spec;
   const int n = static_cast<int>(vectors.size());
-  ScoreTable out(n, static_cast<int>(spec->predicates.size()), 0.f);
+  ScoreTable out(n, static_cast<int>(spec.predicates.size()), 0.f);
   if (n < 2) return out;
   std::vector<int> rows(static_cast<size_t>(n * (n - 1)));
   std::iota(rows.begin(), rows.end(), 0);
   std::vector<std::vector<float>> masks;
-  if (spec->positional())
-    for (const Box& b : boxes) masks.push_back(boxMask(b, width, height, spec->maskSize));
+  if (spec.positional())
+    for (const Box& b : boxes) masks.push_back(boxMask(b, width, height, spec.maskSize));
   SceneGraph g;
   g.objects.resize(static_cast<size_t>(n));
-  const Batch b = makeBatch(*spec, vectors, masks, g, rows, static_cast<int>(spec->predicates.size()));
-  const torch::Tensor y = net->forward(b.s1, b.s2, b.masks).contiguous();
+  const Batch b = makeBatch(spec, vectors, masks, g, rows, static_cast<int>(spec.predicates.size()));
+  const torch::Tensor y = m_impl->net->forward(b.s1, b.s2, b.masks).contiguous();
   std::copy(y.data_ptr<float>(), y.data_ptr<float>() + y.numel(), out.data().begin());
   return out;
+}
+
+ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width,
+                        int height, int threads) {
+  return TorchPredictor(weights).predict(vectors, boxes, width, height, threads);
 }
 
 Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const SemanticVectors& vectors, const TrainOptions& options,

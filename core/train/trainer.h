@@ -5,6 +5,7 @@
 // restoring the best weights; seeded. LibTorch stays inside this library's .cpp files.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,19 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
 
 /** Random weights of an architecture (BatchNorm with random running statistics), for parity tests. */
 SafeTensors randomWeights(const ModelSpec& spec, unsigned seed);
-/** LibTorch's forward pass (eval mode) on the same inputs SceneGraphModel::predict takes. */
+/** LibTorch's forward pass (eval mode) on the same inputs SceneGraphModel::predict takes; the network is built once. */
+class TorchPredictor {
+ public:
+  explicit TorchPredictor(const SafeTensors& weights);
+  ~TorchPredictor();
+  ScoreTable predict(const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width, int height, int threads = 1) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+/** One-off TorchPredictor(weights).predict(...). */
 ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes,
                         int width, int height, int threads = 1);
 

@@ -88,7 +88,8 @@ void BM_Eigen(benchmark::State& state) {
 void BM_Torch(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
   const Case& c = caseFor(which);
-  for (auto _ : state) benchmark::DoNotOptimize(torchPredict(c.weights, c.vectors, c.boxes, 640, 480, threads).data().data());
+  const TorchPredictor torch(c.weights);
+  for (auto _ : state) benchmark::DoNotOptimize(torch.predict(c.vectors, c.boxes, 640, 480, threads).data().data());
   state.SetLabel(nameFor(which));
 }
 
