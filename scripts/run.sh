@@ -11,7 +11,10 @@ ontology=${1:-ontologies/teresa.owl}
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/gui/app/ogsgg-studio "$ontology"
 fi
-echo "No display: running the headless CLI on $ontology"
+echo "No display: the headless equivalent, with $ontology and the sample robot test set"
 build/gui/app/ogsgg ontology info "$ontology"
-build/gui/app/ogsgg ontology constraints "$ontology" -o build/constraints.json
-build/gui/app/ogsgg ontology check "$ontology" tests/data/scenes/teresa-check.json
+build/gui/app/ogsgg ontology check "$ontology" sample_data/teresa-like/teresa-like.json
+# The embedded model on the sample images' boxes, baseline vs ontology post-processing (OG-SGG §3.3).
+build/gui/app/ogsgg evaluate --ontology "$ontology" --test sample_data/teresa-like/teresa-like.json \
+  --model resources/models/embedded.safetensors -o build/sample-report.md
+echo "report: build/sample-report.md"
