@@ -11,12 +11,12 @@ namespace ogsgg::cli {
 namespace {
 
 struct Options {
-  std::string arch = "simple-semantic", train, val, trainNames, valNames, vectors = defaultVectorsPath(), output, lossCsv;
+  std::string arch = "simple-semantic", train, val, trainNames, valNames, vectors = defaultVectorsPath(), output, lossCsv, lossPng, checkpoint;
   int epochs = 20, patience = 2, threads = 0, hidden = 0, maskSize = 64, maskDense = 250;
   std::vector<int> maskChannels{96, 128, 64};
   double lr = 1e-5, wd = 1e-5;
   unsigned seed = 3135134162u;
-  bool half = false;
+  bool half = false, resume = false;
 };
 
 int fail(const Error& e) {
@@ -51,6 +51,9 @@ int run(const Options& o) {
   t.seed = o.seed;
   t.threads = o.threads;
   t.lossCsv = o.lossCsv;
+  t.lossPng = o.lossPng;
+  t.checkpointDir = o.checkpoint;
+  t.resume = o.resume;
   const auto start = std::chrono::steady_clock::now();
   auto weights = trainModel(*train, *val, *vectors, t, [&](const EpochReport& r) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -86,6 +89,9 @@ void addTrainCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--mask-channels", o->maskChannels, "mask conv widths (default 96,128,64)")->delimiter(',');
   cmd->add_option("--mask-dense", o->maskDense, "mask vector size (default 250)");
   cmd->add_option("--loss-csv", o->lossCsv, "write epoch, train loss, validation loss here");
+  cmd->add_option("--loss-png", o->lossPng, "plot the loss curves here");
+  cmd->add_option("--checkpoint", o->checkpoint, "keep the state after each epoch in this folder (weights, best weights, optimizer)");
+  cmd->add_flag("--resume", o->resume, "continue from --checkpoint");
   cmd->add_flag("--half", o->half, "store the weights as float16");
   cmd->add_option("-o,--output", o->output, "weights (.safetensors)")->required();
   cmd->callback([o, &exitCode] { exitCode = run(*o); });

@@ -1,4 +1,6 @@
 # LibTorch training: built when Torch is found (Debian's libtorch-dev).
-add_library(ogsgg_train trainer.cpp)
-target_link_libraries(ogsgg_train PUBLIC ogsgg_model PRIVATE ${TORCH_LIBRARIES})
-target_compile_options(ogsgg_train PRIVATE -Wno-shadow -Wno-old-style-cast -Wno-pedantic -Wno-unused-parameter)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_library(ogsgg_train loss_curve.cpp trainer.cpp)
+target_link_libraries(ogsgg_train PUBLIC ogsgg_model PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS})
+target_include_directories(ogsgg_train PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_source_files_properties(trainer.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow;-Wno-old-style-cast;-Wno-pedantic;-Wno-unused-parameter")

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <sstream>
 #include <fstream>
 #include <numeric>
 #include <limits>
@@ -12,6 +14,7 @@
 #include <torch/torch.h>
 
 #include "core/model/box_mask.h"
+#include "core/train/loss_curve.h"
 
 namespace ogsgg {
 namespace {
@@ -145,6 +148,7 @@ Status TrainOptions::check() const {
   if (epochs < 1) return makeError("epochs must be at least 1");
   if (!(learningRate > 0)) return makeError("learningRate must be positive");
   if (patience < 1) return makeError("patience must be at least 1");
+  if (resume && checkpointDir.empty()) return makeError("resume needs a checkpoint folder");
   return okStatus();
 }
 
@@ -262,7 +266,6 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   for (size_t i = 0; i < train.images.size(); ++i)
     if (train.images[i].objects.size() >= 2 && !train.images[i].triplets.empty()) order.push_back(i);
   if (order.empty()) return makeError("the training set has no image with two objects and a triplet");
-  std::mt19937 rng(options.seed);
   auto validationLoss = [&]() {
     net->eval();
     torch::NoGradGuard guard;
@@ -281,15 +284,41 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   };
   std::optional<SafeTensors> best;
   double bestLoss = std::numeric_limits<double>::infinity();
-  int sinceBest = 0;
+  int sinceBest = 0, firstEpoch = 1;
+  std::vector<EpochReport> history;
+  namespace fs = std::filesystem;
+  const fs::path ckpt(options.checkpointDir);
+  if (options.resume) {
+    auto last = SafeTensors::read((ckpt / "last.safetensors").string());
+    auto bestSaved = SafeTensors::read((ckpt / "best.safetensors").string());
+    if (!last) return last.error();
+    if (!bestSaved) return bestSaved.error();
+    if (auto s = fromSafeTensors(net, *last); !s) return makeFileError((ckpt / "last.safetensors").string(), s.error().message);
+    try {
+      torch::load(optimizer, (ckpt / "optimizer.pt").string());
+    } catch (const std::exception& e) {
+      return makeFileError((ckpt / "optimizer.pt").string(), std::string("cannot be read: ") + e.what());
+    }
+    firstEpoch = std::stoi(last->metadata["epoch"]) + 1;
+    bestLoss = std::stod(last->metadata["best_loss"]);
+    sinceBest = std::stoi(last->metadata["since_best"]);
+    std::istringstream in(last->metadata["history"]);  // "epoch,train,val epoch,train,val ..."
+    EpochReport r;
+    char comma;
+    while (in >> r.epoch >> comma >> r.trainLoss >> comma >> r.valLoss) history.push_back(r);
+    best = std::move(bestSaved).value();
+  }
   std::ofstream csv;
   if (!options.lossCsv.empty()) {
     csv.open(options.lossCsv);
     csv << "epoch,train_loss,val_loss\n";
+    for (const EpochReport& r : history) csv << r.epoch << "," << r.trainLoss << "," << r.valLoss << "\n";
   }
   net->train();
-  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+  for (int epoch = firstEpoch; epoch <= options.epochs && sinceBest < options.patience; ++epoch) {
     const auto start = std::chrono::steady_clock::now();
+    std::mt19937 rng(options.seed + static_cast<unsigned>(epoch));  // per epoch, so a resumed run shuffles the same
+    std::sort(order.begin(), order.end());
     std::shuffle(order.begin(), order.end(), rng);
     double sum = 0;
     for (size_t i : order) {
@@ -307,16 +336,33 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     r.trainLoss = sum / static_cast<double>(order.size());
     r.valLoss = validationLoss();
     r.imagesPerSecond = static_cast<double>(order.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (csv) csv << epoch << "," << r.trainLoss << "," << r.valLoss << "\n";
+    history.push_back(r);
+    if (csv) csv << epoch << "," << r.trainLoss << "," << r.valLoss << std::endl;
     if (progress) progress(r);
-    if (r.valLoss < bestLoss) {
-      bestLoss = r.valLoss;
+    if (r.valLoss < bestLoss || !best) {  // (!best: a NaN validation loss still leaves weights to return)
+      bestLoss = std::min(bestLoss, r.valLoss);
       best = toSafeTensors(net);
       sinceBest = 0;
-    } else if (++sinceBest >= options.patience) {
-      break;  // early stopping: the best weights are returned
+    } else {
+      ++sinceBest;  // early stopping once this reaches the patience: the best weights are returned
+    }
+    if (!options.checkpointDir.empty()) {
+      std::error_code ec;
+      fs::create_directories(ckpt, ec);
+      SafeTensors last = toSafeTensors(net);
+      last.metadata["epoch"] = std::to_string(epoch);
+      last.metadata["best_loss"] = std::to_string(bestLoss);
+      last.metadata["since_best"] = std::to_string(sinceBest);
+      std::string h;
+      for (const EpochReport& e : history) h += std::to_string(e.epoch) + "," + std::to_string(e.trainLoss) + "," + std::to_string(e.valLoss) + " ";
+      last.metadata["history"] = h;
+      if (auto s = last.write((ckpt / "last.safetensors").string()); !s) return s.error();
+      if (auto s = best->write((ckpt / "best.safetensors").string()); !s) return s.error();
+      torch::save(optimizer, (ckpt / "optimizer.pt").string());
     }
   }
+  if (!options.lossPng.empty())
+    if (auto s = writeLossCurvePng(history, options.lossPng); !s) return s.error();
   return std::move(*best);
 }
 

@@ -24,6 +24,9 @@ struct TrainOptions {
   unsigned seed = 3135134162u;
   int threads = 0;           // 0: every core
   std::string lossCsv;       // when set: epoch, train loss, validation loss per line
+  std::string lossPng;       // when set: the two curves as a plot
+  std::string checkpointDir; // when set: the state after each epoch (weights, best weights, optimizer)
+  bool resume = false;       // continue from checkpointDir's state
   Status check() const;
 };
 

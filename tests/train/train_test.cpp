@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -14,6 +15,7 @@
 
 #include "core/eval/evaluation.h"
 #include "core/pipeline/dataset_filter.h"
+#include "core/scene/formats/ogsgg_json.h"
 #include "core/synth/scene_generator.h"
 #include "tests/support/test_paths.h"
 
@@ -74,6 +76,28 @@ TEST_P(Parity, EigenMatchesLibTorch) {
 
 INSTANTIATE_TEST_SUITE_P(Architectures, Parity, ::testing::Values("simple-semantic", "simple-semantic-positional"),
                          [](const auto& info) { return info.param == "simple-semantic" ? std::string("SimpleSemantic") : std::string("SemanticPositional"); });
+
+TEST(Parity, EmbeddedModelOnASampleImage) {
+  auto weights = SafeTensors::read(test::repoPath("resources/models/embedded.safetensors"));
+  ASSERT_TRUE(weights) << weights.error().what();
+  auto model = SceneGraphModel::fromTensors(*weights, "embedded");
+  ASSERT_TRUE(model);
+  auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
+  ASSERT_TRUE(vectors);
+  const std::string json = test::repoPath("sample_data/teresa-like/teresa-like.json");
+  auto ds = readOgsggJson(json, defaultNamesPath(json));
+  ASSERT_TRUE(ds) << ds.error().what();
+  const SceneGraph& g = ds->images.front();
+  auto v = classVectors(g, ds->classes.names(), *vectors);
+  ASSERT_TRUE(v);
+  std::vector<Box> boxes;
+  for (const auto& o : g.objects) boxes.push_back(o.box);
+  const ScoreTable a = model->predict(*v, boxes, g.width, g.height), b = torchPredict(*weights, *v, boxes, g.width, g.height);
+  float worst = 0;
+  for (size_t i = 0; i < a.data().size(); ++i) worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]));
+  std::printf("  embedded model, sample image %s (%zu objects): max |eigen - torch| = %g\n", g.id.c_str(), g.objects.size(), worst);
+  EXPECT_LE(worst, 1e-4f);
+}
 
 TEST(Weights, SafetensorsRoundTripAndHalf) {
   const SafeTensors w = randomWeights(spec("simple-semantic-positional"), 3);
@@ -166,6 +190,46 @@ TEST(RankingLoss, MatchesFiniteDifferences) {
   }
   // By hand: one positive at 1, one negative at 0.5: max(0, 1 - 0.5) over 2 cells.
   EXPECT_DOUBLE_EQ(rankingLoss({1.f, 0.5f}, {1.f, 0.f}, 1, 2), 0.25);
+}
+
+TEST(Training, CheckpointResumeAndLossCurve) {
+  auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
+  ASSERT_TRUE(vectors);
+  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 5);
+  Dataset train = gen.dataset(40), val = gen.dataset(50);
+  val.images.erase(val.images.begin(), val.images.begin() + 40);
+  const std::string dir = test::scratchDir("checkpoint");
+  TrainOptions o;
+  o.spec.hidden = 32;
+  o.learningRate = 1e-3;
+  o.patience = 10;
+  o.checkpointDir = dir + "/ckpt";
+  o.lossPng = dir + "/loss.png";
+  o.epochs = 3;
+  auto straight = trainModel(train, val, *vectors, o, [](const EpochReport& r) { std::printf("  straight epoch %d: %.6f %.6f\n", r.epoch, r.trainLoss, r.valLoss); });
+  ASSERT_TRUE(straight) << straight.error().what();
+  EXPECT_TRUE(std::filesystem::exists(dir + "/loss.png"));
+  // Two epochs, then resume for the third: the same weights as three epochs in one go.
+  o.checkpointDir = dir + "/ckpt2";
+  o.epochs = 2;
+  ASSERT_TRUE(trainModel(train, val, *vectors, o, [](const EpochReport& r) { std::printf("  first epoch %d: %.6f %.6f\n", r.epoch, r.trainLoss, r.valLoss); }));
+  o.epochs = 3;
+  o.resume = true;
+  std::vector<int> seen;
+  auto resumed = trainModel(train, val, *vectors, o, [&](const EpochReport& r) {
+    std::printf("  resumed epoch %d: %.6f %.6f\n", r.epoch, r.trainLoss, r.valLoss);
+    seen.push_back(r.epoch);
+  });
+  ASSERT_TRUE(resumed) << resumed.error().what();
+  EXPECT_EQ(seen, std::vector<int>{3});
+  const auto& a = straight->tensors.at("fc2.weight").data;
+  const auto& b = resumed->tensors.at("fc2.weight").data;
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(a[i] - b[i])));
+  EXPECT_LT(worst, 1e-4);
+  o.checkpointDir = dir + "/nothing-here";
+  EXPECT_FALSE(trainModel(train, val, *vectors, o));
 }
 
 TEST(Training, ShortRunLearnsSomething) {
