@@ -42,7 +42,7 @@ const DatasetFormat* datasetFormatFor(const std::string& path);
 std::string datasetFileFilters(bool writableOnly);
 
 Result<Dataset> readDataset(const std::string& path, const DatasetReadOptions& options = {});
-/** Writes with the named format, or by path (a folder or .txt: TERESA; otherwise og-sgg JSON). */
+/** Writes with the named format, or by path: a folder (or a name without extension) is TERESA, anything else og-sgg JSON. */
 Status writeDataset(const Dataset& dataset, const std::string& path, const std::string& formatName = "");
 
 }  // namespace ogsgg
