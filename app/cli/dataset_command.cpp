@@ -170,12 +170,7 @@ int runAugment(const Options& o) {
   return 0;
 }
 
-std::string stem(const std::string& output) {
-  std::string s = output;
-  for (const char* ext : {".xz", ".json"})
-    if (s.ends_with(ext)) s.resize(s.size() - std::strlen(ext));
-  return s;
-}
+std::string stem(const std::string& output) { return withoutDatasetExtension(output); }
 
 Status writePair(const StratifiedSplit& split, const std::string& output) {
   const std::string base = stem(output);

@@ -50,13 +50,7 @@ Result<ClassSelection> classSelection(const std::string& spec) {
   if (spec == "leaves") return ClassSelection::leaves();
   std::string text;
   if (!readFile(spec, text)) return makeFileError(spec, "--classes must be all, all-loaded, leaves or a file of class names (one a line); cannot read it");
-  std::vector<std::string> names;
-  std::string line;
-  for (char c : text + "\n") {
-    if (c != '\n') { line += c; continue; }
-    if (!trim(line).empty()) names.push_back(trim(line));
-    line.clear();
-  }
+  std::vector<std::string> names = nameLines(text);
   if (names.empty()) return makeFileError(spec, "holds no class names");
   return ClassSelection::byNames(std::move(names));
 }
@@ -113,10 +107,7 @@ int runClosure(const Options& o) {
   if (o.output.empty()) {
     std::cout << writeOgsggJsonImages(closed);
   } else {
-    std::string names = o.output;
-    for (const char* ext : {".xz", ".json"})
-      if (names.ends_with(ext)) names.resize(names.size() - std::strlen(ext));
-    names += "-names.json";
+    const std::string names = namesPathFor(o.output);
     if (auto s = writeOgsggJson(closed, o.output, names); !s) return fail(s.error());
     std::cerr << "wrote " << o.output << " and " << names << "\n";
   }

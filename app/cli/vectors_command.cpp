@@ -28,18 +28,7 @@ int fail(const Error& e) {
 Result<std::vector<std::string>> readNames(const std::string& path) {
   std::string text;
   if (!readFile(path, text)) return makeFileError(path, "cannot be read");
-  std::vector<std::string> names;
-  std::string line;
-  for (char c : text + "\n") {
-    if (c != '\n') {
-      line += c;
-      continue;
-    }
-    const std::string t = trim(line);
-    if (!t.empty() && t[0] != '#') names.push_back(t);
-    line.clear();
-  }
-  return names;
+  return nameLines(text);
 }
 
 int runBuild(const Options& o) {

@@ -221,9 +221,8 @@ int OntologyBuilder::classFor(TermId t, const RdfTriple& where) {
   return idx;
 }
 
-int OntologyBuilder::propertyFor(TermId t, const RdfTriple& where) {
+int OntologyBuilder::propertyFor(TermId t) const {
   if (auto it = m_propertyOf.find(t); it != m_propertyOf.end()) return it->second;
-  (void)where;
   return -1;
 }
 
@@ -442,7 +441,7 @@ void OntologyBuilder::readPropertyAxioms() {
       for (auto [type, c] : characteristicTypes)
         if (t.o == type && type != kNoTerm) prop(p).characteristics |= static_cast<uint8_t>(c);
     } else if (t.p == I.inverseOf) {
-      const int q = propertyFor(t.o, t);
+      const int q = propertyFor(t.o);
       if (q < 0) {
         note(OntologyNote::Kind::Warning, prop(p).label,
              "owl:inverseOf names <" + m_graph.term(t.o).value + ">, which is not a declared object property; ignored", t);
@@ -452,7 +451,7 @@ void OntologyBuilder::readPropertyAxioms() {
       addUnique(prop(q).inverses, p);
     } else if (t.p == I.subPropertyOf || t.p == I.equivalentProperty) {
       if (t.o == I.topObjectProperty) continue;
-      const int q = propertyFor(t.o, t);
+      const int q = propertyFor(t.o);
       if (q < 0) {
         note(OntologyNote::Kind::Warning, prop(p).label,
              "is a subproperty of <" + m_graph.term(t.o).value + ">, which is not a declared object property; ignored", t);

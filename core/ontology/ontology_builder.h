@@ -26,7 +26,7 @@ class OntologyBuilder {
   void warnSharedLabels();
 
   int classFor(TermId t, const RdfTriple& where);  // declared or implicit (with a warning)
-  int propertyFor(TermId t, const RdfTriple& where);
+  int propertyFor(TermId t) const;  // declared object property, or -1
   /** Parses a class expression; std::nullopt when unsupported, with the reason in `why`. */
   std::optional<ExprId> parseExpr(TermId t, const RdfTriple& where, std::string& why, int depth = 0);
   ExprId addExpr(ClassExpression e);

@@ -21,6 +21,8 @@ std::string splitWords(std::string_view name);
 std::string iriFragment(std::string_view iri);
 
 std::string trim(std::string_view s);
+/** The trimmed, non-empty lines of a names file, '#' comment lines left out. */
+std::vector<std::string> nameLines(std::string_view text);
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 
 /** Reads a whole file into out; false when it cannot be opened. */

@@ -53,10 +53,7 @@ Error syntaxError(const std::string& text, const std::string& file) {
 }
 
 std::string stemOf(const std::string& datasetPath) {
-  std::string stem = fs::path(datasetPath).filename().string();
-  for (const char* ext : {".xz", ".json"})
-    if (stem.size() > std::strlen(ext) && stem.ends_with(ext)) stem.resize(stem.size() - std::strlen(ext));
-  return stem;
+  return withoutDatasetExtension(fs::path(datasetPath).filename().string());
 }
 
 Result<Vocabulary> readNames(const nlohmann::json& names, const std::string& file, const char* key) {
@@ -245,6 +242,13 @@ void appendInt(std::string& out, long long v) {
 void appendJsonString(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
 
 }  // namespace
+
+std::string withoutDatasetExtension(const std::string& path) {
+  std::string out = path;
+  for (const char* ext : {".xz", ".json"})
+    if (out.size() > std::strlen(ext) && out.ends_with(ext)) out.resize(out.size() - std::strlen(ext));
+  return out;
+}
 
 std::string defaultNamesPath(const std::string& datasetPath) {
   const fs::path p(datasetPath);

@@ -13,6 +13,8 @@ namespace ogsgg {
 /** The names file beside a dataset file: "<stem>-names.json" (the paper's naming, "teresa-test.json" ->
  *  "teresa-names.json" too) if present, else "names.json" in the same folder. */
 std::string defaultNamesPath(const std::string& datasetPath);
+/** The path without its ".json" / ".json.xz" / ".xz" ending ("dir/vg-train.json.xz" -> "dir/vg-train"). */
+std::string withoutDatasetExtension(const std::string& path);
 /** The names file the writer puts beside `datasetPath`: "<stem>-names.json". */
 std::string namesPathFor(const std::string& datasetPath);
 
