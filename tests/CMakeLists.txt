@@ -29,6 +29,9 @@ ogsgg_add_test(eval score_io SOURCES eval/score_io_test.cpp LIBS ogsgg_eval PkgC
 ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval nlohmann_json::nlohmann_json)
 
 ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LIBS ogsgg_model)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+ogsgg_add_test(model feature_backbone SOURCES model/feature_backbone_test.cpp LIBS ogsgg_model ${OpenCV_LIBS})
+target_include_directories(test_model_feature_backbone PRIVATE ${OpenCV_INCLUDE_DIRS})
 ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
 
 if(OGSGG_WITH_TORCH)

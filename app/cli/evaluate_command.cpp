@@ -20,7 +20,7 @@ namespace ogsgg::cli {
 namespace {
 
 struct Options {
-  std::string ontology, test, scores, model, vectors, train, names, trainNames;
+  std::string ontology, test, scores, model, vectors, train, names, trainNames, images;
   std::string predicateMap, mapName = "teresa", sourceNames;
   std::string post = "none,constraints,axioms";
   std::string Ks = "20,50,100", ks = "1,P";
@@ -113,7 +113,7 @@ int run(const Options& o) {
     if (!model) return model.error();
     auto vectors = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
     if (!vectors) return vectors.error();
-    return predictDataset(*model, *test, *vectors, {o.threads, {}});
+    return predictDataset(*model, *test, *vectors, {{o.threads, {}}, o.images.empty() ? defaultImagesDir(o.test) : o.images, nullptr});
   }();
   if (!scores) return fail(scores.error());
   const int P = test->predicates.size();
@@ -187,6 +187,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--scores", o->scores, "score file: zip of <image id>.npy (n(n-1) x P float32) or JSON");
   cmd->add_option("--model", o->model, "or run this model (.safetensors) on the test set's boxes");
   cmd->add_option("--vectors", o->vectors, "word vectors for --model (default: the shipped WordNet vectors)");
+  cmd->add_option("--images", o->images, "VRD-RANS --model: folder of the images (default: images/ beside the dataset)");
   cmd->add_option("--predicate-map", o->predicateMap, "scores are over source predicates: adapt them through this map (TOML)");
   cmd->add_option("--map-name", o->mapName, "which [<name>.predicate_map] (default: teresa)");
   cmd->add_option("--source-names", o->sourceNames, "names file whose \"rels\" name the score columns (with --predicate-map)");

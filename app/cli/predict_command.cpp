@@ -1,4 +1,5 @@
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -11,10 +12,16 @@ namespace ogsgg::cli {
 
 std::string defaultVectorsPath() { return OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"; }
 
+std::string defaultImagesDir(const std::string& dataset) {
+  std::filesystem::path p(dataset);
+  while (!p.empty() && !p.has_filename()) p = p.parent_path();  // "folder/" names the folder
+  return (p.parent_path() / "images").string();
+}
+
 namespace {
 
 struct Options {
-  std::string model, test, names, vectors = defaultVectorsPath(), output;
+  std::string model, test, names, vectors = defaultVectorsPath(), output, images;
   int threads = 0;
 };
 
@@ -38,7 +45,8 @@ int run(const Options& o) {
     return 1;
   }
   const auto start = std::chrono::steady_clock::now();
-  auto scores = predictDataset(*model, *test, *vectors, {o.threads, progressBar("predict")});
+  auto scores = predictDataset(*model, *test, *vectors,
+                               {{o.threads, progressBar("predict")}, o.images.empty() ? defaultImagesDir(o.test) : o.images, nullptr});
   if (!scores) {
     std::cerr << "ogsgg: " << scores.error().what() << "\n";
     return 1;
@@ -62,6 +70,7 @@ void addPredictCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--test", o->test, "dataset with boxes (any readable format)")->required();
   cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");
   cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
+  cmd->add_option("--images", o->images, "VRD-RANS: folder of the images, <image id>.png or .jpg (default: images/ beside the dataset)");
   cmd->add_option("-o,--output", o->output, "scores: .zip of <image id>.npy, or .json")->required();
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
   cmd->callback([o, &exitCode] { exitCode = run(*o); });

@@ -11,8 +11,8 @@ namespace ogsgg::cli {
 namespace {
 
 struct Options {
-  std::string arch = "simple-semantic", train, val, trainNames, valNames, vectors = defaultVectorsPath(), output, lossCsv, lossPng, checkpoint;
-  int epochs = 20, patience = 2, threads = 0, hidden = 0, maskSize = 64, maskDense = 250;
+  std::string arch = "simple-semantic", train, val, trainImages, valImages, backbone = "builtin", backboneModel, backboneWeights, backboneLayer, trainNames, valNames, vectors = defaultVectorsPath(), output, lossCsv, lossPng, checkpoint;
+  int epochs = 20, patience = 2, threads = 0, hidden = 0, maskSize = 64, maskDense = 0, backboneChannels = 0, backboneInput = 416, semanticWidth = 512, stateSize = 512;
   std::vector<int> maskChannels{96, 128, 64};
   double lr = 1e-5, wd = 1e-5;
   unsigned seed = 3135134162u;
@@ -37,12 +37,24 @@ int run(const Options& o) {
   if (train->predicates.names() != val->predicates.names() || train->classes.names() != val->classes.names())
     return fail(makeError(o.val + ": the validation set's vocabularies differ from the training set's"));
   TrainOptions t;
-  t.spec.architecture = o.arch;
-  t.spec.hidden = o.hidden > 0 ? o.hidden : (o.arch == "simple-semantic" ? 800 : 1200);
+  t.spec = ModelSpec::defaults(o.arch);
+  if (o.hidden > 0) t.spec.hidden = o.hidden;
   t.spec.maskSize = o.maskSize;
   if (o.maskChannels.size() != 3) return fail(makeError("--mask-channels takes three widths, e.g. 96,128,64"));
   t.spec.maskChannels = {o.maskChannels[0], o.maskChannels[1], o.maskChannels[2]};
-  t.spec.maskDense = o.maskDense;
+  if (o.maskDense > 0) t.spec.maskDense = o.maskDense;
+  t.spec.semanticWidth = o.semanticWidth;
+  t.spec.stateSize = o.stateSize;
+  t.spec.backbone.kind = o.backbone;
+  t.spec.backbone.model = o.backboneModel;
+  t.spec.backbone.weights = o.backboneWeights;
+  t.spec.backbone.layer = o.backboneLayer;
+  t.spec.backbone.inputSize = o.backboneInput;
+  if (o.backbone == "builtin") t.spec.backbone.channels = builtinBackbone()->channels();
+  else if (o.backboneChannels > 0) t.spec.backbone.channels = o.backboneChannels;
+  else return fail(makeError("--backbone opencv-dnn needs --backbone-channels (the tapped layer's channel count)"));
+  t.trainImages = o.trainImages.empty() ? defaultImagesDir(o.train) : o.trainImages;
+  t.valImages = o.valImages.empty() ? defaultImagesDir(o.val) : o.valImages;
   t.spec.vectors = o.vectors;
   t.epochs = o.epochs;
   t.learningRate = o.lr;
@@ -71,8 +83,8 @@ int run(const Options& o) {
 void addTrainCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)");
-  cmd->add_option("--arch", o->arch, "simple-semantic or simple-semantic-positional")
-      ->check(CLI::IsMember({"simple-semantic", "simple-semantic-positional"}));
+  cmd->add_option("--arch", o->arch, "simple-semantic, simple-semantic-positional or vrd-rans")
+      ->check(CLI::IsMember({"simple-semantic", "simple-semantic-positional", "vrd-rans"}));
   cmd->add_option("--train", o->train, "training set")->required();
   cmd->add_option("--val", o->val, "validation set (early stopping)")->required();
   cmd->add_option("--train-names", o->trainNames, "names file of the training set (default: beside it)");
@@ -87,7 +99,17 @@ void addTrainCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--hidden", o->hidden, "width of the fused dense layer (default 800 / 1200)");
   cmd->add_option("--mask-size", o->maskSize, "mask side (default 64; 32 for a CPU-sized model)");
   cmd->add_option("--mask-channels", o->maskChannels, "mask conv widths (default 96,128,64)")->delimiter(',');
-  cmd->add_option("--mask-dense", o->maskDense, "mask vector size (default 250)");
+  cmd->add_option("--mask-dense", o->maskDense, "mask vector size (default 250; VRD-RANS 512)");
+  cmd->add_option("--train-images", o->trainImages, "VRD-RANS: the training images (default: images/ beside --train)");
+  cmd->add_option("--val-images", o->valImages, "VRD-RANS: the validation images (default: images/ beside --val)");
+  cmd->add_option("--backbone", o->backbone, "VRD-RANS feature map: builtin (default) or opencv-dnn")->check(CLI::IsMember({"builtin", "opencv-dnn"}));
+  cmd->add_option("--backbone-model", o->backboneModel, "opencv-dnn: network file (.cfg of Darknet, or .onnx)");
+  cmd->add_option("--backbone-weights", o->backboneWeights, "opencv-dnn: Darknet .weights");
+  cmd->add_option("--backbone-layer", o->backboneLayer, "opencv-dnn: name of the layer to tap");
+  cmd->add_option("--backbone-channels", o->backboneChannels, "opencv-dnn: channels of that layer (e.g. 512)");
+  cmd->add_option("--semantic-width", o->semanticWidth, "VRD-RANS: width of the semantic branch (default 512)");
+  cmd->add_option("--state-size", o->stateSize, "VRD-RANS: GRU state and second iteration dense (default 512)");
+  cmd->add_option("--backbone-input", o->backboneInput, "opencv-dnn: input side in pixels (default 416)");
   cmd->add_option("--loss-csv", o->lossCsv, "write epoch, train loss, validation loss here");
   cmd->add_option("--loss-png", o->lossPng, "plot the loss curves here");
   cmd->add_option("--checkpoint", o->checkpoint, "keep the state after each epoch in this folder (weights, best weights, optimizer)");

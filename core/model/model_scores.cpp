@@ -1,30 +1,59 @@
 #include "core/model/model_scores.h"
 
-#include <mutex>
+#include <optional>
 
 namespace ogsgg {
 
-Result<ScoreSet> predictDataset(const SceneGraphModel& model, const Dataset& dataset, const SemanticVectors& vectors, const RunOptions& run) {
+Result<ScoreSet> predictDataset(const SceneGraphModel& model, const Dataset& dataset, const SemanticVectors& vectors, const PredictOptions& options) {
   if (vectors.dim() != model.spec().vectorDim)
     return makeError("the word vectors have " + std::to_string(vectors.dim()) + " dimensions; the model was trained on " +
                      std::to_string(model.spec().vectorDim));
-  // Every class must have a vector before any work starts.
+  // Every class must have a vector, and (VRD-RANS) every image a readable file, before any work starts.
   std::vector<std::vector<std::vector<float>>> vecs(dataset.images.size());
   for (size_t i = 0; i < dataset.images.size(); ++i) {
     auto v = classVectors(dataset.images[i], dataset.classes.names(), vectors);
     if (!v) return makeError("image " + dataset.images[i].id + ": " + v.error().message);
     vecs[i] = std::move(v).value();
   }
+  std::unique_ptr<FeatureBackbone> own;
+  const FeatureBackbone* backbone = options.backbone;
+  std::vector<std::string> files(dataset.images.size());
+  if (model.spec().rans()) {
+    if (options.imagesDir.empty()) return makeError("a VRD-RANS model looks at the images: give the folder of the dataset's images");
+    if (!backbone) {
+      auto b = makeBackbone(model.spec().backbone);
+      if (!b) return b.error();
+      own = std::move(b).value();
+      backbone = own.get();
+    }
+    for (size_t i = 0; i < dataset.images.size(); ++i) {
+      auto f = findImage(options.imagesDir, dataset.images[i].id);
+      if (!f) return f.error();
+      files[i] = *f;
+    }
+  }
   ScoreSet out;
   out.predicates = model.spec().predicates;
   std::vector<ScoreTable> tables(dataset.images.size());
+  std::vector<std::optional<Error>> errors(dataset.images.size());
   RunOptions one{1, {}};  // parallel over images; each image on one thread
-  parallelFor(dataset.images.size(), run, [&](size_t i) {
+  parallelFor(dataset.images.size(), options.run, [&](size_t i) {
     const SceneGraph& g = dataset.images[i];
     std::vector<Box> boxes;
     for (const SceneObject& o : g.objects) boxes.push_back(o.box);
-    tables[i] = model.predict(vecs[i], boxes, g.width, g.height, one);
+    std::optional<FeatureMap> features;
+    if (backbone && g.objects.size() >= 2) {
+      auto f = backbone->featuresOfFile(files[i]);
+      if (!f) {
+        errors[i] = f.error();
+        return;
+      }
+      features = std::move(f).value();
+    }
+    tables[i] = model.predict(vecs[i], boxes, g.width, g.height, features ? &*features : nullptr, one);
   });
+  for (auto& e : errors)
+    if (e) return *e;
   for (size_t i = 0; i < dataset.images.size(); ++i) out.images[dataset.images[i].id] = std::move(tables[i]);
   return out;
 }

@@ -22,33 +22,80 @@ namespace {
 struct NetImpl : torch::nn::Module {
   explicit NetImpl(const ModelSpec& s) : spec(s) {
     const int64_t V = s.vectorDim, H = s.hidden, P = static_cast<int64_t>(s.predicates.size());
-    const int64_t Md = s.positional() ? s.maskDense : 0;
-    fc1 = register_module("fc1", torch::nn::Linear(2 * V + Md, H));
-    bn1 = register_module("bn1", torch::nn::BatchNorm1d(torch::nn::BatchNorm1dOptions(H).eps(s.bnEps)));
-    fc2 = register_module("fc2", torch::nn::Linear(H, P));
-    if (s.positional()) {
+    if (s.hasMask()) {
       const auto& c = s.maskChannels;
       conv1 = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(2, c[0], 5).stride(2).padding(2)));
       conv2 = register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(c[0], c[1], 5).stride(2).padding(2)));
       conv3 = register_module("conv3", torch::nn::Conv2d(torch::nn::Conv2dOptions(c[1], c[2], 8)));
       maskfc = register_module("maskfc", torch::nn::Linear(static_cast<int64_t>(c[2]) * s.maskFeature() * s.maskFeature(), s.maskDense));
     }
-  }
-  torch::Tensor forward(const torch::Tensor& s1, const torch::Tensor& s2, const torch::Tensor& masks) {
-    torch::Tensor x = torch::cat({s1, s2}, 1);
-    if (spec.positional()) {
-      torch::Tensor m = torch::relu(conv1->forward(masks));
-      m = torch::relu(conv2->forward(m));
-      m = torch::relu(conv3->forward(m));
-      m = torch::relu(maskfc->forward(m.flatten(1)));
-      x = torch::cat({x, m}, 1);
+    if (s.rans()) {
+      const int64_t Sw = s.semanticWidth, S = s.stateSize, in = s.nonVisual() + s.backbone.channels;
+      auto bn = [&](const char* name, int64_t n) { return register_module(name, torch::nn::BatchNorm1d(torch::nn::BatchNorm1dOptions(n).eps(s.bnEps))); };
+      semFc1 = register_module("sem_fc1", torch::nn::Linear(2 * V, Sw));
+      semBn1 = bn("sem_bn1", Sw);
+      semFc2 = register_module("sem_fc2", torch::nn::Linear(Sw, Sw));
+      semBn2 = bn("sem_bn2", Sw);
+      scoreFc = register_module("score_fc", torch::nn::Linear(in, P));
+      itFc1 = register_module("it_fc1", torch::nn::Linear(in, H));
+      itBn1 = bn("it_bn1", H);
+      itFc2 = register_module("it_fc2", torch::nn::Linear(H, S));
+      itBn2 = bn("it_bn2", S);
+      gru = register_module("gru", torch::nn::GRUCell(S, S));
+      const int64_t widths[] = {S, 128, 32, 8, 1};
+      for (int i = 0; i < 4; ++i)
+        deconv[i] = register_module("deconv" + std::to_string(i + 1),
+                                    torch::nn::ConvTranspose2d(torch::nn::ConvTranspose2dOptions(widths[i], widths[i + 1], 3).stride(2).padding(1).output_padding(1)));
+      return;
     }
+    const int64_t Md = s.positional() ? s.maskDense : 0;
+    fc1 = register_module("fc1", torch::nn::Linear(2 * V + Md, H));
+    bn1 = register_module("bn1", torch::nn::BatchNorm1d(torch::nn::BatchNorm1dOptions(H).eps(s.bnEps)));
+    fc2 = register_module("fc2", torch::nn::Linear(H, P));
+  }
+  torch::Tensor maskVector(const torch::Tensor& masks) {
+    torch::Tensor m = torch::relu(conv1->forward(masks));
+    m = torch::relu(conv2->forward(m));
+    m = torch::relu(conv3->forward(m));
+    return torch::relu(maskfc->forward(m.flatten(1)));
+  }
+  // features: [N, C, 100] (VRD-RANS only).
+  torch::Tensor forward(const torch::Tensor& s1, const torch::Tensor& s2, const torch::Tensor& masks, const torch::Tensor& features) {
+    torch::Tensor x = torch::cat({s1, s2}, 1);
+    if (spec.rans()) return forwardRans(x, masks, features);
+    if (spec.positional()) x = torch::cat({x, maskVector(masks)}, 1);
     return fc2->forward(bn1->forward(torch::relu(fc1->forward(x))));
+  }
+  torch::Tensor forwardRans(const torch::Tensor& words, const torch::Tensor& masks, const torch::Tensor& features) {
+    namespace F = torch::nn::functional;
+    const torch::Tensor sem = semBn2->forward(torch::relu(semFc2->forward(semBn1->forward(torch::relu(semFc1->forward(words))))));
+    const torch::Tensor nonvis = torch::cat({maskVector(masks), sem}, 1);
+    const int64_t N = words.size(0);
+    torch::Tensor vis = features.mean(2);
+    torch::Tensor sum = scoreFc->forward(torch::cat({nonvis, vis}, 1));
+    torch::Tensor h = torch::zeros({N, spec.stateSize});
+    for (int it = 0; it < spec.iterations; ++it) {
+      torch::Tensor x = itBn1->forward(torch::relu(itFc1->forward(torch::cat({nonvis, vis}, 1))));
+      x = itBn2->forward(torch::relu(itFc2->forward(x)));
+      h = gru->forward(x, h);
+      torch::Tensor a = h.view({N, spec.stateSize, 1, 1});
+      for (int i = 0; i < 3; ++i) a = torch::relu(deconv[i]->forward(a));
+      a = deconv[3]->forward(a);  // [N, 1, 16, 16]
+      a = F::interpolate(a, F::InterpolateFuncOptions().size(std::vector<int64_t>{kFeatureSide, kFeatureSide}).mode(torch::kBilinear).align_corners(false));
+      const torch::Tensor attention = torch::softmax(a.view({N, kFeatureCells}), 1);
+      vis = torch::bmm(features, attention.unsqueeze(2)).squeeze(2);
+      sum = sum + scoreFc->forward(torch::cat({nonvis, vis}, 1));
+    }
+    return sum / static_cast<double>(spec.iterations + 1);
   }
   ModelSpec spec;
   torch::nn::Linear fc1{nullptr}, fc2{nullptr}, maskfc{nullptr};
   torch::nn::BatchNorm1d bn1{nullptr};
   torch::nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr};
+  torch::nn::Linear semFc1{nullptr}, semFc2{nullptr}, scoreFc{nullptr}, itFc1{nullptr}, itFc2{nullptr};
+  torch::nn::BatchNorm1d semBn1{nullptr}, semBn2{nullptr}, itBn1{nullptr}, itBn2{nullptr};
+  torch::nn::GRUCell gru{nullptr};
+  torch::nn::ConvTranspose2d deconv[4] = {nullptr, nullptr, nullptr, nullptr};
 };
 TORCH_MODULE(Net);
 
@@ -87,11 +134,17 @@ Status fromSafeTensors(Net& net, const SafeTensors& st) {
 
 // Inputs of chosen pair rows of one image.
 struct Batch {
-  torch::Tensor s1, s2, masks, targets;
+  torch::Tensor s1, s2, masks, features, targets;
 };
 
+// A feature map as a [C, 100] tensor (an empty tensor when there is none).
+torch::Tensor featureTensor(const FeatureMap* f) {
+  if (!f) return torch::empty({0});
+  return torch::from_blob(const_cast<float*>(f->data.data()), {f->channels, kFeatureCells}, torch::kFloat32).clone();
+}
+
 Batch makeBatch(const ModelSpec& spec, const std::vector<std::vector<float>>& vecs, const std::vector<std::vector<float>>& masks,
-                const SceneGraph& g, const std::vector<int>& rows, int predicates) {
+                const torch::Tensor& features, const SceneGraph& g, const std::vector<int>& rows, int predicates) {
   const int n = static_cast<int>(g.objects.size());
   const int64_t N = static_cast<int64_t>(rows.size()), V = spec.vectorDim;
   Batch b;
@@ -99,12 +152,13 @@ Batch makeBatch(const ModelSpec& spec, const std::vector<std::vector<float>>& ve
   b.s2 = torch::empty({N, V});
   b.targets = torch::zeros({N, predicates});
   const int M = spec.maskSize;
-  if (spec.positional()) b.masks = torch::empty({N, 2, M, M});
+  if (spec.hasMask()) b.masks = torch::empty({N, 2, M, M});
+  b.features = spec.rans() ? features.unsqueeze(0).expand({N, features.size(0), features.size(1)}) : torch::empty({0});
   for (int64_t k = 0; k < N; ++k) {
     const auto [s, o] = ScoreTable::pairOf(rows[static_cast<size_t>(k)], n);
     std::copy(vecs[static_cast<size_t>(s)].begin(), vecs[static_cast<size_t>(s)].end(), b.s1[k].data_ptr<float>());
     std::copy(vecs[static_cast<size_t>(o)].begin(), vecs[static_cast<size_t>(o)].end(), b.s2[k].data_ptr<float>());
-    if (spec.positional()) {
+    if (spec.hasMask()) {
       float* dst = b.masks[k].data_ptr<float>();
       std::copy(masks[static_cast<size_t>(s)].begin(), masks[static_cast<size_t>(s)].end(), dst);
       std::copy(masks[static_cast<size_t>(o)].begin(), masks[static_cast<size_t>(o)].end(), dst + M * M);
@@ -112,7 +166,7 @@ Batch makeBatch(const ModelSpec& spec, const std::vector<std::vector<float>>& ve
     for (const Triplet& t : g.triplets)
       if (t.s == s && t.o == o) b.targets[k][t.p] = 1.0f;
   }
-  if (!spec.positional()) b.masks = torch::empty({0});
+  if (!spec.hasMask()) b.masks = torch::empty({0});
   return b;
 }
 
@@ -126,18 +180,35 @@ torch::Tensor torchRankingLoss(const torch::Tensor& scores, const torch::Tensor&
 
 struct Prepared {
   std::vector<std::vector<std::vector<float>>> vectors, masks;  // per image, per object
+  std::vector<torch::Tensor> features;                          // per image (VRD-RANS)
 };
 
-Result<Prepared> prepare(const Dataset& ds, const SemanticVectors& vectors, const ModelSpec& spec) {
+Result<Prepared> prepare(const Dataset& ds, const SemanticVectors& vectors, const ModelSpec& spec, const std::string& imageDir) {
   Prepared p;
+  std::unique_ptr<FeatureBackbone> backbone;
+  if (spec.rans()) {
+    if (imageDir.empty()) return makeError("VRD-RANS trains on images: give the folder of the dataset's images");
+    auto b = makeBackbone(spec.backbone);
+    if (!b) return b.error();
+    backbone = std::move(b).value();
+  }
   for (const SceneGraph& g : ds.images) {
     auto v = classVectors(g, ds.classes.names(), vectors);
     if (!v) return v.error();
     p.vectors.push_back(std::move(v).value());
     std::vector<std::vector<float>> m;
-    if (spec.positional())
+    if (spec.hasMask())
       for (const SceneObject& o : g.objects) m.push_back(boxMask(o.box, g.width, g.height, spec.maskSize));
     p.masks.push_back(std::move(m));
+    if (backbone) {
+      auto file = findImage(imageDir, g.id);
+      if (!file) return file.error();
+      auto f = backbone->featuresOfFile(*file);
+      if (!f) return f.error();
+      p.features.push_back(featureTensor(&*f));
+    } else {
+      p.features.push_back(torch::empty({0}));
+    }
   }
   return p;
 }
@@ -199,10 +270,15 @@ SafeTensors randomWeights(const ModelSpec& spec, unsigned seed) {
   torch::manual_seed(seed);
   Net net(spec);
   torch::NoGradGuard guard;
-  net->bn1->running_mean.normal_(0, 0.1);
-  net->bn1->running_var.uniform_(0.5, 1.5);
-  net->bn1->weight.uniform_(0.5, 1.5);
-  net->bn1->bias.normal_(0, 0.1);
+  for (auto& b : net->named_buffers()) {
+    if (b.key().find("running_mean") != std::string::npos) b.value().normal_(0, 0.1);
+    if (b.key().find("running_var") != std::string::npos) b.value().uniform_(0.5, 1.5);
+  }
+  for (auto& p : net->named_parameters()) {
+    if (p.key().find("bn") == std::string::npos) continue;
+    if (p.key().find(".weight") != std::string::npos) p.value().uniform_(0.5, 1.5);
+    else p.value().normal_(0, 0.1);
+  }
   return toSafeTensors(net);
 }
 
@@ -221,7 +297,7 @@ TorchPredictor::TorchPredictor(const SafeTensors& weights) : m_impl(std::make_un
 TorchPredictor::~TorchPredictor() = default;
 
 ScoreTable TorchPredictor::predict(const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width, int height,
-                                   int threads) const {
+                                   int threads, const FeatureMap* features) const {
   torch::set_num_threads(std::max(1, threads));
   torch::NoGradGuard guard;
   const ModelSpec& spec = m_impl->spec;
@@ -231,19 +307,19 @@ ScoreTable TorchPredictor::predict(const std::vector<std::vector<float>>& vector
   std::vector<int> rows(static_cast<size_t>(n * (n - 1)));
   std::iota(rows.begin(), rows.end(), 0);
   std::vector<std::vector<float>> masks;
-  if (spec.positional())
+  if (spec.hasMask())
     for (const Box& b : boxes) masks.push_back(boxMask(b, width, height, spec.maskSize));
   SceneGraph g;
   g.objects.resize(static_cast<size_t>(n));
-  const Batch b = makeBatch(spec, vectors, masks, g, rows, static_cast<int>(spec.predicates.size()));
-  const torch::Tensor y = m_impl->net->forward(b.s1, b.s2, b.masks).contiguous();
+  const Batch b = makeBatch(spec, vectors, masks, featureTensor(features), g, rows, static_cast<int>(spec.predicates.size()));
+  const torch::Tensor y = m_impl->net->forward(b.s1, b.s2, b.masks, b.features).contiguous();
   std::copy(y.data_ptr<float>(), y.data_ptr<float>() + y.numel(), out.data().begin());
   return out;
 }
 
 ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width,
-                        int height, int threads) {
-  return TorchPredictor(weights).predict(vectors, boxes, width, height, threads);
+                        int height, int threads, const FeatureMap* features) {
+  return TorchPredictor(weights).predict(vectors, boxes, width, height, threads, features);
 }
 
 Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const SemanticVectors& vectors, const TrainOptions& options,
@@ -253,9 +329,9 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   spec.predicates = train.predicates.names();
   spec.vectorDim = vectors.dim();
   if (auto s = spec.check(); !s) return s.error();
-  auto trainIn = prepare(train, vectors, spec);
+  auto trainIn = prepare(train, vectors, spec, options.trainImages);
   if (!trainIn) return trainIn.error();
-  auto valIn = prepare(val, vectors, spec);
+  auto valIn = prepare(val, vectors, spec, options.valImages);
   if (!valIn) return valIn.error();
   torch::manual_seed(options.seed);
   torch::set_num_threads(options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
@@ -275,8 +351,8 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
       const SceneGraph& g = val.images[i];
       if (g.objects.size() < 2 || g.triplets.empty()) continue;
       const auto rows = sampleMinibatch(g, options.seed ^ static_cast<unsigned>(i * 7919));
-      const Batch b = makeBatch(spec, valIn->vectors[i], valIn->masks[i], g, rows, P);
-      sum += torchRankingLoss(net->forward(b.s1, b.s2, b.masks), b.targets).item<double>();
+      const Batch b = makeBatch(spec, valIn->vectors[i], valIn->masks[i], valIn->features[i], g, rows, P);
+      sum += torchRankingLoss(net->forward(b.s1, b.s2, b.masks, b.features), b.targets).item<double>();
       ++count;
     }
     net->train();
@@ -324,9 +400,9 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     for (size_t i : order) {
       const SceneGraph& g = train.images[i];
       const auto rows = sampleMinibatch(g, static_cast<unsigned>(rng()));
-      const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], g, rows, P);
+      const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], trainIn->features[i], g, rows, P);
       optimizer.zero_grad();
-      torch::Tensor loss = torchRankingLoss(net->forward(b.s1, b.s2, b.masks), b.targets);
+      torch::Tensor loss = torchRankingLoss(net->forward(b.s1, b.s2, b.masks, b.features), b.targets);
       loss.backward();
       optimizer.step();
       sum += loss.item<double>();

@@ -27,6 +27,8 @@ struct TrainOptions {
   std::string lossPng;       // when set: the two curves as a plot
   std::string checkpointDir; // when set: the state after each epoch (weights, best weights, optimizer)
   bool resume = false;       // continue from checkpointDir's state
+  std::string trainImages;   // VRD-RANS: folders of the images (<image id>.png, .jpg, …)
+  std::string valImages;
   Status check() const;
 };
 
@@ -56,7 +58,8 @@ class TorchPredictor {
  public:
   explicit TorchPredictor(const SafeTensors& weights);
   ~TorchPredictor();
-  ScoreTable predict(const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width, int height, int threads = 1) const;
+  ScoreTable predict(const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes, int width, int height, int threads = 1,
+                     const FeatureMap* features = nullptr) const;
 
  private:
   struct Impl;
@@ -65,6 +68,6 @@ class TorchPredictor {
 
 /** One-off TorchPredictor(weights).predict(...). */
 ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vector<float>>& vectors, const std::vector<Box>& boxes,
-                        int width, int height, int threads = 1);
+                        int width, int height, int threads = 1, const FeatureMap* features = nullptr);
 
 }  // namespace ogsgg

@@ -38,6 +38,33 @@ TEST(ModelCli, TrainPredictEvaluate) {
   EXPECT_THAT(r.out, ::testing::ContainsRegex("m +axioms"));
 }
 
+// VRD-RANS looks at the images: rendered by synth, found in images/ beside each dataset, read through the
+// builtin backbone; a file that is not an image stops predict with its name.
+TEST(ModelCli, VrdRansOnRenderedImages) {
+  const std::string dir = test::scratchDir("cli-rans");
+  ASSERT_EQ(ogsgg("synth --profile teresa-like --images 16 --seed 5 --render --out " + dir + "/train").code, 0);
+  ASSERT_EQ(ogsgg("synth --profile teresa-like --images 6 --seed 6 --render --out " + dir + "/val").code, 0);
+  CliRun r = ogsgg("train --arch vrd-rans --train " + dir + "/train/teresa-like.json --val " + dir + "/val/teresa-like.json --epochs 1 " +
+                   "--lr 1e-3 --hidden 64 --semantic-width 32 --state-size 32 --mask-size 32 --mask-channels 8,8,8 --mask-dense 32 -o " + dir +
+                   "/rans.safetensors");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = ogsgg("predict --model " + dir + "/rans.safetensors --test " + dir + "/val/teresa-like.json -o " + dir + "/scores.zip");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("(vrd-rans)"));
+  auto scores = readScores(dir + "/scores.zip");
+  ASSERT_TRUE(scores);
+  EXPECT_EQ(scores->images.size(), 6u);
+  std::filesystem::create_directories(dir + "/broken");
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/val/images")) std::filesystem::copy(e.path(), dir + "/broken");
+  std::ofstream(dir + "/broken/3.png") << "not a png";
+  r = ogsgg("predict --model " + dir + "/rans.safetensors --test " + dir + "/val/teresa-like.json --images " + dir + "/broken -o " + dir + "/s.zip");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("broken/3.png: cannot be read as an image"));
+  r = ogsgg("predict --model " + dir + "/rans.safetensors --test " + dir + "/val/teresa-like.json --images " + dir + " -o " + dir + "/s.zip");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("has no image file for image"));
+}
+
 TEST(ModelCli, Errors) {
   const std::string dir = test::scratchDir("cli-model-bad");
   std::ofstream(dir + "/bad.safetensors") << "nonsense";

@@ -33,7 +33,18 @@ ModelSpec spec(const std::string& arch) {
   s.maskSize = 32;
   s.maskChannels = {8, 12, 6};
   s.maskDense = 16;
+  s.semanticWidth = 24;
+  s.stateSize = 20;
   return s;
+}
+
+FeatureMap randomFeatures(int channels, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0, 1);
+  FeatureMap f;
+  f.channels = channels;
+  for (int i = 0; i < channels * kFeatureCells; ++i) f.data.push_back(u(rng));
+  return f;
 }
 
 struct Inputs {
@@ -64,8 +75,10 @@ TEST_P(Parity, EigenMatchesLibTorch) {
     auto model = SceneGraphModel::fromTensors(w, "random");
     ASSERT_TRUE(model) << model.error().what();
     const Inputs in = randomInputs(7, 20, seed + 10);
-    const ScoreTable a = model->predict(in.vectors, in.boxes, 640, 480, {2, {}});
-    const ScoreTable b = torchPredict(w, in.vectors, in.boxes, 640, 480);
+    const FeatureMap features = randomFeatures(model->spec().backbone.channels, seed + 20);
+    const FeatureMap* f = model->spec().rans() ? &features : nullptr;
+    const ScoreTable a = model->predict(in.vectors, in.boxes, 640, 480, f, {2, {}});
+    const ScoreTable b = torchPredict(w, in.vectors, in.boxes, 640, 480, 1, f);
     ASSERT_EQ(a.data().size(), b.data().size());
     float worst = 0;
     for (size_t i = 0; i < a.data().size(); ++i) worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]));
@@ -74,8 +87,45 @@ TEST_P(Parity, EigenMatchesLibTorch) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Architectures, Parity, ::testing::Values("simple-semantic", "simple-semantic-positional"),
-                         [](const auto& info) { return info.param == "simple-semantic" ? std::string("SimpleSemantic") : std::string("SemanticPositional"); });
+INSTANTIATE_TEST_SUITE_P(Architectures, Parity, ::testing::Values("simple-semantic", "simple-semantic-positional", "vrd-rans"),
+                         [](const auto& info) {
+                           return info.param == "simple-semantic" ? std::string("SimpleSemantic")
+                                  : info.param == "vrd-rans"      ? std::string("VrdRans")
+                                                                  : std::string("SemanticPositional");
+                         });
+
+// The real parts together: a sample robot image through the builtin backbone into both engines.
+TEST(Parity, VrdRansOnASampleImage) {
+  const std::string json = test::repoPath("sample_data/teresa-like/teresa-like.json");
+  auto ds = readOgsggJson(json, defaultNamesPath(json));
+  ASSERT_TRUE(ds) << ds.error().what();
+  const SceneGraph& g = ds->images.at(3);
+  auto file = findImage(test::repoPath("sample_data/teresa-like/images"), g.id);
+  ASSERT_TRUE(file) << file.error().what();
+  auto features = builtinBackbone()->featuresOfFile(*file);
+  ASSERT_TRUE(features) << features.error().what();
+  ModelSpec s = ModelSpec::defaults("vrd-rans");  // the paper's widths, a CPU-sized mask branch
+  s.vectorDim = 20;
+  s.predicates = ds->predicates.names();
+  s.maskSize = 32;
+  s.maskChannels = {16, 24, 16};
+  const SafeTensors w = randomWeights(s, 11);
+  auto model = SceneGraphModel::fromTensors(w, "random");
+  ASSERT_TRUE(model) << model.error().what();
+  const Inputs in = randomInputs(static_cast<int>(g.objects.size()), 20, 12);
+  std::vector<Box> boxes;
+  for (const auto& o : g.objects) boxes.push_back(o.box);
+  const ScoreTable a = model->predict(in.vectors, boxes, g.width, g.height, &*features);
+  const ScoreTable b = torchPredict(w, in.vectors, boxes, g.width, g.height, 1, &*features);
+  float worst = 0, range = 0;
+  for (size_t i = 0; i < a.data().size(); ++i) {
+    worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]));
+    range = std::max(range, std::abs(b.data()[i]));
+  }
+  std::printf("  vrd-rans, sample image %s (%zu objects): max |eigen - torch| = %g (scores up to %g)\n", g.id.c_str(), g.objects.size(), worst, range);
+  EXPECT_GT(range, 1e-3f);
+  EXPECT_LE(worst, 1e-4f);
+}
 
 TEST(Parity, EmbeddedModelOnASampleImage) {
   auto weights = SafeTensors::read(test::repoPath("resources/models/embedded.safetensors"));
@@ -131,7 +181,7 @@ TEST(Weights, BadFilesAreClearErrors) {
   ASSERT_TRUE(w.write(dir + "/mismatch.safetensors"));
   auto m = SceneGraphModel::load(dir + "/mismatch.safetensors");
   ASSERT_FALSE(m);
-  EXPECT_THAT(m.error().what(), HasSubstr("tensor fc1.weight has shape [64, 40], the header's architecture needs [48, 56]"));
+  EXPECT_THAT(m.error().what(), HasSubstr("has no tensor conv1.weight (another architecture?)"));
   w.metadata.clear();
   ASSERT_TRUE(w.write(dir + "/plain.safetensors"));
   EXPECT_THAT(SceneGraphModel::load(dir + "/plain.safetensors").error().message, HasSubstr("has no OG-SGG model header"));

@@ -1,0 +1,71 @@
+#include "core/model/model_spec.h"
+
+#include <nlohmann/json.hpp>
+
+namespace ogsgg {
+
+ModelSpec ModelSpec::defaults(const std::string& architecture) {
+  ModelSpec s;
+  s.architecture = architecture;
+  s.hidden = architecture == "simple-semantic" ? 800 : architecture == "vrd-rans" ? 1024 : 1200;
+  s.maskDense = architecture == "vrd-rans" ? 512 : 250;
+  return s;
+}
+
+Status ModelSpec::check() const {
+  if (architecture != "simple-semantic" && architecture != "simple-semantic-positional" && architecture != "vrd-rans")
+    return makeError("architecture \"" + architecture + "\" is not one of simple-semantic, simple-semantic-positional, vrd-rans");
+  if (vectorDim < 1 || hidden < 1 || predicates.empty()) return makeError("vector_dim, hidden and predicates must be given");
+  if (hasMask() && (maskSize % 4 != 0 || maskFeature() < 1))
+    return makeError("mask_size " + std::to_string(maskSize) + " must be a multiple of 4 and at least 32");
+  if (rans() && (semanticWidth < 1 || stateSize < 1 || iterations < 0 || backbone.channels < 1))
+    return makeError("semantic_width, state_size and the backbone's channels must be positive, iterations not negative");
+  return okStatus();
+}
+
+std::string ModelSpec::toJson() const {
+  nlohmann::json j{{"architecture", architecture}, {"vector_dim", vectorDim}, {"hidden", hidden}, {"predicates", predicates},
+                   {"bn_eps", bnEps}, {"vectors", vectors}};
+  if (hasMask()) {
+    j["mask_size"] = maskSize;
+    j["mask_channels"] = maskChannels;
+    j["mask_dense"] = maskDense;
+  }
+  if (rans()) {
+    j["semantic_width"] = semanticWidth;
+    j["state_size"] = stateSize;
+    j["iterations"] = iterations;
+    j["backbone"] = nlohmann::json::parse(backbone.toJson());
+  }
+  return j.dump();
+}
+
+Result<ModelSpec> ModelSpec::fromJson(const std::string& text, const std::string& file) {
+  ModelSpec s;
+  try {
+    const auto j = nlohmann::json::parse(text);
+    s.architecture = j.at("architecture").get<std::string>();
+    s.vectorDim = j.at("vector_dim").get<int>();
+    s.hidden = j.at("hidden").get<int>();
+    s.predicates = j.at("predicates").get<std::vector<std::string>>();
+    s.bnEps = j.value("bn_eps", 1e-5f);
+    s.vectors = j.value("vectors", "");
+    if (j.contains("mask_size")) s.maskSize = j["mask_size"].get<int>();
+    if (j.contains("mask_channels")) s.maskChannels = j["mask_channels"].get<std::array<int, 3>>();
+    if (j.contains("mask_dense")) s.maskDense = j["mask_dense"].get<int>();
+    s.semanticWidth = j.value("semantic_width", 512);
+    s.stateSize = j.value("state_size", 512);
+    s.iterations = j.value("iterations", 5);
+    if (j.contains("backbone")) {
+      auto b = BackboneSpec::fromJson(j["backbone"].dump());
+      if (!b) return makeFileError(file, "model header: " + b.error().message);
+      s.backbone = *b;
+    }
+  } catch (const std::exception& e) {
+    return makeFileError(file, std::string("has no readable model header (__metadata__.ogsgg): ") + e.what());
+  }
+  if (auto st = s.check(); !st) return makeFileError(file, st.error().message);
+  return s;
+}
+
+}  // namespace ogsgg
