@@ -95,7 +95,7 @@ void addTrainCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--wd", o->wd, "AdamW weight decay (default 1e-5)");
   cmd->add_option("--patience", o->patience, "early-stopping patience in epochs (default 2)");
   cmd->add_option("--seed", o->seed, "random seed");
-  cmd->add_option("--threads", o->threads, "LibTorch threads (default: every core)");
+  cmd->add_option("--threads", o->threads, "LibTorch threads (default: 1 for the small networks, which train fastest so, every core for 64×64 masks)");
   cmd->add_option("--hidden", o->hidden, "width of the fused dense layer (default 800 / 1200)");
   cmd->add_option("--mask-size", o->maskSize, "mask side (default 64; 32 for a CPU-sized model)");
   cmd->add_option("--mask-channels", o->maskChannels, "mask conv widths (default 96,128,64)")->delimiter(',');

@@ -13,6 +13,10 @@
 
 #include <torch/torch.h>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "core/model/box_mask.h"
 #include "core/train/loss_curve.h"
 
@@ -66,6 +70,17 @@ struct NetImpl : torch::nn::Module {
     if (spec.positional()) x = torch::cat({x, maskVector(masks)}, 1);
     return fc2->forward(bn1->forward(torch::relu(fc1->forward(x))));
   }
+  // deconv[i] as one batched matrix product and col2im (fold): the same result as its forward(), but
+  // LibTorch 1.13's CPU transposed convolution runs a matrix-vector product per sample, which on these
+  // 1×1…8×8 maps makes training several times slower.
+  torch::Tensor transposedConv(int i, const torch::Tensor& x) {
+    namespace F = torch::nn::functional;
+    const torch::Tensor& w = deconv[i]->weight;  // [C_in, C_out, 3, 3]
+    const int64_t N = x.size(0), cin = x.size(1), side = x.size(2), cout = w.size(1);
+    const torch::Tensor cols = torch::matmul(w.reshape({cin, cout * 9}).t(), x.reshape({N, cin, side * side}));  // [N, C_out·9, side²]
+    const torch::Tensor y = F::fold(cols, F::FoldFuncOptions({2 * side, 2 * side}, {3, 3}).stride(2).padding(1));
+    return y + deconv[i]->bias.view({1, cout, 1, 1});
+  }
   torch::Tensor forwardRans(const torch::Tensor& words, const torch::Tensor& masks, const torch::Tensor& features) {
     namespace F = torch::nn::functional;
     const torch::Tensor sem = semBn2->forward(torch::relu(semFc2->forward(semBn1->forward(torch::relu(semFc1->forward(words))))));
@@ -79,8 +94,8 @@ struct NetImpl : torch::nn::Module {
       x = itBn2->forward(torch::relu(itFc2->forward(x)));
       h = gru->forward(x, h);
       torch::Tensor a = h.view({N, spec.stateSize, 1, 1});
-      for (int i = 0; i < 3; ++i) a = torch::relu(deconv[i]->forward(a));
-      a = deconv[3]->forward(a);  // [N, 1, 16, 16]
+      for (int i = 0; i < 3; ++i) a = torch::relu(transposedConv(i, a));
+      a = transposedConv(3, a);  // [N, 1, 16, 16]
       a = F::interpolate(a, F::InterpolateFuncOptions().size(std::vector<int64_t>{kFeatureSide, kFeatureSide}).mode(torch::kBilinear).align_corners(false));
       const torch::Tensor attention = torch::softmax(a.view({N, kFeatureCells}), 1);
       vis = torch::bmm(features, attention.unsqueeze(2)).squeeze(2);
@@ -333,8 +348,17 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   if (!trainIn) return trainIn.error();
   auto valIn = prepare(val, vectors, spec, options.valImages);
   if (!valIn) return valIn.error();
+#ifdef __GLIBC__
+  // LibTorch allocates and frees the same large blocks every step; glibc would hand them back to the
+  // kernel each time (mmap/trim) and page-fault them in again: keeping them doubles training speed here.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   torch::manual_seed(options.seed);
-  torch::set_num_threads(options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  // Measured on this 2-core machine: the small networks train 2–3× faster on one thread than on two
+  // (their matrices are too small to split); only the full-size mask branch gains from more.
+  const int autoThreads = spec.hasMask() && spec.maskSize >= 64 ? std::max(1, static_cast<int>(std::thread::hardware_concurrency())) : 1;
+  torch::set_num_threads(options.threads > 0 ? options.threads : autoThreads);
   Net net(spec);
   torch::optim::AdamW optimizer(net->parameters(), torch::optim::AdamWOptions(options.learningRate).weight_decay(options.weightDecay));
   const int P = static_cast<int>(spec.predicates.size());

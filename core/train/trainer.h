@@ -22,7 +22,7 @@ struct TrainOptions {
   double weightDecay = 1e-5;
   int patience = 2;
   unsigned seed = 3135134162u;
-  int threads = 0;           // 0: every core
+  int threads = 0;           // 0: one for the small networks, every core for a 64×64 mask branch
   std::string lossCsv;       // when set: epoch, train loss, validation loss per line
   std::string lossPng;       // when set: the two curves as a plot
   std::string checkpointDir; // when set: the state after each epoch (weights, best weights, optimizer)
