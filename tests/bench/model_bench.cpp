@@ -8,6 +8,7 @@
 #include <random>
 
 #include <Eigen/Dense>
+#include <opencv2/core.hpp>
 #include <benchmark/benchmark.h>
 
 #include "core/train/trainer.h"
@@ -129,6 +130,14 @@ void BM_EigenGemm(benchmark::State& state) {
   state.counters["GFLOP/s"] = benchmark::Counter(2.0 * n * n * n / 1e9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The builtin backbone on a decoded 640×480 sample image.
+void BM_BuiltinBackbone(benchmark::State& state) {
+  auto image = readImage(OGSGG_SOURCE_DIR "/sample_data/teresa-like/images/1.png");
+  if (!image) std::abort();
+  const auto backbone = builtinBackbone();
+  for (auto _ : state) benchmark::DoNotOptimize(backbone->features(*image).value().data.data());
+}
+
 void args(benchmark::internal::Benchmark* b) {
   for (int which : {0, 1, 2, 3, 4})
     for (int threads : {1, 2}) b->Args({which, threads});
@@ -136,6 +145,7 @@ void args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Eigen)->Apply(args)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Torch)->Apply(args)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BuiltinBackbone)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenGemm)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
