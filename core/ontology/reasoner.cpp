@@ -26,26 +26,67 @@ const char* violationKindName(Violation::Kind kind) {
 
 // Facts with provenance and the two indices the transitive rule needs.
 struct Reasoner::FactSet {
+  // Why a fact holds, kept small (the text is made only for closure()'s output).
+  enum class Rule : uint8_t { Asserted, Symmetric, InverseOf, SubPropertyOf, Transitive };
+  struct Why {
+    Rule rule = Rule::Asserted;
+    int property = -1;  // InverseOf: the fact's own property's inverse source; SubPropertyOf: the super property
+  };
   std::vector<Fact> facts;
-  std::vector<std::string> rule;  // per fact: "" if asserted
-  std::vector<int> from;          // per fact: index of the fact it came from, -1 if asserted
+  std::vector<Why> why;    // per fact
+  std::vector<int> from;   // per fact: index of the fact it came from, -1 if asserted
   std::unordered_map<uint64_t, int> index;
-  std::unordered_map<uint64_t, std::vector<int>> bySubject, byObject;  // key (property, object) -> other end
+  std::map<int, std::vector<int>> byProperty;  // transitive properties: their facts
+  std::map<int, size_t> closedCount;           // transitive properties: facts they had when last closed
+  std::vector<bool> transitive;                // per ontology property
 
   static uint64_t key(int s, int p, int o) {
     return (static_cast<uint64_t>(static_cast<uint32_t>(p)) << 42) ^ (static_cast<uint64_t>(static_cast<uint32_t>(s)) << 21) ^
            static_cast<uint64_t>(static_cast<uint32_t>(o));
   }
-  static uint64_t pairKey(int p, int x) { return (static_cast<uint64_t>(static_cast<uint32_t>(p)) << 32) | static_cast<uint32_t>(x); }
 
-  bool add(Fact f, std::string why, int source) {
-    if (!index.emplace(key(f.s, f.property, f.o), static_cast<int>(facts.size())).second) return false;
-    bySubject[pairKey(f.property, f.s)].push_back(f.o);
-    byObject[pairKey(f.property, f.o)].push_back(f.s);
+  // Scenes of up to a few hundred objects index every (s, p, o) cell directly; larger ones hash.
+  std::vector<int> dense;
+  size_t objects = 0, properties = 0;
+  FactSet(const Ontology& onto, size_t objectCount, size_t expected) : objects(objectCount), properties(static_cast<size_t>(onto.propertyCount())) {
+    for (int p = 0; p < onto.propertyCount(); ++p) transitive.push_back(onto.property(p).has(Characteristic::Transitive));
+    if (objects * objects * properties <= (size_t{1} << 24)) dense.assign(objects * objects * properties, -1);
+    else index.reserve(expected * 4);
+    facts.reserve(expected * 2);
+  }
+  bool inRange(const Fact& f) const {
+    return f.s >= 0 && f.o >= 0 && static_cast<size_t>(f.s) < objects && static_cast<size_t>(f.o) < objects;
+  }
+  size_t cell(int s, int p, int o) const { return (static_cast<size_t>(p) * objects + static_cast<size_t>(s)) * objects + static_cast<size_t>(o); }
+  /** The fact's position, or -1. */
+  int find(int s, int p, int o) const {
+    if (!dense.empty()) return inRange({s, p, o, true}) ? dense[cell(s, p, o)] : -1;
+    auto it = index.find(key(s, p, o));
+    return it == index.end() ? -1 : it->second;
+  }
+  bool add(Fact f, Why reason, int source) {
+    if (!dense.empty() && inRange(f)) {
+      int& slot = dense[cell(f.s, f.property, f.o)];
+      if (slot >= 0) return false;
+      slot = static_cast<int>(facts.size());
+    } else if (!index.emplace(key(f.s, f.property, f.o), static_cast<int>(facts.size())).second) {
+      return false;
+    }
+    if (transitive[static_cast<size_t>(f.property)]) byProperty[f.property].push_back(static_cast<int>(facts.size()));
     facts.push_back(f);
-    rule.push_back(std::move(why));
+    why.push_back(reason);
     from.push_back(source);
     return true;
+  }
+  std::string text(size_t i, const Ontology& onto) const {
+    switch (why[i].rule) {
+      case Rule::Asserted: return "";
+      case Rule::Symmetric: return "symmetric";
+      case Rule::InverseOf: return "inverse of " + onto.property(why[i].property).label;
+      case Rule::SubPropertyOf: return "subproperty of " + onto.property(why[i].property).label;
+      case Rule::Transitive: return "transitive";
+    }
+    return "";
   }
 };
 
@@ -67,28 +108,56 @@ std::string Reasoner::objectName(const SceneGraph& scene, int object) const {
 // transitive p(a,b), p(b,c) -> p(a,c); p subPropertyOf q: p(a,b) -> q(a,b). Facts of properties the
 // vocabulary lacks are kept while saturating, so chains through them still yield what it has.
 void Reasoner::saturate(FactSet& set) const {
-  for (size_t next = 0; next < set.facts.size(); ++next) {
-    const Fact f = set.facts[next];
-    const ObjectProperty& p = m_onto.property(f.property);
-    const int src = static_cast<int>(next);
-    if (p.has(Characteristic::Symmetric)) set.add({f.o, f.property, f.s, false}, "symmetric", src);
-    for (int q : p.inverses) set.add({f.o, q, f.s, false}, "inverse of " + p.label, src);
-    for (int q : p.superProperties) set.add({f.s, q, f.o, false}, "subproperty of " + m_onto.property(q).label, src);
-    if (p.has(Characteristic::Transitive)) {
-      // Copy: add() may grow the vectors being walked.
-      const auto after = set.bySubject[FactSet::pairKey(f.property, f.o)];
-      for (int c : after) set.add({f.s, f.property, c, false}, "transitive", src);
-      const auto before = set.byObject[FactSet::pairKey(f.property, f.s)];
-      for (int a : before) set.add({a, f.property, f.o, false}, "transitive", src);
+  using Rule = FactSet::Rule;
+  size_t next = 0;
+  for (;;) {
+    for (; next < set.facts.size(); ++next) {
+      const Fact f = set.facts[next];
+      const ObjectProperty& p = m_onto.property(f.property);
+      const int src = static_cast<int>(next);
+      if (p.has(Characteristic::Symmetric)) set.add({f.o, f.property, f.s, false}, {Rule::Symmetric, -1}, src);
+      for (int q : p.inverses) set.add({f.o, q, f.s, false}, {Rule::InverseOf, f.property}, src);
+      for (int q : p.superProperties) set.add({f.s, q, f.o, false}, {Rule::SubPropertyOf, q}, src);
     }
+    // Transitive properties: every path a → … → c gives p(a, c), found by a search from each subject
+    // (linear in the property's facts per subject, instead of joining each new fact with its neighbours).
+    bool added = false;
+    for (auto& [p, facts] : set.byProperty) {
+      if (facts.size() == set.closedCount[p]) continue;  // nothing new since this property was last closed
+      int n = 0;
+      for (int i : facts) n = std::max({n, set.facts[static_cast<size_t>(i)].s + 1, set.facts[static_cast<size_t>(i)].o + 1});
+      std::vector<std::vector<std::pair<int, int>>> out(static_cast<size_t>(n));  // subject -> (object, fact index)
+      for (int i : facts) out[static_cast<size_t>(set.facts[static_cast<size_t>(i)].s)].emplace_back(set.facts[static_cast<size_t>(i)].o, i);
+      std::vector<int> via(static_cast<size_t>(n)), stamp(static_cast<size_t>(n), -1);  // reached node -> first fact of its path
+      std::vector<int> queue;
+      std::vector<std::pair<int, int>> found;  // (node, via) of one search, added after it
+      for (int start = 0; start < n; ++start) {
+        if (out[static_cast<size_t>(start)].empty()) continue;
+        queue.clear();
+        auto reach = [&](int node, int first) {
+          if (stamp[static_cast<size_t>(node)] == start) return;
+          stamp[static_cast<size_t>(node)] = start;
+          via[static_cast<size_t>(node)] = first;
+          queue.push_back(node);
+        };
+        for (const auto& [o, i] : out[static_cast<size_t>(start)]) reach(o, i);
+        for (size_t q = 0; q < queue.size(); ++q) {
+          const int first = via[static_cast<size_t>(queue[q])];
+          for (const auto& [o, i] : out[static_cast<size_t>(queue[q])]) reach(o, first);
+        }
+        for (int c : queue) added |= set.add({start, p, c, false}, {Rule::Transitive, -1}, via[static_cast<size_t>(c)]);
+      }
+      set.closedCount[p] = facts.size();
+    }
+    if (!added) return;
   }
 }
 
 SceneGraph Reasoner::closure(const SceneGraph& scene, const ClosureOptions& options, std::vector<Implication>* implied) const {
-  FactSet set;
+  FactSet set(m_onto, scene.objects.size(), scene.triplets.size());
   for (const Triplet& t : scene.triplets) {
     const int p = m_binding.ontologyProperty(t.p);
-    if (p >= 0) set.add({t.s, p, t.o, true}, "", -1);
+    if (p >= 0) set.add({t.s, p, t.o, true}, {}, -1);
   }
   saturate(set);
   SceneGraph out = scene;
@@ -100,14 +169,27 @@ SceneGraph Reasoner::closure(const SceneGraph& scene, const ClosureOptions& opti
     if (f.s == f.o && !(options.reflexiveLoops && m_onto.property(f.property).has(Characteristic::Reflexive))) continue;
     const Triplet t{f.s, vocabPredicate, f.o};
     if (!out.addTriplet(t)) continue;
-    if (implied) implied->push_back({t, set.rule[i], set.facts[static_cast<size_t>(set.from[i])]});
+    if (implied) implied->push_back({t, set.text(i, m_onto), set.facts[static_cast<size_t>(set.from[i])]});
   }
   return out;
 }
 
 std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
   std::vector<Violation> out;
-  auto name = [&](int i) { return objectName(scene, i); };
+  // "chair 2" for every object, numbered once (objectName() alone is linear in the objects).
+  std::vector<int> number(scene.objects.size());
+  {
+    std::unordered_map<int, int> seen;
+    for (size_t i = 0; i < scene.objects.size(); ++i) number[i] = ++seen[scene.objects[i].cls];
+  }
+  auto name = [&](int i) {
+    const int cls = scene.objects[static_cast<size_t>(i)].cls;
+    const int onto = m_binding.ontologyClass(cls);
+    const std::string base = cls >= 0 && cls < static_cast<int>(m_binding.classNames.size()) ? m_binding.classNames[static_cast<size_t>(cls)]
+                             : onto >= 0                                                     ? m_onto.cls(onto).label
+                                                                                             : "object";
+    return base + " " + std::to_string(number[static_cast<size_t>(i)]);
+  };
   auto label = [&](int p) { return m_onto.property(p).label; };
   auto classText = [&](int obj) {
     const int c = m_binding.ontologyClass(scene.objects[static_cast<size_t>(obj)].cls);
@@ -131,7 +213,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     }
   }
 
-  FactSet set;
+  FactSet set(m_onto, scene.objects.size(), scene.triplets.size());
   for (const Triplet& t : scene.triplets) {
     const int p = m_binding.ontologyProperty(t.p);
     if (p < 0) {
@@ -141,7 +223,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
                      name(t.s) + " " + pname + " " + name(t.o) + ": the predicate \"" + pname + "\" is not in the ontology"});
       continue;
     }
-    set.add({t.s, p, t.o, true}, "", -1);
+    set.add({t.s, p, t.o, true}, {}, -1);
     // Domain and range: asserted triplets only; implied ones satisfy them whenever these do, because the
     // effective axioms already include those derived through inverse and subproperty axioms.
     const int cs = m_binding.ontologyClass(scene.objects[static_cast<size_t>(t.s)].cls);
@@ -191,8 +273,9 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     std::map<std::pair<int, int>, std::vector<Fact>> bySubject, byObject;
     for (const Fact& f : set.facts) {
       if (f.s == f.o) continue;
-      bySubject[{f.property, f.s}].push_back(f);
-      byObject[{f.property, f.o}].push_back(f);
+      const ObjectProperty& p = m_onto.property(f.property);
+      if (p.has(Characteristic::Functional)) bySubject[{f.property, f.s}].push_back(f);
+      if (p.has(Characteristic::InverseFunctional)) byObject[{f.property, f.o}].push_back(f);
     }
     for (const auto& [keyPair, facts] : bySubject) {
       const int p = keyPair.first;
@@ -234,9 +317,9 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
         continue;
       }
       if (!p.has(Characteristic::Asymmetric) || f.s > f.o) continue;
-      auto it = set.index.find(FactSet::key(f.o, f.property, f.s));
-      if (it == set.index.end()) continue;
-      const Fact back = set.facts[static_cast<size_t>(it->second)];
+      const int backAt = set.find(f.o, f.property, f.s);
+      if (backAt < 0) continue;
+      const Fact back = set.facts[static_cast<size_t>(backAt)];
       if ((pass == 0) != (f.asserted || back.asserted)) continue;
       report({Violation::Kind::Asymmetric, f.property, {f.s, f.o}, {f, back}, p.label + " is asymmetric",
               factText(f) + " and " + factText(back) + ", but " + p.label + " is asymmetric"});

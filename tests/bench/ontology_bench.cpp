@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/ontology/constraint_tensor.h"
+#include "core/ontology/reasoner.h"
 #include "tests/bench/generated_ontology.h"
 
 namespace {
@@ -137,6 +138,36 @@ void BM_ImportChain5x1000LoadAndMainTensor(benchmark::State& state) {
   }
 }
 
+// The studio's live validation: an image of 200 boxes and 2,000 triplets (teresa.owl's classes and
+// predicates, drawn at random, so many violate something) re-validated after one edit. Goal: < 5 ms.
+void BM_RevalidateLargeImage(benchmark::State& state) {
+  auto onto = Ontology::load(OGSGG_SOURCE_DIR "/ontologies/teresa.owl");
+  if (!onto) std::abort();
+  std::vector<std::string> classNames, predicateNames;
+  for (int c : onto->declaredClasses()) classNames.push_back(onto->classes()[static_cast<size_t>(c)].label);
+  for (const auto& p : onto->properties()) predicateNames.push_back(p.label);
+  const Vocabulary classes(classNames), predicates(predicateNames);
+  const Reasoner reasoner(*onto, SceneBinding::bind(*onto, classes, predicates));
+  SceneGraph g;
+  g.width = 640;
+  g.height = 480;
+  unsigned x = 12345;
+  auto next = [&x](unsigned n) { x = x * 1103515245u + 12345u; return static_cast<int>((x >> 8) % n); };
+  for (int i = 0; i < 200; ++i) g.objects.push_back({next(static_cast<unsigned>(classes.size())), {1.0 * next(600), 1.0 * next(440), 30, 30}});
+  while (g.triplets.size() < 2000) {
+    const int s = next(200), o = next(200);
+    if (s != o) g.addTriplet({s, next(static_cast<unsigned>(predicates.size())), o});
+  }
+  size_t found = 0;
+  for (auto _ : state) {
+    g.objects[static_cast<size_t>(next(200))].cls = next(static_cast<unsigned>(classes.size()));  // the edit
+    found = reasoner.violations(g).size();
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["violations"] = static_cast<double>(found);
+}
+
+BENCHMARK(BM_RevalidateLargeImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TeresaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TeleportaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PizzaLoadAndTensor)->Unit(benchmark::kMillisecond);
