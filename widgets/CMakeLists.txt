@@ -1,5 +1,11 @@
 # Qt widgets by feature; the app's main window only assembles them.
 add_library(ogsgg_widgets
+  annotate/annotate_workspace.cpp
+  annotate/annotation_canvas.cpp
+  annotate/annotation_document.cpp
+  annotate/annotation_models.cpp
+  annotate/choice_popup.cpp
+  annotate/edit_command.cpp
   ontology/class_tree_model.cpp
   ontology/constraint_matrix_model.cpp
   ontology/import_tree_widget.cpp
@@ -8,4 +14,4 @@ add_library(ogsgg_widgets
   ontology/rotated_header_view.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_ontology Qt6::Widgets)
+target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_ontology ogsgg_scene Qt6::Widgets)

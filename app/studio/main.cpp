@@ -1,10 +1,13 @@
-// ogsgg-studio: the desktop app. Usage: ogsgg-studio [ONTOLOGY]
+// ogsgg-studio: the desktop app.
+// Usage: ogsgg-studio [ONTOLOGY] [--dataset D [--images DIR]] [--project P] [--image N] [--screenshot FILE]
+// With nothing given it opens the sample robot data: ontologies/teresa.owl and sample_data/teresa-like.
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QTimer>
 
-#include "widgets/ontology/ontology_panel.h"
+#include "widgets/annotate/annotate_workspace.h"
 #include "widgets/shell/main_window.h"
 
 int main(int argc, char** argv) {
@@ -15,23 +18,32 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription(QStringLiteral("Ontology-guided scene graph generation studio"));
   parser.addHelpOption();
   parser.addPositionalArgument(QStringLiteral("ontology"), QStringLiteral("OWL ontology to open"));
-  QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window to FILE and quit."),
-                          QStringLiteral("FILE"));
-  parser.addOption(shot);
+  const QCommandLineOption dataset(QStringLiteral("dataset"), QStringLiteral("Dataset to annotate (og-sgg JSON or TERESA)."), QStringLiteral("FILE"));
+  const QCommandLineOption images(QStringLiteral("images"), QStringLiteral("Folder of the dataset's images (default: images/ beside it)."), QStringLiteral("DIR"));
+  const QCommandLineOption project(QStringLiteral("project"), QStringLiteral("Project file to open."), QStringLiteral("FILE"));
+  const QCommandLineOption image(QStringLiteral("image"), QStringLiteral("Show this image (1-based position in the list)."), QStringLiteral("N"));
+  const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window to FILE and quit."), QStringLiteral("FILE"));
+  const QCommandLineOption tab(QStringLiteral("tab"), QStringLiteral("Start on this tab: annotate or ontology."), QStringLiteral("NAME"));
+  for (const auto& o : {dataset, images, project, image, shot, tab}) parser.addOption(o);
   parser.process(app);
 
   ogsgg::MainWindow window;
   const QStringList args = parser.positionalArguments();
-  QString path = args.isEmpty() ? QString() : args.front();
-  if (path.isEmpty()) {
-    // First run: open the project's own ontology beside the executable or in the source tree.
-    for (const QString& candidate : {QStringLiteral(OGSGG_DATA_DIR "/ontologies/teresa.owl")})
-      if (QFileInfo::exists(candidate)) path = candidate;
+  const QString data = QStringLiteral(OGSGG_DATA_DIR);
+  if (parser.isSet(project)) {
+    window.openProjectFile(parser.value(project));
+  } else {
+    const QString onto = args.isEmpty() ? data + QStringLiteral("/ontologies/teresa.owl") : args.front();
+    QString ds = parser.value(dataset);
+    if (ds.isEmpty() && args.isEmpty()) ds = data + QStringLiteral("/sample_data/teresa-like/teresa-like.json");  // first run: the sample data
+    if (ds.isEmpty()) window.openOntology(onto);
+    else window.openProject({onto, ds, parser.value(images)});
   }
-  if (!path.isEmpty()) window.openOntology(path);
+  if (parser.isSet(image)) window.workspace()->setImage(parser.value(image).toInt() - 1);
+  if (parser.value(tab) == QStringLiteral("ontology")) window.tabs()->setCurrentIndex(1);
   window.show();
   if (parser.isSet(shot)) {
-    window.ontologyPanel()->grab();  // lay out once before the real grab
+    window.grab();  // lay out once before the real grab
     QApplication::processEvents();
     window.grab().save(parser.value(shot));
     return 0;

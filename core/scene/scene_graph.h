@@ -37,6 +37,7 @@ struct SceneGraph {
   std::vector<Triplet> triplets;
   std::map<std::string, std::string> tags;  // optional per-image tags, e.g. GQA's location = indoors
 
+  bool operator==(const SceneGraph&) const = default;
   bool hasTriplet(const Triplet& t) const;
   /** Adds t unless present; returns whether it was added. */
   bool addTriplet(const Triplet& t);

@@ -10,6 +10,7 @@ function(ogsgg_add_gui_test name)
 endfunction()
 
 ogsgg_add_gui_test(ontology_window)
+ogsgg_add_gui_test(annotate)
 
 # One smoke launch of the real app: it starts, loads the sample ontology, saves a screenshot and exits.
 set(smoke_png "${CMAKE_CURRENT_BINARY_DIR}/smoke.png")

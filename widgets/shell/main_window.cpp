@@ -1,67 +1,340 @@
 #include "widgets/shell/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QSaveFile>
+#include <QSettings>
 #include <QStatusBar>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <QUndoView>
 #include <QVBoxLayout>
 
+#include "widgets/annotate/annotate_workspace.h"
+#include "widgets/annotate/annotation_canvas.h"
+#include "widgets/annotate/annotation_document.h"
 #include "widgets/ontology/ontology_panel.h"
 
 namespace ogsgg {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ontologyPanel(new OntologyPanel), m_errorBanner(new QLabel) {
+std::optional<Project> Project::read(const QString& path, QString* error) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) {
+    if (error) *error = QObject::tr("%1: cannot be opened (%2)").arg(path, f.errorString());
+    return std::nullopt;
+  }
+  QJsonParseError parse;
+  const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
+  if (!doc.isObject() || !doc.object().contains(QStringLiteral("dataset"))) {
+    if (error) *error = QObject::tr("%1: not a project file (%2)").arg(path, parse.error ? parse.errorString() : QObject::tr("no \"dataset\" field"));
+    return std::nullopt;
+  }
+  const QDir base = QFileInfo(path).absoluteDir();
+  auto field = [&](const char* key) {
+    const QString v = doc.object().value(QLatin1String(key)).toString();
+    return v.isEmpty() ? v : base.absoluteFilePath(v);
+  };
+  return Project{field("ontology"), field("dataset"), field("images")};
+}
+
+bool Project::write(const QString& path, QString* error) const {
+  const QDir base = QFileInfo(path).absoluteDir();
+  QJsonObject o{{QStringLiteral("ontology"), base.relativeFilePath(ontology)},
+                {QStringLiteral("dataset"), base.relativeFilePath(dataset)},
+                {QStringLiteral("images"), base.relativeFilePath(images)}};
+  QSaveFile f(path);
+  if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
+    if (error) *error = QObject::tr("%1: cannot be written (%2)").arg(path, f.errorString());
+    return false;
+  }
+  return true;
+}
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_document(new AnnotationDocument(this)), m_ontologyPanel(new OntologyPanel),
+      m_workspace(new AnnotateWorkspace(m_document)), m_tabs(new QTabWidget), m_errorBanner(new QLabel) {
   setWindowTitle(tr("OG-SGG Studio"));
   m_errorBanner->setObjectName(QStringLiteral("errorBanner"));
   m_errorBanner->setWordWrap(true);
   m_errorBanner->setStyleSheet(QStringLiteral("background:#fde2e1; color:#8a1c12; padding:6px;"));
   m_errorBanner->hide();
-
+  m_tabs->addTab(m_workspace, tr("Annotate"));
+  m_tabs->addTab(m_ontologyPanel, tr("Ontology"));
   auto* central = new QWidget;
   auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(m_errorBanner);
-  layout->addWidget(m_ontologyPanel, 1);
+  layout->addWidget(m_tabs, 1);
   setCentralWidget(central);
 
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open Ontology..."), this, &MainWindow::chooseOntology);
-  open->setShortcut(QKeySequence::Open);
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::quit);
-  quit->setShortcut(QKeySequence::Quit);
-  statusBar()->showMessage(tr("Open an OWL ontology (RDF/XML, Turtle or N-Triples) with Ctrl+O"));
-  resize(1200, 760);
+  auto* history = new QDockWidget(tr("Undo history"), this);
+  history->setObjectName(QStringLiteral("undoDock"));
+  history->setWidget(new QUndoView(m_document->undoStack()));
+  addDockWidget(Qt::RightDockWidgetArea, history);
+  history->hide();
+  buildMenus();
+  connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(m_workspace, &AnnotateWorkspace::imageChanged, this, [this](int i) {
+    if (i >= 0) statusBar()->showMessage(tr("Image %1 of %2: %3").arg(i + 1).arg(m_document->imageCount()).arg(QString::fromStdString(m_document->image(i).id)));
+  });
+  statusBar()->showMessage(tr("Open a project (Ctrl+O) or an image folder; F1 lists the keys"));
+  resize(1400, 860);
 }
 
-void MainWindow::chooseOntology() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open Ontology"), QString(),
-                                                    tr("OWL ontologies (*.owl *.rdf *.ttl *.nt);;All files (*)"));
-  if (!path.isEmpty()) openOntology(path);
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, const QString& tip, auto slot) {
+    QAction* a = menu->addAction(text);
+    a->setShortcut(key);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->setToolTipsVisible(true);
+  add(file, tr("&Open Project..."), QKeySequence::Open, tr("Open a .ogsgg-project file (ontology, dataset and image folder)"), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("OG-SGG projects (*.ogsgg-project)"));
+    if (!p.isEmpty()) openProjectFile(p);
+  });
+  add(file, tr("Open &Dataset..."), QKeySequence(), tr("Open an og-sgg JSON or TERESA dataset with the current ontology"), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open Dataset"), {}, tr("Datasets (*.json *.json.xz *.txt);;All files (*)"));
+    if (!p.isEmpty()) openProject({m_project.ontology, p, {}});
+  });
+  add(file, tr("Open &Image Folder..."), QKeySequence(), tr("Start a new dataset from every image in a folder"), [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, tr("Open Image Folder"));
+    if (!d.isEmpty()) openImageFolder(d);
+  });
+  add(file, tr("Open O&ntology..."), QKeySequence(), tr("Validate against another OWL ontology (RDF/XML, Turtle, N-Triples)"), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open Ontology"), {}, tr("OWL ontologies (*.owl *.rdf *.ttl *.nt);;All files (*)"));
+    if (!p.isEmpty()) openOntology(p);
+  });
+  m_recentMenu = file->addMenu(tr("&Recent Projects"));
+  refreshRecentMenu();
+  file->addSeparator();
+  add(file, tr("&Save"), QKeySequence::Save, tr("Write the dataset (og-sgg JSON) atomically"), [this] { save(); });
+  add(file, tr("Save Project &As..."), QKeySequence(), tr("Write a project file that remembers ontology, dataset and images"), [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save Project"), {}, tr("OG-SGG projects (*.ogsgg-project)"));
+    QString error;
+    if (!p.isEmpty() && !m_project.write(p, &error)) showError(error);
+  });
+  add(file, tr("Export &TERESA..."), QKeySequence(), tr("Write the annotations as a TERESA folder (labels.txt, YOLO boxes, relations.txt)"), [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, tr("Export TERESA into"));
+    QString error;
+    if (!d.isEmpty() && !m_document->exportTeresa(d, &error)) showError(error);
+  });
+  file->addSeparator();
+  add(file, tr("&Quit"), QKeySequence::Quit, tr("Quit (asks about unsaved changes)"), [this] { close(); });
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->setToolTipsVisible(true);
+  QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setToolTip(tr("Undo the last edit"));
+  QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  redo->setToolTip(tr("Redo the edit undone last"));
+  edit->addAction(undo);
+  edit->addAction(redo);
+  add(edit, tr("&Delete"), QKeySequence::Delete, tr("Delete the selected box (and its triplets) or the selected triplet"),
+      [this] { m_workspace->deleteSelection(); });
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->setToolTipsVisible(true);
+  auto* modes = new QActionGroup(this);
+  auto mode = [&](const QString& text, const QKeySequence& key, AnnotationCanvas::Mode m, const QString& tip) {
+    QAction* a = add(tools, text, key, tip, [this, m] { m_workspace->canvas()->setMode(m); });
+    a->setCheckable(true);
+    modes->addAction(a);
+    connect(m_workspace->canvas(), &AnnotationCanvas::modeChanged, a, [a, m](AnnotationCanvas::Mode now) { a->setChecked(now == m); });
+    return a;
+  };
+  mode(tr("&Select"), QKeySequence(Qt::Key_Escape), AnnotationCanvas::Mode::Select, tr("Select, move and resize boxes"))->setChecked(true);
+  mode(tr("Draw &Boxes"), QKeySequence(Qt::Key_W), AnnotationCanvas::Mode::Box, tr("Drag a box, then pick its class"));
+  mode(tr("Draw &Relations"), QKeySequence(Qt::Key_R), AnnotationCanvas::Mode::Relation, tr("Click the subject, then the object, then pick a predicate"));
+  tools->addSeparator();
+  QAction* implied = add(tools, tr("Show &Implied Triplets"), QKeySequence(Qt::Key_I), tr("Draw the triplets the ontology implies, dashed"),
+                         [this](bool on) { m_workspace->canvas()->setShowImplied(on); });
+  implied->setCheckable(true);
+  add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
+
+  QMenu* go = menuBar()->addMenu(tr("&Go"));
+  go->setToolTipsVisible(true);
+  add(go, tr("&Next Image"), QKeySequence(Qt::Key_PageDown), tr("The next image of the list"), [this] { m_workspace->nextImage(); });
+  add(go, tr("&Previous Image"), QKeySequence(Qt::Key_PageUp), tr("The previous image of the list"), [this] { m_workspace->previousImage(); });
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(findChild<QDockWidget*>(QStringLiteral("undoDock"))->toggleViewAction());
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  add(help, tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1), tr("Every key of the studio"), [this] { showShortcuts(); });
+}
+
+void MainWindow::showShortcuts() {
+  auto* sheet = new QTextBrowser;
+  sheet->setAttribute(Qt::WA_DeleteOnClose);
+  sheet->setWindowTitle(tr("OG-SGG Studio: keys"));
+  sheet->setHtml(tr("<h3>Annotating</h3><table cellpadding=3>"
+                    "<tr><td><b>W</b></td><td>box mode: drag a box, type to filter the classes, Enter</td></tr>"
+                    "<tr><td><b>R</b></td><td>relation mode: click subject, click object, pick a predicate (allowed ones first)</td></tr>"
+                    "<tr><td><b>Esc</b></td><td>select mode: drag to move, drag a corner to resize</td></tr>"
+                    "<tr><td><b>Arrows</b> (Shift: ×10)</td><td>nudge the selected box by one pixel</td></tr>"
+                    "<tr><td><b>Delete</b></td><td>delete the selected box (with its triplets) or triplet</td></tr>"
+                    "<tr><td><b>I</b></td><td>show the implied triplets (dashed)</td></tr>"
+                    "<tr><td><b>F</b>, wheel, middle drag</td><td>fit, zoom about the cursor, pan</td></tr>"
+                    "<tr><td><b>Page Down / Page Up</b></td><td>next / previous image</td></tr></table>"
+                    "<h3>Files</h3><table cellpadding=3>"
+                    "<tr><td><b>Ctrl+S</b></td><td>save the dataset (atomic; an autosave is kept between saves)</td></tr>"
+                    "<tr><td><b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo (View → Undo history)</td></tr>"
+                    "<tr><td><b>Ctrl+O</b></td><td>open a project</td></tr></table>"));
+  sheet->resize(560, 460);
+  sheet->show();
+}
+
+void MainWindow::showError(const QString& message) {
+  m_lastError = message;
+  m_errorBanner->setText(message);
+  m_errorBanner->show();
 }
 
 bool MainWindow::openOntology(const QString& path) {
   auto loaded = Ontology::load(path.toStdString());
   if (!loaded) {
-    m_lastError = QString::fromStdString(loaded.error().what());
-    m_errorBanner->setText(tr("Could not open the ontology: %1").arg(m_lastError));
-    m_errorBanner->show();
+    showError(tr("Could not open the ontology: %1").arg(QString::fromStdString(loaded.error().what())));
     return false;
   }
   m_lastError.clear();
   m_errorBanner->hide();
   m_ontology = std::make_shared<const Ontology>(std::move(loaded).value());
   m_ontologyPanel->setOntology(m_ontology);
-  setWindowTitle(tr("%1 - OG-SGG Studio").arg(QFileInfo(path).fileName()));
-  int notes = static_cast<int>(m_ontology->report().size());
+  m_document->setOntology(m_ontology);
+  m_project.ontology = path;
+  updateTitle();
   statusBar()->showMessage(tr("%1: %2 classes, %3 predicates, %4 notes")
                                .arg(path)
                                .arg(m_ontology->declaredClasses().size())
                                .arg(m_ontology->propertyCount())
-                               .arg(notes));
+                               .arg(m_ontology->report().size()));
   return true;
+}
+
+bool MainWindow::confirmDiscard() {
+  if (!m_document->isModified()) return true;
+  const int answer = m_closeAnswer ? m_closeAnswer()
+                                   : QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to %1?").arg(m_document->datasetPath()),
+                                                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return save();
+  if (answer == QMessageBox::Discard) {
+    m_document->discardAutosave();
+    return true;
+  }
+  return false;
+}
+
+bool MainWindow::openProject(const Project& project) {
+  if (!confirmDiscard()) return false;
+  if (!project.ontology.isEmpty() && project.ontology != m_project.ontology && !openOntology(project.ontology)) return false;
+  const QString images = project.images.isEmpty() ? QFileInfo(project.dataset).absoluteDir().filePath(QStringLiteral("images")) : project.images;
+  bool recover = false;
+  if (AnnotationDocument::hasNewerAutosave(project.dataset)) {
+    recover = m_recoveryAnswer ? m_recoveryAnswer(project.dataset)
+                               : QMessageBox::question(this, tr("Recover unsaved annotations?"),
+                                                       tr("An autosave of %1 is newer than the file: the studio was closed without saving. "
+                                                          "Recover those annotations?")
+                                                           .arg(project.dataset)) == QMessageBox::Yes;
+    if (!recover) m_document->discardAutosave();
+  }
+  QString error;
+  if (!m_document->open(project.dataset, images, &error, recover)) {
+    showError(tr("Could not open the dataset: %1").arg(error));
+    return false;
+  }
+  if (!recover) m_document->discardAutosave();
+  m_errorBanner->hide();
+  m_project = {m_project.ontology, project.dataset, images};
+  rememberProject(m_project);
+  m_tabs->setCurrentWidget(m_workspace);
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::openProjectFile(const QString& path) {
+  QString error;
+  auto p = Project::read(path, &error);
+  if (!p) {
+    showError(error);
+    return false;
+  }
+  return openProject(*p);
+}
+
+bool MainWindow::openImageFolder(const QString& dir) {
+  if (!confirmDiscard()) return false;
+  QString error;
+  if (!m_document->openImageFolder(dir, &error)) {
+    showError(error);
+    return false;
+  }
+  m_project = {m_project.ontology, m_document->datasetPath(), dir};
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::save() {
+  QString error;
+  if (!m_document->save(&error)) {
+    showError(tr("Could not save: %1").arg(error));
+    return false;
+  }
+  m_project.dataset = m_document->datasetPath();
+  rememberProject(m_project);
+  statusBar()->showMessage(tr("Saved %1").arg(m_document->datasetPath()), 5000);
+  return true;
+}
+
+void MainWindow::rememberProject(const Project& p) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentProjects")).toStringList();
+  const QString entry = p.ontology + QLatin1Char('\n') + p.dataset + QLatin1Char('\n') + p.images;
+  recent.removeAll(entry);
+  recent.prepend(entry);
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue(QStringLiteral("recentProjects"), recent);
+  refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+  if (!m_recentMenu) return;
+  m_recentMenu->clear();
+  for (const QString& entry : QSettings().value(QStringLiteral("recentProjects")).toStringList()) {
+    const QStringList parts = entry.split(QLatin1Char('\n'));
+    if (parts.size() != 3) continue;
+    QAction* a = m_recentMenu->addAction(QFileInfo(parts[1]).fileName() + QStringLiteral("  (") + QFileInfo(parts[0]).fileName() + QLatin1Char(')'));
+    a->setToolTip(parts.join(QStringLiteral("\n")));
+    connect(a, &QAction::triggered, this, [this, parts] { openProject({parts[0], parts[1], parts[2]}); });
+  }
+  m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::updateTitle() {
+  const QString dataset = m_project.dataset.isEmpty() ? tr("no dataset") : QFileInfo(m_project.dataset).fileName();
+  const QString onto = m_project.ontology.isEmpty() ? tr("no ontology") : QFileInfo(m_project.ontology).fileName();
+  setWindowTitle(tr("%1%2 — %3 — OG-SGG Studio").arg(dataset, m_document->isModified() ? QStringLiteral(" *") : QString(), onto));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (confirmDiscard()) event->accept();
+  else event->ignore();
 }
 
 }  // namespace ogsgg

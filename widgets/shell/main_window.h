@@ -1,36 +1,80 @@
 #pragma once
-// The studio's main window: a shell that assembles the feature widgets and owns the actions.
+// The studio's main window: a shell that assembles the feature widgets (annotation, ontology) and
+// owns the menus, actions, projects and the save / recover / close-with-changes flow.
 
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include <QMainWindow>
 
 #include "core/ontology/ontology.h"
 
 class QLabel;
+class QTabWidget;
 
 namespace ogsgg {
 
+class AnnotateWorkspace;
+class AnnotationDocument;
 class OntologyPanel;
+
+/** What a project file (.ogsgg-project, JSON) remembers. */
+struct Project {
+  QString ontology, dataset, images;
+  bool operator==(const Project&) const = default;
+  static std::optional<Project> read(const QString& path, QString* error);
+  bool write(const QString& path, QString* error) const;
+};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
   /** Loads an ontology; on failure keeps the current one and shows the error in the window. */
   bool openOntology(const QString& path);
+  /** Ontology + dataset (+ image folder; default: images/ beside the dataset). Offers a newer autosave. */
+  bool openProject(const Project& project);
+  bool openProjectFile(const QString& path);
+  bool openImageFolder(const QString& dir);
+  bool save();
+
   OntologyPanel* ontologyPanel() const { return m_ontologyPanel; }
+  AnnotateWorkspace* workspace() const { return m_workspace; }
+  AnnotationDocument* document() const { return m_document; }
+  QTabWidget* tabs() const { return m_tabs; }
   std::shared_ptr<const Ontology> ontology() const { return m_ontology; }
   QString lastError() const { return m_lastError; }
+  Project project() const { return m_project; }
+  /** Tests and scripts: answer the "recover the autosave?" and "save changes?" questions without a dialog. */
+  void setRecoveryAnswer(std::function<bool(const QString& dataset)> answer) { m_recoveryAnswer = std::move(answer); }
+  void setCloseAnswer(std::function<int()> answer) { m_closeAnswer = std::move(answer); }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
-  void chooseOntology();
+  void buildMenus();
+  void showError(const QString& message);
+  void rememberProject(const Project& project);
+  void refreshRecentMenu();
+  void updateTitle();
+  void showShortcuts();
+  bool confirmDiscard();
 
+  AnnotationDocument* m_document;
   OntologyPanel* m_ontologyPanel;
+  AnnotateWorkspace* m_workspace;
+  QTabWidget* m_tabs;
   QLabel* m_errorBanner;
+  class QMenu* m_recentMenu = nullptr;
   std::shared_ptr<const Ontology> m_ontology;
   QString m_lastError;
+  Project m_project;
+  std::function<bool(const QString&)> m_recoveryAnswer;
+  std::function<int()> m_closeAnswer;
 };
 
 }  // namespace ogsgg

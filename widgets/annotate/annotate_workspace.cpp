@@ -1,0 +1,202 @@
+#include "widgets/annotate/annotate_workspace.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListView>
+#include <QMessageBox>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "widgets/annotate/annotation_canvas.h"
+#include "widgets/annotate/annotation_document.h"
+#include "widgets/annotate/annotation_models.h"
+#include "widgets/annotate/choice_popup.h"
+
+namespace ogsgg {
+namespace {
+
+QWidget* titled(const QString& title, QWidget* body, QWidget* below = nullptr) {
+  auto* box = new QWidget;
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* heading = new QLabel(title);
+  heading->setStyleSheet(QStringLiteral("font-weight:bold;"));
+  layout->addWidget(heading);
+  layout->addWidget(body, 1);
+  if (below) layout->addWidget(below);
+  return box;
+}
+
+}  // namespace
+
+AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* parent)
+    : QWidget(parent), m_document(document), m_canvas(new AnnotationCanvas), m_filter(new QLineEdit), m_imageList(new QListView),
+      m_imageProxy(new QSortFilterProxyModel(this)), m_progress(new QLabel), m_triplets(new QTableView), m_violations(new QListView),
+      m_datasetCount(new QLabel), m_hint(new QLabel), m_classPicker(new ChoicePopup(tr("Class of the new box"), this)),
+      m_predicatePicker(new ChoicePopup(tr("Predicate"), this)), m_imageModel(new ImageListModel(document, this)),
+      m_tripletModel(new TripletTableModel(document, this)), m_violationModel(new ViolationListModel(document, this)) {
+  m_canvas->setDocument(document);
+  m_imageProxy->setSourceModel(m_imageModel);
+  m_imageProxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
+  m_imageList->setModel(m_imageProxy);
+  m_imageList->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_filter->setPlaceholderText(tr("Filter images (id, \"violations\", \"not started\")"));
+  m_filter->setToolTip(tr("Show only the images whose id or state contains this text"));
+  m_imageProxy->setFilterRole(Qt::DisplayRole);
+  connect(m_filter, &QLineEdit::textChanged, this, [this](const QString& text) {
+    m_imageProxy->setFilterRole(text.contains(QStringLiteral("violation")) || text.contains(QStringLiteral("not started")) ||
+                                        text.contains(QStringLiteral("annotated"))
+                                    ? ImageListModel::StateRole
+                                    : Qt::DisplayRole);
+    m_imageProxy->setFilterFixedString(text);
+  });
+  connect(m_imageList->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {
+    if (current.isValid()) setImage(m_imageProxy->mapToSource(current).row());
+  });
+
+  m_triplets->setModel(m_tripletModel);
+  m_triplets->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_triplets->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_triplets->horizontalHeader()->setStretchLastSection(true);
+  m_triplets->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_triplets->verticalHeader()->hide();
+  m_triplets->setToolTip(tr("The image's triplets; select one to see its boxes, Delete removes it"));
+  connect(m_triplets->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
+    if (!current.isValid() || m_image < 0) return;
+    const Triplet& t = m_document->image(m_image).triplets.at(static_cast<size_t>(current.row()));
+    m_canvas->highlight({t.s, t.o});
+  });
+  m_violations->setModel(m_violationModel);
+  m_violations->setWordWrap(true);
+  m_violations->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_violations->setToolTip(tr("Every axiom the image's annotations violate; click one to see its objects"));
+  connect(m_violations, &QListView::clicked, this, [this](const QModelIndex& index) {
+    std::vector<int> objects;
+    for (const QVariant& v : index.data(ViolationListModel::ObjectsRole).toList()) objects.push_back(v.toInt());
+    m_canvas->highlight(objects);
+  });
+
+  m_hint->setStyleSheet(QStringLiteral("color:#555; padding:2px;"));
+  auto* left = titled(tr("Images"), m_imageList, m_progress);
+  static_cast<QVBoxLayout*>(left->layout())->insertWidget(1, m_filter);
+  auto* centre = new QWidget;
+  auto* centreLayout = new QVBoxLayout(centre);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  centreLayout->addWidget(m_hint);
+  centreLayout->addWidget(m_canvas, 1);
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(titled(tr("Triplets"), m_triplets));
+  right->addWidget(titled(tr("Validation"), m_violations, m_datasetCount));
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(left);
+  split->addWidget(centre);
+  split->addWidget(right);
+  split->setStretchFactor(1, 1);
+  split->setSizes({230, 720, 440});
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(split);
+
+  connect(m_canvas, &AnnotationCanvas::boxDrawn, this, &AnnotateWorkspace::showClassPicker);
+  connect(m_canvas, &AnnotationCanvas::relationRequested, this, &AnnotateWorkspace::showPredicatePicker);
+  connect(m_canvas, &AnnotationCanvas::deleteRequested, this, [this](int object) { m_document->removeObject(m_image, object); });
+  connect(m_canvas, &AnnotationCanvas::modeChanged, this, [this](AnnotationCanvas::Mode mode) {
+    m_hint->setText(mode == AnnotationCanvas::Mode::Box        ? tr("Box mode (W): drag a box, then pick its class. Esc: select mode")
+                    : mode == AnnotationCanvas::Mode::Relation ? tr("Relation mode (R): click the subject, then the object. Esc: select mode")
+                                                               : tr("Select mode: drag to move, corners to resize, arrows nudge, Delete removes. W: boxes, R: relations"));
+  });
+  emit m_canvas->modeChanged(AnnotationCanvas::Mode::Select);
+  connect(m_classPicker, &ChoicePopup::chosen, this, [this](const QString& cls, bool) {
+    m_recentClasses.removeAll(cls);
+    m_recentClasses.prepend(cls);
+    const QRectF& r = m_pendingBox;
+    const int object = m_document->addObject(m_image, cls, {r.x(), r.y(), r.width(), r.height()});
+    m_canvas->selectObject(object);
+    m_canvas->setFocus();
+  });
+  connect(m_classPicker, &ChoicePopup::cancelled, m_canvas, [this] { m_canvas->setFocus(); });
+  connect(m_predicatePicker, &ChoicePopup::chosen, this, [this](const QString& predicate, bool allowed) {
+    if (!allowed) {
+      QString reason;
+      for (const PredicateOption& o : m_document->predicateOptions(m_image, m_pendingSubject, m_pendingObject))
+        if (o.name == predicate) reason = o.reason;
+      if (!m_refusedConfirmed) {
+        const bool yes = m_confirmRefused ? m_confirmRefused(reason)
+                                          : QMessageBox::question(this, tr("The ontology refuses this triplet"),
+                                                                  tr("%1\n\nCreate it anyway? It will be flagged in the validation panel "
+                                                                     "(the ontology may be what is wrong). You will not be asked again.")
+                                                                      .arg(reason)) == QMessageBox::Yes;
+        if (!yes) return;
+        m_refusedConfirmed = true;
+      }
+    }
+    m_document->addTriplet(m_image, m_pendingSubject, predicate, m_pendingObject);
+    m_canvas->setFocus();
+  });
+  connect(m_predicatePicker, &ChoicePopup::cancelled, m_canvas, [this] { m_canvas->setFocus(); });
+  connect(document, &AnnotationDocument::violationsChanged, this, &AnnotateWorkspace::updateCounts);
+  connect(document, &AnnotationDocument::reset, this, [this] {
+    m_image = -1;
+    setImage(m_document->imageCount() ? 0 : -1);
+  });
+}
+
+void AnnotateWorkspace::setImage(int image) {
+  if (image == m_image) return;
+  if (m_document->isModified()) m_document->writeAutosave();  // on every image change
+  m_image = image;
+  m_canvas->setImage(image);
+  m_tripletModel->setImage(image);
+  m_violationModel->setImage(image);
+  const QModelIndex want = m_imageProxy->mapFromSource(m_imageModel->index(image));
+  if (want.isValid() && m_imageList->currentIndex() != want) m_imageList->setCurrentIndex(want);
+  updateCounts();
+  emit imageChanged(image);
+}
+
+void AnnotateWorkspace::nextImage() {
+  if (m_image + 1 < m_document->imageCount()) setImage(m_image + 1);
+}
+void AnnotateWorkspace::previousImage() {
+  if (m_image > 0) setImage(m_image - 1);
+}
+
+void AnnotateWorkspace::deleteSelection() {
+  if (m_image < 0) return;
+  const QModelIndex row = m_triplets->currentIndex();
+  if (m_triplets->hasFocus() && row.isValid()) m_document->removeTriplet(m_image, row.row());
+  else if (m_canvas->selectedObject() >= 0) m_document->removeObject(m_image, m_canvas->selectedObject());
+}
+
+void AnnotateWorkspace::updateCounts() {
+  m_progress->setText(tr("%1 of %2 annotated").arg(m_document->annotatedImages()).arg(m_document->imageCount()));
+  const int total = m_document->totalViolations();
+  m_datasetCount->setText(total ? tr("Dataset: %1 violations in %2 images").arg(total).arg(m_document->imagesWithViolations())
+                                : tr("Dataset: no violations"));
+  m_datasetCount->setStyleSheet(total ? QStringLiteral("color:#b01e1e;") : QStringLiteral("color:#2c782c;"));
+}
+
+void AnnotateWorkspace::showClassPicker(const QRectF& box, const QPoint& at) {
+  m_pendingBox = box;
+  std::vector<Choice> recent, rest;
+  for (const auto& [label, path] : m_document->classOptions())
+    (m_recentClasses.contains(label) ? recent : rest).push_back({label, path, true});
+  std::sort(recent.begin(), recent.end(), [this](const Choice& a, const Choice& b) { return m_recentClasses.indexOf(a.text) < m_recentClasses.indexOf(b.text); });
+  recent.insert(recent.end(), rest.begin(), rest.end());
+  m_classPicker->setChoices(recent);
+  m_classPicker->showAt(m_canvas->mapTo(this, at));
+}
+
+void AnnotateWorkspace::showPredicatePicker(int subject, int object, const QPoint& at) {
+  m_pendingSubject = subject;
+  m_pendingObject = object;
+  std::vector<Choice> choices;
+  for (const PredicateOption& o : m_document->predicateOptions(m_image, subject, object)) choices.push_back({o.name, o.reason, o.allowed});
+  m_predicatePicker->setChoices(choices);
+  m_predicatePicker->showAt(m_canvas->mapTo(this, at));
+}
+
+}  // namespace ogsgg

@@ -1,0 +1,81 @@
+#pragma once
+// The annotation feature: image list, canvas, triplet table and validation panel around one
+// AnnotationDocument, with the class and predicate pickers.
+
+#include <functional>
+
+#include <QWidget>
+
+class QLabel;
+class QLineEdit;
+class QListView;
+class QSortFilterProxyModel;
+class QTableView;
+
+namespace ogsgg {
+
+class AnnotationCanvas;
+class AnnotationDocument;
+class ChoicePopup;
+class ImageListModel;
+class TripletTableModel;
+class ViolationListModel;
+
+class AnnotateWorkspace : public QWidget {
+  Q_OBJECT
+ public:
+  explicit AnnotateWorkspace(AnnotationDocument* document, QWidget* parent = nullptr);
+
+  void setImage(int image);
+  int currentImage() const { return m_image; }
+  void nextImage();
+  void previousImage();
+  void deleteSelection();
+
+  AnnotationCanvas* canvas() const { return m_canvas; }
+  QListView* imageList() const { return m_imageList; }
+  QLineEdit* imageFilter() const { return m_filter; }
+  QTableView* tripletTable() const { return m_triplets; }
+  QListView* violationList() const { return m_violations; }
+  QLabel* progressLabel() const { return m_progress; }
+  QLabel* datasetViolationsLabel() const { return m_datasetCount; }
+  ChoicePopup* classPicker() const { return m_classPicker; }
+  ChoicePopup* predicatePicker() const { return m_predicatePicker; }
+  ImageListModel* imageModel() const { return m_imageModel; }
+  TripletTableModel* tripletModel() const { return m_tripletModel; }
+  ViolationListModel* violationModel() const { return m_violationModel; }
+  /** Asked before a triplet the ontology refuses is created (once per session by default). */
+  void setConfirmRefused(std::function<bool(const QString& reason)> ask) { m_confirmRefused = std::move(ask); }
+
+ signals:
+  void imageChanged(int image);
+
+ private:
+  void updateCounts();
+  void showClassPicker(const QRectF& box, const QPoint& at);
+  void showPredicatePicker(int subject, int object, const QPoint& at);
+
+  AnnotationDocument* m_document;
+  int m_image = -1;
+  AnnotationCanvas* m_canvas;
+  QLineEdit* m_filter;
+  QListView* m_imageList;
+  QSortFilterProxyModel* m_imageProxy;
+  QLabel* m_progress;
+  QTableView* m_triplets;
+  QListView* m_violations;
+  QLabel* m_datasetCount;
+  QLabel* m_hint;
+  ChoicePopup* m_classPicker;
+  ChoicePopup* m_predicatePicker;
+  ImageListModel* m_imageModel;
+  TripletTableModel* m_tripletModel;
+  ViolationListModel* m_violationModel;
+  QStringList m_recentClasses;
+  QRectF m_pendingBox;
+  int m_pendingSubject = -1, m_pendingObject = -1;
+  bool m_refusedConfirmed = false;
+  std::function<bool(const QString&)> m_confirmRefused;
+};
+
+}  // namespace ogsgg

@@ -1,0 +1,346 @@
+#include "widgets/annotate/annotation_canvas.h"
+
+#include <cmath>
+
+#include <QGraphicsPathItem>
+#include <QGraphicsPixmapItem>
+#include <QGraphicsRectItem>
+#include <QGraphicsSimpleTextItem>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainterPath>
+#include <QScrollBar>
+#include <QWheelEvent>
+
+#include "widgets/annotate/annotation_document.h"
+
+namespace ogsgg {
+namespace {
+
+constexpr double kHandle = 7.0;  // corner handle size, in view pixels
+
+QGraphicsSimpleTextItem* label(QGraphicsScene* scene, const QString& text, const QColor& color, const QPointF& at, double scale) {
+  auto* bg = scene->addRect(QRectF(), Qt::NoPen, QColor(color.red(), color.green(), color.blue(), 215));
+  auto* t = new QGraphicsSimpleTextItem(text, bg);
+  QFont f = t->font();
+  f.setPointSizeF(9);
+  f.setBold(true);
+  t->setFont(f);
+  t->setBrush(color.lightness() > 150 ? Qt::black : Qt::white);
+  const QRectF r = t->boundingRect().adjusted(-3, -1, 3, 1);
+  bg->setRect(r);
+  bg->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+  bg->setPos(at);
+  bg->setZValue(5);
+  (void)scale;
+  return t;
+}
+
+}  // namespace
+
+QColor objectColor(int object) {
+  static const QColor palette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),  QColor(214, 39, 40),
+                                   QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
+                                   QColor(188, 189, 34),  QColor(23, 190, 207)};
+  return palette[static_cast<size_t>(object) % std::size(palette)];
+}
+
+AnnotationCanvas::AnnotationCanvas(QWidget* parent) : QGraphicsView(parent) {
+  setScene(new QGraphicsScene(this));
+  setRenderHints(QPainter::Antialiasing | QPainter::SmoothPixmapTransform);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setBackgroundBrush(QColor(60, 60, 64));
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setObjectName(QStringLiteral("annotationCanvas"));
+}
+
+void AnnotationCanvas::setDocument(AnnotationDocument* document) {
+  m_document = document;
+  connect(document, &AnnotationDocument::imageEdited, this, [this](int i) {
+    if (i == m_image) rebuild();
+  });
+  connect(document, &AnnotationDocument::reset, this, [this] { setImage(m_document->imageCount() ? 0 : -1); });
+}
+
+void AnnotationCanvas::setImage(int image) {
+  m_image = image;
+  m_selected = -1;
+  m_subject = -1;
+  m_highlighted.clear();
+  rebuild();
+  fit();
+}
+
+void AnnotationCanvas::setMode(Mode mode) {
+  m_mode = mode;
+  m_subject = -1;
+  setCursor(mode == Mode::Select ? Qt::ArrowCursor : Qt::CrossCursor);
+  rebuild();
+  emit modeChanged(mode);
+}
+
+void AnnotationCanvas::setShowImplied(bool show) {
+  m_showImplied = show;
+  rebuild();
+}
+
+void AnnotationCanvas::selectObject(int object) {
+  m_selected = object;
+  rebuild();
+  emit objectSelected(object);
+}
+
+void AnnotationCanvas::highlight(const std::vector<int>& objects) {
+  m_highlighted = std::set<int>(objects.begin(), objects.end());
+  rebuild();
+}
+
+void AnnotationCanvas::fit() {
+  if (m_imageSize.isEmpty()) return;
+  fitInView(QRectF(QPointF(0, 0), m_imageSize), Qt::KeepAspectRatio);
+  rebuild();  // line widths and handles are in view pixels
+}
+
+QPoint AnnotationCanvas::viewportPoint(const QPointF& imagePoint) const { return mapFromScene(imagePoint); }
+
+QRectF AnnotationCanvas::boxRect(int object) const {
+  const ogsgg::Box& b = m_document->image(m_image).objects.at(static_cast<size_t>(object)).box;
+  return {b.x, b.y, b.w, b.h};
+}
+
+void AnnotationCanvas::rebuild() {
+  QGraphicsScene* s = scene();
+  s->clear();
+  m_rubber = nullptr;
+  m_dragged = nullptr;
+  if (!m_document || m_image < 0 || m_image >= m_document->imageCount()) {
+    m_imageSize = {};
+    return;
+  }
+  const SceneGraph& g = m_document->image(m_image);
+  QPixmap photo(m_document->imageFile(m_image));
+  if (photo.isNull()) {
+    photo = QPixmap(std::max(1, g.width), std::max(1, g.height));
+    photo.fill(QColor(90, 90, 96));
+  }
+  s->addPixmap(photo)->setZValue(0);
+  m_imageSize = photo.size();
+  s->setSceneRect(QRectF(QPointF(0, 0), m_imageSize).adjusted(-40, -40, 40, 40));
+  const double px = 1.0 / std::max(1e-6, transform().m11());  // one view pixel in image pixels
+
+  for (size_t i = 0; i < g.objects.size(); ++i) {
+    const int obj = static_cast<int>(i);
+    const QColor c = objectColor(obj);
+    const bool strong = obj == m_selected || obj == m_subject || m_highlighted.count(obj);
+    QPen pen(c, (strong ? 3.5 : 2.0) * px);
+    auto* rect = s->addRect(boxRect(obj), pen, QColor(c.red(), c.green(), c.blue(), strong ? 60 : 25));
+    rect->setZValue(1);
+    rect->setData(0, obj);
+    rect->setToolTip(m_document->objectName(m_image, obj));
+    label(s, m_document->objectName(m_image, obj), c, boxRect(obj).topLeft(), px);
+    if (obj == m_selected)
+      for (const QPointF& corner : {boxRect(obj).topLeft(), boxRect(obj).topRight(), boxRect(obj).bottomRight(), boxRect(obj).bottomLeft()})
+        s->addRect(QRectF(corner - QPointF(kHandle, kHandle) * px / 2, QSizeF(kHandle, kHandle) * px), QPen(Qt::white, px), c)->setZValue(6);
+  }
+  auto arrow = [&](int from, int to, const QString& text, bool dashed) {
+    const QPointF a = boxRect(from).center(), b = boxRect(to).center();
+    const QLineF line(a, b);
+    if (line.length() < 1) return;
+    QPainterPath path(a);
+    path.lineTo(b);
+    const QPointF dir = (b - a) / line.length(), normal(-dir.y(), dir.x());
+    const double head = 10 * px;
+    path.moveTo(b);
+    path.lineTo(b - dir * head + normal * head * 0.5);
+    path.moveTo(b);
+    path.lineTo(b - dir * head - normal * head * 0.5);
+    QPen pen(objectColor(from), 2.0 * px);
+    if (dashed) pen.setStyle(Qt::DashLine);
+    auto* item = s->addPath(path, pen);
+    item->setZValue(3);
+    item->setToolTip(m_document->objectName(m_image, from) + QLatin1Char(' ') + text + QLatin1Char(' ') + m_document->objectName(m_image, to));
+    // Labels of every arrow only on sparse images; on dense ones, those of the selected or highlighted objects.
+    const bool focus = m_selected >= 0 || !m_highlighted.empty();
+    const bool labelled = g.triplets.size() <= 10 ? true
+                          : focus ? (from == m_selected || to == m_selected || (m_highlighted.count(from) && m_highlighted.count(to)))
+                                  : false;
+    if (labelled) label(s, text, dashed ? QColor(230, 230, 230) : QColor(255, 255, 255), (a + b) / 2, px)->setBrush(QColor(20, 20, 20));
+  };
+  for (const Triplet& t : g.triplets)
+    if (t.s >= 0 && t.o >= 0 && t.s < static_cast<int>(g.objects.size()) && t.o < static_cast<int>(g.objects.size()))
+      arrow(t.s, t.o, m_document->predicateName(t.p), false);
+  if (m_showImplied)
+    for (const Implication& imp : m_document->implied(m_image)) arrow(imp.triplet.s, imp.triplet.o, m_document->predicateName(imp.triplet.p), true);
+}
+
+int AnnotationCanvas::objectAt(const QPointF& p) const {
+  if (!m_document || m_image < 0) return -1;
+  // The smallest box under the point, so nested objects stay reachable.
+  int best = -1;
+  double bestArea = 0;
+  const SceneGraph& g = m_document->image(m_image);
+  for (size_t i = 0; i < g.objects.size(); ++i) {
+    const QRectF r = boxRect(static_cast<int>(i));
+    if (!r.contains(p)) continue;
+    if (best < 0 || r.width() * r.height() < bestArea) {
+      best = static_cast<int>(i);
+      bestArea = r.width() * r.height();
+    }
+  }
+  return best;
+}
+
+int AnnotationCanvas::cornerAt(const QPointF& p) const {
+  if (m_selected < 0) return -1;
+  const QRectF r = boxRect(m_selected);
+  const double tol = kHandle / std::max(1e-6, transform().m11());
+  const QPointF corners[] = {r.topLeft(), r.topRight(), r.bottomRight(), r.bottomLeft()};
+  for (int c = 0; c < 4; ++c)
+    if (std::abs(p.x() - corners[c].x()) <= tol && std::abs(p.y() - corners[c].y()) <= tol) return c;
+  return -1;
+}
+
+ogsgg::Box AnnotationCanvas::clampedBox(const QRectF& in) const {
+  const QRectF r = in.normalized().intersected(QRectF(QPointF(0, 0), m_imageSize));
+  return {std::round(r.x()), std::round(r.y()), std::round(r.width()), std::round(r.height())};
+}
+
+void AnnotationCanvas::mousePressEvent(QMouseEvent* event) {
+  m_pressScene = mapToScene(event->position().toPoint());
+  m_pressView = event->position().toPoint();
+  if (event->button() == Qt::MiddleButton) {
+    m_drag = Drag::Pan;
+    return;
+  }
+  if (event->button() != Qt::LeftButton || !m_document || m_image < 0) return;
+  if (m_mode == Mode::Box) {
+    m_drag = Drag::NewBox;
+    m_rubber = scene()->addRect(QRectF(m_pressScene, QSizeF(0, 0)), QPen(Qt::yellow, 2.0 / transform().m11(), Qt::DashLine));
+    m_rubber->setZValue(10);
+    return;
+  }
+  const int hit = objectAt(m_pressScene);
+  if (m_mode == Mode::Relation) {
+    if (hit < 0) return;
+    if (m_subject < 0) {
+      m_subject = hit;
+      rebuild();
+    } else if (hit != m_subject) {
+      const int subject = m_subject;
+      m_subject = -1;
+      rebuild();
+      emit relationRequested(subject, hit, m_pressView);
+    }
+    return;
+  }
+  m_corner = cornerAt(m_pressScene);
+  if (m_corner >= 0) {
+    m_drag = Drag::Resize;
+    m_startRect = boxRect(m_selected);
+    return;
+  }
+  if (hit != m_selected) selectObject(hit);
+  if (hit >= 0) {
+    m_drag = Drag::Move;
+    m_startRect = boxRect(hit);
+  }
+}
+
+void AnnotationCanvas::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF p = mapToScene(event->position().toPoint());
+  switch (m_drag) {
+    case Drag::Pan: {
+      const QPoint d = event->position().toPoint() - m_pressView;
+      horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
+      verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
+      m_pressView = event->position().toPoint();
+      return;
+    }
+    case Drag::NewBox:
+      if (m_rubber) m_rubber->setRect(QRectF(m_pressScene, p).normalized());
+      return;
+    case Drag::Move:
+    case Drag::Resize: {
+      QRectF r = m_startRect;
+      if (m_drag == Drag::Move) r.translate(p - m_pressScene);
+      else {
+        if (m_corner == 0 || m_corner == 3) r.setLeft(p.x());
+        if (m_corner == 1 || m_corner == 2) r.setRight(p.x());
+        if (m_corner == 0 || m_corner == 1) r.setTop(p.y());
+        if (m_corner == 2 || m_corner == 3) r.setBottom(p.y());
+      }
+      if (!m_dragged) m_dragged = scene()->addRect(r, QPen(Qt::white, 1.5 / transform().m11(), Qt::DashLine));
+      m_dragged->setRect(r.normalized());
+      m_dragged->setZValue(10);
+      return;
+    }
+    case Drag::None: {
+      const int hit = objectAt(p);
+      viewport()->setCursor(m_mode != Mode::Select ? Qt::CrossCursor
+                            : cornerAt(p) >= 0  ? Qt::SizeFDiagCursor
+                            : hit >= 0          ? Qt::SizeAllCursor
+                                                : Qt::ArrowCursor);
+      return;
+    }
+  }
+}
+
+void AnnotationCanvas::mouseReleaseEvent(QMouseEvent* event) {
+  const Drag drag = m_drag;
+  m_drag = Drag::None;
+  const QPointF p = mapToScene(event->position().toPoint());
+  if (drag == Drag::NewBox) {
+    const QRectF r = QRectF(m_pressScene, p).normalized();
+    if (m_rubber) {
+      scene()->removeItem(m_rubber);
+      delete m_rubber;
+      m_rubber = nullptr;
+    }
+    if (r.width() >= 4 && r.height() >= 4) {
+      const ogsgg::Box b = clampedBox(r);
+      emit boxDrawn(QRectF(b.x, b.y, b.w, b.h), event->position().toPoint());
+    }
+    return;
+  }
+  if ((drag == Drag::Move || drag == Drag::Resize) && m_dragged && m_selected >= 0) {
+    const ogsgg::Box b = clampedBox(m_dragged->rect());
+    m_dragged = nullptr;
+    if (b.w >= 2 && b.h >= 2) m_document->setBox(m_image, m_selected, b);
+    else rebuild();
+  }
+}
+
+void AnnotationCanvas::wheelEvent(QWheelEvent* event) {
+  const double factor = std::pow(1.0015, event->angleDelta().y());
+  scale(factor, factor);
+  rebuild();  // line widths and handles follow the zoom
+}
+
+void AnnotationCanvas::keyPressEvent(QKeyEvent* event) {
+  if (m_selected >= 0 && m_document && m_mode == Mode::Select) {
+    const double step = event->modifiers() & Qt::ShiftModifier ? 10 : 1;
+    QPointF d;
+    switch (event->key()) {
+      case Qt::Key_Left: d = {-step, 0}; break;
+      case Qt::Key_Right: d = {step, 0}; break;
+      case Qt::Key_Up: d = {0, -step}; break;
+      case Qt::Key_Down: d = {0, step}; break;
+      case Qt::Key_Delete:
+      case Qt::Key_Backspace: emit deleteRequested(m_selected); return;
+      default: break;
+    }
+    if (!d.isNull()) {
+      m_document->setBox(m_image, m_selected, clampedBox(boxRect(m_selected).translated(d)), true);
+      return;
+    }
+  }
+  QGraphicsView::keyPressEvent(event);
+}
+
+void AnnotationCanvas::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  fit();
+}
+
+}  // namespace ogsgg

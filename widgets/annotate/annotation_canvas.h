@@ -1,0 +1,81 @@
+#pragma once
+// The image canvas: the photo, one coloured box per object ("chair 2"), one labelled arrow per
+// triplet (implied ones dashed when shown). Modes: select (move, resize by the corner handles, nudge
+// with the arrow keys, delete), box (drag a new box; W) and relation (click subject then object; R).
+// Wheel zooms about the cursor, the middle button pans, F fits.
+
+#include <set>
+
+#include <QGraphicsView>
+
+#include "core/scene/scene_graph.h"
+
+namespace ogsgg {
+
+class AnnotationDocument;
+
+QColor objectColor(int object);
+
+class AnnotationCanvas : public QGraphicsView {
+  Q_OBJECT
+ public:
+  enum class Mode { Select, Box, Relation };
+  explicit AnnotationCanvas(QWidget* parent = nullptr);
+
+  void setDocument(AnnotationDocument* document);
+  void setImage(int image);
+  int image() const { return m_image; }
+  void setMode(Mode mode);
+  Mode mode() const { return m_mode; }
+  void setShowImplied(bool show);
+  bool showImplied() const { return m_showImplied; }
+  int selectedObject() const { return m_selected; }
+  void selectObject(int object);
+  /** Objects drawn emphasised (a violation's or a triplet's), without changing the selection. */
+  void highlight(const std::vector<int>& objects);
+  void fit();
+  /** Where an image pixel is in viewport coordinates (for tests and tooltips). */
+  QPoint viewportPoint(const QPointF& imagePoint) const;
+  /** Rebuilds the drawing from the document. */
+  void rebuild();
+
+ signals:
+  void boxDrawn(const QRectF& box, const QPoint& viewportAt);
+  void relationRequested(int subject, int object, const QPoint& viewportAt);
+  void objectSelected(int object);
+  void modeChanged(Mode mode);
+  void deleteRequested(int object);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  int objectAt(const QPointF& scenePoint) const;
+  int cornerAt(const QPointF& scenePoint) const;  // 0..3 of the selected box, or −1
+  QRectF boxRect(int object) const;
+  ogsgg::Box clampedBox(const QRectF& r) const;
+
+  AnnotationDocument* m_document = nullptr;
+  int m_image = -1;
+  Mode m_mode = Mode::Select;
+  bool m_showImplied = false;
+  int m_selected = -1;
+  std::set<int> m_highlighted;
+  int m_subject = -1;  // relation mode: the first click
+  // A drag in progress.
+  enum class Drag { None, NewBox, Move, Resize, Pan } m_drag = Drag::None;
+  QPointF m_pressScene;
+  QPoint m_pressView;
+  QRectF m_startRect;
+  int m_corner = -1;
+  class QGraphicsRectItem* m_rubber = nullptr;
+  QGraphicsRectItem* m_dragged = nullptr;
+  QSizeF m_imageSize;
+};
+
+}  // namespace ogsgg

@@ -1,0 +1,331 @@
+#include "widgets/annotate/annotation_document.h"
+
+#include <algorithm>
+
+#include <QCollator>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QImageReader>
+
+#include "core/scene/formats/dataset_format.h"
+#include "core/scene/formats/ogsgg_json.h"
+#include "widgets/annotate/edit_command.h"
+
+namespace ogsgg {
+namespace {
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+std::string ss(const QString& s) { return s.toStdString(); }
+QString autosaveNames(const QString& datasetPath) { return datasetPath + QStringLiteral(".autosave-names.json"); }
+const QStringList kImageExtensions{QStringLiteral("png"), QStringLiteral("jpg"), QStringLiteral("jpeg"), QStringLiteral("bmp"), QStringLiteral("tif")};
+
+}  // namespace
+
+AnnotationDocument::AnnotationDocument(QObject* parent) : QObject(parent) {
+  m_autosaveTimer.setSingleShot(true);
+  m_autosaveTimer.setInterval(2000);
+  connect(&m_autosaveTimer, &QTimer::timeout, this, &AnnotationDocument::writeAutosave);
+  connect(&m_undo, &QUndoStack::indexChanged, this, [this] { m_autosaveTimer.start(); });
+}
+
+AnnotationDocument::~AnnotationDocument() = default;
+
+bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave) {
+  Result<Dataset> ds = makeError("");
+  const bool recover = useAutosave && QFileInfo::exists(autosavePath(datasetPath));
+  if (recover) {
+    ds = readOgsggJson(ss(autosavePath(datasetPath)), ss(autosaveNames(datasetPath)));
+  } else {
+    ds = readDataset(ss(datasetPath));
+  }
+  if (!ds) {
+    if (error) *error = qs(ds.error().what());
+    return false;
+  }
+  m_undo.clear();
+  m_dataset = std::move(ds).value();
+  m_path = datasetPath;
+  m_namesPath = qs(defaultNamesPath(ss(datasetPath)));
+  m_imagesDir = imagesDir;
+  rebind();
+  revalidateAll();
+  if (recover) m_undo.resetClean();  // the recovered edits are not in the dataset file yet
+  emit reset();
+  return true;
+}
+
+bool AnnotationDocument::openImageFolder(const QString& dir, QString* error) {
+  QStringList files = QDir(dir).entryList(QDir::Files);
+  files.erase(std::remove_if(files.begin(), files.end(), [](const QString& f) { return !kImageExtensions.contains(QFileInfo(f).suffix().toLower()); }),
+              files.end());
+  if (files.isEmpty()) {
+    if (error) *error = tr("%1: no PNG, JPEG, BMP or TIFF images in this folder").arg(dir);
+    return false;
+  }
+  QCollator natural;
+  natural.setNumericMode(true);
+  std::sort(files.begin(), files.end(), [&](const QString& a, const QString& b) { return natural.compare(a, b) < 0; });
+  Dataset ds;
+  for (const QString& f : files) {
+    QImageReader reader(QDir(dir).filePath(f));
+    const QSize size = reader.size();
+    if (!size.isValid()) {
+      if (error) *error = tr("%1: cannot be read as an image (%2)").arg(QDir(dir).filePath(f), reader.errorString());
+      return false;
+    }
+    SceneGraph g;
+    g.id = ss(QFileInfo(f).completeBaseName());
+    g.width = size.width();
+    g.height = size.height();
+    ds.images.push_back(std::move(g));
+  }
+  if (m_ontology) {
+    for (const ObjectProperty& p : m_ontology->properties()) ds.predicates.add(p.label);  // the evaluation needs every predicate
+  }
+  m_undo.clear();
+  m_dataset = std::move(ds);
+  m_path = QDir(dir).filePath(QStringLiteral("annotations.json"));
+  m_namesPath.clear();
+  m_imagesDir = dir;
+  rebind();
+  revalidateAll();
+  emit reset();
+  return true;
+}
+
+void AnnotationDocument::setOntology(std::shared_ptr<const Ontology> ontology) {
+  m_ontology = std::move(ontology);
+  rebind();
+  revalidateAll();
+  emit reset();
+}
+
+QString AnnotationDocument::imageFile(int i) const {
+  const QString id = qs(image(i).id);
+  const QDir dir(m_imagesDir);
+  if (QFileInfo(dir.filePath(id)).isFile()) return dir.filePath(id);
+  for (const QString& ext : kImageExtensions)
+    if (QFileInfo(dir.filePath(id + QLatin1Char('.') + ext)).isFile()) return dir.filePath(id + QLatin1Char('.') + ext);
+  return {};
+}
+
+void AnnotationDocument::rebind() {
+  if (!m_ontology) {
+    m_reasoner.reset();
+    return;
+  }
+  m_reasoner = std::make_unique<Reasoner>(*m_ontology, SceneBinding::bind(*m_ontology, m_dataset.classes, m_dataset.predicates));
+}
+
+void AnnotationDocument::revalidate(int i) {
+  m_violations.resize(m_dataset.images.size());
+  m_violations[static_cast<size_t>(i)] = m_reasoner ? m_reasoner->violations(image(i)) : std::vector<Violation>{};
+}
+
+void AnnotationDocument::revalidateAll() {
+  m_violations.assign(m_dataset.images.size(), {});
+  for (int i = 0; i < imageCount(); ++i) revalidate(i);
+  emit violationsChanged();
+}
+
+int AnnotationDocument::classId(const QString& name) {
+  if (auto id = m_dataset.classes.find(ss(name))) return *id;
+  const int id = m_dataset.classes.add(ss(name));
+  rebind();
+  return id;
+}
+
+int AnnotationDocument::predicateId(const QString& name) {
+  if (auto id = m_dataset.predicates.find(ss(name))) return *id;
+  const int id = m_dataset.predicates.add(ss(name));
+  rebind();
+  return id;
+}
+
+void AnnotationDocument::pushEdit(int i, SceneGraph after, const QString& text, int mergeId) {
+  m_undo.push(new ImageEditCommand(this, i, image(i), std::move(after), text, mergeId));
+}
+
+void AnnotationDocument::replaceImage(int i, const SceneGraph& graph) {
+  m_dataset.images.at(static_cast<size_t>(i)) = graph;
+  revalidate(i);
+  emit imageEdited(i);
+  emit violationsChanged();
+}
+
+int AnnotationDocument::addObject(int i, const QString& className, const Box& box) {
+  SceneGraph g = image(i);
+  g.objects.push_back({classId(className), box});
+  const int index = static_cast<int>(g.objects.size()) - 1;
+  pushEdit(i, std::move(g), tr("Add %1").arg(className));
+  return index;
+}
+
+void AnnotationDocument::removeObject(int i, int object) {
+  const QString name = objectName(i, object);
+  SceneGraph g = image(i);
+  g.objects.erase(g.objects.begin() + object);
+  std::vector<Triplet> kept;
+  for (Triplet t : g.triplets) {
+    if (t.s == object || t.o == object) continue;
+    if (t.s > object) --t.s;
+    if (t.o > object) --t.o;
+    kept.push_back(t);
+  }
+  g.triplets = std::move(kept);
+  pushEdit(i, std::move(g), tr("Delete %1").arg(name));
+}
+
+void AnnotationDocument::setBox(int i, int object, const Box& box, bool merge) {
+  SceneGraph g = image(i);
+  if (g.objects.at(static_cast<size_t>(object)).box == box) return;
+  g.objects[static_cast<size_t>(object)].box = box;
+  pushEdit(i, std::move(g), tr("Move %1").arg(objectName(i, object)), merge ? i * 65536 + object : -1);
+}
+
+void AnnotationDocument::setObjectClass(int i, int object, const QString& className) {
+  SceneGraph g = image(i);
+  const QString before = objectName(i, object);
+  g.objects.at(static_cast<size_t>(object)).cls = classId(className);
+  pushEdit(i, std::move(g), tr("%1 is a %2").arg(before, className));
+}
+
+bool AnnotationDocument::addTriplet(int i, int subject, const QString& predicate, int object) {
+  SceneGraph g = image(i);
+  if (subject == object || !g.addTriplet({subject, predicateId(predicate), object})) return false;
+  pushEdit(i, std::move(g), tr("%1 %2 %3").arg(objectName(i, subject), predicate, objectName(i, object)));
+  return true;
+}
+
+void AnnotationDocument::removeTriplet(int i, int t) {
+  SceneGraph g = image(i);
+  const Triplet gone = g.triplets.at(static_cast<size_t>(t));
+  g.triplets.erase(g.triplets.begin() + t);
+  pushEdit(i, std::move(g), tr("Delete %1 %2 %3").arg(objectName(i, gone.s), predicateName(gone.p), objectName(i, gone.o)));
+}
+
+void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predicate) {
+  SceneGraph g = image(i);
+  g.triplets.at(static_cast<size_t>(t)).p = predicateId(predicate);
+  pushEdit(i, std::move(g), tr("Change predicate to %1").arg(predicate));
+}
+
+QString AnnotationDocument::className(int cls) const {
+  return cls >= 0 && cls < m_dataset.classes.size() ? qs(m_dataset.classes.name(cls)) : tr("(no class)");
+}
+QString AnnotationDocument::predicateName(int p) const {
+  return p >= 0 && p < m_dataset.predicates.size() ? qs(m_dataset.predicates.name(p)) : tr("(no predicate)");
+}
+
+QString AnnotationDocument::objectName(int i, int object) const {
+  const SceneGraph& g = image(i);
+  const int cls = g.objects.at(static_cast<size_t>(object)).cls;
+  int number = 0;
+  for (int k = 0; k <= object; ++k)
+    if (g.objects[static_cast<size_t>(k)].cls == cls) ++number;
+  return className(cls) + QLatin1Char(' ') + QString::number(number);
+}
+
+const std::vector<Violation>& AnnotationDocument::violations(int i) const {
+  static const std::vector<Violation> none;
+  return i >= 0 && static_cast<size_t>(i) < m_violations.size() ? m_violations[static_cast<size_t>(i)] : none;
+}
+
+int AnnotationDocument::totalViolations() const {
+  int n = 0;
+  for (const auto& v : m_violations) n += static_cast<int>(v.size());
+  return n;
+}
+
+int AnnotationDocument::imagesWithViolations() const {
+  return static_cast<int>(std::count_if(m_violations.begin(), m_violations.end(), [](const auto& v) { return !v.empty(); }));
+}
+
+int AnnotationDocument::annotatedImages() const {
+  return static_cast<int>(std::count_if(m_dataset.images.begin(), m_dataset.images.end(), [](const SceneGraph& g) { return !g.triplets.empty(); }));
+}
+
+std::vector<Implication> AnnotationDocument::implied(int i) const {
+  std::vector<Implication> out;
+  if (m_reasoner) m_reasoner->closure(image(i), {}, &out);
+  return out;
+}
+
+std::vector<PredicateOption> AnnotationDocument::predicateOptions(int i, int subject, int object) const {
+  std::vector<PredicateOption> allowed, refused;
+  if (!m_ontology) {
+    for (const std::string& p : m_dataset.predicates.names()) allowed.push_back({qs(p), true, {}});
+    return allowed;
+  }
+  // Every ontology predicate, each tried on the pair alone (domain and range are properties of the pair).
+  std::vector<std::string> names;
+  for (const ObjectProperty& p : m_ontology->properties()) names.push_back(p.label);
+  const Vocabulary predicates(names);
+  const Reasoner check(*m_ontology, SceneBinding::bind(*m_ontology, m_dataset.classes, predicates));
+  SceneGraph pair;
+  pair.objects = {image(i).objects.at(static_cast<size_t>(subject)), image(i).objects.at(static_cast<size_t>(object))};
+  for (int p = 0; p < predicates.size(); ++p) {
+    pair.triplets = {{0, p, 1}};
+    QStringList reasons;
+    for (const Violation& v : check.violations(pair))
+      if (v.kind == Violation::Kind::Domain || v.kind == Violation::Kind::Range) reasons << qs(v.explanation);
+    if (reasons.isEmpty()) allowed.push_back({qs(names[static_cast<size_t>(p)]), true, {}});
+    else refused.push_back({qs(names[static_cast<size_t>(p)]), false, reasons.join(QStringLiteral("; "))});
+  }
+  allowed.insert(allowed.end(), refused.begin(), refused.end());
+  return allowed;
+}
+
+std::vector<std::pair<QString, QString>> AnnotationDocument::classOptions() const {
+  std::vector<std::pair<QString, QString>> out;
+  if (m_ontology)
+    for (int c : m_ontology->declaredClasses()) out.emplace_back(qs(m_ontology->cls(c).label), qs(m_ontology->hierarchyPath(c)));
+  else
+    for (const std::string& c : m_dataset.classes.names()) out.emplace_back(qs(c), qs(c));
+  return out;
+}
+
+bool AnnotationDocument::save(QString* error) { return saveAs(m_path, error); }
+
+bool AnnotationDocument::saveAs(const QString& path, QString* error) {
+  // og-sgg JSON, written atomically (a temporary file renamed over the old one).
+  const QString names = path == m_path && !m_namesPath.isEmpty() ? m_namesPath : qs(namesPathFor(ss(path)));
+  if (auto st = writeOgsggJson(m_dataset, ss(path), ss(names)); !st) {
+    if (error) *error = qs(st.error().what());
+    return false;
+  }
+  discardAutosave();
+  m_path = path;
+  m_namesPath = names;
+  m_undo.setClean();
+  return true;
+}
+
+bool AnnotationDocument::exportTeresa(const QString& dir, QString* error) const {
+  if (auto st = writeDataset(m_dataset, ss(dir), "teresa"); !st) {
+    if (error) *error = qs(st.error().what());
+    return false;
+  }
+  return true;
+}
+
+QString AnnotationDocument::autosavePath(const QString& datasetPath) { return datasetPath + QStringLiteral(".autosave.json"); }
+
+bool AnnotationDocument::hasNewerAutosave(const QString& datasetPath) {
+  const QFileInfo autosave(autosavePath(datasetPath)), dataset(datasetPath);
+  return autosave.exists() && (!dataset.exists() || autosave.lastModified() >= dataset.lastModified());
+}
+
+void AnnotationDocument::writeAutosave() {
+  if (m_path.isEmpty() || !isModified()) return;
+  (void)writeOgsggJson(m_dataset, ss(autosavePath(m_path)), ss(autosaveNames(m_path)));
+}
+
+void AnnotationDocument::discardAutosave() {
+  if (m_path.isEmpty()) return;
+  QFile::remove(autosavePath(m_path));
+  QFile::remove(autosaveNames(m_path));
+}
+
+}  // namespace ogsgg

@@ -1,0 +1,108 @@
+#pragma once
+// The annotation document: one dataset being annotated against one ontology. Every edit goes through
+// a QUndoCommand on its QUndoStack (each command holds the edited image before and after); every edit
+// re-validates that image with the Reasoner. Saves are atomic; an autosave side file is written a
+// moment after edits and on image change, and offered on the next open when it is newer.
+
+#include <memory>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <QUndoStack>
+
+#include "core/ontology/ontology.h"
+#include "core/ontology/reasoner.h"
+#include "core/scene/dataset.h"
+
+namespace ogsgg {
+
+/** A predicate offered for a (subject, object) pair: allowed by the ontology, or why not. */
+struct PredicateOption {
+  QString name;
+  bool allowed = true;
+  QString reason;  // "the domain of sitting on is person; cup 1 is a grabbable object > cup"
+};
+
+class AnnotationDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit AnnotationDocument(QObject* parent = nullptr);
+  ~AnnotationDocument() override;
+
+  /** An og-sgg JSON (or any readable) dataset; images are looked up in imagesDir by id. */
+  bool open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave = false);
+  /** A new dataset of every image in a folder (no annotations yet); it saves to <folder>/annotations.json. */
+  bool openImageFolder(const QString& dir, QString* error);
+  void setOntology(std::shared_ptr<const Ontology> ontology);
+
+  const Dataset& dataset() const { return m_dataset; }
+  int imageCount() const { return static_cast<int>(m_dataset.images.size()); }
+  const SceneGraph& image(int i) const { return m_dataset.images.at(static_cast<size_t>(i)); }
+  QString imageFile(int i) const;
+  QString datasetPath() const { return m_path; }
+  QString imagesDir() const { return m_imagesDir; }
+  const Ontology* ontology() const { return m_ontology.get(); }
+  QUndoStack* undoStack() { return &m_undo; }
+
+  // Edits (each one undoable). Class and predicate names are added to the vocabularies as needed.
+  int addObject(int image, const QString& className, const Box& box);
+  void removeObject(int image, int object);
+  /** `merge`: successive moves of the same object (a drag, arrow nudges) become one undo step. */
+  void setBox(int image, int object, const Box& box, bool merge = false);
+  void setObjectClass(int image, int object, const QString& className);
+  bool addTriplet(int image, int subject, const QString& predicate, int object);
+  void removeTriplet(int image, int triplet);
+  void setTripletPredicate(int image, int triplet, const QString& predicate);
+  /** Used by the undo commands: replaces an image wholesale. */
+  void replaceImage(int image, const SceneGraph& graph);
+
+  QString objectName(int image, int object) const;  // "chair 2"
+  QString className(int cls) const;
+  QString predicateName(int p) const;
+  const std::vector<Violation>& violations(int image) const;
+  int totalViolations() const;
+  int imagesWithViolations() const;
+  int annotatedImages() const;  // images with at least one triplet
+  /** Implied triplets of an image (inverse, symmetric, transitive, subproperty), not in the image. */
+  std::vector<Implication> implied(int image) const;
+  /** Every ontology predicate for the pair, allowed ones first. */
+  std::vector<PredicateOption> predicateOptions(int image, int subject, int object) const;
+  /** Ontology classes for the class picker: label and hierarchy path. */
+  std::vector<std::pair<QString, QString>> classOptions() const;
+
+  bool save(QString* error);
+  bool saveAs(const QString& path, QString* error);
+  bool exportTeresa(const QString& dir, QString* error) const;
+  bool isModified() const { return !m_undo.isClean(); }
+  /** The side file autosaves go to, and whether one newer than the dataset is waiting. */
+  static QString autosavePath(const QString& datasetPath);
+  static bool hasNewerAutosave(const QString& datasetPath);
+  void writeAutosave();
+  void discardAutosave();
+  void setAutosaveDelay(int ms) { m_autosaveTimer.setInterval(ms); }
+
+ signals:
+  void reset();               // a new dataset or ontology: everything changes
+  void imageEdited(int image);
+  void violationsChanged();
+
+ private:
+  void rebind();
+  void revalidate(int image);
+  void revalidateAll();
+  int classId(const QString& name);
+  int predicateId(const QString& name);
+  void pushEdit(int image, SceneGraph after, const QString& text, int mergeId = -1);
+
+  Dataset m_dataset;
+  std::shared_ptr<const Ontology> m_ontology;
+  std::unique_ptr<Reasoner> m_reasoner;
+  std::vector<std::vector<Violation>> m_violations;
+  QString m_path, m_namesPath, m_imagesDir;
+  QUndoStack m_undo;
+  QTimer m_autosaveTimer;
+};
+
+}  // namespace ogsgg

@@ -1,0 +1,57 @@
+#pragma once
+// Item models over the annotation document: the image list (with each image's state), the current
+// image's triplets (with their validation status) and its violations.
+
+#include <QAbstractListModel>
+#include <QAbstractTableModel>
+
+namespace ogsgg {
+
+class AnnotationDocument;
+
+class ImageListModel : public QAbstractListModel {
+  Q_OBJECT
+ public:
+  enum Role { StateRole = Qt::UserRole + 1 };  // "not started", "annotated", "has violations"
+  explicit ImageListModel(AnnotationDocument* document, QObject* parent = nullptr);
+  int rowCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+
+ private:
+  AnnotationDocument* m_document;
+};
+
+class TripletTableModel : public QAbstractTableModel {
+  Q_OBJECT
+ public:
+  enum Column { Subject, Predicate, Object, Status, ColumnCount };
+  explicit TripletTableModel(AnnotationDocument* document, QObject* parent = nullptr);
+  void setImage(int image);
+  int image() const { return m_image; }
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+  QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+  /** The violations a triplet takes part in, as one line ("" when it is fine). */
+  QString status(int triplet) const;
+
+ private:
+  AnnotationDocument* m_document;
+  int m_image = -1;
+};
+
+class ViolationListModel : public QAbstractListModel {
+  Q_OBJECT
+ public:
+  enum Role { ObjectsRole = Qt::UserRole + 1, KindRole };
+  explicit ViolationListModel(AnnotationDocument* document, QObject* parent = nullptr);
+  void setImage(int image);
+  int rowCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+
+ private:
+  AnnotationDocument* m_document;
+  int m_image = -1;
+};
+
+}  // namespace ogsgg
