@@ -6,7 +6,7 @@ function(ogsgg_add_gui_test name)
   target_link_libraries(${target} PRIVATE ogsgg_defaults ogsgg_widgets Qt6::Test)
   target_compile_definitions(${target} PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME widgets/${name} COMMAND ${target} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-  set_tests_properties(widgets/${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  set_tests_properties(widgets/${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)
 endfunction()
 
 ogsgg_add_gui_test(ontology_window)

@@ -29,7 +29,10 @@ AnnotationDocument::AnnotationDocument(QObject* parent) : QObject(parent) {
   connect(&m_undo, &QUndoStack::indexChanged, this, [this] { m_autosaveTimer.start(); });
 }
 
-AnnotationDocument::~AnnotationDocument() = default;
+AnnotationDocument::~AnnotationDocument() {
+  // ~QUndoStack clears itself and emits indexChanged, after m_autosaveTimer (declared later) is gone.
+  disconnect(&m_undo, nullptr, this, nullptr);
+}
 
 bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave) {
   Result<Dataset> ds = makeError("");

@@ -91,7 +91,10 @@ MainWindow::MainWindow(QWidget* parent)
   resize(1400, 860);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The history view goes before the document that owns its undo stack.
+  if (auto* view = findChild<QUndoView*>()) view->setStack(nullptr);
+}
 
 void MainWindow::buildMenus() {
   auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, const QString& tip, auto slot) {
