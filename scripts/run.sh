@@ -9,7 +9,9 @@ cmake -S . -B build/gui -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build/gui -j"$(nproc)"
 ontology=${1:-ontologies/teresa.owl}
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
-  exec build/gui/app/ogsgg-studio "$ontology"
+  # With no arguments the studio opens the sample robot images, their annotations and teresa.owl.
+  if [ $# -eq 0 ]; then exec build/gui/app/ogsgg-studio; fi
+  exec build/gui/app/ogsgg-studio "$ontology" "${@:2}"
 fi
 echo "No display: the headless equivalent, with $ontology and the sample robot test set"
 build/gui/app/ogsgg ontology info "$ontology"

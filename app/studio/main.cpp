@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption image(QStringLiteral("image"), QStringLiteral("Show this image (1-based position in the list)."), QStringLiteral("N"));
   const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window to FILE and quit."), QStringLiteral("FILE"));
   const QCommandLineOption tab(QStringLiteral("tab"), QStringLiteral("Start on this tab: annotate or ontology."), QStringLiteral("NAME"));
-  for (const auto& o : {dataset, images, project, image, shot, tab}) parser.addOption(o);
+  const QCommandLineOption violation(QStringLiteral("violation"), QStringLiteral("Select this violation of the image (1-based)."), QStringLiteral("N"));
+  for (const auto& o : {dataset, images, project, image, shot, tab, violation}) parser.addOption(o);
   parser.process(app);
 
   ogsgg::MainWindow window;
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(image)) window.workspace()->setImage(parser.value(image).toInt() - 1);
   if (parser.value(tab) == QStringLiteral("ontology")) window.tabs()->setCurrentIndex(1);
+  if (parser.isSet(violation)) window.workspace()->showViolation(parser.value(violation).toInt() - 1);
   window.show();
   if (parser.isSet(shot)) {
     window.grab();  // lay out once before the real grab

@@ -73,11 +73,7 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
   m_violations->setWordWrap(true);
   m_violations->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_violations->setToolTip(tr("Every axiom the image's annotations violate; click one to see its objects"));
-  connect(m_violations, &QListView::clicked, this, [this](const QModelIndex& index) {
-    std::vector<int> objects;
-    for (const QVariant& v : index.data(ViolationListModel::ObjectsRole).toList()) objects.push_back(v.toInt());
-    m_canvas->highlight(objects);
-  });
+  connect(m_violations, &QListView::clicked, this, [this](const QModelIndex& index) { showViolation(index.row()); });
 
   m_hint->setStyleSheet(QStringLiteral("color:#555; padding:2px;"));
   auto* left = titled(tr("Images"), m_imageList, m_progress);
@@ -95,7 +91,7 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
   split->addWidget(centre);
   split->addWidget(right);
   split->setStretchFactor(1, 1);
-  split->setSizes({230, 720, 440});
+  split->setSizes({270, 690, 440});
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);
@@ -162,6 +158,15 @@ void AnnotateWorkspace::nextImage() {
 }
 void AnnotateWorkspace::previousImage() {
   if (m_image > 0) setImage(m_image - 1);
+}
+
+void AnnotateWorkspace::showViolation(int row) {
+  const QModelIndex index = m_violationModel->index(row);
+  if (!index.isValid()) return;
+  m_violations->setCurrentIndex(index);
+  std::vector<int> objects;
+  for (const QVariant& v : index.data(ViolationListModel::ObjectsRole).toList()) objects.push_back(v.toInt());
+  m_canvas->highlight(objects);
 }
 
 void AnnotateWorkspace::deleteSelection() {

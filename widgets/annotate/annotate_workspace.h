@@ -31,6 +31,8 @@ class AnnotateWorkspace : public QWidget {
   void nextImage();
   void previousImage();
   void deleteSelection();
+  /** Selects a violation of the current image in the panel and highlights its objects, as a click does. */
+  void showViolation(int row);
 
   AnnotationCanvas* canvas() const { return m_canvas; }
   QListView* imageList() const { return m_imageList; }
