@@ -90,7 +90,28 @@ struct Reasoner::FactSet {
   }
 };
 
-Reasoner::Reasoner(const Ontology& ontology, SceneBinding binding) : m_onto(ontology), m_binding(std::move(binding)) {}
+Reasoner::Reasoner(const Ontology& ontology, SceneBinding binding) : m_onto(ontology), m_binding(std::move(binding)) {
+  const int n = ontology.propertyCount();
+  m_checked.assign(static_cast<size_t>(n), false);
+  for (int start = 0; start < n; ++start) {
+    std::vector<int> todo{start};
+    std::vector<bool> seen(static_cast<size_t>(n), false);
+    seen[static_cast<size_t>(start)] = true;
+    while (!todo.empty() && !m_checked[static_cast<size_t>(start)]) {
+      const ObjectProperty& p = ontology.property(todo.back());
+      todo.pop_back();
+      if (p.has(Characteristic::Functional) || p.has(Characteristic::InverseFunctional) || p.has(Characteristic::Asymmetric) ||
+          p.has(Characteristic::Irreflexive))
+        m_checked[static_cast<size_t>(start)] = true;
+      for (const auto* next : {&p.inverses, &p.superProperties})
+        for (int q : *next)
+          if (!seen[static_cast<size_t>(q)]) {
+            seen[static_cast<size_t>(q)] = true;
+            todo.push_back(q);
+          }
+    }
+  }
+}
 
 std::string Reasoner::objectName(const SceneGraph& scene, int object) const {
   const int cls = scene.objects.at(static_cast<size_t>(object)).cls;
@@ -107,7 +128,7 @@ std::string Reasoner::objectName(const SceneGraph& scene, int object) const {
 // OG-SGG §3.2 augmentation, to a fixpoint: symmetric p(a,b) -> p(b,a); p inverseOf q: p(a,b) -> q(b,a);
 // transitive p(a,b), p(b,c) -> p(a,c); p subPropertyOf q: p(a,b) -> q(a,b). Facts of properties the
 // vocabulary lacks are kept while saturating, so chains through them still yield what it has.
-void Reasoner::saturate(FactSet& set) const {
+void Reasoner::saturate(FactSet& set, bool checkedOnly) const {
   using Rule = FactSet::Rule;
   size_t next = 0;
   for (;;) {
@@ -124,6 +145,7 @@ void Reasoner::saturate(FactSet& set) const {
     bool added = false;
     for (auto& [p, facts] : set.byProperty) {
       if (facts.size() == set.closedCount[p]) continue;  // nothing new since this property was last closed
+      if (checkedOnly && !m_checked[static_cast<size_t>(p)]) continue;  // its closure changes no violation
       int n = 0;
       for (int i : facts) n = std::max({n, set.facts[static_cast<size_t>(i)].s + 1, set.facts[static_cast<size_t>(i)].o + 1});
       std::vector<std::vector<std::pair<int, int>>> out(static_cast<size_t>(n));  // subject -> (object, fact index)
@@ -247,7 +269,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     checkAxioms(co, t.o, m_onto.property(p).ranges, false);
   }
 
-  saturate(set);
+  saturate(set, true);
   auto factText = [&](const Fact& f) {
     return name(f.s) + " " + label(f.property) + " " + name(f.o) + (f.asserted ? "" : " (implied)");
   };

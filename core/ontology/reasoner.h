@@ -60,7 +60,11 @@ class Reasoner {
 
  private:
   struct FactSet;
-  void saturate(FactSet& facts) const;
+  /** `checkedOnly`: skip transitive closures that no characteristic check can see (violations()). */
+  void saturate(FactSet& facts, bool checkedOnly = false) const;
+  /** Per property: whether it, or a property its facts imply through inverse / subproperty axioms, is
+   *  functional, inverse functional, asymmetric or irreflexive (so its closure matters to violations). */
+  std::vector<bool> m_checked;
 
   const Ontology& m_onto;
   SceneBinding m_binding;
