@@ -12,7 +12,7 @@ packages=(
   # training engine, and the BLAS that keeps it fast (see NOTES.md)
   libtorch-dev libopenblas0-pthread
   # GUI
-  qt6-base-dev qt6-svg-dev qt6-charts-dev libgl-dev
+  qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev libgl-dev
   # tests, benchmarks, screenshots
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth imagemagick
   # lexical resource for the default word vectors

@@ -6,6 +6,10 @@ add_library(ogsgg_widgets
   annotate/annotation_models.cpp
   annotate/choice_popup.cpp
   annotate/edit_command.cpp
+  predict/graph_layout.cpp
+  predict/predict_panel.cpp
+  predict/prediction.cpp
+  predict/scene_graph_view.cpp
   ontology/class_tree_model.cpp
   ontology/constraint_matrix_model.cpp
   ontology/import_tree_widget.cpp
@@ -14,4 +18,4 @@ add_library(ogsgg_widgets
   ontology/rotated_header_view.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_ontology ogsgg_scene Qt6::Widgets)
+target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model Qt6::Widgets Qt6::Concurrent Qt6::Charts PRIVATE PkgConfig::GVC)

@@ -4,10 +4,12 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QTimer>
 
 #include "widgets/annotate/annotate_workspace.h"
+#include "widgets/predict/predict_panel.h"
 #include "widgets/shell/main_window.h"
 
 int main(int argc, char** argv) {
@@ -24,11 +26,15 @@ int main(int argc, char** argv) {
   const QCommandLineOption image(QStringLiteral("image"), QStringLiteral("Show this image (1-based position in the list)."), QStringLiteral("N"));
   const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window to FILE and quit."), QStringLiteral("FILE"));
   const QCommandLineOption tab(QStringLiteral("tab"), QStringLiteral("Start on this tab: annotate or ontology."), QStringLiteral("NAME"));
+  const QCommandLineOption predict(QStringLiteral("predict"), QStringLiteral("Run the embedded model on the shown image (as F5)."));
+  parser.addOption(predict);
   const QCommandLineOption violation(QStringLiteral("violation"), QStringLiteral("Select this violation of the image (1-based)."), QStringLiteral("N"));
   for (const auto& o : {dataset, images, project, image, shot, tab, violation}) parser.addOption(o);
   parser.process(app);
 
   ogsgg::MainWindow window;
+  window.predictPanel()->setDefaultModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/embedded.safetensors"),
+                                         QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
   const QStringList args = parser.positionalArguments();
   const QString data = QStringLiteral(OGSGG_DATA_DIR);
   if (parser.isSet(project)) {
@@ -44,6 +50,13 @@ int main(int argc, char** argv) {
   if (parser.value(tab) == QStringLiteral("ontology")) window.tabs()->setCurrentIndex(1);
   if (parser.isSet(violation)) window.workspace()->showViolation(parser.value(violation).toInt() - 1);
   window.show();
+  if (parser.isSet(predict)) {
+    QEventLoop wait;
+    QObject::connect(window.predictPanel(), &ogsgg::PredictPanel::predicted, &wait, &QEventLoop::quit);
+    QObject::connect(window.predictPanel(), &ogsgg::PredictPanel::failed, &wait, &QEventLoop::quit);
+    window.predictPanel()->predict();
+    wait.exec();
+  }
   if (parser.isSet(shot)) {
     window.grab();  // lay out once before the real grab
     QApplication::processEvents();

@@ -11,6 +11,9 @@ endfunction()
 
 ogsgg_add_gui_test(ontology_window)
 ogsgg_add_gui_test(annotate)
+ogsgg_add_gui_test(predict)
+target_compile_definitions(test_widgets_predict PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
+add_dependencies(test_widgets_predict ogsgg)
 
 # One smoke launch of the real app: it starts, loads the sample ontology, saves a screenshot and exits.
 set(smoke_png "${CMAKE_CURRENT_BINARY_DIR}/smoke.png")

@@ -24,6 +24,7 @@
 #include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/ontology/ontology_panel.h"
+#include "widgets/predict/predict_panel.h"
 
 namespace ogsgg {
 
@@ -62,7 +63,8 @@ bool Project::write(const QString& path, QString* error) const {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_document(new AnnotationDocument(this)), m_ontologyPanel(new OntologyPanel),
-      m_workspace(new AnnotateWorkspace(m_document)), m_tabs(new QTabWidget), m_errorBanner(new QLabel) {
+      m_workspace(new AnnotateWorkspace(m_document)), m_predict(new PredictPanel(m_document, {}, {})), m_tabs(new QTabWidget),
+      m_errorBanner(new QLabel) {
   setWindowTitle(tr("OG-SGG Studio"));
   m_errorBanner->setObjectName(QStringLiteral("errorBanner"));
   m_errorBanner->setWordWrap(true);
@@ -82,13 +84,23 @@ MainWindow::MainWindow(QWidget* parent)
   history->setWidget(new QUndoView(m_document->undoStack()));
   addDockWidget(Qt::RightDockWidgetArea, history);
   history->hide();
+  auto* graphs = new QDockWidget(tr("Scene graph: baseline and OG-SGG"), this);
+  graphs->setObjectName(QStringLiteral("predictDock"));
+  graphs->setWidget(m_predict);
+  addDockWidget(Qt::BottomDockWidgetArea, graphs);
+  resizeDocks({graphs}, {470}, Qt::Vertical);
+  connect(m_workspace, &AnnotateWorkspace::imageChanged, m_predict, &PredictPanel::setImage);
+  connect(m_predict, &PredictPanel::hoveredPair, this, [this](int s, int o) {
+    m_workspace->canvas()->highlight(s >= 0 ? std::vector<int>{s, o} : std::vector<int>{});
+  });
+  connect(m_predict, &PredictPanel::failed, this, &MainWindow::showError);
   buildMenus();
   connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(m_workspace, &AnnotateWorkspace::imageChanged, this, [this](int i) {
     if (i >= 0) statusBar()->showMessage(tr("Image %1 of %2: %3").arg(i + 1).arg(m_document->imageCount()).arg(QString::fromStdString(m_document->image(i).id)));
   });
   statusBar()->showMessage(tr("Open a project (Ctrl+O) or an image folder; F1 lists the keys"));
-  resize(1400, 860);
+  resize(1500, 1000);
 }
 
 MainWindow::~MainWindow() {
@@ -138,6 +150,36 @@ void MainWindow::buildMenus() {
     if (!d.isEmpty() && !m_document->exportTeresa(d, &error)) showError(error);
   });
   file->addSeparator();
+  add(file, tr("Open &Model Weights..."), QKeySequence(), tr("Use another scene graph model (.safetensors written by ogsgg train)"), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open Model Weights"), {}, tr("Weights (*.safetensors)"));
+    QString error;
+    if (!p.isEmpty() && !m_predict->setModel(p, &error)) showError(error);
+  });
+  add(file, tr("&Import Scores..."), QKeySequence(), tr("Use a score file (zip of <image id>.npy, or JSON) instead of a model"), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Import Scores"), {}, tr("Scores (*.zip *.json)"));
+    QString error;
+    if (!p.isEmpty() && !m_predict->importScores(p, &error)) showError(error);
+  });
+  QMenu* exports = file->addMenu(tr("E&xport Scene Graph"));
+  exports->setToolTipsVisible(true);
+  for (bool ogsgg : {false, true})
+    add(exports, ogsgg ? tr("OG-SGG Graph (SVG, PNG or DOT)...") : tr("Baseline Graph (SVG, PNG or DOT)..."), QKeySequence(),
+        tr("The graph as drawn, by the file's extension"), [this, ogsgg] {
+          const QString p = QFileDialog::getSaveFileName(this, tr("Export Graph"), {}, tr("SVG (*.svg);;PNG (*.png);;Graphviz DOT (*.dot)"));
+          QString error;
+          if (!p.isEmpty() && !m_predict->exportGraph(ogsgg, p, &error)) showError(error);
+        });
+  add(exports, tr("Scene Graph as &Turtle..."), QKeySequence(), tr("The OG-SGG graph as RDF individuals of the ontology"), [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export Turtle"), {}, tr("Turtle (*.ttl)"));
+    QString error;
+    if (!p.isEmpty() && !m_predict->exportTurtle(p, &error)) showError(error);
+  });
+  add(exports, tr("&Scores..."), QKeySequence(), tr("The predicted images' scores as a score zip (ogsgg evaluate --scores)"), [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export Scores"), {}, tr("Score zip (*.zip)"));
+    QString error;
+    if (!p.isEmpty() && !m_predict->exportScores(p, &error)) showError(error);
+  });
+  file->addSeparator();
   add(file, tr("&Quit"), QKeySequence::Quit, tr("Quit (asks about unsaved changes)"), [this] { close(); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -170,6 +212,10 @@ void MainWindow::buildMenus() {
   QAction* implied = add(tools, tr("Show &Implied Triplets"), QKeySequence(Qt::Key_I), tr("Draw the triplets the ontology implies, dashed"),
                          [this](bool on) { m_workspace->canvas()->setShowImplied(on); });
   implied->setCheckable(true);
+  add(tools, tr("&Predict"), QKeySequence(Qt::Key_F5), tr("Run the model on this image's boxes; baseline and OG-SGG graphs below"),
+      [this] { m_predict->predict(); });
+  add(tools, tr("&Evaluate Dataset"), QKeySequence(), tr("Predict every annotated image and report R@K / mR@K as ogsgg evaluate"),
+      [this] { m_predict->evaluateDataset(); });
   add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));
@@ -179,6 +225,7 @@ void MainWindow::buildMenus() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(findChild<QDockWidget*>(QStringLiteral("undoDock"))->toggleViewAction());
+  view->addAction(findChild<QDockWidget*>(QStringLiteral("predictDock"))->toggleViewAction());
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   add(help, tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1), tr("Every key of the studio"), [this] { showShortcuts(); });
 }
@@ -195,7 +242,8 @@ void MainWindow::showShortcuts() {
                     "<tr><td><b>Delete</b></td><td>delete the selected box (with its triplets) or triplet</td></tr>"
                     "<tr><td><b>I</b></td><td>show the implied triplets (dashed)</td></tr>"
                     "<tr><td><b>F</b>, wheel, middle drag</td><td>fit, zoom about the cursor, pan</td></tr>"
-                    "<tr><td><b>Page Down / Page Up</b></td><td>next / previous image</td></tr></table>"
+                    "<tr><td><b>Page Down / Page Up</b></td><td>next / previous image</td></tr>"
+                    "<tr><td><b>F5</b></td><td>run the model: baseline and OG-SGG graphs, pruned triplets, metrics</td></tr></table>"
                     "<h3>Files</h3><table cellpadding=3>"
                     "<tr><td><b>Ctrl+S</b></td><td>save the dataset (atomic; an autosave is kept between saves)</td></tr>"
                     "<tr><td><b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo (View → Undo history)</td></tr>"

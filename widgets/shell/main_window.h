@@ -18,6 +18,7 @@ namespace ogsgg {
 class AnnotateWorkspace;
 class AnnotationDocument;
 class OntologyPanel;
+class PredictPanel;
 
 /** What a project file (.ogsgg-project, JSON) remembers. */
 struct Project {
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
 
   OntologyPanel* ontologyPanel() const { return m_ontologyPanel; }
   AnnotateWorkspace* workspace() const { return m_workspace; }
+  PredictPanel* predictPanel() const { return m_predict; }
   AnnotationDocument* document() const { return m_document; }
   QTabWidget* tabs() const { return m_tabs; }
   std::shared_ptr<const Ontology> ontology() const { return m_ontology; }
@@ -67,6 +69,7 @@ class MainWindow : public QMainWindow {
   AnnotationDocument* m_document;
   OntologyPanel* m_ontologyPanel;
   AnnotateWorkspace* m_workspace;
+  PredictPanel* m_predict;
   QTabWidget* m_tabs;
   QLabel* m_errorBanner;
   class QMenu* m_recentMenu = nullptr;

@@ -1,0 +1,154 @@
+// The studio's predict view, offscreen: run the embedded model on a sample image (off the UI thread),
+// both graphs filled, the OG-SGG graph obeying C (constraints) and the axioms (axioms), K / k / level
+// updating graphs and metrics, the dataset evaluation equal to `ogsgg evaluate`, the Turtle export
+// loading back through our RdfGraph with every individual typed by its class.
+
+#include <numeric>
+
+#include <QDir>
+#include <QFile>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "core/ontology/constraint_tensor.h"
+#include <QPlainTextEdit>
+#include <QTableWidget>
+#include "core/ontology/rdf_graph.h"
+#include "core/ontology/scene_binding.h"
+#include "widgets/annotate/annotate_workspace.h"
+#include "widgets/annotate/annotation_document.h"
+#include "widgets/predict/predict_panel.h"
+#include "widgets/predict/scene_graph_view.h"
+#include "widgets/shell/main_window.h"
+
+using namespace ogsgg;
+
+namespace {
+
+QString repo(const char* relative) { return QStringLiteral(OGSGG_SOURCE_DIR "/") + QString::fromUtf8(relative); }
+
+void predictAndWait(PredictPanel* panel) {
+  QSignalSpy done(panel, &PredictPanel::predicted);
+  panel->predict();
+  QVERIFY(done.wait(30000));
+}
+
+}  // namespace
+
+class PredictTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void predictCompareExport() {
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    w.workspace()->setImage(3);
+    PredictPanel* panel = w.predictPanel();
+    predictAndWait(panel);
+    QVERIFY(panel->comparison().has_value());
+    QVERIFY(!panel->baselineView()->graph().edges.empty());
+    QVERIFY(!panel->ogsggView()->graph().edges.empty());
+    QVERIFY(panel->prunedList()->count() > 0);
+
+    const Ontology& onto = *w.document()->ontology();
+    const Dataset& ds = w.document()->dataset();
+    const SceneGraph& g = w.document()->image(3);
+    const SceneBinding binding = SceneBinding::bind(onto, ds.classes, ds.predicates);
+    std::vector<int> every(onto.classes().size());
+    std::iota(every.begin(), every.end(), 0);
+    const ConstraintTensor C = ConstraintTensor::build(onto, every);  // axis i = class i, column p = property p
+    auto allowed = [&](const RankedTriplet& t) {
+      const int cs = binding.ontologyClass(g.objects[static_cast<size_t>(t.s)].cls), co = binding.ontologyClass(g.objects[static_cast<size_t>(t.o)].cls);
+      const int p = binding.ontologyProperty(t.p);
+      return C.allowed(cs, co, p);
+    };
+    // Level constraints: nothing outside C; the baseline does have such triplets (else the test shows nothing).
+    int outside = 0;
+    for (const GraphTriplet& t : panel->comparison()->baseline) outside += allowed(t.triplet) ? 0 : 1;
+    QVERIFY(outside > 0);
+    for (const GraphTriplet& t : panel->comparison()->ogsgg) QVERIFY(allowed(t.triplet));
+    const int counted16 = static_cast<int>(std::count_if(panel->comparison()->ogsgg.begin(), panel->comparison()->ogsgg.end(),
+                                                         [](const GraphTriplet& t) { return !t.triplet.implied; }));
+    QCOMPARE(counted16, 16);
+
+    // Level axioms: no functional subject twice, no inverse-functional object twice, no asymmetric pair both ways.
+    panel->setLevel(PostLevel::Axioms);
+    panel->setGraphConstraint(ds.predicates.size());
+    std::map<std::pair<int, int>, int> subjectUses, objectUses;
+    std::set<std::tuple<int, int, int>> seen;
+    for (const GraphTriplet& t : panel->comparison()->ogsgg) {
+      const ObjectProperty& p = onto.property(binding.ontologyProperty(t.triplet.p));
+      if (p.has(Characteristic::Functional)) QVERIFY((++subjectUses[std::make_pair(t.triplet.p, t.triplet.s)]) == 1);
+      if (p.has(Characteristic::InverseFunctional)) QVERIFY((++objectUses[std::make_pair(t.triplet.p, t.triplet.o)]) == 1);
+      if (p.has(Characteristic::Asymmetric)) QVERIFY(!seen.count(std::make_tuple(t.triplet.o, t.triplet.p, t.triplet.s)));
+      seen.insert({t.triplet.s, t.triplet.p, t.triplet.o});
+    }
+    // K changes the graph and the metrics.
+    auto matched = [&] {
+      return std::count_if(panel->comparison()->ogsgg.begin(), panel->comparison()->ogsgg.end(), [](const GraphTriplet& t) { return t.matched; });
+    };
+    const auto matched16 = matched();
+    const double r16 = panel->comparison()->ogsggMetrics.recallK1;
+    panel->setK(100);
+    QVERIFY(panel->comparison()->ogsgg.size() > static_cast<size_t>(counted16));
+    QVERIFY(matched() > matched16);
+    QVERIFY(panel->comparison()->ogsggMetrics.recallK1 != r16);  // (R@K divides by min(K, |GT|): it may go either way)
+    QVERIFY(panel->metricsTable()->item(0, 1)->text().toDouble() == QString::number(panel->comparison()->ogsggMetrics.recallK1, 'f', 1).toDouble());
+    QVERIFY(!panel->captionsBox()->toPlainText().isEmpty());
+
+    // Exports: Turtle back through RdfGraph, every object an individual of its class; DOT, SVG, PNG, scores.
+    QTemporaryDir tmp;
+    QString error;
+    QVERIFY2(panel->exportTurtle(tmp.filePath(QStringLiteral("scene.ttl")), &error), qPrintable(error));
+    auto rdf = RdfGraph::parseFile(tmp.filePath(QStringLiteral("scene.ttl")).toStdString());
+    QVERIFY2(rdf, rdf ? "" : rdf.error().what().c_str());
+    const TermId type = rdf->findIri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+    int typed = 0;
+    for (size_t i = 0; i < g.objects.size(); ++i) {
+      const std::string cls = onto.cls(binding.ontologyClass(g.objects[i].cls)).iri;
+      for (const RdfTriple& t : rdf->triples())
+        if (t.p == type && rdf->term(t.o).value == cls && rdf->term(t.s).value.find("urn:ogsgg:scene:4:") == 0) {
+          ++typed;
+          break;
+        }
+    }
+    QCOMPARE(typed, static_cast<int>(g.objects.size()));
+    for (const char* name : {"og.dot", "og.svg", "og.png"}) QVERIFY2(panel->exportGraph(true, tmp.filePath(QString::fromLatin1(name)), &error), qPrintable(error));
+    QVERIFY(QFile(tmp.filePath(QStringLiteral("og.svg"))).size() > 500);
+    QVERIFY(panel->exportScores(tmp.filePath(QStringLiteral("scores.zip")), &error));
+  }
+
+  void datasetEvaluationEqualsTheCli() {
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    QSignalSpy done(w.predictPanel(), &PredictPanel::datasetEvaluated);
+    w.predictPanel()->evaluateDataset();
+    QVERIFY(done.wait(60000));
+    QTemporaryDir tmp;
+    const QString report = tmp.filePath(QStringLiteral("cli.md"));
+    QProcess cli;
+    cli.start(QStringLiteral(OGSGG_CLI), {QStringLiteral("evaluate"), QStringLiteral("--ontology"), repo("ontologies/teresa.owl"), QStringLiteral("--test"),
+                                          repo("sample_data/teresa-like/teresa-like.json"), QStringLiteral("--model"),
+                                          repo("resources/models/embedded.safetensors"), QStringLiteral("-o"), report});
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 0);
+    QFile f(report);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString expected = QString::fromUtf8(f.readAll());
+    QVERIFY(expected.contains(QStringLiteral("R@K (k = 1) @20")));
+    QCOMPARE(w.predictPanel()->datasetReport(), expected);
+  }
+};
+
+QTEST_MAIN(PredictTest)
+#include "predict_test.moc"

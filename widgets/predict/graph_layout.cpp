@@ -1,0 +1,96 @@
+#include "widgets/predict/graph_layout.h"
+
+#include <map>
+
+#include <graphviz/gvc.h>
+
+namespace ogsgg {
+namespace {
+
+void set(void* object, const char* name, const QString& value) {
+  agsafeset(object, const_cast<char*>(name), value.toUtf8().data(), const_cast<char*>(""));
+}
+
+QString render(GVC_t* gvc, Agraph_t* g, const char* format) {
+  char* data = nullptr;
+  unsigned int length = 0;
+  if (gvRenderData(gvc, g, format, &data, &length) != 0 || !data) return {};
+  const QString text = QString::fromUtf8(data, static_cast<qsizetype>(length));
+  gvFreeRenderData(data);
+  return text;
+}
+
+QString edgeColor(GraphInput::Edge::Kind k) {
+  return k == GraphInput::Edge::Kind::Matched ? QStringLiteral("#2c9a2c") : k == GraphInput::Edge::Kind::Implied ? QStringLiteral("#7a7a7a") : QStringLiteral("#c0392b");
+}
+
+}  // namespace
+
+GraphLayout layoutGraph(const GraphInput& input) {
+  GraphLayout out;
+  GVC_t* gvc = gvContext();
+  Agraph_t* g = agopen(const_cast<char*>("scene"), Agdirected, nullptr);
+  set(g, "rankdir", QStringLiteral("LR"));
+  set(g, "nodesep", QStringLiteral("0.35"));
+  set(g, "ranksep", QStringLiteral("0.9"));
+  set(g, "fontname", QStringLiteral("DejaVu Sans"));
+  std::map<int, Agnode_t*> nodes;
+  for (const auto& n : input.nodes) {
+    Agnode_t* v = agnode(g, QString::number(n.id).toUtf8().data(), 1);
+    set(v, "label", n.label);
+    set(v, "shape", QStringLiteral("box"));
+    set(v, "style", QStringLiteral("rounded,filled"));
+    set(v, "fillcolor", n.color.name());
+    set(v, "fontcolor", n.color.lightness() > 150 ? QStringLiteral("black") : QStringLiteral("white"));
+    set(v, "fontname", QStringLiteral("DejaVu Sans"));
+    set(v, "fontsize", QStringLiteral("11"));
+    nodes[n.id] = v;
+  }
+  std::vector<Agedge_t*> edges;
+  for (const auto& e : input.edges) {
+    Agedge_t* a = agedge(g, nodes.at(e.from), nodes.at(e.to), nullptr, 1);
+    set(a, "label", e.label);
+    set(a, "fontname", QStringLiteral("DejaVu Sans"));
+    set(a, "fontsize", QStringLiteral("10"));
+    set(a, "color", edgeColor(e.kind));
+    set(a, "fontcolor", edgeColor(e.kind));
+    if (e.kind == GraphInput::Edge::Kind::Implied) set(a, "style", QStringLiteral("dashed"));
+    edges.push_back(a);
+  }
+  gvLayout(gvc, g, "dot");
+  const boxf bb = GD_bb(g);
+  const double top = bb.UR.y;
+  auto toQt = [top](pointf p) { return QPointF(p.x, top - p.y); };  // Graphviz's y goes up
+  out.bounds = QRectF(QPointF(bb.LL.x, 0), QPointF(bb.UR.x, top - bb.LL.y));
+  for (const auto& n : input.nodes) {
+    Agnode_t* v = nodes.at(n.id);
+    const QPointF c = toQt(ND_coord(v));
+    const double w = ND_width(v) * 72, h = ND_height(v) * 72;
+    out.nodes.push_back({n.id, QRectF(c.x() - w / 2, c.y() - h / 2, w, h), n.label, n.color});
+  }
+  for (size_t i = 0; i < edges.size(); ++i) {
+    GraphLayout::Edge e;
+    e.label = input.edges[i].label;
+    e.kind = input.edges[i].kind;
+    e.from = input.edges[i].from;
+    e.to = input.edges[i].to;
+    const splines* spl = ED_spl(edges[i]);
+    if (spl && spl->size > 0) {
+      const bezier& b = spl->list[0];
+      e.path.moveTo(toQt(b.list[0]));
+      for (size_t k = 1; k + 2 < b.size; k += 3) e.path.cubicTo(toQt(b.list[k]), toQt(b.list[k + 1]), toQt(b.list[k + 2]));
+      e.headFrom = toQt(b.list[b.size - 1]);
+      e.headTo = b.eflag ? toQt(b.ep) : e.headFrom;
+    }
+    if (ED_label(edges[i])) e.labelAt = toQt(ED_label(edges[i])->pos);
+    out.edges.push_back(e);
+  }
+  out.dot = render(gvc, g, "dot");
+  out.svg = render(gvc, g, "svg");
+  gvFreeLayout(gvc, g);
+  agclose(g);
+  gvFreeContext(gvc);
+  return out;
+}
+
+}  // namespace ogsgg
