@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption tab(QStringLiteral("tab"), QStringLiteral("Start on this tab: annotate or ontology."), QStringLiteral("NAME"));
   const QCommandLineOption predict(QStringLiteral("predict"), QStringLiteral("Run the embedded model on the shown image (as F5)."));
   parser.addOption(predict);
+  const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1700x1100."), QStringLiteral("WxH"));
+  parser.addOption(size);
   const QCommandLineOption violation(QStringLiteral("violation"), QStringLiteral("Select this violation of the image (1-based)."), QStringLiteral("N"));
   for (const auto& o : {dataset, images, project, image, shot, tab, violation}) parser.addOption(o);
   parser.process(app);
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
   if (parser.isSet(image)) window.workspace()->setImage(parser.value(image).toInt() - 1);
   if (parser.value(tab) == QStringLiteral("ontology")) window.tabs()->setCurrentIndex(1);
   if (parser.isSet(violation)) window.workspace()->showViolation(parser.value(violation).toInt() - 1);
+  if (parser.isSet(size)) {
+    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+  }
   window.show();
   if (parser.isSet(predict)) {
     QEventLoop wait;

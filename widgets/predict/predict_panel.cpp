@@ -324,6 +324,7 @@ void PredictPanel::showComparison() {
     if (p.conflict)
       text += tr("; conflicts with %1 %2 %3").arg(name(ds, g, p.conflict->s), QString::fromStdString(ds.predicates.name(p.conflict->p)), name(ds, g, p.conflict->o));
     m_pruned->addItem(text);
+    m_pruned->item(m_pruned->count() - 1)->setToolTip(text);
   }
   const double values[4][2] = {{c.baselineMetrics.recallK1, c.ogsggMetrics.recallK1},
                                {c.baselineMetrics.recallKP, c.ogsggMetrics.recallKP},

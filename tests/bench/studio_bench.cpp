@@ -1,0 +1,63 @@
+// The studio's predict path for one image of 15 objects (sample robot image 19) with the embedded
+// model: predict + post-process (baseline and OG-SGG) + Graphviz layout + drawing both graphs.
+// Goal: under 300 ms.
+
+#include <QApplication>
+#include <benchmark/benchmark.h>
+
+#include "core/ontology/ontology.h"
+#include "core/scene/formats/dataset_format.h"
+#include "widgets/predict/graph_layout.h"
+#include "widgets/predict/prediction.h"
+#include "widgets/predict/scene_graph_view.h"
+
+namespace {
+
+using namespace ogsgg;
+
+void BM_PredictCompareLayoutDraw(benchmark::State& state) {
+  auto onto = Ontology::load(OGSGG_SOURCE_DIR "/ontologies/teresa.owl");
+  auto ds = readDataset(OGSGG_SOURCE_DIR "/sample_data/teresa-like/teresa-like.json");
+  auto model = LoadedModel::load(OGSGG_SOURCE_DIR "/resources/models/embedded.safetensors", OGSGG_SOURCE_DIR "/resources/vectors/wordnet-250.vec");
+  if (!onto || !ds || !model) std::abort();
+  const SceneGraph* image = nullptr;
+  for (const SceneGraph& g : ds->images)
+    if (g.objects.size() == 15) image = &g;
+  if (!image) std::abort();
+  SceneGraphView baseline, ogsgg;
+  baseline.resize(700, 420);
+  ogsgg.resize(700, 420);
+  auto input = [&](const std::vector<GraphTriplet>& graph) {
+    GraphInput in;
+    std::set<int> used;
+    for (const GraphTriplet& t : graph) {
+      used.insert(t.triplet.s);
+      used.insert(t.triplet.o);
+      in.edges.push_back({t.triplet.s, t.triplet.o, QString::fromStdString(ds->predicates.name(t.triplet.p)),
+                          t.matched ? GraphInput::Edge::Kind::Matched : GraphInput::Edge::Kind::Unmatched});
+    }
+    for (int o : used) in.nodes.push_back({o, QString::number(o), QColor(31, 119, 180)});
+    return in;
+  };
+  for (auto _ : state) {
+    auto scores = predictImage(**model, *ds, *image, "");
+    const ImageComparison c = compareImage(*onto, *ds, *image, *scores, 16, 1, PostLevel::Axioms);
+    baseline.setGraph(layoutGraph(input(c.baseline)));
+    ogsgg.setGraph(layoutGraph(input(c.ogsgg)));
+    benchmark::DoNotOptimize(baseline.grab().size());
+    benchmark::DoNotOptimize(ogsgg.grab().size());
+  }
+  state.SetLabel("15 objects, embedded model, K = 16");
+}
+
+BENCHMARK(BM_PredictCompareLayoutDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}
