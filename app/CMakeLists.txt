@@ -4,7 +4,7 @@ target_link_libraries(ogsgg PRIVATE ogsgg_defaults ogsgg_eval ogsgg_model ogsgg_
 
 target_compile_definitions(ogsgg PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
 if(OGSGG_WITH_TORCH)
-  target_sources(ogsgg PRIVATE cli/train_command.cpp)
+  target_sources(ogsgg PRIVATE cli/train_command.cpp cli/experiment_command.cpp)
   target_link_libraries(ogsgg PRIVATE ogsgg_train)
   target_compile_definitions(ogsgg PRIVATE OGSGG_WITH_TORCH)
 endif()

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   ogsgg::cli::addPredictCommand(app, exitCode);
 #ifdef OGSGG_WITH_TORCH
   ogsgg::cli::addTrainCommand(app, exitCode);
+  ogsgg::cli::addExperimentCommand(app, exitCode);
 #endif
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@ namespace ogsgg::cli {
 void addPredictCommand(CLI::App& app, int& exitCode);
 #ifdef OGSGG_WITH_TORCH
 void addTrainCommand(CLI::App& app, int& exitCode);
+void addExperimentCommand(CLI::App& app, int& exitCode);
 #endif
 
 /** The shipped vectors, beside the executable's source tree. */

@@ -49,8 +49,8 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
   connect(m_filter, &QLineEdit::textChanged, this, [this](const QString& text) {
     m_imageProxy->setFilterRole(text.contains(QStringLiteral("violation")) || text.contains(QStringLiteral("not started")) ||
                                         text.contains(QStringLiteral("annotated"))
-                                    ? ImageListModel::StateRole
-                                    : Qt::DisplayRole);
+                                    ? int(ImageListModel::StateRole)
+                                    : int(Qt::DisplayRole));
     m_imageProxy->setFilterFixedString(text);
   });
   connect(m_imageList->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {

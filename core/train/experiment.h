@@ -1,0 +1,39 @@
+#pragma once
+// The paper's experiment end to end (OG-SGG §3.2, §4, Tables 2-3): from a source dataset (or the
+// synthetic VG-like world), prepare the three training sets — unmodified (its scores adapted to the
+// ontology's predicates through the predicate map), filtered, filtered + augmented — train each chosen
+// network on each, evaluate on the robot test set with post levels none / constraints / axioms, and
+// write the whole report to a folder; repeated over seeds with mean and spread.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/eval/evaluation.h"
+#include "core/ontology/ontology.h"
+#include "core/pipeline/predicate_map.h"
+#include "core/scene/dataset.h"
+
+namespace ogsgg {
+
+struct ExperimentOptions {
+  std::string sourcePath;      // a dataset; or, when empty:
+  size_t synthImages = 0;      // images of the synthetic VG-like source (one world per seed)
+  std::string ontologyPath, predicateMapPath, mapName = "teresa", testPath, vectorsPath, outDir;
+  std::vector<std::string> architectures{"simple-semantic", "simple-semantic-positional"};
+  std::vector<unsigned> seeds{1};
+  int epochs = 6, patience = 2, threads = 0;
+  double learningRate = 1e-3;  // the paper's 1e-5 needs far more epochs than this CPU allows
+  int qualitativeImages = 3;
+  Status check() const;
+};
+
+struct ExperimentResult {
+  std::vector<EvaluationReport> reports;  // one per seed
+  double seconds = 0;
+};
+
+/** Runs everything and writes outDir/{results.md, results.csv, results.json, stats.md, qualitative.md, loss-*.png|csv, graphs/}. */
+Result<ExperimentResult> runExperiment(const ExperimentOptions& options, const std::function<void(const std::string&)>& log = {});
+
+}  // namespace ogsgg
