@@ -21,7 +21,13 @@ QString render(GVC_t* gvc, Agraph_t* g, const char* format) {
 }
 
 QString edgeColor(GraphInput::Edge::Kind k) {
-  return k == GraphInput::Edge::Kind::Matched ? QStringLiteral("#2c9a2c") : k == GraphInput::Edge::Kind::Implied ? QStringLiteral("#7a7a7a") : QStringLiteral("#c0392b");
+  switch (k) {
+    case GraphInput::Edge::Kind::Matched: return QStringLiteral("#2c9a2c");
+    case GraphInput::Edge::Kind::Implied: return QStringLiteral("#7a7a7a");
+    case GraphInput::Edge::Kind::Pruned: return QStringLiteral("#e67e22");
+    case GraphInput::Edge::Kind::Unmatched: break;
+  }
+  return QStringLiteral("#c0392b");
 }
 
 }  // namespace
@@ -55,6 +61,10 @@ GraphLayout layoutGraph(const GraphInput& input) {
     set(a, "color", edgeColor(e.kind));
     set(a, "fontcolor", edgeColor(e.kind));
     if (e.kind == GraphInput::Edge::Kind::Implied) set(a, "style", QStringLiteral("dashed"));
+    if (e.kind == GraphInput::Edge::Kind::Pruned) {
+      set(a, "style", QStringLiteral("dotted,bold"));
+      set(a, "label", QStringLiteral("✗ ") + e.label);
+    }
     edges.push_back(a);
   }
   gvLayout(gvc, g, "dot");

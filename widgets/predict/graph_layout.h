@@ -21,7 +21,7 @@ struct GraphInput {
   struct Edge {
     int from = 0, to = 0;
     QString label;
-    enum class Kind { Matched, Unmatched, Implied } kind = Kind::Unmatched;
+    enum class Kind { Matched, Unmatched, Implied, Pruned } kind = Kind::Unmatched;  // Pruned: removed by OG-SGG (baseline graph)
   };
   std::vector<Node> nodes;
   std::vector<Edge> edges;

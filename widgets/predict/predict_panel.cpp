@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -66,16 +67,21 @@ QString name(const Dataset& ds, const SceneGraph& g, int o) {
   return QString::fromStdString(ds.classes.name(cls)) + QLatin1Char(' ') + QString::number(number);
 }
 
-GraphInput graphInput(const Dataset& ds, const SceneGraph& g, const std::vector<GraphTriplet>& triplets) {
+// `pruned`: triplets OG-SGG removed, drawn as such in the baseline graph.
+GraphInput graphInput(const Dataset& ds, const SceneGraph& g, const std::vector<GraphTriplet>& triplets, const std::vector<PrunedTriplet>* pruned = nullptr) {
   GraphInput in;
   std::set<int> used;
+  std::set<std::tuple<int, int, int>> removed;
+  if (pruned)
+    for (const PrunedTriplet& p : *pruned) removed.insert({p.s, p.p, p.o});
   for (const GraphTriplet& t : triplets) {
     used.insert(t.triplet.s);
     used.insert(t.triplet.o);
     in.edges.push_back({t.triplet.s, t.triplet.o, QString::fromStdString(ds.predicates.name(t.triplet.p)),
-                        t.triplet.implied ? GraphInput::Edge::Kind::Implied
-                        : t.matched       ? GraphInput::Edge::Kind::Matched
-                                          : GraphInput::Edge::Kind::Unmatched});
+                        removed.count({t.triplet.s, t.triplet.p, t.triplet.o}) ? GraphInput::Edge::Kind::Pruned
+                        : t.triplet.implied                                    ? GraphInput::Edge::Kind::Implied
+                        : t.matched                                            ? GraphInput::Edge::Kind::Matched
+                                                                               : GraphInput::Edge::Kind::Unmatched});
   }
   for (int o : used) in.nodes.push_back({o, name(ds, g, o), objectColor(o)});
   return in;
@@ -147,6 +153,11 @@ PredictPanel::PredictPanel(AnnotationDocument* document, QString weights, QStrin
   auto* graphs = new QSplitter(Qt::Horizontal);
   graphs->addWidget(titled(m_baselineTitle, m_baselineView));
   graphs->addWidget(titled(m_ogsggTitle, m_ogsggView));
+  m_baselineTitle->setWordWrap(true);
+  m_ogsggTitle->setWordWrap(true);
+  m_baselineTitle->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  m_ogsggTitle->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  graphs->setSizes({1000, 1000});
   m_metrics->setHorizontalHeaderLabels({tr("Baseline"), tr("OG-SGG"), tr("Δ")});
   m_metrics->setVerticalHeaderLabels({tr("R@K, k=1"), tr("R@K, k=P"), tr("mR@K, k=1"), tr("mR@K, k=P")});
   m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -292,8 +303,16 @@ void PredictPanel::predict() {
 
 void PredictPanel::refresh() {
   const QString level = QString::fromLatin1(postLevelName(m_level));
-  m_baselineTitle->setText(tr("Baseline: top %1, k = %2, no pruning").arg(m_K).arg(m_k));
-  m_ogsggTitle->setText(tr("OG-SGG (%1): top %2, k = %3").arg(level).arg(m_K).arg(m_k));
+  m_baselineTitle->setText(tr("Baseline: top %1, k = %2, no pruning<br><span style='font-weight:normal'>"
+                              "<font color=#2c9a2c>■ annotated</font> <font color=#c0392b>■ not annotated</font> "
+                              "<font color=#e67e22>✗ pruned by OG-SGG</font> <font color=#7a7a7a>┅ implied</font></span>")
+                               .arg(m_K)
+                               .arg(m_k));
+  m_ogsggTitle->setText(tr("OG-SGG (%1): top %2, k = %3<br><span style='font-weight:normal'>pruned triplets and their reasons below; "
+                           "implied ones dashed, not counted towards K</span>")
+                            .arg(level)
+                            .arg(m_K)
+                            .arg(m_k));
   const auto it = m_scores.find(m_image);
   if (it == m_scores.end() || !m_document->ontology() || m_image < 0 || m_image >= m_document->imageCount()) {
     m_comparison.reset();
@@ -313,7 +332,7 @@ void PredictPanel::showComparison() {
   const Dataset& ds = m_document->dataset();
   const SceneGraph& g = m_document->image(m_image);
   const ImageComparison& c = *m_comparison;
-  m_baselineView->setGraph(layoutGraph(graphInput(ds, g, c.baseline)));
+  m_baselineView->setGraph(layoutGraph(graphInput(ds, g, c.baseline, &c.pruned)));
   m_ogsggView->setGraph(layoutGraph(graphInput(ds, g, c.ogsgg)));
   m_pruned->clear();
   for (const PrunedTriplet& p : c.pruned) {

@@ -23,9 +23,14 @@ void SceneGraphView::setGraph(const GraphLayout& layout) {
   QGraphicsScene* s = scene();
   s->clear();
   for (const auto& e : layout.edges) {
-    const QColor c = e.kind == GraphInput::Edge::Kind::Matched ? QColor(44, 154, 44) : e.kind == GraphInput::Edge::Kind::Implied ? QColor(122, 122, 122) : QColor(192, 57, 43);
-    QPen pen(c, 1.6);
+    const bool pruned = e.kind == GraphInput::Edge::Kind::Pruned;
+    const QColor c = e.kind == GraphInput::Edge::Kind::Matched   ? QColor(44, 154, 44)
+                     : e.kind == GraphInput::Edge::Kind::Implied ? QColor(122, 122, 122)
+                     : pruned                                    ? QColor(230, 126, 34)
+                                                                 : QColor(192, 57, 43);
+    QPen pen(c, pruned ? 2.6 : 1.6);
     if (e.kind == GraphInput::Edge::Kind::Implied) pen.setStyle(Qt::DashLine);
+    if (pruned) pen.setStyle(Qt::DotLine);
     QPainterPath path = e.path;
     // Arrow head from the spline's end to Graphviz's arrow point.
     const QLineF shaft(e.headFrom, e.headTo);
@@ -42,9 +47,10 @@ void SceneGraphView::setGraph(const GraphLayout& layout) {
     item->setData(0, e.from);
     item->setData(1, e.to);
     item->setToolTip(e.label);
-    auto* text = s->addSimpleText(e.label);
+    auto* text = s->addSimpleText(pruned ? QStringLiteral("✗ ") + e.label : e.label);
     QFont f = text->font();
     f.setPointSizeF(8.5);
+    f.setBold(pruned);
     text->setFont(f);
     text->setBrush(c.darker(120));
     text->setPos(e.labelAt - QPointF(text->boundingRect().width() / 2, text->boundingRect().height() / 2));
