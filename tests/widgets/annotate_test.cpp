@@ -158,6 +158,14 @@ class AnnotateTest : public QObject {
     QTest::keyClick(w.workspace()->canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(doc->image(0).triplets.size(), size_t{2});
 
+    // Editing a triplet's predicate from the table (double-click): "next to" ends the functional conflict; undo restores it.
+    w.workspace()->editTripletAt(1);
+    pick(w.workspace()->predicatePicker(), QStringLiteral("next to"));
+    QCOMPARE(doc->predicateName(doc->image(0).triplets[1].p), QStringLiteral("next to"));
+    QCOMPARE(violations->rowCount(), 0);
+    undo->undo();
+    QCOMPARE(violations->rowCount(), 1);
+
     // Moving a box by its arrow keys is one merged edit; delete removes the box and its triplet.
     QTest::keyClick(w.workspace()->canvas(), Qt::Key_Escape);
     w.workspace()->canvas()->selectObject(2);

@@ -1,6 +1,7 @@
 #include "widgets/annotate/annotate_workspace.h"
 
 #include <QHeaderView>
+#include <QSignalBlocker>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -63,11 +64,23 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
   m_triplets->horizontalHeader()->setStretchLastSection(true);
   m_triplets->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_triplets->verticalHeader()->hide();
-  m_triplets->setToolTip(tr("The image's triplets; select one to see its boxes, Delete removes it"));
+  m_triplets->setToolTip(tr("The image's triplets; select one to see its boxes, double-click to change its predicate, Delete removes it"));
   connect(m_triplets->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
     if (!current.isValid() || m_image < 0) return;
     const Triplet& t = m_document->image(m_image).triplets.at(static_cast<size_t>(current.row()));
     m_canvas->highlight({t.s, t.o});
+  });
+  connect(m_triplets, &QTableView::doubleClicked, this, [this](const QModelIndex& index) { editTriplet(index.row()); });
+  // Selecting a box selects its first triplet in the table.
+  connect(m_canvas, &AnnotationCanvas::objectSelected, this, [this](int object) {
+    if (m_image < 0 || object < 0) return;
+    const auto& triplets = m_document->image(m_image).triplets;
+    for (size_t r = 0; r < triplets.size(); ++r)
+      if (triplets[r].s == object || triplets[r].o == object) {
+        const QSignalBlocker quiet(m_triplets->selectionModel());
+        m_triplets->selectRow(static_cast<int>(r));
+        return;
+      }
   });
   m_violations->setModel(m_violationModel);
   m_violations->setWordWrap(true);
@@ -129,10 +142,15 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
         m_refusedConfirmed = true;
       }
     }
-    m_document->addTriplet(m_image, m_pendingSubject, predicate, m_pendingObject);
+    if (m_editedTriplet >= 0) m_document->setTripletPredicate(m_image, m_editedTriplet, predicate);
+    else m_document->addTriplet(m_image, m_pendingSubject, predicate, m_pendingObject);
+    m_editedTriplet = -1;
     m_canvas->setFocus();
   });
-  connect(m_predicatePicker, &ChoicePopup::cancelled, m_canvas, [this] { m_canvas->setFocus(); });
+  connect(m_predicatePicker, &ChoicePopup::cancelled, m_canvas, [this] {
+    m_editedTriplet = -1;
+    m_canvas->setFocus();
+  });
   connect(document, &AnnotationDocument::violationsChanged, this, &AnnotateWorkspace::updateCounts);
   connect(document, &AnnotationDocument::reset, this, [this] {
     m_image = -1;
@@ -195,7 +213,16 @@ void AnnotateWorkspace::showClassPicker(const QRectF& box, const QPoint& at) {
   m_classPicker->showAt(m_canvas->mapTo(this, at));
 }
 
+void AnnotateWorkspace::editTriplet(int row) {
+  if (m_image < 0 || row < 0 || row >= static_cast<int>(m_document->image(m_image).triplets.size())) return;
+  const Triplet& t = m_document->image(m_image).triplets[static_cast<size_t>(row)];
+  showPredicatePicker(t.s, t.o, m_canvas->viewportPoint({m_document->image(m_image).objects[static_cast<size_t>(t.o)].box.x,
+                                                         m_document->image(m_image).objects[static_cast<size_t>(t.o)].box.y}));
+  m_editedTriplet = row;
+}
+
 void AnnotateWorkspace::showPredicatePicker(int subject, int object, const QPoint& at) {
+  m_editedTriplet = -1;
   m_pendingSubject = subject;
   m_pendingObject = object;
   std::vector<Choice> choices;

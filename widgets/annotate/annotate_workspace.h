@@ -31,6 +31,8 @@ class AnnotateWorkspace : public QWidget {
   void nextImage();
   void previousImage();
   void deleteSelection();
+  /** Opens the predicate picker to change a triplet's predicate (as a double-click on its row does). */
+  void editTripletAt(int row) { editTriplet(row); }
   /** Selects a violation of the current image in the panel and highlights its objects, as a click does. */
   void showViolation(int row);
 
@@ -56,6 +58,7 @@ class AnnotateWorkspace : public QWidget {
   void updateCounts();
   void showClassPicker(const QRectF& box, const QPoint& at);
   void showPredicatePicker(int subject, int object, const QPoint& at);
+  void editTriplet(int row);
 
   AnnotationDocument* m_document;
   int m_image = -1;
@@ -76,6 +79,7 @@ class AnnotateWorkspace : public QWidget {
   QStringList m_recentClasses;
   QRectF m_pendingBox;
   int m_pendingSubject = -1, m_pendingObject = -1;
+  int m_editedTriplet = -1;  // the triplet row whose predicate the picker changes, or −1 for a new triplet
   bool m_refusedConfirmed = false;
   std::function<bool(const QString&)> m_confirmRefused;
 };
