@@ -190,6 +190,8 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         t.threads = o.threads;
         t.lossCsv = (fs::path(o.outDir) / ("loss-" + tag + ".csv")).string();
         t.lossPng = (fs::path(o.outDir) / ("loss-" + tag + ".png")).string();
+        if (!o.sourcePath.empty())  // VRD-RANS: the source's images (every split keeps the source's image ids)
+          t.trainImages = t.valImages = (fs::path(o.sourcePath).parent_path() / "images").string();
         auto weights = trainModel(*v.train, *v.val, *vectors, t);
         if (!weights) return weights.error();
         auto model = SceneGraphModel::fromTensors(*weights, tag);
