@@ -128,11 +128,7 @@ int run(const Options& o) {
     if (!table) return fail(table.error());
     auto map = PredicateMap::bind(*table, *onto, Vocabulary(*names));
     if (!map) return fail(map.error());
-    std::vector<std::vector<int>> sourcesOf(static_cast<size_t>(P));
-    for (int j = 0; j < P; ++j)
-      for (size_t s = 0; s < map->targetsOf.size(); ++s)
-        for (int t : map->targetsOf[s])
-          if (matchKey(map->targets.name(t)) == matchKey(test->predicates.name(j))) sourcesOf[static_cast<size_t>(j)].push_back(static_cast<int>(s));
+    const std::vector<std::vector<int>> sourcesOf = map->sourcesOf(test->predicates);
     for (auto& [id, t] : scores->images) {
       if (t.predicates() != static_cast<int>(names->size()))
         return fail(makeFileError(o.scores, "image " + id + ": " + std::to_string(t.predicates()) + " score columns, but " +
@@ -142,14 +138,11 @@ int run(const Options& o) {
     scores->predicates = test->predicates.names();
   } else if (!scores->predicates.empty() && scores->predicates != test->predicates.names()) {
     // Named columns in another order (a model's, a JSON file's): put them in the test set's order.
-    std::vector<std::vector<int>> columnOf(static_cast<size_t>(P));
-    for (int j = 0; j < P; ++j) {
-      for (size_t c = 0; c < scores->predicates.size(); ++c)
-        if (matchKey(scores->predicates[c]) == matchKey(test->predicates.name(j))) columnOf[static_cast<size_t>(j)] = {static_cast<int>(c)};
+    const std::vector<std::vector<int>> columnOf = columnsByName(scores->predicates, test->predicates.names());
+    for (int j = 0; j < P; ++j)
       if (columnOf[static_cast<size_t>(j)].empty())
         return fail(makeError("the scores have no column for the test predicate \"" + test->predicates.name(j) +
                               "\"; give --predicate-map to adapt source predicates"));
-    }
     for (auto& [id, t] : scores->images) t = adaptScores(t, columnOf);
     scores->predicates = test->predicates.names();
   }

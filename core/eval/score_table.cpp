@@ -196,6 +196,14 @@ Status checkScores(const ScoreSet& scores, const Dataset& dataset, int predicate
   return okStatus();
 }
 
+std::vector<std::vector<int>> columnsByName(const std::vector<std::string>& names, const std::vector<std::string>& wanted) {
+  std::vector<std::vector<int>> columnOf(wanted.size());
+  for (size_t t = 0; t < wanted.size(); ++t)
+    for (size_t c = 0; c < names.size(); ++c)
+      if (matchKey(names[c]) == matchKey(wanted[t])) columnOf[t].push_back(static_cast<int>(c));
+  return columnOf;
+}
+
 ScoreTable adaptScores(const ScoreTable& source, const std::vector<std::vector<int>>& sourcesOf) {
   ScoreTable out(source.objects(), static_cast<int>(sourcesOf.size()));
   for (int r = 0; r < source.rows(); ++r)

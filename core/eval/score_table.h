@@ -67,4 +67,7 @@ Status checkScores(const ScoreSet& scores, const Dataset& dataset, int predicate
  */
 ScoreTable adaptScores(const ScoreTable& source, const std::vector<std::vector<int>>& sourcesOf);
 
+/** sourcesOf for named columns put in another order: wanted[t] takes the columns of `names` with the same matching key (none: NaN). */
+std::vector<std::vector<int>> columnsByName(const std::vector<std::string>& names, const std::vector<std::string>& wanted);
+
 }  // namespace ogsgg

@@ -147,4 +147,13 @@ size_t ClassBinding::boundCount() const {
   return static_cast<size_t>(std::count_if(ontologyClass.begin(), ontologyClass.end(), [](int c) { return c >= 0; }));
 }
 
+std::vector<std::vector<int>> PredicateMap::sourcesOf(const Vocabulary& predicates) const {
+  std::vector<std::vector<int>> out(static_cast<size_t>(predicates.size()));
+  for (int j = 0; j < predicates.size(); ++j)
+    for (size_t s = 0; s < targetsOf.size(); ++s)
+      for (int t : targetsOf[s])
+        if (matchKey(targets.name(t)) == matchKey(predicates.name(j))) out[static_cast<size_t>(j)].push_back(static_cast<int>(s));
+  return out;
+}
+
 }  // namespace ogsgg

@@ -40,6 +40,8 @@ struct PredicateMap {
 
   /** Every name is checked; all unknown ones are named in one error. */
   static Result<PredicateMap> bind(const NameMapTable& table, const Ontology& ontology, const Vocabulary& sourcePredicates);
+  /** For score adaptation (adaptScores): per predicate of `predicates`, the source predicates that map to it (by matching key). */
+  std::vector<std::vector<int>> sourcesOf(const Vocabulary& predicates) const;
 };
 
 /** Source classes matched to ontology classes: through a class map if given, else by label. */

@@ -1,6 +1,7 @@
 #pragma once
 // A set of annotated images sharing one class and one predicate vocabulary.
 
+#include <string>
 #include <vector>
 
 #include "core/scene/scene_graph.h"
@@ -13,5 +14,8 @@ struct Dataset {
   Vocabulary predicates;
   std::vector<SceneGraph> images;
 };
+
+/** "chair 2": the object's class name and its number among the image's objects of that class (1-based). */
+std::string objectLabel(const Vocabulary& classes, const SceneGraph& image, int object);
 
 }  // namespace ogsgg

@@ -1,5 +1,7 @@
 #include "core/scene/scene_graph.h"
 
+#include "core/scene/dataset.h"
+
 #include <algorithm>
 
 namespace ogsgg {
@@ -12,6 +14,15 @@ bool SceneGraph::addTriplet(const Triplet& t) {
   if (hasTriplet(t)) return false;
   triplets.push_back(t);
   return true;
+}
+
+std::string objectLabel(const Vocabulary& classes, const SceneGraph& image, int object) {
+  const int cls = image.objects.at(static_cast<size_t>(object)).cls;
+  int number = 0;
+  for (int i = 0; i <= object; ++i)
+    if (image.objects[static_cast<size_t>(i)].cls == cls) ++number;
+  const std::string name = cls >= 0 && cls < classes.size() ? classes.name(cls) : "object";
+  return name + " " + std::to_string(number);
 }
 
 }  // namespace ogsgg

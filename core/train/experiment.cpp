@@ -59,41 +59,16 @@ std::string svgOf(const std::string& dot) {
   return svg;
 }
 
-std::string objectName(const Dataset& ds, const SceneGraph& g, int o) {
-  const int cls = g.objects.at(static_cast<size_t>(o)).cls;
-  int n = 0;
-  for (int i = 0; i <= o; ++i) n += g.objects[static_cast<size_t>(i)].cls == cls ? 1 : 0;
-  return ds.classes.name(cls) + " " + std::to_string(n);
-}
-
 std::string graphDot(const Dataset& ds, const SceneGraph& g, const PostResult& r) {
   std::string dot = "digraph scene {\n  rankdir=LR; node [shape=box, style=\"rounded,filled\", fillcolor=\"#dde8f5\", fontname=\"DejaVu Sans\"];\n"
                     "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n";
   for (const RankedTriplet& t : r.ranked) {
     const bool matched = g.hasTriplet({t.s, t.p, t.o});
-    dot += "  \"" + objectName(ds, g, t.s) + "\" -> \"" + objectName(ds, g, t.o) + "\" [label=\"" + ds.predicates.name(t.p) + "\", color=\"" +
+    dot += "  \"" + objectLabel(ds.classes, g, t.s) + "\" -> \"" + objectLabel(ds.classes, g, t.o) + "\" [label=\"" + ds.predicates.name(t.p) + "\", color=\"" +
            (t.implied ? "#7a7a7a\", style=dashed" : matched ? "#2c9a2c\"" : "#c0392b\"") + ", fontcolor=\"" +
            (t.implied ? "#7a7a7a" : matched ? "#2c9a2c" : "#c0392b") + "\"];\n";
   }
   return dot + "}\n";
-}
-
-// Scores over source predicates -> the test set's predicates: mean of the mapped source columns (DESIGN.md).
-ScoreTable adaptThroughMap(const ScoreTable& t, const PredicateMap& map, const Vocabulary& testPredicates) {
-  std::vector<std::vector<int>> sourcesOf(static_cast<size_t>(testPredicates.size()));
-  for (int j = 0; j < testPredicates.size(); ++j)
-    for (size_t s = 0; s < map.targetsOf.size(); ++s)
-      for (int target : map.targetsOf[s])
-        if (matchKey(map.targets.name(target)) == matchKey(testPredicates.name(j))) sourcesOf[static_cast<size_t>(j)].push_back(static_cast<int>(s));
-  return adaptScores(t, sourcesOf);
-}
-
-ScoreTable adaptByName(const ScoreTable& t, const std::vector<std::string>& names, const Vocabulary& testPredicates) {
-  std::vector<std::vector<int>> columnOf(static_cast<size_t>(testPredicates.size()));
-  for (int j = 0; j < testPredicates.size(); ++j)
-    for (size_t c = 0; c < names.size(); ++c)
-      if (matchKey(names[c]) == matchKey(testPredicates.name(j))) columnOf[static_cast<size_t>(j)] = {static_cast<int>(c)};
-  return adaptScores(t, columnOf);
 }
 
 struct Stat {
@@ -199,7 +174,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         auto scores = predictDataset(*model, *test, *vectors, {{o.threads, {}}, {}, nullptr});
         if (!scores) return scores.error();
         for (auto& [id, scoreTable] : scores->images)
-          scoreTable = v.adapt ? adaptThroughMap(scoreTable, *map, test->predicates) : adaptByName(scoreTable, scores->predicates, test->predicates);
+          scoreTable = adaptScores(scoreTable, v.adapt ? map->sourcesOf(test->predicates) : columnsByName(scores->predicates, test->predicates.names()));
         scores->predicates = test->predicates.names();
         const TrainingTriplets seen = trainingTriplets(*v.train);
         if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, eval, arch + " / " + v.name, report); !s) return s.error();

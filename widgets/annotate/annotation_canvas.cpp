@@ -65,6 +65,16 @@ void AnnotationCanvas::setDocument(AnnotationDocument* document) {
 
 void AnnotationCanvas::setImage(int image) {
   m_image = image;
+  // The photo is read once per image; rebuild() runs on every edit, zoom step and selection.
+  m_photo = QPixmap();
+  if (m_document && image >= 0 && image < m_document->imageCount()) {
+    m_photo = QPixmap(m_document->imageFile(image));
+    if (m_photo.isNull()) {
+      const SceneGraph& g = m_document->image(image);
+      m_photo = QPixmap(std::max(1, g.width), std::max(1, g.height));
+      m_photo.fill(QColor(90, 90, 96));
+    }
+  }
   m_selected = -1;
   m_subject = -1;
   m_highlighted.clear();
@@ -119,13 +129,8 @@ void AnnotationCanvas::rebuild() {
     return;
   }
   const SceneGraph& g = m_document->image(m_image);
-  QPixmap photo(m_document->imageFile(m_image));
-  if (photo.isNull()) {
-    photo = QPixmap(std::max(1, g.width), std::max(1, g.height));
-    photo.fill(QColor(90, 90, 96));
-  }
-  s->addPixmap(photo)->setZValue(0);
-  m_imageSize = photo.size();
+  s->addPixmap(m_photo)->setZValue(0);
+  m_imageSize = m_photo.size();
   s->setSceneRect(QRectF(QPointF(0, 0), m_imageSize).adjusted(-40, -40, 40, 40));
   const double px = 1.0 / std::max(1e-6, transform().m11());  // one view pixel in image pixels
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include <QGraphicsView>
+#include <QPixmap>
 
 #include "core/scene/scene_graph.h"
 
@@ -76,6 +77,7 @@ class AnnotationCanvas : public QGraphicsView {
   class QGraphicsRectItem* m_rubber = nullptr;
   QGraphicsRectItem* m_dragged = nullptr;
   QSizeF m_imageSize;
+  QPixmap m_photo;  // the current image, or a grey stand-in when its file is missing
 };
 
 }  // namespace ogsgg

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QImageReader>
 
+#include "core/model/feature_backbone.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "widgets/annotate/edit_command.h"
@@ -105,12 +106,8 @@ void AnnotationDocument::setOntology(std::shared_ptr<const Ontology> ontology) {
 }
 
 QString AnnotationDocument::imageFile(int i) const {
-  const QString id = qs(image(i).id);
-  const QDir dir(m_imagesDir);
-  if (QFileInfo(dir.filePath(id)).isFile()) return dir.filePath(id);
-  for (const QString& ext : kImageExtensions)
-    if (QFileInfo(dir.filePath(id + QLatin1Char('.') + ext)).isFile()) return dir.filePath(id + QLatin1Char('.') + ext);
-  return {};
+  auto file = findImage(ss(m_imagesDir), image(i).id);
+  return file ? qs(*file) : QString();
 }
 
 void AnnotationDocument::rebind() {
@@ -221,14 +218,7 @@ QString AnnotationDocument::predicateName(int p) const {
   return p >= 0 && p < m_dataset.predicates.size() ? qs(m_dataset.predicates.name(p)) : tr("(no predicate)");
 }
 
-QString AnnotationDocument::objectName(int i, int object) const {
-  const SceneGraph& g = image(i);
-  const int cls = g.objects.at(static_cast<size_t>(object)).cls;
-  int number = 0;
-  for (int k = 0; k <= object; ++k)
-    if (g.objects[static_cast<size_t>(k)].cls == cls) ++number;
-  return className(cls) + QLatin1Char(' ') + QString::number(number);
-}
+QString AnnotationDocument::objectName(int i, int object) const { return qs(objectLabel(m_dataset.classes, image(i), object)); }
 
 const std::vector<Violation>& AnnotationDocument::violations(int i) const {
   static const std::vector<Violation> none;

@@ -1,6 +1,5 @@
 #include "widgets/predict/predict_panel.h"
 
-#include <cmath>
 #include <set>
 #include <tuple>
 
@@ -59,13 +58,7 @@ Dataset vocabularyOf(const Dataset& d) {
   return v;
 }
 
-QString name(const Dataset& ds, const SceneGraph& g, int o) {
-  const int cls = g.objects.at(static_cast<size_t>(o)).cls;
-  int number = 0;
-  for (int i = 0; i <= o; ++i)
-    if (g.objects[static_cast<size_t>(i)].cls == cls) ++number;
-  return QString::fromStdString(ds.classes.name(cls)) + QLatin1Char(' ') + QString::number(number);
-}
+QString name(const Dataset& ds, const SceneGraph& g, int o) { return QString::fromStdString(objectLabel(ds.classes, g, o)); }
 
 // `pruned`: triplets OG-SGG removed, drawn as such in the baseline graph.
 GraphInput graphInput(const Dataset& ds, const SceneGraph& g, const std::vector<GraphTriplet>& triplets, const std::vector<PrunedTriplet>* pruned = nullptr) {
@@ -87,16 +80,9 @@ GraphInput graphInput(const Dataset& ds, const SceneGraph& g, const std::vector<
   return in;
 }
 
-// A score table's named columns in a vocabulary's order (NaN where it has none).
+// A score table's named columns in a vocabulary's order (NaN where it has none); unnamed columns as they are.
 ScoreTable byName(const ScoreTable& from, const std::vector<std::string>& names, const Vocabulary& to) {
-  if (names.empty()) return from;  // unnamed columns: taken as they are
-  const int n = from.rows() > 0 ? static_cast<int>((1 + std::sqrt(1.0 + 4.0 * from.rows())) / 2 + 0.5) : 0;
-  ScoreTable t(n, to.size());
-  for (int p = 0; p < to.size(); ++p)
-    for (size_t c = 0; c < names.size(); ++c)
-      if (matchKey(names[c]) == matchKey(to.name(p)))
-        for (int r = 0; r < t.rows(); ++r) t.at(r, p) = from.at(r, static_cast<int>(c));
-  return t;
+  return names.empty() ? from : adaptScores(from, columnsByName(names, to.names()));
 }
 
 bool writeText(const QString& path, const QByteArray& bytes, QString* error) {

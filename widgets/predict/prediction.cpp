@@ -40,17 +40,7 @@ Result<ScoreTable> predictImage(const LoadedModel& m, const Dataset& dataset, co
     features = std::move(f).value();
   }
   const ScoreTable raw = m.model->predict(*vecs, boxes, image.width, image.height, features ? &*features : nullptr, {1, {}});
-  // Model columns to dataset predicates, by name.
-  const int n = static_cast<int>(image.objects.size()), P = dataset.predicates.size();
-  ScoreTable out(n, P);
-  const auto& names = m.model->spec().predicates;
-  for (int p = 0; p < P; ++p) {
-    const auto it = std::find_if(names.begin(), names.end(), [&](const std::string& s) { return matchKey(s) == matchKey(dataset.predicates.name(p)); });
-    if (it == names.end()) continue;
-    const int column = static_cast<int>(it - names.begin());
-    for (int r = 0; r < out.rows(); ++r) out.at(r, p) = raw.at(r, column);
-  }
-  return out;
+  return adaptScores(raw, columnsByName(m.model->spec().predicates, dataset.predicates.names()));  // model columns -> dataset predicates
 }
 
 namespace {
@@ -97,28 +87,17 @@ ImageComparison compareImage(const Ontology& ontology, const Dataset& dataset, c
   return c;
 }
 
-namespace {
-
-std::string objectLabel(const Dataset& ds, const SceneGraph& image, int object) {
-  const int cls = image.objects.at(static_cast<size_t>(object)).cls;
-  int number = 0;
-  for (int i = 0; i <= object; ++i)
-    if (image.objects[static_cast<size_t>(i)].cls == cls) ++number;
-  return ds.classes.name(cls) + " " + std::to_string(number);
-}
-
-}  // namespace
 
 std::string captions(const Dataset& ds, const SceneGraph& image, const std::vector<GraphTriplet>& graph) {
   std::map<int, std::vector<std::string>> bySubject;
   for (const GraphTriplet& g : graph) {
     if (g.triplet.implied) continue;
     if (matchKey(ds.classes.name(image.objects.at(static_cast<size_t>(g.triplet.s)).cls)) != "person") continue;
-    bySubject[g.triplet.s].push_back("is " + ds.predicates.name(g.triplet.p) + " " + objectLabel(ds, image, g.triplet.o));
+    bySubject[g.triplet.s].push_back("is " + ds.predicates.name(g.triplet.p) + " " + objectLabel(ds.classes, image, g.triplet.o));
   }
   std::string out;
   for (const auto& [s, phrases] : bySubject) {
-    std::string subject = objectLabel(ds, image, s);
+    std::string subject = objectLabel(ds.classes, image, s);
     subject[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(subject[0])));
     for (const std::string& p : phrases) out += subject + " " + p + ". ";
   }
@@ -130,7 +109,7 @@ std::string sceneTurtle(const Ontology& onto, const Dataset& ds, const SceneGrap
   const SceneBinding binding = SceneBinding::bind(onto, ds.classes, ds.predicates);
   const std::string base = "urn:ogsgg:scene:" + image.id + ":";
   auto individual = [&](int o) {
-    std::string name = objectLabel(ds, image, o);
+    std::string name = objectLabel(ds.classes, image, o);
     std::replace(name.begin(), name.end(), ' ', '_');
     return "<" + base + name + ">";
   };
@@ -142,7 +121,7 @@ std::string sceneTurtle(const Ontology& onto, const Dataset& ds, const SceneGrap
     const int c = binding.ontologyClass(image.objects[i].cls);
     out += individual(o) + " a owl:NamedIndividual";
     if (c >= 0) out += ", <" + onto.cls(c).iri + ">";
-    out += " ;\n    rdfs:label \"" + objectLabel(ds, image, o) + "\" .\n";
+    out += " ;\n    rdfs:label \"" + objectLabel(ds.classes, image, o) + "\" .\n";
   }
   out += "\n";
   for (const GraphTriplet& g : graph) {
