@@ -27,23 +27,11 @@ void BM_PredictCompareLayoutDraw(benchmark::State& state) {
   SceneGraphView baseline, ogsgg;
   baseline.resize(700, 420);
   ogsgg.resize(700, 420);
-  auto input = [&](const std::vector<GraphTriplet>& graph) {
-    GraphInput in;
-    std::set<int> used;
-    for (const GraphTriplet& t : graph) {
-      used.insert(t.triplet.s);
-      used.insert(t.triplet.o);
-      in.edges.push_back({t.triplet.s, t.triplet.o, QString::fromStdString(ds->predicates.name(t.triplet.p)),
-                          t.matched ? GraphInput::Edge::Kind::Matched : GraphInput::Edge::Kind::Unmatched});
-    }
-    for (int o : used) in.nodes.push_back({o, QString::number(o), QColor(31, 119, 180)});
-    return in;
-  };
   for (auto _ : state) {
     auto scores = predictImage(**model, *ds, *image, "");
     const ImageComparison c = compareImage(*onto, *ds, *image, *scores, 16, 1, PostLevel::Axioms);
-    baseline.setGraph(layoutGraph(input(c.baseline)));
-    ogsgg.setGraph(layoutGraph(input(c.ogsgg)));
+    baseline.setGraph(layoutGraph(graphInputOf(*ds, *image, c.baseline, &c.pruned)));
+    ogsgg.setGraph(layoutGraph(graphInputOf(*ds, *image, c.ogsgg)));
     benchmark::DoNotOptimize(baseline.grab().size());
     benchmark::DoNotOptimize(ogsgg.grab().size());
   }

@@ -1,8 +1,12 @@
 #include "widgets/predict/graph_layout.h"
 
 #include <map>
+#include <set>
+#include <tuple>
 
 #include <graphviz/gvc.h>
+
+#include "widgets/annotate/annotation_canvas.h"
 
 namespace ogsgg {
 namespace {
@@ -101,6 +105,25 @@ GraphLayout layoutGraph(const GraphInput& input) {
   agclose(g);
   gvFreeContext(gvc);
   return out;
+}
+
+GraphInput graphInputOf(const Dataset& ds, const SceneGraph& g, const std::vector<GraphTriplet>& triplets, const std::vector<PrunedTriplet>* pruned) {
+  GraphInput in;
+  std::set<int> used;
+  std::set<std::tuple<int, int, int>> removed;
+  if (pruned)
+    for (const PrunedTriplet& p : *pruned) removed.insert({p.s, p.p, p.o});
+  for (const GraphTriplet& t : triplets) {
+    used.insert(t.triplet.s);
+    used.insert(t.triplet.o);
+    in.edges.push_back({t.triplet.s, t.triplet.o, QString::fromStdString(ds.predicates.name(t.triplet.p)),
+                        removed.count({t.triplet.s, t.triplet.p, t.triplet.o}) ? GraphInput::Edge::Kind::Pruned
+                        : t.triplet.implied                                    ? GraphInput::Edge::Kind::Implied
+                        : t.matched                                            ? GraphInput::Edge::Kind::Matched
+                                                                               : GraphInput::Edge::Kind::Unmatched});
+  }
+  for (int o : used) in.nodes.push_back({o, QString::fromStdString(objectLabel(ds.classes, g, o)), objectColor(o)});
+  return in;
 }
 
 }  // namespace ogsgg

@@ -10,6 +10,8 @@
 #include <QString>
 #include <vector>
 
+#include "widgets/predict/prediction.h"
+
 namespace ogsgg {
 
 struct GraphInput {
@@ -48,5 +50,10 @@ struct GraphLayout {
 };
 
 GraphLayout layoutGraph(const GraphInput& input);
+
+/** The graph of ranked triplets: objects as nodes coloured like their boxes, edges by kind; `pruned` (the
+ *  triplets OG-SGG removed) are drawn as such, in the baseline graph. */
+GraphInput graphInputOf(const Dataset& dataset, const SceneGraph& image, const std::vector<GraphTriplet>& triplets,
+                        const std::vector<PrunedTriplet>* pruned = nullptr);
 
 }  // namespace ogsgg

@@ -1,7 +1,5 @@
 #include "widgets/predict/predict_panel.h"
 
-#include <set>
-#include <tuple>
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -60,25 +58,6 @@ Dataset vocabularyOf(const Dataset& d) {
 
 QString name(const Dataset& ds, const SceneGraph& g, int o) { return QString::fromStdString(objectLabel(ds.classes, g, o)); }
 
-// `pruned`: triplets OG-SGG removed, drawn as such in the baseline graph.
-GraphInput graphInput(const Dataset& ds, const SceneGraph& g, const std::vector<GraphTriplet>& triplets, const std::vector<PrunedTriplet>* pruned = nullptr) {
-  GraphInput in;
-  std::set<int> used;
-  std::set<std::tuple<int, int, int>> removed;
-  if (pruned)
-    for (const PrunedTriplet& p : *pruned) removed.insert({p.s, p.p, p.o});
-  for (const GraphTriplet& t : triplets) {
-    used.insert(t.triplet.s);
-    used.insert(t.triplet.o);
-    in.edges.push_back({t.triplet.s, t.triplet.o, QString::fromStdString(ds.predicates.name(t.triplet.p)),
-                        removed.count({t.triplet.s, t.triplet.p, t.triplet.o}) ? GraphInput::Edge::Kind::Pruned
-                        : t.triplet.implied                                    ? GraphInput::Edge::Kind::Implied
-                        : t.matched                                            ? GraphInput::Edge::Kind::Matched
-                                                                               : GraphInput::Edge::Kind::Unmatched});
-  }
-  for (int o : used) in.nodes.push_back({o, name(ds, g, o), objectColor(o)});
-  return in;
-}
 
 // A score table's named columns in a vocabulary's order (NaN where it has none); unnamed columns as they are.
 ScoreTable byName(const ScoreTable& from, const std::vector<std::string>& names, const Vocabulary& to) {
@@ -318,8 +297,8 @@ void PredictPanel::showComparison() {
   const Dataset& ds = m_document->dataset();
   const SceneGraph& g = m_document->image(m_image);
   const ImageComparison& c = *m_comparison;
-  m_baselineView->setGraph(layoutGraph(graphInput(ds, g, c.baseline, &c.pruned)));
-  m_ogsggView->setGraph(layoutGraph(graphInput(ds, g, c.ogsgg)));
+  m_baselineView->setGraph(layoutGraph(graphInputOf(ds, g, c.baseline, &c.pruned)));
+  m_ogsggView->setGraph(layoutGraph(graphInputOf(ds, g, c.ogsgg)));
   m_pruned->clear();
   for (const PrunedTriplet& p : c.pruned) {
     QString text = tr("%1 %2 %3 (%4): %5")
