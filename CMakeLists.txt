@@ -32,6 +32,15 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 find_package(tomlplusplus REQUIRED)
 
+# Shared objects loaded at run time (the CLI's command modules, the image codecs) go in lib/ of
+# the build tree, and every executable finds them there through its run path. Only libraries a
+# target really calls are recorded as needed (start-up time is a feature of the CLI).
+set(OGSGG_MODULE_DIR "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_BUILD_RPATH "${OGSGG_MODULE_DIR}")
+add_link_options(LINKER:--as-needed)
+# The core libraries are static and linked into those modules too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 # Every target links this: language level, warnings, Qt hygiene.
 add_library(ogsgg_defaults INTERFACE)
 target_compile_features(ogsgg_defaults INTERFACE cxx_std_20)

@@ -1,12 +1,29 @@
-add_executable(ogsgg cli/main.cpp cli/dataset_command.cpp cli/evaluate_command.cpp cli/ontology_command.cpp
-  cli/predict_command.cpp cli/synth_command.cpp cli/vectors_command.cpp)
-target_link_libraries(ogsgg PRIVATE ogsgg_defaults ogsgg_eval ogsgg_model ogsgg_synth ogsgg_pipeline ogsgg_ontology ogsgg_scene CLI11::CLI11 nlohmann_json::nlohmann_json)
+# ogsgg: a launcher that links nothing but the C++ runtime, and one module per command group
+# (libogsgg_cmd_<group>.so in lib/), loaded for that command alone; see app/cli/command_module.h.
+add_executable(ogsgg cli/main.cpp)
+target_link_libraries(ogsgg PRIVATE ogsgg_defaults ${CMAKE_DL_LIBS})
 
-target_compile_definitions(ogsgg PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
+# ogsgg_add_command_module(<group> SOURCES ... LIBS ...)
+function(ogsgg_add_command_module group)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  set(target ogsgg_cmd_${group})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ogsgg_defaults CLI11::CLI11 nlohmann_json::nlohmann_json ${ARG_LIBS})
+  target_compile_definitions(${target} PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${target} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${OGSGG_MODULE_DIR}" CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(ogsgg ${target})  # `ogsgg <command>` in the build tree always finds a current module
+endfunction()
+
+ogsgg_add_command_module(ontology SOURCES cli/ontology_command.cpp LIBS ogsgg_ontology ogsgg_scene)
+ogsgg_add_command_module(dataset SOURCES cli/dataset_command.cpp LIBS ogsgg_pipeline ogsgg_ontology ogsgg_scene)
+ogsgg_add_command_module(evaluate SOURCES cli/evaluate_command.cpp cli/model_paths.cpp LIBS ogsgg_eval ogsgg_model ogsgg_ontology ogsgg_pipeline ogsgg_scene)
+ogsgg_add_command_module(predict SOURCES cli/predict_command.cpp cli/model_paths.cpp LIBS ogsgg_model ogsgg_eval ogsgg_scene)
+ogsgg_add_command_module(vectors SOURCES cli/vectors_command.cpp LIBS ogsgg_model ogsgg_scene)
+ogsgg_add_command_module(synth SOURCES cli/synth_command.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_scene)
 if(OGSGG_WITH_TORCH)
-  target_sources(ogsgg PRIVATE cli/train_command.cpp cli/experiment_command.cpp)
-  target_link_libraries(ogsgg PRIVATE ogsgg_train)
-  target_compile_definitions(ogsgg PRIVATE OGSGG_WITH_TORCH)
+  ogsgg_add_command_module(train SOURCES cli/train_command.cpp cli/experiment_command.cpp cli/model_paths.cpp LIBS ogsgg_train ogsgg_model ogsgg_eval ogsgg_scene)
+else()
+  message(STATUS "No LibTorch: the train module is not built; `ogsgg train` and `ogsgg experiment` say so (every other command works)")
 endif()
 
 if(OGSGG_BUILD_GUI)

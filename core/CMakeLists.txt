@@ -1,6 +1,7 @@
 # One library per folder; dependencies read like DESIGN.md's layer list:
 # util <- scene (plain scene graph types) <- ontology (engine, tensor, reasoner over those types) <- pipeline; ontology <- eval.
 add_subdirectory(util)
+add_subdirectory(image)
 add_subdirectory(scene)
 add_subdirectory(ontology)
 add_subdirectory(pipeline)

@@ -13,7 +13,8 @@ offline=()
 if unshare -n true 2>/dev/null; then offline=(unshare -n); else echo "test.sh: unshare -n unavailable; tests run with the network present"; fi
 QT_QPA_PLATFORM=offscreen "${offline[@]}" ctest --test-dir build/gui --output-on-failure -j"$jobs"
 
-# The core alone, as a robot links it: no Qt anywhere.
-cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF
+# The core alone, as a robot links it: no Qt anywhere, and no LibTorch (as on a machine without
+# libtorch-dev): everything else builds, and `ogsgg train` says what is missing (a CLI test checks).
+cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF
 cmake --build build/headless -j"$jobs"
 "${offline[@]}" ctest --test-dir build/headless --output-on-failure -j"$jobs"

@@ -5,8 +5,9 @@ target_compile_definitions(ogsgg_test_support PUBLIC OGSGG_SOURCE_DIR="${PROJECT
 
 ogsgg_add_test(util util SOURCES util/util_test.cpp LIBS ogsgg_util)
 ogsgg_add_test(ontology rdf_graph SOURCES ontology/rdf_graph_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology blank_nodes SOURCES ontology/blank_node_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology class_expression SOURCES ontology/class_expression_test.cpp LIBS ogsgg_ontology)
-ogsgg_add_test(ontology constraint_tensor SOURCES ontology/constraint_tensor_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology constraint_tensor SOURCES ontology/constraint_tensor_test.cpp LIBS ogsgg_ontology nlohmann_json::nlohmann_json)
 ogsgg_add_test(ontology reasoner SOURCES ontology/reasoner_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology bad_input SOURCES ontology/bad_input_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology syntax_equivalence SOURCES ontology/syntax_equivalence_test.cpp LIBS ogsgg_ontology)
@@ -30,7 +31,7 @@ ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval 
 
 ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LIBS ogsgg_model)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-ogsgg_add_test(model feature_backbone SOURCES model/feature_backbone_test.cpp LIBS ogsgg_model ${OpenCV_LIBS})
+ogsgg_add_test(model feature_backbone SOURCES model/feature_backbone_test.cpp LIBS ogsgg_model ogsgg_image opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(test_model_feature_backbone PRIVATE ${OpenCV_INCLUDE_DIRS})
 ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
 
@@ -39,8 +40,12 @@ if(OGSGG_WITH_TORCH)
 endif()
 
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)
-target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
+target_compile_definitions(test_cli_ogsgg PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>" OGSGG_MODULE_DIR="${OGSGG_MODULE_DIR}"
+  $<$<BOOL:${OGSGG_WITH_TORCH}>:OGSGG_WITH_TORCH> $<$<BOOL:${OGSGG_BUILD_GUI}>:OGSGG_STUDIO="$<TARGET_FILE:ogsgg-studio>">)
 add_dependencies(test_cli_ogsgg ogsgg)
+if(OGSGG_BUILD_GUI)
+  add_dependencies(test_cli_ogsgg ogsgg-studio)
+endif()
 ogsgg_add_test(cli dataset SOURCES cli/dataset_cli_test.cpp LIBS ogsgg_scene)
 target_compile_definitions(test_cli_dataset PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_dataset ogsgg)

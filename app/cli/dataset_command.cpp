@@ -1,5 +1,7 @@
 #include "app/cli/dataset_command.h"
 
+#include "app/cli/command_module.h"
+
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -308,3 +310,5 @@ void addDatasetCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addDatasetCommand)

@@ -1,5 +1,7 @@
 #include "app/cli/evaluate_command.h"
 
+#include "app/cli/command_module.h"
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -197,3 +199,5 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addEvaluateCommand)

@@ -1,36 +1,89 @@
-// ogsgg: the headless command line of OG-SGG Studio.
+// ogsgg: the headless command line of OG-SGG Studio. This launcher links no library of its own
+// beyond the C++ runtime: it loads the one module a command needs (app/cli/command_module.h),
+// which keeps `ogsgg --version` at a few milliseconds and LibTorch out of every command but
+// training.
 
+#include <cstring>
 #include <iostream>
+#include <string>
 
-#include <CLI/CLI.hpp>
+#include <dlfcn.h>
 
-#include "app/cli/dataset_command.h"
-#include "app/cli/evaluate_command.h"
-#include "app/cli/model_commands.h"
-#include "app/cli/ontology_command.h"
-#include "app/cli/synth_command.h"
-#include "app/cli/vectors_command.h"
+namespace {
+
+struct Command {
+  const char* name;
+  const char* module;  // libogsgg_cmd_<module>.so
+  const char* summary;
+};
+
+// One line per command of the modules (a CLI test runs `ogsgg <command> --help` for each).
+constexpr Command kCommands[] = {
+    {"ontology", "ontology", "Inspect an OWL ontology, export its constraint tensor, reason over scenes"},
+    {"dataset", "dataset", "Convert, filter, augment, split and describe scene graph datasets (OG-SGG §3.2)"},
+    {"evaluate", "evaluate", "R@K / mR@K / zR@K of a model's scores, with ontology post-processing (OG-SGG §3.3, §4.4)"},
+    {"vectors", "vectors", "Semantic vectors for class names (OG-SGG §3.1)"},
+    {"synth", "synth", "Generate a synthetic dataset: vg-like (source) or teresa-like (robot test set)"},
+    {"predict", "predict", "Run a scene graph model on a dataset's annotated boxes (predicate detection); write a score file"},
+    {"train", "train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)"},
+    {"experiment", "train", "The paper's experiment end to end: prepare, train, evaluate, report (LibTorch)"},
+};
+
+void usage(std::ostream& out) {
+  out << "ogsgg: ontology-guided scene graph generation (OG-SGG) tools\n"
+         "Usage: ogsgg COMMAND [OPTIONS]   (ogsgg COMMAND --help for its options)\n\n"
+         "Options:\n  -h,--help    Print this help message and exit\n  --version    Display program version information and "
+         "exit\n\n"
+         "Commands:\n";
+  for (const Command& c : kCommands) out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+}
+
+int loadAndRun(const Command& c, int argc, char** argv) {
+  const std::string file = std::string("libogsgg_cmd_") + c.module + ".so";
+  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const std::string why = ::dlerror();
+    const bool training = std::strcmp(c.module, "train") == 0;
+    if (training && why.starts_with(file))
+      std::cerr << "ogsgg: " << c.name << " needs the LibTorch training engine, and this build has none (" << file
+                << " was not built: LibTorch was not found when ogsgg was built). Install it (apt-get install libtorch-dev "
+                   "libopenblas0-pthread) and rebuild; every other command works without it.\n";
+    else if (training && why.find("torch") != std::string::npos)
+      std::cerr << "ogsgg: " << c.name << " needs LibTorch, which is not installed here (" << why
+                << "): apt-get install libtorch-dev libopenblas0-pthread\n";
+    else
+      std::cerr << "ogsgg: cannot load the " << c.name << " command (" << why << ")\n";
+    return 1;
+  }
+  using Main = int (*)(int, char**);
+  auto run = reinterpret_cast<Main>(::dlsym(handle, "ogsgg_command_main"));
+  if (!run) {
+    std::cerr << "ogsgg: " << file << " is not an ogsgg command module (no ogsgg_command_main)\n";
+    return 1;
+  }
+  return run(argc, argv);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"ogsgg: ontology-guided scene graph generation (OG-SGG) tools"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "ogsgg 0.1.0");
-  int exitCode = 0;
-  ogsgg::cli::addOntologyCommand(app, exitCode);
-  ogsgg::cli::addDatasetCommand(app, exitCode);
-  ogsgg::cli::addEvaluateCommand(app, exitCode);
-  ogsgg::cli::addVectorsCommand(app, exitCode);
-  ogsgg::cli::addSynthCommand(app, exitCode);
-  ogsgg::cli::addPredictCommand(app, exitCode);
-#ifdef OGSGG_WITH_TORCH
-  ogsgg::cli::addTrainCommand(app, exitCode);
-  ogsgg::cli::addExperimentCommand(app, exitCode);
-#endif
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 1;
+  if (argc < 2) {
+    std::cerr << "ogsgg: a command is required\n";
+    usage(std::cerr);
+    return 1;
   }
-  return exitCode;
+  const std::string first = argv[1];
+  if (first == "--version") {
+    std::cout << "ogsgg 0.1.0\n";
+    return 0;
+  }
+  if (first == "-h" || first == "--help") {
+    usage(std::cout);
+    return 0;
+  }
+  for (const Command& c : kCommands)
+    if (first == c.name) return loadAndRun(c, argc, argv);
+  std::cerr << "ogsgg: unknown command \"" << first << "\"\n";
+  usage(std::cerr);
+  return 1;
 }

@@ -1,15 +1,15 @@
 #pragma once
-// `ogsgg train` (with LibTorch) and `ogsgg predict`: argument glue over core/train and core/model.
+// `ogsgg train` (ogsgg-train, with LibTorch) and `ogsgg predict`: argument glue over core/train and
+// core/model; the default paths they share are in model_paths.cpp.
 
 #include <CLI/CLI.hpp>
 
 namespace ogsgg::cli {
 
 void addPredictCommand(CLI::App& app, int& exitCode);
-#ifdef OGSGG_WITH_TORCH
+// In ogsgg-train only (they link LibTorch).
 void addTrainCommand(CLI::App& app, int& exitCode);
 void addExperimentCommand(CLI::App& app, int& exitCode);
-#endif
 
 /** The shipped vectors, beside the executable's source tree. */
 std::string defaultVectorsPath();

@@ -1,13 +1,17 @@
 #include "app/cli/ontology_command.h"
 
+#include "app/cli/command_module.h"
+
 #include <cstring>
 #include <iostream>
 #include <memory>
 
+#include "core/ontology/constraint_export.h"
 #include "core/ontology/constraint_tensor.h"
 #include "core/ontology/dataset_reasoning.h"
 #include "core/ontology/ontology_report.h"
 #include "core/scene/formats/ogsgg_json.h"
+#include "core/util/buffered_output.h"
 #include "core/util/text.h"
 
 namespace ogsgg::cli {
@@ -22,6 +26,7 @@ struct Options {
   std::string scene;
   std::string names;
   bool reflexive = false;
+  bool packBits = false;
   std::string imports = "follow";
   std::vector<std::string> importPaths;
   bool strictImports = false;
@@ -73,13 +78,19 @@ int runConstraints(const Options& o) {
   if (!selection) return fail(selection.error());
   auto tensor = ConstraintTensor::build(*onto, *selection);
   if (!tensor) return fail(tensor.error());
+  const NpyLayout layout = o.packBits ? NpyLayout::PackedBits : NpyLayout::Bool;
+  if (o.packBits && !o.output.ends_with(".npy") && !o.output.ends_with(".npy.xz"))
+    return fail(makeError("--packbits applies to .npy output; give -o OUT.npy"));
   if (o.output.empty()) {
-    std::cout << constraintsJson(*onto, *tensor);
+    auto out = BufferedOutput::toStdout();
+    writeConstraintsJson(*onto, *tensor, *out);
+    if (auto s = out->finish(); !s) return fail(s.error());
     return 0;
   }
-  if (auto s = writeConstraints(*onto, *tensor, o.output); !s) return fail(s.error());
+  if (auto s = writeConstraints(*onto, *tensor, o.output, layout); !s) return fail(s.error());
   std::cerr << "wrote " << o.output << ": " << tensor->classCount() << " classes x " << tensor->classCount() << " x "
-            << tensor->predicateCount() << " predicates, " << tensor->countAllowed() << " allowed cells\n";
+            << tensor->predicateCount() << " predicates, " << tensor->countAllowed() << " allowed cells"
+            << (o.packBits ? " (bits packed along the predicate axis, as np.packbits(C, axis=-1))" : "") << "\n";
   return 0;
 }
 
@@ -105,7 +116,9 @@ int runClosure(const Options& o) {
   ClosureStats stats;
   const Dataset closed = closeDataset(reasoner, *scene, options, &stats);
   if (o.output.empty()) {
-    std::cout << writeOgsggJsonImages(closed);
+    auto out = BufferedOutput::toStdout();
+    writeOgsggJsonImages(closed, *out);
+    if (auto s = out->finish(); !s) return fail(s.error());
   } else {
     const std::string names = namesPathFor(o.output);
     if (auto s = writeOgsggJson(closed, o.output, names); !s) return fail(s.error());
@@ -140,6 +153,9 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
   constraints->add_option("--classes", opts->classes,
                           "all (the main file's classes), all-loaded (with imported ones), leaves, or a file of class names (one a line)");
   constraints->add_option("-o,--output", opts->output, "OUT.json, OUT.npy or OUT.npy.xz (default: JSON on stdout)");
+  constraints->add_flag("--packbits", opts->packBits,
+                        ".npy as uint8 [classes, classes, ceil(P/8)], bits packed along the predicate axis like np.packbits(C, axis=-1); "
+                        "np.unpackbits(a, axis=-1, count=P) restores the paper's bool array");
   constraints->callback([opts, &exitCode] { exitCode = runConstraints(*opts); });
 
   for (const char* name : {"check", "closure"}) {
@@ -160,3 +176,5 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addOntologyCommand)

@@ -3,20 +3,13 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "app/cli/progress_bar.h"
 #include "core/model/model_scores.h"
 #include "core/scene/formats/dataset_format.h"
 
 namespace ogsgg::cli {
-
-std::string defaultVectorsPath() { return OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"; }
-
-std::string defaultImagesDir(const std::string& dataset) {
-  std::filesystem::path p(dataset);
-  while (!p.empty() && !p.has_filename()) p = p.parent_path();  // "folder/" names the folder
-  return (p.parent_path() / "images").string();
-}
 
 namespace {
 
@@ -77,3 +70,5 @@ void addPredictCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addPredictCommand)

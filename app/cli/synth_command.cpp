@@ -1,5 +1,7 @@
 #include "app/cli/synth_command.h"
 
+#include "app/cli/command_module.h"
+
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -82,3 +84,5 @@ void addSynthCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addSynthCommand)

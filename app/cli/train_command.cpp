@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/train/trainer.h"
@@ -120,3 +121,6 @@ void addTrainCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+// One module for both LibTorch commands (experiment_command.cpp holds the other).
+OGSGG_COMMAND_MODULE(ogsgg::cli::addTrainCommand, ogsgg::cli::addExperimentCommand)

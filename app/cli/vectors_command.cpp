@@ -1,5 +1,7 @@
 #include "app/cli/vectors_command.h"
 
+#include "app/cli/command_module.h"
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -115,3 +117,5 @@ void addVectorsCommand(CLI::App& app, int& exitCode) {
 }
 
 }  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addVectorsCommand)

@@ -6,8 +6,9 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/dnn.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/image/image_codecs.h"
 
 namespace ogsgg {
 namespace {
@@ -182,18 +183,7 @@ Result<std::unique_ptr<FeatureBackbone>> makeBackbone(const BackboneSpec& spec) 
   return std::unique_ptr<FeatureBackbone>(std::make_unique<DnnBackbone>(std::move(net), spec));
 }
 
-Result<cv::Mat> readImage(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return makeFileError(path, "does not exist (an image)");
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    return makeFileError(path, std::string("cannot be read as an image: ") + e.what());
-  }
-  if (image.empty()) return makeFileError(path, "cannot be read as an image (not PNG, JPEG, BMP or TIFF, or truncated)");
-  return image;
-}
+Result<cv::Mat> readImage(const std::string& path) { return readImageFile(path); }
 
 Result<std::string> findImage(const std::string& dir, const std::string& id) {
   std::string tried;

@@ -1,4 +1,5 @@
 add_library(ogsgg_ontology
+  constraint_export.cpp
   constraint_tensor.cpp
   dataset_reasoning.cpp
   ontology.cpp

@@ -5,12 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
-#include "core/util/atomic_file.h"
-#include "core/util/npy.h"
 #include "core/util/text.h"
-#include "core/util/xz.h"
 
 namespace ogsgg {
 
@@ -98,36 +93,6 @@ std::string ontologyInfoText(const Ontology& onto) {
   out << "\nUnsupported constructs (" << unsupported << ", treated as no restriction) and warnings (" << warnings << "):\n";
   for (const OntologyNote& n : onto.report()) out << "  " << n.text() << "\n";
   return out.str();
-}
-
-std::string constraintsJson(const Ontology& onto, const ConstraintTensor& tensor) {
-  nlohmann::json j;
-  j["classes"] = nlohmann::json::array();
-  for (int c : tensor.ontologyClasses()) j["classes"].push_back(onto.cls(c).label);
-  j["predicates"] = nlohmann::json::array();
-  for (const ObjectProperty& p : onto.properties()) j["predicates"].push_back(p.label);
-  j["allowed"] = nlohmann::json::array();
-  for (int s = 0; s < tensor.classCount(); ++s)
-    for (int o = 0; o < tensor.classCount(); ++o)
-      for (int p = 0; p < tensor.predicateCount(); ++p)
-        if (tensor.allowed(s, o, p))
-          j["allowed"].push_back({onto.cls(tensor.ontologyClass(s)).label, onto.property(p).label, onto.cls(tensor.ontologyClass(o)).label});
-  return j.dump(1) + "\n";
-}
-
-Status writeConstraints(const Ontology& onto, const ConstraintTensor& tensor, const std::string& path) {
-  if (path.ends_with(".json")) return writeFileAtomic(path, constraintsJson(onto, tensor));
-  const bool xz = path.ends_with(".npy.xz");
-  if (!xz && !path.ends_with(".npy"))
-    return makeFileError(path, "unknown output type: use .json, .npy or .npy.xz");
-  const size_t n = static_cast<size_t>(tensor.classCount());
-  std::string bytes = encodeNpyBool(tensor.toBytes(), {n, n, static_cast<size_t>(tensor.predicateCount())});
-  if (xz) {
-    auto packed = compressXz(bytes);
-    if (!packed) return makeFileError(path, packed.error().message);
-    bytes = std::move(packed).value();
-  }
-  return writeFileAtomic(path, bytes);
 }
 
 }  // namespace ogsgg

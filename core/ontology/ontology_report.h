@@ -1,6 +1,6 @@
 #pragma once
-// What `ogsgg ontology info` and `constraints` print and write: the human report of an
-// ontology and the exports of its constraint tensor. Core functions, so tests call them directly.
+// What `ogsgg ontology info` prints: the human report of an ontology
+// (the tensor's exports are in constraint_export.h). Core functions, so tests call them directly.
 
 #include <string>
 
@@ -15,11 +15,5 @@ std::string ontologyInfoText(const Ontology& ontology);
 
 /** Characteristics as text: "functional, inverse functional" or "-". */
 std::string characteristicsText(const ObjectProperty& property);
-
-/** {"classes":[labels], "predicates":[labels], "allowed":[[s, p, o], ...]} with every true cell. */
-std::string constraintsJson(const Ontology& ontology, const ConstraintTensor& tensor);
-
-/** Writes the tensor by extension: .json, .npy, or .npy.xz (a [classes, classes, predicates] bool array). */
-Status writeConstraints(const Ontology& ontology, const ConstraintTensor& tensor, const std::string& path);
 
 }  // namespace ogsgg

@@ -1,6 +1,7 @@
 #include "core/ontology/rdf_graph.h"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <unordered_set>
 
@@ -88,16 +89,32 @@ const char* raptorParserName(RdfSyntax syntax) {
   return "guess";
 }
 
+// The interning key: kind, then for literals the language tag and datatype IRI (neither can hold
+// U+001F), then the value last, so no two different terms share a key whatever their text holds.
 std::string termKey(const RdfTerm& t) {
   std::string key(1, static_cast<char>('0' + static_cast<int>(t.kind)));
-  key += t.value;
   if (t.kind == RdfTerm::Kind::Literal) {
-    key += '\x1f';
     key += t.language;
     key += '\x1f';
     key += t.datatype;
+    key += '\x1f';
   }
+  key += t.value;
   return key;
+}
+
+// Raptor names the blank nodes it makes itself genid1, genid2, ... by default: the very labels
+// OWLAPI writes as rdf:nodeID="genid1", so a document's own node and an anonymous one became one
+// node. Generated nodes get a name that starts with '!', which no syntax allows in a label
+// (RDF/XML nodeIDs are XML names, Turtle and N-Triples labels PN_CHARS); a document's own labels
+// pass through unchanged.
+unsigned char* generateBlankId(void* user, unsigned char* userLabel) {
+  if (userLabel) return userLabel;
+  auto* counter = static_cast<long*>(user);
+  const std::string id = "!" + std::to_string(++*counter);
+  auto* out = static_cast<unsigned char*>(raptor_alloc_memory(id.size() + 1));
+  if (out) std::memcpy(out, id.c_str(), id.size() + 1);
+  return out;
 }
 
 std::string lowerExtension(const std::string& path) {
@@ -172,6 +189,8 @@ Status RdfGraph::addText(std::string_view text, const std::string& name, const R
     return makeFileError(name, "cannot start the Raptor RDF library");
   }
   raptor_world_set_log_handler(world, &state, onLog);
+  long generatedBlanks = 0;
+  raptor_world_set_generate_bnodeid_handler(world, &generatedBlanks, generateBlankId);
   raptor_parser* parser = raptor_new_parser(world, raptorParserName(syntax));
   if (!parser) {
     raptor_free_world(world);

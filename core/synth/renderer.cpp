@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/image/image_codecs.h"
 #include "core/util/atomic_file.h"
 
 namespace ogsgg::synth {
@@ -247,15 +247,14 @@ cv::Mat draw(const SynthScene& scene, Profile profile, bool withBoxes) {
 
 }  // namespace
 
-std::vector<unsigned char> renderPng(const SynthScene& scene, Profile profile, bool withBoxes) {
-  std::vector<unsigned char> png;
-  cv::imencode(".png", draw(scene, profile, withBoxes), png, {cv::IMWRITE_PNG_COMPRESSION, 6});
-  return png;
+Result<std::vector<unsigned char>> renderPng(const SynthScene& scene, Profile profile, bool withBoxes) {
+  return encodePng(draw(scene, profile, withBoxes), 6);
 }
 
 Status writePng(const SynthScene& scene, Profile profile, const std::string& path, bool withBoxes) {
-  const auto png = renderPng(scene, profile, withBoxes);
-  return writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  auto png = renderPng(scene, profile, withBoxes);
+  if (!png) return makeFileError(path, png.error().message);
+  return writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png->data()), png->size()));
 }
 
 }  // namespace ogsgg::synth

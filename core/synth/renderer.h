@@ -11,7 +11,7 @@
 namespace ogsgg::synth {
 
 /** PNG bytes of the scene; with `withBoxes`, the annotated boxes and "class n" labels drawn on top. */
-std::vector<unsigned char> renderPng(const SynthScene& scene, Profile profile, bool withBoxes = false);
+Result<std::vector<unsigned char>> renderPng(const SynthScene& scene, Profile profile, bool withBoxes = false);
 Status writePng(const SynthScene& scene, Profile profile, const std::string& path, bool withBoxes = false);
 
 }  // namespace ogsgg::synth

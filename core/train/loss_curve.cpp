@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/image/image_codecs.h"
 #include "core/util/atomic_file.h"
 
 namespace ogsgg {
@@ -41,9 +41,9 @@ Status writeLossCurvePng(const std::vector<EpochReport>& epochs, const std::stri
   cv::putText(img, "epoch", {W / 2 - 20, H - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   cv::putText(img, "train loss", {left + 10, top - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(200, 90, 30), 1, cv::LINE_AA);
   cv::putText(img, "validation loss", {left + 120, top - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(30, 120, 230), 1, cv::LINE_AA);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", img, png);
-  return writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  auto png = encodePng(img);
+  if (!png) return makeFileError(path, png.error().message);
+  return writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png->data()), png->size()));
 }
 
 }  // namespace ogsgg

@@ -1,5 +1,6 @@
 add_library(ogsgg_util
   atomic_file.cpp
+  buffered_output.cpp
   npy.cpp
   result.cpp
   text.cpp

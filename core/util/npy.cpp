@@ -6,21 +6,14 @@
 
 namespace ogsgg {
 
-namespace {
-
-std::string npyHeader(const std::string& descr, const std::vector<size_t>& shape, size_t count) {
+std::string npyHeader(std::string_view descr, const std::vector<size_t>& shape) {
   std::string dims;
-  size_t total = 1;
   for (size_t i = 0; i < shape.size(); ++i) {
-    total *= shape[i];
     if (i) dims += ", ";
     dims += std::to_string(shape[i]);
   }
   if (shape.size() == 1) dims += ",";
-  assert(total == count);
-  (void)total;
-  (void)count;
-  std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
+  std::string header = "{'descr': '" + std::string(descr) + "', 'fortran_order': False, 'shape': (" + dims + "), }";
   const size_t unpadded = 10 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
   header.push_back('\n');
@@ -30,10 +23,19 @@ std::string npyHeader(const std::string& descr, const std::vector<size_t>& shape
   return out + header;
 }
 
+namespace {
+
+[[maybe_unused]] size_t product(const std::vector<size_t>& shape) {
+  size_t total = 1;
+  for (size_t d : shape) total *= d;
+  return total;
+}
+
 }  // namespace
 
 std::string encodeNpyFloat32(const std::vector<float>& values, const std::vector<size_t>& shape) {
-  std::string out = npyHeader("<f4", shape, values.size());
+  assert(product(shape) == values.size());
+  std::string out = npyHeader("<f4", shape);
   const size_t at = out.size();
   out.resize(at + values.size() * 4);
   std::memcpy(out.data() + at, values.data(), values.size() * 4);  // x86/ARM hosts are little-endian
@@ -110,7 +112,8 @@ Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name)
 }
 
 std::string encodeNpyBool(const std::vector<uint8_t>& values, const std::vector<size_t>& shape) {
-  std::string out = npyHeader("|b1", shape, values.size());
+  assert(product(shape) == values.size());
+  std::string out = npyHeader("|b1", shape);
   out.reserve(out.size() + values.size());
   for (uint8_t v : values) out.push_back(v ? 1 : 0);
   return out;

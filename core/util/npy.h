@@ -10,6 +10,8 @@
 
 namespace ogsgg {
 
+/** The .npy 1.0 preamble and header for a C-order array of dtype `descr` ('|b1', '<f4', ...); the data follows it. */
+std::string npyHeader(std::string_view descr, const std::vector<size_t>& shape);
 /** Serialises a C-order boolean array ('|b1') of the given shape. values.size() must equal the product of shape. */
 std::string encodeNpyBool(const std::vector<uint8_t>& values, const std::vector<size_t>& shape);
 /** Serialises a C-order little-endian float32 array ('<f4'). */

@@ -58,7 +58,7 @@ TEST(Cli, ConstraintsAsJsonNpyAndNpyXz) {
   std::ofstream(dir + "/names.txt") << "person\nchair\n\ncup\n";
   r = ogsgg("ontology constraints " + kTeresa + " --classes " + dir + "/names.txt");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("\"classes\": [\n  \"person\",\n  \"chair\",\n  \"cup\"\n ]"));
+  EXPECT_THAT(r.out, HasSubstr("{\"classes\": [\"person\", \"chair\", \"cup\"],\n"));
 }
 
 TEST(Cli, CheckReportsViolationsPerImage) {
@@ -92,7 +92,7 @@ TEST(Cli, ImportsFollowedNoneAndStrict) {
   r = ogsgg("ontology constraints " + top);
   ASSERT_EQ(r.code, 0);
   EXPECT_EQ(r.out.find("\"agent\""), std::string::npos);  // the main file's own classes only
-  EXPECT_THAT(r.out, HasSubstr("\"mug\",\n   \"on top of\",\n   \"desk\""));
+  EXPECT_THAT(r.out, HasSubstr("[\"mug\", \"on top of\", \"desk\"]"));
   r = ogsgg("ontology constraints " + top + " --imports none");
   ASSERT_EQ(r.code, 0);
   EXPECT_EQ(r.out.find("\"on top of\""), std::string::npos);
@@ -115,6 +115,73 @@ TEST(Cli, UserErrorsExitOneWithAMessage) {
   EXPECT_THAT(r.out, HasSubstr("no such file"));
   r = ogsgg("--version");
   EXPECT_EQ(r.code, 0);
+}
+
+TEST(Cli, EveryCommandOfTheHelpLoads) {
+  const CliRun help = ogsgg("--help");
+  ASSERT_EQ(help.code, 0) << help.out;
+  for (const char* command : {"ontology", "dataset", "evaluate", "vectors", "synth", "predict", "train", "experiment"}) {
+    EXPECT_THAT(help.out, HasSubstr("\n  " + std::string(command) + " ")) << command;
+    const CliRun r = ogsgg(std::string(command) + " --help");
+#ifdef OGSGG_WITH_TORCH
+    EXPECT_EQ(r.code, 0) << command << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr("ogsgg " + std::string(command))) << r.out;
+#else
+    if (std::string(command) == "train" || std::string(command) == "experiment") {
+      EXPECT_EQ(r.code, 1) << r.out;
+      EXPECT_THAT(r.out, HasSubstr("needs the LibTorch training engine, and this build has none"));
+      EXPECT_THAT(r.out, HasSubstr("apt-get install libtorch-dev"));
+    } else {
+      EXPECT_EQ(r.code, 0) << command << ": " << r.out;
+    }
+#endif
+  }
+  CliRun r = ogsgg("");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("a command is required"));
+  r = ogsgg("frobnicate");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("unknown command \"frobnicate\""));
+  r = ogsgg("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("ogsgg 0.1.0"));
+}
+
+// What the dynamic loader maps for a file: `ldd` as a user would run it.
+std::string ldd(const std::string& file) {
+  FILE* pipe = popen(("ldd '" + file + "' 2>&1").c_str(), "r");
+  std::string out;
+  if (!pipe) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  pclose(pipe);
+  return out;
+}
+
+TEST(Cli, CommandsLoadOnlyTheLibrariesTheyUse) {
+  const std::string launcher = ldd(OGSGG_CLI);
+  ASSERT_THAT(launcher, HasSubstr("libc.so"));
+  for (const char* heavy : {"libtorch", "libc10", "libopencv", "libraptor2", "libhdf5", "libQt6"})
+    EXPECT_EQ(launcher.find(heavy), std::string::npos) << heavy << " in\n" << launcher;
+  const std::string ontology = ldd(OGSGG_MODULE_DIR "/libogsgg_cmd_ontology.so");
+  EXPECT_THAT(ontology, HasSubstr("libraptor2"));
+  for (const char* heavy : {"libtorch", "libopencv", "libhdf5", "libgvc"})
+    EXPECT_EQ(ontology.find(heavy), std::string::npos) << heavy << " in\n" << ontology;
+  for (const char* module : {"evaluate", "predict", "dataset", "vectors", "synth"}) {
+    const std::string deps = ldd(OGSGG_MODULE_DIR "/libogsgg_cmd_" + std::string(module) + ".so");
+    ASSERT_THAT(deps, HasSubstr("libc.so")) << module;
+    EXPECT_EQ(deps.find("libtorch"), std::string::npos) << module << "\n" << deps;
+    // imgcodecs (GDAL and ~140 libraries) is loaded only when an image is read or written.
+    EXPECT_EQ(deps.find("libopencv_imgcodecs"), std::string::npos) << module << "\n" << deps;
+    EXPECT_EQ(deps.find("libopencv_highgui"), std::string::npos) << module << "\n" << deps;
+  }
+#ifdef OGSGG_STUDIO
+  const std::string studio = ldd(OGSGG_STUDIO);
+  ASSERT_THAT(studio, HasSubstr("libQt6Widgets"));
+  EXPECT_EQ(studio.find("libtorch"), std::string::npos) << studio;
+  EXPECT_EQ(studio.find("libc10"), std::string::npos) << studio;
+#endif
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #include "core/ontology/constraint_tensor.h"
 
+#include <fstream>
+#include <set>
+
 #include <gmock/gmock.h>
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
-#include "core/ontology/ontology_report.h"
+#include "core/ontology/constraint_export.h"
 #include "core/util/npy.h"
 #include "tests/ontology/turtle_fixture.h"
 #include "tests/support/test_paths.h"
@@ -112,10 +116,65 @@ TEST(ConstraintTensor, JsonListsEveryAllowedCell) {
   ASSERT_TRUE(onto);
   const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
   const std::string json = constraintsJson(*onto, c);
-  EXPECT_THAT(json, HasSubstr("\"person\",\n   \"sitting on\",\n   \"chair\""));
-  size_t count = 0;
-  for (size_t pos = json.find("\n  [\n"); pos != std::string::npos; pos = json.find("\n  [\n", pos + 1)) ++count;
-  EXPECT_EQ(count, c.countAllowed());
+  const nlohmann::json doc = nlohmann::json::parse(json);
+  ASSERT_EQ(doc["classes"].size(), 18u);
+  ASSERT_EQ(doc["predicates"].size(), 8u);
+  ASSERT_EQ(doc["allowed"].size(), c.countAllowed());
+  std::set<std::vector<std::string>> cells;
+  for (const auto& cell : doc["allowed"]) cells.insert(cell.get<std::vector<std::string>>());
+  EXPECT_EQ(cells.size(), c.countAllowed());
+  EXPECT_TRUE(cells.count({"person", "sitting on", "chair"}));
+  EXPECT_FALSE(cells.count({"chair", "sitting on", "person"}));
+  EXPECT_THAT(json, HasSubstr("\n  [\"person\", \"sitting on\", \"chair\"]"));  // one cell a line
+}
+
+TEST(ConstraintTensor, JsonOfAnEmptyTensorAndOddLabels) {
+  auto onto = test::turtleOntology(
+      ":A a owl:Class ; rdfs:label \"say \\\"hi\\\"\\\\\" .\n"
+      ":p a owl:ObjectProperty ; rdfs:domain owl:Nothing .\n");
+  ASSERT_TRUE(onto) << onto.error().what();
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  ASSERT_EQ(c.countAllowed(), 0u);
+  const nlohmann::json doc = nlohmann::json::parse(constraintsJson(*onto, c));
+  EXPECT_EQ(doc["classes"][0], "say \"hi\"\\");
+  EXPECT_TRUE(doc["allowed"].is_array());
+  EXPECT_TRUE(doc["allowed"].empty());
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(ConstraintTensor, StreamedFilesMatchTheTensor) {
+  // 70 predicates, so packed rows straddle bytes and words.
+  auto onto = test::turtleOntology(generated(6, 70));
+  ASSERT_TRUE(onto) << onto.error().what();
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  const std::string dir = test::scratchDir("constraint-export");
+  ASSERT_TRUE(writeConstraints(*onto, c, dir + "/c.npy"));
+  EXPECT_EQ(readAll(dir + "/c.npy"), encodeNpyBool(c.toBytes(), {6, 6, 70}));
+
+  ASSERT_TRUE(writeConstraints(*onto, c, dir + "/p.npy", NpyLayout::PackedBits));
+  const std::string packed = readAll(dir + "/p.npy");
+  const size_t headerLen = static_cast<unsigned char>(packed[8]) | (static_cast<unsigned char>(packed[9]) << 8);
+  EXPECT_THAT(packed.substr(10, headerLen), HasSubstr("'descr': '|u1', 'fortran_order': False, 'shape': (6, 6, 9)"));
+  ASSERT_EQ(packed.size(), 10 + headerLen + 6 * 6 * 9);
+  for (int s = 0; s < 6; ++s)
+    for (int o = 0; o < 6; ++o)
+      for (int p = 0; p < 70; ++p) {  // np.packbits' big-endian bit order: predicate 0 in bit 7
+        const auto byte = static_cast<unsigned char>(packed[10 + headerLen + static_cast<size_t>((s * 6 + o) * 9 + p / 8)]);
+        ASSERT_EQ(((byte >> (7 - p % 8)) & 1) != 0, c.allowed(s, o, p)) << s << "," << o << "," << p;
+      }
+
+  ASSERT_TRUE(writeConstraints(*onto, c, dir + "/c.json"));
+  EXPECT_EQ(readAll(dir + "/c.json"), constraintsJson(*onto, c));
+  auto bad = writeConstraints(*onto, c, dir + "/c.csv");
+  ASSERT_FALSE(bad);
+  EXPECT_THAT(bad.error().what(), HasSubstr("c.csv"));
+  auto noDir = writeConstraints(*onto, c, dir + "/missing/c.npy");
+  ASSERT_FALSE(noDir);
+  EXPECT_THAT(noDir.error().what(), HasSubstr("missing/c.npy"));
 }
 
 }  // namespace

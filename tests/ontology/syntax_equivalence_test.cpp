@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/ontology/constraint_tensor.h"
-#include "core/ontology/ontology_report.h"
+#include "core/ontology/constraint_export.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {

@@ -23,7 +23,9 @@ TEST(Synth, SameSeedSameBytes) {
     const synth::SceneGenerator a(p, 7), b(p, 7), c(p, 8);
     EXPECT_EQ(writeOgsggJsonImages(a.dataset(30)), writeOgsggJsonImages(b.dataset(30)));
     EXPECT_NE(writeOgsggJsonImages(a.dataset(30)), writeOgsggJsonImages(c.dataset(30)));
-    EXPECT_EQ(synth::renderPng(a.scene(3), p), synth::renderPng(b.scene(3), p));
+    const auto pa = synth::renderPng(a.scene(3), p), pb = synth::renderPng(b.scene(3), p);
+    ASSERT_TRUE(pa && pb);
+    EXPECT_EQ(*pa, *pb);
     // Image i does not depend on how many images are made, nor on the thread count.
     EXPECT_EQ(writeOgsggJsonImages(a.dataset(5, {1, {}})).substr(0, 200), writeOgsggJsonImages(a.dataset(30, {2, {}})).substr(0, 200));
   }

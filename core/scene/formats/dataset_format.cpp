@@ -9,10 +9,6 @@
 
 namespace ogsgg {
 
-Status DatasetFormat::write(const Dataset&, const std::string& path) const {
-  return makeFileError(path, "the " + description() + " format is read-only");
-}
-
 const std::vector<const DatasetFormat*>& datasetFormats() {
   static const OgsggJsonFormat ogsgg;
   static const TeresaFormat teresa;

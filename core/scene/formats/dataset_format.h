@@ -30,7 +30,11 @@ class DatasetFormat {
   virtual bool canWrite() const { return false; }
   virtual Result<Dataset> read(const std::string& path, const DatasetReadOptions& options) const = 0;
   /** Writes atomically (each file written whole, then renamed into place). */
-  virtual Status write(const Dataset& dataset, const std::string& path) const;
+  // Inline on purpose: an out-of-line virtual would anchor this class's vtable in the registry's
+  // object file, and every reader of one format would then link every format (HDF5 with them).
+  virtual Status write(const Dataset&, const std::string& path) const {
+    return makeFileError(path, "the " + description() + " format is read-only");
+  }
 };
 
 /** Every format, in the order readers are tried. */

@@ -11,6 +11,7 @@
 #include <simdjson.h>
 
 #include "core/util/atomic_file.h"
+#include "core/util/buffered_output.h"
 #include "core/util/text.h"
 #include "core/util/xz.h"
 
@@ -334,68 +335,87 @@ Result<Dataset> readOgsggJson(const std::string& datasetPath, const std::string&
   return parseOgsggJson(*data, *names, datasetPath, namesPath);
 }
 
+namespace {
+
+// One image's JSON object, appended to out.
+void appendImage(std::string& out, const SceneGraph& g) {
+  out += "{\"id\":";
+  long long numeric = 0;
+  auto [end, ec] = std::from_chars(g.id.data(), g.id.data() + g.id.size(), numeric);
+  if (!g.id.empty() && ec == std::errc() && end == g.id.data() + g.id.size()) appendInt(out, numeric);
+  else appendJsonString(out, g.id);
+  out += ",\"w\":";
+  appendInt(out, g.width);
+  out += ",\"h\":";
+  appendInt(out, g.height);
+  out += ",\"objs\":[";
+  for (size_t i = 0; i < g.objects.size(); ++i) {
+    const SceneObject& o = g.objects[i];
+    out += i ? ",{\"v\":" : "{\"v\":";
+    appendInt(out, o.cls);
+    out += ",\"bb\":[";
+    appendNumber(out, o.box.x);
+    out += ',';
+    appendNumber(out, o.box.y);
+    out += ',';
+    appendNumber(out, o.box.w);
+    out += ',';
+    appendNumber(out, o.box.h);
+    out += "]}";
+  }
+  out += "],\"rels\":[";
+  // Predicates grouped by ordered pair, pairs in first-appearance order.
+  std::vector<std::pair<std::pair<int, int>, std::vector<int>>> pairs;
+  for (const Triplet& t : g.triplets) {
+    auto it = std::find_if(pairs.begin(), pairs.end(), [&](const auto& e) { return e.first == std::make_pair(t.s, t.o); });
+    if (it == pairs.end()) pairs.push_back({{t.s, t.o}, {t.p}});
+    else it->second.push_back(t.p);
+  }
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [pair, preds] = pairs[i];
+    out += i ? ",{\"si\":" : "{\"si\":";
+    appendInt(out, pair.first);
+    out += ",\"sv\":";
+    appendInt(out, g.objects[static_cast<size_t>(pair.first)].cls);
+    out += ",\"di\":";
+    appendInt(out, pair.second);
+    out += ",\"dv\":";
+    appendInt(out, g.objects[static_cast<size_t>(pair.second)].cls);
+    out += ",\"v\":[";
+    for (size_t k = 0; k < preds.size(); ++k) {
+      if (k) out += ',';
+      appendInt(out, preds[k]);
+    }
+    out += "]}";
+  }
+  out += "]";
+  if (!g.tags.empty()) out += ",\"tags\":" + nlohmann::json(g.tags).dump();
+  out += "}";
+}
+
+}  // namespace
+
 std::string writeOgsggJsonImages(const Dataset& dataset) {
   std::string out = "[";
   out.reserve(dataset.images.size() * 400);
-  bool firstImage = true;
-  for (const SceneGraph& g : dataset.images) {
-    out += firstImage ? "\n" : ",\n";
-    firstImage = false;
-    out += "{\"id\":";
-    long long numeric = 0;
-    auto [end, ec] = std::from_chars(g.id.data(), g.id.data() + g.id.size(), numeric);
-    if (!g.id.empty() && ec == std::errc() && end == g.id.data() + g.id.size()) appendInt(out, numeric);
-    else appendJsonString(out, g.id);
-    out += ",\"w\":";
-    appendInt(out, g.width);
-    out += ",\"h\":";
-    appendInt(out, g.height);
-    out += ",\"objs\":[";
-    for (size_t i = 0; i < g.objects.size(); ++i) {
-      const SceneObject& o = g.objects[i];
-      out += i ? ",{\"v\":" : "{\"v\":";
-      appendInt(out, o.cls);
-      out += ",\"bb\":[";
-      appendNumber(out, o.box.x);
-      out += ',';
-      appendNumber(out, o.box.y);
-      out += ',';
-      appendNumber(out, o.box.w);
-      out += ',';
-      appendNumber(out, o.box.h);
-      out += "]}";
-    }
-    out += "],\"rels\":[";
-    // Predicates grouped by ordered pair, pairs in first-appearance order.
-    std::vector<std::pair<std::pair<int, int>, std::vector<int>>> pairs;
-    for (const Triplet& t : g.triplets) {
-      auto it = std::find_if(pairs.begin(), pairs.end(), [&](const auto& e) { return e.first == std::make_pair(t.s, t.o); });
-      if (it == pairs.end()) pairs.push_back({{t.s, t.o}, {t.p}});
-      else it->second.push_back(t.p);
-    }
-    for (size_t i = 0; i < pairs.size(); ++i) {
-      const auto& [pair, preds] = pairs[i];
-      out += i ? ",{\"si\":" : "{\"si\":";
-      appendInt(out, pair.first);
-      out += ",\"sv\":";
-      appendInt(out, g.objects[static_cast<size_t>(pair.first)].cls);
-      out += ",\"di\":";
-      appendInt(out, pair.second);
-      out += ",\"dv\":";
-      appendInt(out, g.objects[static_cast<size_t>(pair.second)].cls);
-      out += ",\"v\":[";
-      for (size_t k = 0; k < preds.size(); ++k) {
-        if (k) out += ',';
-        appendInt(out, preds[k]);
-      }
-      out += "]}";
-    }
-    out += "]";
-    if (!g.tags.empty()) out += ",\"tags\":" + nlohmann::json(g.tags).dump();
-    out += "}";
+  for (size_t i = 0; i < dataset.images.size(); ++i) {
+    out += i ? ",\n" : "\n";
+    appendImage(out, dataset.images[i]);
   }
   out += "\n]\n";
   return out;
+}
+
+void writeOgsggJsonImages(const Dataset& dataset, BufferedOutput& out) {
+  std::string piece = "[";
+  for (size_t i = 0; i < dataset.images.size(); ++i) {
+    piece += i ? ",\n" : "\n";
+    appendImage(piece, dataset.images[i]);
+    out.write(piece);
+    piece.clear();
+  }
+  piece += "\n]\n";
+  out.write(piece);
 }
 
 std::string writeOgsggJsonNames(const Dataset& dataset) {
@@ -413,7 +433,12 @@ Status writeOgsggJson(const Dataset& dataset, const std::string& datasetPath, co
     return writeFileAtomic(path, text);
   };
   if (auto s = save(namesPath, writeOgsggJsonNames(dataset)); !s) return s;
-  return save(datasetPath, writeOgsggJsonImages(dataset));
+  if (datasetPath.ends_with(".xz")) return save(datasetPath, writeOgsggJsonImages(dataset));
+  // Plain JSON streams image by image: the text of a big dataset is never held whole.
+  auto out = BufferedOutput::toFile(datasetPath);
+  if (!out) return out.error();
+  writeOgsggJsonImages(dataset, **out);
+  return (*out)->finish();
 }
 
 bool OgsggJsonFormat::canRead(const std::string& path) const {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/scene/formats/dataset_format.h"
+#include "core/util/buffered_output.h"
 
 namespace ogsgg {
 
@@ -24,8 +25,10 @@ Result<Dataset> parseOgsggJson(const std::string& datasetText, const std::string
                                const std::string& datasetName, const std::string& namesName);
 
 std::string writeOgsggJsonImages(const Dataset& dataset);
+/** The same text, streamed image by image (a file or the standard output). */
+void writeOgsggJsonImages(const Dataset& dataset, BufferedOutput& out);
 std::string writeOgsggJsonNames(const Dataset& dataset);
-/** Writes both files atomically; a path ending in .xz is compressed. */
+/** Writes both files atomically; a path ending in .xz is compressed (in memory), plain JSON is streamed. */
 Status writeOgsggJson(const Dataset& dataset, const std::string& datasetPath, const std::string& namesPath);
 
 class OgsggJsonFormat : public DatasetFormat {

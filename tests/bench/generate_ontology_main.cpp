@@ -1,0 +1,25 @@
+// bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED]: writes the benchmarks' generated
+// ontology (default 2,000 classes, depth 6, 50 predicates, seed 7, as bench_ontology uses) for
+// the whole-process benchmark (scripts/bench-cli.sh).
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "core/util/atomic_file.h"
+#include "tests/bench/generated_ontology.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2 && argc != 6) {
+    std::fprintf(stderr, "usage: bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED]\n");
+    return 1;
+  }
+  const int classes = argc == 6 ? std::atoi(argv[2]) : 2000, depth = argc == 6 ? std::atoi(argv[3]) : 6,
+            predicates = argc == 6 ? std::atoi(argv[4]) : 50;
+  const unsigned seed = argc == 6 ? static_cast<unsigned>(std::strtoul(argv[5], nullptr, 10)) : 7u;
+  if (auto s = ogsgg::writeFileAtomic(argv[1], ogsgg::bench::generatedOntologyTurtle(classes, depth, predicates, seed)); !s) {
+    std::fprintf(stderr, "bench_generate_ontology: %s\n", s.error().what().c_str());
+    return 1;
+  }
+  return 0;
+}
