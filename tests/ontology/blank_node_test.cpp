@@ -124,6 +124,22 @@ const char* kProtegeAnnotated = R"(<?xml version="1.0"?>
         <rdfs:comment>Annotated axioms, as Protégé saves them</rdfs:comment>
     </owl:Ontology>
 
+    <!-- Book comes first here so that its inline intersection is the first node Raptor names
+         itself: by default "genid1", the label Chair's restriction has below. -->
+    <owl:Class rdf:about="http://ex.org/robot#Book">
+        <rdfs:subClassOf>
+            <owl:Class>
+                <owl:intersectionOf rdf:parseType="Collection">
+                    <rdf:Description rdf:about="http://ex.org/robot#SmallObject"/>
+                    <owl:Restriction>
+                        <owl:onProperty rdf:resource="http://ex.org/robot#on"/>
+                        <owl:someValuesFrom rdf:resource="http://ex.org/robot#Table"/>
+                    </owl:Restriction>
+                </owl:intersectionOf>
+            </owl:Class>
+        </rdfs:subClassOf>
+    </owl:Class>
+
     <!-- Object Properties -->
 
     <!-- http://ex.org/robot#holding -->
@@ -172,11 +188,6 @@ const char* kProtegeAnnotated = R"(<?xml version="1.0"?>
     </owl:ObjectProperty>
 
     <!-- Classes -->
-
-    <!-- http://ex.org/robot#Book -->
-    <owl:Class rdf:about="http://ex.org/robot#Book">
-        <rdfs:subClassOf rdf:resource="http://ex.org/robot#SmallObject"/>
-    </owl:Class>
 
     <!-- http://ex.org/robot#Chair -->
     <owl:Class rdf:about="http://ex.org/robot#Chair">
