@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 teleporta=../shared/reference/TeleportaOnto.owl
 out=docs/cli-benchmark.md
 
-# name | command line (run with bash -c; stdout to /dev/null)
+# name | command line (split on spaces and run directly, no shell; stdout and stderr to /dev/null)
 cases=(
   "start-up: ogsgg --version|$bin --version"
   "teresa constraints to JSON|$bin ontology constraints ontologies/teresa.owl -o $work/x.json"
@@ -42,14 +42,18 @@ for case in cases:
     walls, peaks, rc = [], [], 0
     for _ in range(runs):
         t0 = time.perf_counter()
-        # /usr/bin/time reports the command's own peak RSS (not this Python's); its start-up is outside the
-        # command but inside the wall time, so wall time is measured on a separate run without it.
-        p = subprocess.run(["bash", "-c", f"exec {cmd} > /dev/null 2>/dev/null"])
+        # Wall time on a run of its own; the peak RSS on a second run under /usr/bin/time, which reports the
+        # command's own maximum resident set (written to a pipe, so the command's stderr stays apart).
+        p = subprocess.run(cmd.split(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         walls.append(time.perf_counter() - t0)
         rc = rc or p.returncode
-        m = subprocess.run(["/usr/bin/time", "-f", "%M", "bash", "-c", f"exec {cmd} > /dev/null 2>/dev/null"],
-                           stderr=subprocess.PIPE, text=True)
-        peaks.append(int(m.stderr.strip().splitlines()[-1]) / 1024)
+        r, w = os.pipe()
+        q = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", f"/dev/fd/{w}"] + cmd.split(), stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, pass_fds=(w,))
+        q.wait()
+        os.close(w)
+        peaks.append(int(os.read(r, 100).decode().strip().splitlines()[-1]) / 1024)
+        os.close(r)
     rows.append((name, statistics.median(walls) * 1000, statistics.median(peaks), min(walls) * 1000, max(walls) * 1000, rc))
     print(f"{name:52s} {rows[-1][1]:9.1f} ms  {rows[-1][2]:7.1f} MiB  (exit {rc})", flush=True)
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.machine())
