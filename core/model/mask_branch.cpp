@@ -1,5 +1,7 @@
 #include "core/model/mask_branch.h"
 
+#include <algorithm>
+
 #include "core/eval/score_table.h"
 #include "core/model/box_mask.h"
 #include "core/scene/scene_graph.h"
@@ -7,6 +9,7 @@
 namespace ogsgg {
 
 using layers::Mat;
+using layers::Vec;
 
 Result<MaskBranch> MaskBranch::load(const SafeTensors& w, const ModelSpec& spec, const std::string& file) {
   const size_t c1 = static_cast<size_t>(spec.maskChannels[0]), c2 = static_cast<size_t>(spec.maskChannels[1]), c3 = static_cast<size_t>(spec.maskChannels[2]);
@@ -28,18 +31,40 @@ Result<MaskBranch> MaskBranch::load(const SafeTensors& w, const ModelSpec& spec,
   m.m_b3 = layers::asVector(*t[5]);
   m.m_dense = layers::asMatrix(*t[6], static_cast<Eigen::Index>(Md), static_cast<Eigen::Index>(c3 * f * f));
   m.m_bDense = layers::asVector(*t[7]);
+  m.m_relu1 = m.m_b1.cwiseMax(0.f);
+  const int M2 = spec.maskSize / 2;
+  m.m_constConv2 = m.conv2(m.m_relu1.replicate(1, M2 * M2));
   return m;
+}
+
+Mat MaskBranch::conv2(const Mat& x) const {
+  const int M2 = m_spec.maskSize / 2, M4 = m_spec.maskSize / 4, c1 = m_spec.maskChannels[0];
+  Mat cols(c1 * 25, M4 * M4);
+  layers::im2col(x.data(), c1, M2, M2, 5, 2, 2, cols, 0);
+  return m_c2 * cols;
 }
 
 MaskBranch::PerObject MaskBranch::perObject(const std::vector<Box>& boxes, int width, int height) const {
   const int M = m_spec.maskSize, M2 = M / 2;
   PerObject p;
-  Mat cols(25, M2 * M2);
+  Mat cols(25, M2 * M2), masked;
   for (const Box& b : boxes) {
     const std::vector<float> mask = boxMask(b, width, height, M);
     layers::im2col(mask.data(), 1, M, M, 5, 2, 2, cols, 0);
+    // Support: conv1 outputs whose 5×5 window (stride 2, padding 2) holds a mask pixel. Outside it
+    // both roles' conv1 outputs are exactly zero.
+    std::vector<int> support;
+    for (int cell = 0; cell < M2 * M2; ++cell)
+      if (cols.col(cell).maxCoeff() > 0.f) support.push_back(cell);
     p.subject.push_back(m_c1a * cols);
     p.object.push_back(m_c1b * cols);
+    for (int role = 0; role < 2; ++role) {
+      const Mat& a = role == 0 ? p.subject.back() : p.object.back();
+      masked.setZero(a.rows(), a.cols());
+      for (int cell : support) masked.col(cell) = (a.col(cell) + m_b1).cwiseMax(0.f) - m_relu1;
+      (role == 0 ? p.subjectConv2 : p.objectConv2).push_back(conv2(masked));
+    }
+    p.support.push_back(std::move(support));
   }
   return p;
 }
@@ -48,15 +73,38 @@ void MaskBranch::forward(const PerObject& objects, int n, int r0, int count, Mat
   const int M2 = m_spec.maskSize / 2, M4 = m_spec.maskSize / 4, f = m_spec.maskFeature();
   const int c1 = m_spec.maskChannels[0], c2 = m_spec.maskChannels[1], c3 = m_spec.maskChannels[2];
   // Buffers live per thread: at full size they are tens of MB, and fresh ones would page-fault every chunk.
-  thread_local Mat x1, cols2, y2, cols3, y3, flat;
-  cols2.resize(c1 * 25, count * M4 * M4);
+  thread_local Mat y2, cols3, y3, flat;
+  thread_local Vec d;
+  y2.resize(c2, count * M4 * M4);
   for (int k = 0; k < count; ++k) {
     const auto [s, o] = ScoreTable::pairOf(r0 + k, n);
-    x1.noalias() = objects.subject[static_cast<size_t>(s)] + objects.object[static_cast<size_t>(o)];
-    x1 = (x1.colwise() + m_b1).cwiseMax(0.f);
-    layers::im2col(x1.data(), c1, M2, M2, 5, 2, 2, cols2, static_cast<Eigen::Index>(k) * M4 * M4);
+    auto y = y2.middleCols(static_cast<Eigen::Index>(k) * M4 * M4, M4 * M4);
+    y = objects.subjectConv2[static_cast<size_t>(s)] + objects.objectConv2[static_cast<size_t>(o)] + m_constConv2;
+    // The overlap term, cell by cell: both supports are sorted, so walk them together.
+    const std::vector<int>& rs = objects.support[static_cast<size_t>(s)];
+    const std::vector<int>& ro = objects.support[static_cast<size_t>(o)];
+    const Mat& A = objects.subject[static_cast<size_t>(s)];
+    const Mat& B = objects.object[static_cast<size_t>(o)];
+    for (size_t i = 0, j = 0; i < rs.size() && j < ro.size();) {
+      if (rs[i] < ro[j]) { ++i; continue; }
+      if (ro[j] < rs[i]) { ++j; continue; }
+      const int cell = rs[i];
+      ++i, ++j;
+      d = (A.col(cell) + B.col(cell) + m_b1).cwiseMax(0.f) - (A.col(cell) + m_b1).cwiseMax(0.f) - (B.col(cell) + m_b1).cwiseMax(0.f) + m_relu1;
+      if (d.isZero(0.f)) continue;
+      // Outputs whose window (5×5, stride 2, padding 2) covers this cell, and the tap it falls on.
+      const int cy = cell / M2, cx = cell % M2;
+      for (int oy = std::max(0, (cy - 2 + 1) / 2); oy <= std::min(M4 - 1, (cy + 2) / 2); ++oy) {
+        const int ky = cy - (2 * oy - 2);
+        if (ky < 0 || ky >= 5) continue;
+        for (int ox = std::max(0, (cx - 2 + 1) / 2); ox <= std::min(M4 - 1, (cx + 2) / 2); ++ox) {
+          const int kx = cx - (2 * ox - 2);
+          if (kx < 0 || kx >= 5) continue;
+          y.col(oy * M4 + ox).noalias() += m_c2.middleCols(static_cast<Eigen::Index>(ky * 5 + kx) * c1, c1) * d;
+        }
+      }
+    }
   }
-  y2.noalias() = m_c2 * cols2;  // [c2, count·M4²]
   y2 = (y2.colwise() + m_b2).cwiseMax(0.f);
   cols3.resize(c2 * 64, count * f * f);
   for (int k = 0; k < count; ++k)

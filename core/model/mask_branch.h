@@ -2,6 +2,12 @@
 // The box-mask branch shared by Simple Semantic-Positional and VRD-RANS (internal to core/model):
 // conv 5×5/2 → conv 5×5/2 → conv 8×8 valid → dense, each with ReLU. The first convolution is linear in
 // its two input channels, so it runs once per object (as subject and as object) and pairs add the two.
+// The second is linear too, and its input x = ReLU(A_s + B_o + b) depends on the pair only where both
+// boxes reach (A_s is zero outside the subject's support R_s, B_o outside R_o). With U_s = ReLU(A_s + b),
+// V_o = ReLU(B_o + b) and c = ReLU(b):
+//   x = (U_s − c)·[R_s] + (V_o − c)·[R_o] + c + (x − U_s − V_o + c)·[R_s ∩ R_o],
+// so conv2(x) is a per-subject map, a per-object map and a constant map (each computed once), plus the
+// convolution of the overlap term, which is sparse: a pair pays only for the cells both boxes reach.
 
 #include <vector>
 
@@ -15,6 +21,8 @@ class MaskBranch {
  public:
   struct PerObject {
     std::vector<layers::Mat> subject, object;  // conv1 of the object's mask in each role: [c1, (M/2)²]
+    std::vector<layers::Mat> subjectConv2, objectConv2;  // conv2 (no bias) of (U_s − c)·[R_s], (V_o − c)·[R_o]: [c2, (M/4)²]
+    std::vector<std::vector<int>> support;  // cells of the (M/2)² grid that the object's mask reaches through conv1
   };
   static Result<MaskBranch> load(const SafeTensors& w, const ModelSpec& spec, const std::string& file);
   PerObject perObject(const std::vector<Box>& boxes, int width, int height) const;
@@ -23,8 +31,13 @@ class MaskBranch {
 
  private:
   ModelSpec m_spec;
+  /** conv2 (5×5, stride 2, padding 2, no bias) of a [c1, (M/2)²] map. */
+  layers::Mat conv2(const layers::Mat& x) const;
+
   layers::Mat m_c1a, m_c1b, m_c2, m_c3, m_dense;
   layers::Vec m_b1, m_b2, m_b3, m_bDense;
+  layers::Vec m_relu1;         // c = ReLU(b1): conv1's output where no box reaches
+  layers::Mat m_constConv2;    // conv2 of the map that is c everywhere: [c2, (M/4)²]
 };
 
 }  // namespace ogsgg
