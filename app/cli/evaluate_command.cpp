@@ -12,6 +12,7 @@
 #include "app/cli/model_commands.h"
 #include "app/cli/progress_bar.h"
 #include "core/model/model_scores.h"
+#include "core/util/json_document.h"
 #include "core/eval/evaluation.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/formats/dataset_format.h"
@@ -75,12 +76,13 @@ Result<std::vector<std::string>> sourcePredicateNames(const Options& o, const Sc
   if (o.sourceNames.empty())
     return makeError("--predicate-map needs the score columns' predicate names: --source-names NAMES.json (the training set's names file)");
   std::string text;
-  if (!readFile(o.sourceNames, text)) return makeFileError(o.sourceNames, "cannot be read");
+  if (!readFile(o.sourceNames, text)) return makeFileError(o.sourceNames, readProblem(o.sourceNames));
+  auto j = parseJsonDocument(text, o.sourceNames);
+  if (!j) return j.error();
   try {
-    const auto j = nlohmann::json::parse(text);
-    return j.at("rels").get<std::vector<std::string>>();
+    return j->at("rels").get<std::vector<std::string>>();
   } catch (const std::exception& e) {
-    return makeFileError(o.sourceNames, std::string("is not an og-sgg names file with \"rels\": ") + e.what());
+    return makeFileError(o.sourceNames, "is not an og-sgg names file with \"rels\": " + jsonAccessError(e));
   }
 }
 

@@ -7,11 +7,17 @@
 #include <zip.h>
 
 #include "core/util/atomic_file.h"
+#include "core/util/json_document.h"
 #include "core/util/npy.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
 namespace {
+
+// Beyond this an entry is refused before anything is allocated (a 2,000-object image at P = 100 is 1.6 GB).
+// More objects than this in one image is not a scene graph (and n(n-1)·P would overflow).
+constexpr long long kMaxScoreObjects = 20000;
+constexpr zip_uint64_t kMaxScoreEntryBytes = zip_uint64_t{2} << 30;
 
 namespace fs = std::filesystem;
 
@@ -22,9 +28,22 @@ int objectsForRows(size_t rows) {
   return static_cast<size_t>(n) * static_cast<size_t>(n - 1) == rows ? n : -1;
 }
 
+// A zip entry of ours is "<image id>.npy" in the zip's root: an id that is a path, or could be read as
+// one by an unzip tool, is refused rather than rewritten (two ids must never meet in one entry).
+std::string entryNameProblem(const std::string& id) {
+  if (id.empty()) return "it is empty";
+  if (id == "." || id == "..") return "it is . or ..";
+  for (unsigned char c : id) {
+    if (c == '/' || c == '\\') return "it holds a slash";
+    if (c < 0x20 || c == 0x7F) return "it holds a control character";
+  }
+  return {};
+}
+
 Result<ScoreSet> readZip(const std::string& path) {
   int err = 0;
-  zip_t* z = zip_open(path.c_str(), ZIP_RDONLY, &err);
+  if (const std::string why = fileProblem(path); !why.empty()) return makeFileError(path, why);
+  zip_t* z = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &err);
   if (!z) {
     zip_error_t ze;
     zip_error_init_with_code(&ze, err);
@@ -44,15 +63,37 @@ Result<ScoreSet> readZip(const std::string& path) {
       zip_close(z);
       return makeFileError(where, "is not a .npy entry (the score zip holds <image id>.npy files)");
     }
+    // The declared size is a claim: it bounds the buffer, and the entry must end exactly there. Reading
+    // to the end is also what makes libzip check the entry's CRC.
     zip_stat_t st;
-    zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st);
+    zip_stat_init(&st);
+    if (zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_SIZE)) {
+      zip_close(z);
+      return makeFileError(where, "has no readable size in the zip directory (damaged?)");
+    }
+    if (st.size > kMaxScoreEntryBytes) {
+      zip_close(z);
+      return makeFileError(where, "claims " + std::to_string(st.size) + " bytes; a score array larger than 2 GiB is refused");
+    }
     std::string bytes(static_cast<size_t>(st.size), '\0');
     zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
-    const zip_int64_t got = f ? zip_fread(f, bytes.data(), bytes.size()) : -1;
+    zip_int64_t got = f ? 0 : -1;
+    while (f && got >= 0 && static_cast<zip_uint64_t>(got) < st.size) {
+      const zip_int64_t n = zip_fread(f, bytes.data() + got, st.size - static_cast<zip_uint64_t>(got));
+      if (n <= 0) {
+        got = n < 0 ? -1 : got;
+        break;
+      }
+      got += n;
+    }
+    char extra = 0;
+    const zip_int64_t tail = f && got >= 0 ? zip_fread(f, &extra, 1) : 0;  // 0 at the end; -1 on a CRC or data error
+    const std::string reason = f ? zip_error_strerror(zip_file_get_error(f)) : zip_error_strerror(zip_get_error(z));
     if (f) zip_fclose(f);
-    if (got != static_cast<zip_int64_t>(bytes.size())) {
+    if (got != static_cast<zip_int64_t>(st.size) || tail != 0) {
       zip_close(z);
-      return makeFileError(where, "cannot be read from the zip (damaged?)");
+      if (tail > 0) return makeFileError(where, "holds more data than the zip directory declares (damaged or forged)");
+      return makeFileError(where, "cannot be read from the zip: " + reason + " (damaged?)");
     }
     auto array = decodeNpyFloat(bytes, where);
     if (!array) {
@@ -63,7 +104,15 @@ Result<ScoreSet> readZip(const std::string& path) {
       zip_close(z);
       return makeFileError(where, "must be a 2-d array n(n-1) x P");
     }
+    if (name.find('/') != std::string::npos || name.find('\\') != std::string::npos) {
+      zip_close(z);
+      return makeFileError(path, "entry \"" + printable(name, 120) + "\" is not in the zip's root (score zips hold <image id>.npy entries)");
+    }
     const std::string id = fs::path(name).stem().string();
+    if (set.images.count(id) || set.unshapedRows.count(id)) {
+      zip_close(z);
+      return makeFileError(path, "holds two entries for image " + printable(id, 80));
+    }
     const int n = objectsForRows(array->shape[0]);
     if (n < 0) {
       set.unshapedRows[id] = array->shape[0];
@@ -79,47 +128,53 @@ Result<ScoreSet> readZip(const std::string& path) {
 
 Result<ScoreSet> readJson(const std::string& path) {
   std::string text;
-  if (!readFile(path, text)) return makeFileError(path, "cannot be read");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return makeFileError(path, std::string("is not valid JSON: ") + e.what());
-  }
+  if (!readFile(path, text)) return makeFileError(path, readProblem(path));
+  auto parsed = parseJsonDocument(text, path);
+  if (!parsed) return parsed.error();
+  const nlohmann::json& j = *parsed;
+  auto fail = [&](const std::string& field, const std::string& why) {
+    Error e = makeFileError(path, why);
+    e.field = field;
+    return e;
+  };
   ScoreSet set;
   if (!j.is_object() || !j.contains("images") || !j["images"].is_array()) return makeFileError(path, "must hold {\"predicates\", \"images\": [...]}");
-  if (j.contains("predicates"))
-    for (const auto& p : j["predicates"]) set.predicates.push_back(p.get<std::string>());
+  if (j.contains("predicates")) {
+    if (!j["predicates"].is_array()) return fail("predicates", "is not a list of names");
+    for (size_t k = 0; k < j["predicates"].size(); ++k) {
+      if (!j["predicates"][k].is_string()) return fail("predicates[" + std::to_string(k) + "]", "is not a string");
+      set.predicates.push_back(j["predicates"][k].get<std::string>());
+    }
+  }
   for (size_t i = 0; i < j["images"].size(); ++i) {
     const auto& img = j["images"][i];
     const std::string where = "images[" + std::to_string(i) + "]";
-    if (!img.contains("id") || !img.contains("objects") || !img.contains("scores") || !img["scores"].is_array()) {
-      Error e = makeFileError(path, "needs id, objects and scores");
-      e.field = where;
-      return e;
-    }
-    const std::string id = img["id"].is_string() ? img["id"].get<std::string>() : std::to_string(img["id"].get<long long>());
+    if (!img.is_object() || !img.contains("id") || !img.contains("objects") || !img.contains("scores") || !img["scores"].is_array())
+      return fail(where, "needs id, objects and scores");
+    std::string id;
+    if (img["id"].is_string()) id = img["id"].get<std::string>();
+    else if (img["id"].is_number_integer()) id = std::to_string(img["id"].get<long long>());
+    else return fail(where + ".id", "is not a string or an integer");
+    if (!img["objects"].is_number_integer() || img["objects"].get<long long>() < 0 || img["objects"].get<long long>() > kMaxScoreObjects)
+      return fail(where + ".objects", "must be an object count from 0 to " + std::to_string(kMaxScoreObjects));
     const int n = img["objects"].get<int>();
     const auto& rows = img["scores"];
-    const int p = rows.empty() ? static_cast<int>(set.predicates.size()) : static_cast<int>(rows[0].size());
-    ScoreTable t(n, p);
-    if (static_cast<int>(rows.size()) != t.rows()) {
-      Error e = makeFileError(path, "image " + id + " has " + std::to_string(rows.size()) + " score rows; " + std::to_string(n) +
-                                        " objects need n(n-1) = " + std::to_string(t.rows()));
-      e.field = where;
-      return e;
-    }
+    // The rows must be there before a table is made: a count is a claim, the rows are the data.
+    if (rows.size() != static_cast<size_t>(n) * static_cast<size_t>(std::max(0, n - 1)))
+      return fail(where, "image " + printable(id, 80) + " has " + std::to_string(rows.size()) + " score rows; " + std::to_string(n) +
+                             " objects need n(n-1) = " + std::to_string(static_cast<long long>(n) * std::max(0, n - 1)));
+    const size_t p = rows.empty() ? set.predicates.size() : rows[0].is_array() ? rows[0].size() : 0;
+    ScoreTable t(n, static_cast<int>(p));
     for (int r = 0; r < t.rows(); ++r) {
-      if (static_cast<int>(rows[static_cast<size_t>(r)].size()) != p) {
-        Error e = makeFileError(path, "score rows of image " + id + " differ in length");
-        e.field = where;
-        return e;
-      }
-      for (int k = 0; k < p; ++k) {
-        const auto& v = rows[static_cast<size_t>(r)][static_cast<size_t>(k)];
-        t.at(r, k) = v.is_number() ? v.get<float>() : std::nanf("");
+      const auto& row = rows[static_cast<size_t>(r)];
+      if (!row.is_array() || row.size() != p) return fail(where, "score rows of image " + printable(id, 80) + " differ in length or are not lists");
+      for (size_t k = 0; k < p; ++k) {
+        const auto& v = row[k];
+        if (!v.is_number() && !v.is_null()) return fail(where, "image " + printable(id, 80) + " has a score that is neither a number nor null");
+        t.at(r, static_cast<int>(k)) = v.is_number() ? v.get<float>() : std::nanf("");
       }
     }
+    if (set.images.count(id)) return fail(where + ".id", "repeats the image id " + printable(id, 80));
     set.images[id] = std::move(t);
   }
   return set;
@@ -128,7 +183,10 @@ Result<ScoreSet> readJson(const std::string& path) {
 }  // namespace
 
 ScoreTable::ScoreTable(int objects, int predicates, float fill)
-    : m_objects(objects), m_predicates(predicates), m_scores(static_cast<size_t>(std::max(0, objects * (objects - 1)) * predicates), fill) {}
+    : m_objects(objects),
+      m_predicates(predicates),
+      m_scores(static_cast<size_t>(std::max(0, objects)) * static_cast<size_t>(std::max(0, objects - 1)) * static_cast<size_t>(std::max(0, predicates)),
+               fill) {}
 
 Result<ScoreSet> readScores(const std::string& path) {
   if (!fs::exists(path)) return makeFileError(path, "no such file");
@@ -160,6 +218,9 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
   if (!z) return makeFileError(path, "cannot create the zip");
   std::vector<std::string> buffers;  // libzip reads the sources at zip_close
   buffers.reserve(scores.images.size());
+  for (const auto& [id, t] : scores.images)
+    if (const std::string why = entryNameProblem(id); !why.empty())
+      return makeFileError(path, "image id \"" + printable(id, 80) + "\" cannot name a zip entry: " + why);
   for (const auto& [id, t] : scores.images) {
     buffers.push_back(encodeNpyFloat32(t.data(), {static_cast<size_t>(t.rows()), static_cast<size_t>(t.predicates())}));
     zip_source_t* src = zip_source_buffer(z, buffers.back().data(), buffers.back().size(), 0);

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/image/image_codecs.h"
+#include "core/util/json_document.h"
 
 namespace ogsgg {
 namespace {
@@ -142,7 +143,7 @@ Result<BackboneSpec> BackboneSpec::fromJson(const std::string& text) {
     s.layer = j.value("layer", "");
     s.inputSize = j.value("input_size", 416);
   } catch (const std::exception& e) {
-    return makeError(std::string("the backbone description is not readable: ") + e.what());
+    return makeError("the backbone description is not readable: " + jsonAccessError(e));
   }
   if (s.kind != "builtin" && s.kind != "opencv-dnn") return makeError("backbone \"" + s.kind + "\" is not one of builtin, opencv-dnn");
   if (s.kind == "builtin" && s.channels != kBuiltinChannels)

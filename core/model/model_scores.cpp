@@ -1,6 +1,9 @@
 #include "core/model/model_scores.h"
 
 #include <optional>
+#include <set>
+
+#include "core/util/text.h"
 
 namespace ogsgg {
 
@@ -8,6 +11,12 @@ Result<ScoreSet> predictDataset(const SceneGraphModel& model, const Dataset& dat
   if (vectors.dim() != model.spec().vectorDim)
     return makeError("the word vectors have " + std::to_string(vectors.dim()) + " dimensions; the model was trained on " +
                      std::to_string(model.spec().vectorDim));
+  // Scores are keyed by image id: two images with one id would silently become one.
+  {
+    std::set<std::string> ids;
+    for (const SceneGraph& g : dataset.images)
+      if (!ids.insert(g.id).second) return makeError("the dataset has two images with the id \"" + printable(g.id, 80) + "\"; ids must be unique");
+  }
   // Every class must have a vector, and (VRD-RANS) every image a readable file, before any work starts.
   std::vector<std::vector<std::vector<float>>> vecs(dataset.images.size());
   for (size_t i = 0; i < dataset.images.size(); ++i) {

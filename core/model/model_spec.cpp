@@ -1,5 +1,7 @@
 #include "core/model/model_spec.h"
 
+#include "core/util/json_document.h"
+
 #include <nlohmann/json.hpp>
 
 namespace ogsgg {
@@ -62,7 +64,7 @@ Result<ModelSpec> ModelSpec::fromJson(const std::string& text, const std::string
       s.backbone = *b;
     }
   } catch (const std::exception& e) {
-    return makeFileError(file, std::string("has no readable model header (__metadata__.ogsgg): ") + e.what());
+    return makeFileError(file, "has no readable model header (__metadata__.ogsgg): " + jsonAccessError(e));
   }
   if (auto st = s.check(); !st) return makeFileError(file, st.error().message);
   return s;

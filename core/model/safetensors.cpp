@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -73,9 +74,24 @@ size_t Tensor::numel() const {
 
 Result<SafeTensors> SafeTensors::read(const std::string& path) {
   std::string bytes;
-  if (!readFile(path, bytes)) return makeFileError(path, "cannot be read");
+  if (!readFile(path, bytes)) return makeFileError(path, readProblem(path));
   return parse(bytes, path);
 }
+
+namespace {
+
+// Non-negative integers of a JSON array, or nothing (wrong type, negative, fraction, too large).
+std::optional<std::vector<uint64_t>> unsignedList(const nlohmann::json& j) {
+  if (!j.is_array()) return std::nullopt;
+  std::vector<uint64_t> out;
+  for (const auto& v : j) {
+    if (!v.is_number_unsigned()) return std::nullopt;
+    out.push_back(v.get<uint64_t>());
+  }
+  return out;
+}
+
+}  // namespace
 
 Result<SafeTensors> SafeTensors::parse(const std::string& bytes, const std::string& name) {
   if (bytes.size() < 8) return makeFileError(name, "is not a safetensors file (shorter than its 8-byte header length)");
@@ -85,34 +101,49 @@ Result<SafeTensors> SafeTensors::parse(const std::string& bytes, const std::stri
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.substr(8, headerLen));
-  } catch (const std::exception& e) {
-    return makeFileError(name, std::string("has an unreadable safetensors header: ") + e.what());
+  } catch (const nlohmann::json::parse_error& e) {
+    return makeFileError(name, "has a safetensors header that is not valid JSON (at byte " + std::to_string(8 + e.byte) + ")");
+  } catch (const std::exception&) {
+    return makeFileError(name, "has a safetensors header with a number out of range");
   }
+  if (!header.is_object()) return makeFileError(name, "has a safetensors header that is not a JSON object");
   SafeTensors st;
-  const size_t dataStart = 8 + headerLen;
+  const uint64_t dataStart = 8 + headerLen, dataSize = bytes.size() - dataStart;
   for (auto it = header.begin(); it != header.end(); ++it) {
+    const std::string key = printable(it.key());
     if (it.key() == "__metadata__") {
+      if (!it.value().is_object()) return makeFileError(name, "has a __metadata__ entry that is not an object");
       for (auto m = it.value().begin(); m != it.value().end(); ++m)
         if (m.value().is_string()) st.metadata[m.key()] = m.value().get<std::string>();
       continue;
     }
     const auto& t = it.value();
-    Tensor tensor;
-    const std::string dtype = t.value("dtype", "");
-    tensor.shape = t.value("shape", std::vector<size_t>{});
-    const auto offsets = t.value("data_offsets", std::vector<size_t>{});
+    if (!t.is_object()) return makeFileError(name, "tensor " + key + " is not a JSON object with dtype, shape and data_offsets");
+    const std::string dtype = t.contains("dtype") && t["dtype"].is_string() ? t["dtype"].get<std::string>() : std::string();
     const size_t width = dtype == "F32" ? 4 : dtype == "F16" ? 2 : 0;
-    if (!width) return makeFileError(name, "tensor " + it.key() + " has dtype " + dtype + "; F32 or F16 is read");
-    if (offsets.size() != 2 || offsets[1] < offsets[0] || dataStart + offsets[1] > bytes.size())
-      return makeFileError(name, "tensor " + it.key() + " lies outside the file (truncated?)");
-    if ((offsets[1] - offsets[0]) != tensor.numel() * width)
-      return makeFileError(name, "tensor " + it.key() + " holds " + std::to_string(offsets[1] - offsets[0]) + " bytes for shape " + shapeText(tensor.shape));
-    tensor.data.resize(tensor.numel());
-    const char* src = bytes.data() + dataStart + offsets[0];
+    if (!width) return makeFileError(name, "tensor " + key + " has dtype \"" + printable(dtype) + "\"; F32 or F16 is read");
+    const auto shape = t.contains("shape") ? unsignedList(t["shape"]) : std::nullopt;
+    if (!shape) return makeFileError(name, "tensor " + key + " has no shape of non-negative integers");
+    const auto offsets = t.contains("data_offsets") ? unsignedList(t["data_offsets"]) : std::nullopt;
+    if (!offsets || offsets->size() != 2) return makeFileError(name, "tensor " + key + " has no data_offsets [begin, end]");
+    const uint64_t begin = (*offsets)[0], end = (*offsets)[1];
+    if (end < begin || end > dataSize) return makeFileError(name, "tensor " + key + " lies outside the file (truncated?)");
+    // The element count; a product that overflows is refused, never wrapped.
+    uint64_t numel = 1, need = 0;
+    bool overflow = false;
+    for (uint64_t d : *shape) overflow = overflow || __builtin_mul_overflow(numel, d, &numel);
+    overflow = overflow || __builtin_mul_overflow(numel, static_cast<uint64_t>(width), &need);
+    if (overflow || need != end - begin)
+      return makeFileError(name, "tensor " + key + " holds " + std::to_string(end - begin) + " bytes, which its shape " +
+                                     shapeText(std::vector<size_t>(shape->begin(), shape->end())) + " of " + dtype + " does not fit");
+    Tensor tensor;
+    tensor.shape.assign(shape->begin(), shape->end());
+    tensor.data.resize(numel);
+    const char* src = bytes.data() + dataStart + begin;
     if (width == 4) {
-      std::memcpy(tensor.data.data(), src, tensor.numel() * 4);
+      std::memcpy(tensor.data.data(), src, numel * 4);
     } else {
-      for (size_t i = 0; i < tensor.numel(); ++i) {
+      for (size_t i = 0; i < numel; ++i) {
         uint16_t h;
         std::memcpy(&h, src + 2 * i, 2);
         tensor.data[i] = halfToFloat(h);

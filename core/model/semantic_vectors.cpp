@@ -49,9 +49,14 @@ void SemanticVectors::add(const std::string& token, const std::vector<float>& ve
   }
 }
 
+namespace {
+// The widest embedding read (fastText and GloVe use 50-1,000): bounds what a header may claim.
+constexpr long long kMaxVectorDim = 100000;
+}  // namespace
+
 Result<SemanticVectors> SemanticVectors::load(const std::string& path) {
   std::string bytes;
-  if (!readFile(path, bytes)) return makeFileError(path, "cannot be read");
+  if (!readFile(path, bytes)) return makeFileError(path, readProblem(path));
   if (bytes.empty()) return makeFileError(path, "is empty: expected word vectors (.vec text or word2vec binary)");
   SemanticVectors v;
   const size_t firstEnd = bytes.find('\n');
@@ -60,6 +65,9 @@ Result<SemanticVectors> SemanticVectors::load(const std::string& path) {
   long long count = 0, dim = 0;
   const bool header = head.size() == 2 && std::from_chars(head[0].data(), head[0].data() + head[0].size(), count).ec == std::errc() &&
                       std::from_chars(head[1].data(), head[1].data() + head[1].size(), dim).ec == std::errc() && dim > 0;
+  if (header && (dim > kMaxVectorDim || count < 0 || count > static_cast<long long>(bytes.size())))
+    return makeFileError(path, "its header \"" + printable(first, 60) + "\" claims " + std::to_string(count) + " vectors of " + std::to_string(dim) +
+                                   " dimensions, which the file cannot hold (at most " + std::to_string(kMaxVectorDim) + " dimensions are read)", 1);
   // word2vec binary: "N D\n" then N times "word " + D little-endian float32 (+ optional '\n').
   if (header && firstEnd != std::string::npos) {
     const std::string_view rest(bytes.data() + firstEnd + 1, bytes.size() - firstEnd - 1);
@@ -73,11 +81,21 @@ Result<SemanticVectors> SemanticVectors::load(const std::string& path) {
         const size_t space = bytes.find(' ', at);
         if (space == std::string::npos || space + 1 + static_cast<size_t>(dim) * 4 > bytes.size())
           return makeFileError(path, "word2vec binary is truncated at vector " + std::to_string(i + 1) + " of " + std::to_string(count));
+        const std::string_view word(bytes.data() + at, space - at);
+        // A word is text: float bytes here mean the header's dimension is wrong.
+        if (word.empty() || invalidUtf8At(word) != std::string_view::npos ||
+            std::any_of(word.begin(), word.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+          return makeFileError(path, "word2vec binary: vector " + std::to_string(i + 1) + " does not start with a word; is the header's dimension (" +
+                                         std::to_string(dim) + ") right?");
         std::vector<float> vec(static_cast<size_t>(dim));
         std::memcpy(vec.data(), bytes.data() + space + 1, static_cast<size_t>(dim) * 4);
-        v.add(bytes.substr(at, space - at), vec);
+        v.add(std::string(word), vec);
         at = space + 1 + static_cast<size_t>(dim) * 4;
       }
+      while (at < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[at]))) ++at;
+      if (at != bytes.size())
+        return makeFileError(path, "word2vec binary: data continues after the " + std::to_string(count) +
+                                       " vectors its header announces (is its dimension, " + std::to_string(dim) + ", right?)");
       return v;
     }
   }
@@ -100,7 +118,7 @@ Result<SemanticVectors> SemanticVectors::load(const std::string& path) {
     vec.resize(static_cast<size_t>(v.m_dim));
     for (int k = 0; k < v.m_dim; ++k)
       if (!parseFloat(f[static_cast<size_t>(k) + 1], vec[static_cast<size_t>(k)]))
-        return makeFileError(path, "\"" + std::string(f[static_cast<size_t>(k) + 1]) + "\" is not a number", lineNo);
+        return makeFileError(path, "\"" + printable(f[static_cast<size_t>(k) + 1], 40) + "\" is not a number", lineNo);
     v.add(std::string(f[0]), vec);
   }
   if (v.size() == 0) return makeFileError(path, "holds no vectors");

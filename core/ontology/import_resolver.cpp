@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -94,17 +95,19 @@ ImportResolver::ImportResolver(ImportSearchOptions options) : m_options(std::mov
 const std::vector<std::string>& ImportResolver::ontologyIrisOf(const std::string& path) {
   auto it = m_ontologyIris.find(path);
   if (it != m_ontologyIris.end()) return it->second;
-  std::vector<std::string> iris;
-  if (auto graph = RdfGraph::parseFile(path)) {
-    const std::string owl(vocab::kOwl), rdf(vocab::kRdf);
-    const TermId type = graph->findIri(rdf + "type"), ontology = graph->findIri(owl + "Ontology"),
-                 version = graph->findIri(owl + "versionIRI");
-    for (const RdfTriple& t : graph->triples()) {
-      if (t.p == type && t.o == ontology && graph->isIri(t.s)) iris.push_back(graph->term(t.s).value);
-      if (t.p == version && t.p != kNoTerm && graph->isIri(t.o)) iris.push_back(graph->term(t.o).value);
-    }
-  }
-  return m_ontologyIris.emplace(path, std::move(iris)).first->second;
+  // Only the file's head: a big sibling file must not be parsed whole just to learn its IRI.
+  return m_ontologyIris.emplace(path, RdfGraph::sniffOntologyIris(path)).first->second;
+}
+
+std::string notAnOntologyFile(const std::string& path) {
+  if (std::string why = fileProblem(path); !why.empty()) return why;
+  if (isRdfFile(fs::path(path))) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (RdfGraph::looksLikeRdf(head)) return {};
+  return "is not an ontology file (no .owl, .rdf, .ttl, .nt or .xml name, and it does not begin like RDF/XML or Turtle)";
 }
 
 std::optional<std::string> ImportResolver::fromCatalog(const std::string& iri, const std::string& dir, std::string& note) {
@@ -198,7 +201,8 @@ ImportResolution ImportResolver::resolve(const std::string& iri, const std::stri
   ImportResolution r;
   if (iri.starts_with("file://")) {
     const std::string path = iri.substr(7);
-    if (fs::exists(path)) return {path, "file IRI", {}};
+    std::error_code ec;
+    if (fs::exists(path, ec)) return {path, "file IRI", {}};
     r.searched.push_back(path + " (file IRI; no such file)");
     return r;
   }

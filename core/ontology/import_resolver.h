@@ -45,4 +45,8 @@ class ImportResolver {
   std::map<std::string, std::vector<std::string>> m_ontologyIris;        // file -> its ontology IRIs
 };
 
+/** Why an import target must not be loaded (not a regular file, or neither named nor shaped like an
+ *  ontology: such a file is never parsed, so no line of it can reach a message); empty if it may. */
+std::string notAnOntologyFile(const std::string& path);
+
 }  // namespace ogsgg

@@ -115,6 +115,8 @@ Result<Ontology> OntologyLoader::load(const std::string& path, const OntologyLoa
         records.push_back(rec);
         continue;
       }
+      if (const std::string why = notAnOntologyFile(found.path); !why.empty())
+        return makeFileError(from.path, "owl:imports <" + printable(iri, 200) + "> leads to " + found.path + ", which " + why, line);
       if (auto s = graph.addFile(found.path); !s) {
         Error e = s.error();
         e.message += " (imported as <" + iri + "> by " + from.path + ")";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <unordered_set>
 
 #include <raptor2.h>
@@ -123,6 +124,51 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+// Deepest element nesting of an XML text, by a scan that skips comments, CDATA, processing
+// instructions, the DOCTYPE (with its internal subset) and quoted attribute values. Stops early once
+// `limit` is passed.
+int xmlDepth(std::string_view x, int limit) {
+  int depth = 0, deepest = 0;
+  size_t i = 0;
+  auto skipPast = [&](std::string_view end) {
+    const size_t at = x.find(end, i);
+    i = at == std::string_view::npos ? x.size() : at + end.size();
+  };
+  while (i < x.size()) {
+    if (x[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (x.substr(i, 4) == "<!--") { i += 4; skipPast("-->"); continue; }
+    if (x.substr(i, 9) == "<![CDATA[") { i += 9; skipPast("]]>"); continue; }
+    if (x.substr(i, 2) == "<?") { i += 2; skipPast("?>"); continue; }
+    if (x.substr(i, 2) == "<!") {  // DOCTYPE: may hold an internal subset [ ... ]
+      int bracket = 0;
+      for (i += 2; i < x.size(); ++i) {
+        if (x[i] == '[') ++bracket;
+        else if (x[i] == ']') --bracket;
+        else if (x[i] == '>' && bracket <= 0) { ++i; break; }
+      }
+      continue;
+    }
+    const bool closing = i + 1 < x.size() && x[i + 1] == '/';
+    // To the end of the tag, past quoted values.
+    char quote = 0;
+    size_t j = i + 1;
+    for (; j < x.size(); ++j) {
+      if (quote) { if (x[j] == quote) quote = 0; }
+      else if (x[j] == '"' || x[j] == '\'') quote = x[j];
+      else if (x[j] == '>') break;
+    }
+    const bool selfClosing = j < x.size() && j > i && x[j - 1] == '/';
+    if (closing) --depth;
+    else if (!selfClosing && ++depth > deepest) deepest = depth;
+    if (deepest > limit) return deepest;
+    i = j + 1;
+  }
+  return deepest;
+}
+
 }  // namespace
 
 const char* rdfSyntaxName(RdfSyntax syntax) {
@@ -152,6 +198,78 @@ RdfSyntax RdfGraph::detectSyntax(const std::string& path, std::string_view conte
   return RdfSyntax::Turtle;  // N-Triples is a subset of Turtle
 }
 
+bool RdfGraph::looksLikeRdf(std::string_view b) {
+  size_t i = 0;
+  if (b.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
+  while (i < b.size()) {  // whitespace and Turtle comments
+    if (std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+    else if (b[i] == '#') { while (i < b.size() && b[i] != '\n') ++i; }
+    else break;
+  }
+  if (i >= b.size()) return false;
+  if (b[i] == '<' || b[i] == '@' || b.substr(i, 2) == "_:" || b[i] == '[') return true;
+  std::string word(b.substr(i, 6));
+  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return word.starts_with("PREFIX") || word.starts_with("BASE");
+}
+
+namespace {
+
+struct Sniff {
+  std::vector<std::string> iris;
+};
+
+void onSniffStatement(void* user, raptor_statement* st) {
+  auto* sniff = static_cast<Sniff*>(user);
+  if (st->predicate->type != RAPTOR_TERM_TYPE_URI) return;
+  const std::string p = reinterpret_cast<const char*>(raptor_uri_as_string(st->predicate->value.uri));
+  const bool typed = p == std::string(vocab::kRdf) + "type" && st->object->type == RAPTOR_TERM_TYPE_URI &&
+                     std::string(reinterpret_cast<const char*>(raptor_uri_as_string(st->object->value.uri))) == std::string(vocab::kOwl) + "Ontology";
+  if (typed && st->subject->type == RAPTOR_TERM_TYPE_URI)
+    sniff->iris.emplace_back(reinterpret_cast<const char*>(raptor_uri_as_string(st->subject->value.uri)));
+  if (p == std::string(vocab::kOwl) + "versionIRI" && st->object->type == RAPTOR_TERM_TYPE_URI)
+    sniff->iris.emplace_back(reinterpret_cast<const char*>(raptor_uri_as_string(st->object->value.uri)));
+}
+
+void ignoreLog(void*, raptor_log_message*) {}
+
+}  // namespace
+
+std::vector<std::string> RdfGraph::sniffOntologyIris(const std::string& path, size_t maxBytes) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::string head(maxBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(maxBytes));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (!looksLikeRdf(head.substr(0, 4096))) return {};
+  const RdfSyntax syntax = detectSyntax(path, head);
+  if (syntax == RdfSyntax::RdfXml && xmlDepth(head, kMaxXmlDepth) > kMaxXmlDepth) return {};
+  Sniff sniff;
+  raptor_world* world = raptor_new_world();
+  if (!world || raptor_world_open(world) != 0) {
+    if (world) raptor_free_world(world);
+    return {};
+  }
+  raptor_world_set_log_handler(world, nullptr, ignoreLog);
+  if (raptor_parser* parser = raptor_new_parser(world, raptorParserName(syntax))) {
+    raptor_parser_set_option(parser, RAPTOR_OPTION_NO_NET, nullptr, 1);
+    raptor_parser_set_option(parser, RAPTOR_OPTION_NO_FILE, nullptr, 1);
+    raptor_parser_set_option(parser, RAPTOR_OPTION_LOAD_EXTERNAL_ENTITIES, nullptr, 0);
+    raptor_parser_set_statement_handler(parser, &sniff, onSniffStatement);
+    const std::string base = "file://" + std::filesystem::absolute(path).lexically_normal().string();
+    if (raptor_uri* baseUri = raptor_new_uri(world, reinterpret_cast<const unsigned char*>(base.c_str()))) {
+      // A cut file ends mid-statement: the statements before the cut are delivered, the error at it is ignored.
+      if (raptor_parser_parse_start(parser, baseUri) == 0)
+        raptor_parser_parse_chunk(parser, reinterpret_cast<const unsigned char*>(head.data()), head.size(), 1);
+      raptor_free_uri(baseUri);
+    }
+    raptor_free_parser(parser);
+  }
+  raptor_free_world(world);
+  return sniff.iris;
+}
+
 Result<RdfGraph> RdfGraph::parseFile(const std::string& path, const RdfParseOptions& options) {
   RdfGraph graph;
   if (auto status = graph.addFile(path, options); !status) return status.error();
@@ -164,7 +282,7 @@ Status RdfGraph::addFile(const std::string& path, const RdfParseOptions& options
   if (!fs::exists(path, ec)) return makeFileError(path, "no such file");
   if (fs::is_directory(path, ec)) return makeFileError(path, "is a folder, not an RDF file");
   std::string content;
-  if (!readFile(path, content)) return makeFileError(path, "cannot be read (permission denied?)");
+  if (!readFile(path, content)) return makeFileError(path, readProblem(path));
   RdfParseOptions opts = options;
   if (opts.baseIri.empty()) opts.baseIri = "file://" + fs::absolute(path).lexically_normal().string();
   if (opts.syntax == RdfSyntax::Auto) opts.syntax = detectSyntax(path, content);
@@ -175,6 +293,8 @@ Status RdfGraph::addText(std::string_view text, const std::string& name, const R
   if (trim(text).empty()) return makeFileError(name, "is empty: expected an RDF/XML, Turtle or N-Triples ontology");
   const RdfSyntax syntax = options.syntax == RdfSyntax::Auto ? detectSyntax(name, text) : options.syntax;
   const std::string probe(text.substr(0, 4096));
+  if (syntax == RdfSyntax::RdfXml && xmlDepth(text, kMaxXmlDepth) > kMaxXmlDepth)
+    return makeFileError(name, "nests XML elements more than " + std::to_string(kMaxXmlDepth) + " deep: refused (an ontology needs a few dozen levels)");
   if (syntax == RdfSyntax::RdfXml && probe.find("<Ontology") != std::string::npos &&
       probe.find("rdf:RDF") == std::string::npos)
     return makeFileError(name, "is OWL/XML, which is not supported: save it as RDF/XML or Turtle (Protégé: File > Save as)");

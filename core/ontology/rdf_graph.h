@@ -56,6 +56,15 @@ class RdfGraph {
 
   /** Syntax chosen for a file: by extension (.ttl, .nt), else by content. */
   static RdfSyntax detectSyntax(const std::string& path, std::string_view content);
+  /** Whether the first bytes of a file read like RDF/XML, Turtle or N-Triples (a bounded look, for
+   *  files that are not named like ontologies: a file that fails it is never parsed or quoted). */
+  static bool looksLikeRdf(std::string_view firstBytes);
+  /** The owl:Ontology IRIs and owl:versionIRIs a file declares in its first `maxBytes` (where every
+   *  tool writes its header), without parsing the file whole; empty if it is not readable RDF there. */
+  static std::vector<std::string> sniffOntologyIris(const std::string& path, size_t maxBytes = 256 * 1024);
+  /** Deepest element nesting RDF/XML may have (real ontologies nest a few dozen levels; Raptor's
+   *  base-URI lookup is quadratic in the depth). */
+  static constexpr int kMaxXmlDepth = 1000;
 
   const std::vector<RdfTriple>& triples() const { return m_triples; }
   const RdfTerm& term(TermId id) const { return m_terms.at(static_cast<size_t>(id)); }

@@ -3,8 +3,18 @@
 #include "core/scene/dataset.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ogsgg {
+
+std::string boxProblem(const Box& b) {
+  for (double v : {b.x, b.y, b.w, b.h})
+    if (!std::isfinite(v)) return "box values must be finite numbers (not NaN or infinity)";
+  for (double v : {b.x, b.y, b.w, b.h})
+    if (std::abs(v) > kMaxCoordinate) return "box values must lie within ±1e9 pixels";
+  if (b.w <= 0 || b.h <= 0) return "box width and height must be positive";
+  return {};
+}
 
 bool SceneGraph::hasTriplet(const Triplet& t) const {
   return std::find(triplets.begin(), triplets.end(), t) != triplets.end();

@@ -2,6 +2,7 @@
 // The scene graph of one image: objects (a class and a box) and relation triplets.
 // Class and predicate ids index the dataset's Vocabulary; the ontology is bound separately.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +14,14 @@ struct Box {
   double x = 0, y = 0, w = 0, h = 0;
   bool operator==(const Box&) const = default;
 };
+
+/** The limits every reader enforces, so that no later step sees a size that overflows an int or a
+ *  coordinate that is not a number: image sides up to 1,000,000 pixels, box values finite and within
+ *  ±10^9 (boxes may reach outside their image). */
+inline constexpr int64_t kMaxImageSide = 1'000'000;
+inline constexpr double kMaxCoordinate = 1e9;
+/** Empty when the box is usable; else what is wrong with it. */
+std::string boxProblem(const Box& box);
 
 struct SceneObject {
   int cls = -1;  // index into the class vocabulary

@@ -2,7 +2,10 @@
 
 #include <cassert>
 #include <cctype>
+#include <charconv>
 #include <cstring>
+
+#include "core/util/text.h"
 
 namespace ogsgg {
 
@@ -77,20 +80,34 @@ Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name)
   else if (descr == "<f8" || descr == "=f8") width = 8;
   else return makeFileError(name, "holds dtype '" + descr + "'; little-endian float32 or float64 is expected");
   NpyArray a;
-  std::string digits;
-  for (char c : shapeText) {
-    if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
-    else if (!digits.empty()) {
-      a.shape.push_back(std::stoul(digits));
-      digits.clear();
-    }
+  // The shape tuple: "(a, b, ...)" of non-negative integers, nothing else. Every product is checked,
+  // so a claimed shape can never wrap round or ask for more memory than the file holds.
+  if (shapeText.size() < 2 || shapeText.front() != '(' || shapeText.back() != ')')
+    return makeFileError(name, "has a .npy header without a shape tuple");
+  const std::string_view bodyView = bytes.substr(start + headerLen);
+  uint64_t count = 1;
+  bool overflow = false;
+  size_t pos = 1;
+  while (pos + 1 < shapeText.size()) {
+    while (pos + 1 < shapeText.size() && (shapeText[pos] == ' ' || shapeText[pos] == ',')) ++pos;
+    if (pos + 1 >= shapeText.size()) break;
+    uint64_t d = 0;
+    auto [end, ec] = std::from_chars(shapeText.data() + pos, shapeText.data() + shapeText.size() - 1, d);
+    if (ec != std::errc() || end == shapeText.data() + pos)
+      return makeFileError(name, "has a .npy shape " + printable(shapeText, 60) + " that is not a tuple of non-negative integers");
+    pos = static_cast<size_t>(end - shapeText.data());
+    a.shape.push_back(static_cast<size_t>(d));
+    overflow = overflow || __builtin_mul_overflow(count, d, &count);
   }
-  size_t count = 1;
-  for (size_t d : a.shape) count *= d;
-  const std::string_view body = bytes.substr(start + headerLen);
-  if (body.size() != count * width)
-    return makeFileError(name, "holds " + std::to_string(body.size()) + " data bytes, but its shape " + shapeText + " needs " +
-                                   std::to_string(count * width));
+  uint64_t need = 0;
+  overflow = overflow || __builtin_mul_overflow(count, static_cast<uint64_t>(width), &need);
+  if (overflow)
+    return makeFileError(name, "has a .npy shape " + printable(shapeText, 60) + " whose size overflows; the file holds " +
+                                   std::to_string(bodyView.size()) + " data bytes");
+  if (bodyView.size() != need)
+    return makeFileError(name, "holds " + std::to_string(bodyView.size()) + " data bytes, but its shape " + printable(shapeText, 60) +
+                                   " needs " + std::to_string(need));
+  const std::string_view body = bodyView;
   a.data.resize(count);
   if (width == 4) {
     std::memcpy(a.data.data(), body.data(), count * 4);

@@ -1,6 +1,8 @@
 #include "core/util/text.h"
 
+#include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -79,12 +81,87 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 }
 
 bool readFile(const std::string& path, std::string& out) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;  // follows symlinks: a link to /dev/zero is refused
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return false;
+  out.resize(static_cast<size_t>(size));
+  in.read(out.data(), static_cast<std::streamsize>(size));
+  out.resize(static_cast<size_t>(in.gcount()));  // the file may have shrunk meanwhile
+  return !in.bad();
+}
+
+std::string fileProblem(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) return "no such file";
+  if (fs::is_directory(st)) return "is a folder, not a file";
+  if (!fs::is_regular_file(st)) return "is a device, FIFO or socket, not a regular file";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot be opened (permission denied?)";
+  return {};
+}
+
+std::string readProblem(const std::string& path) {
+  std::string why = fileProblem(path);
+  return why.empty() ? "cannot be read" : why;
+}
+
+namespace {
+
+// Length of the well-formed UTF-8 sequence at text[i] (1 for ASCII), or 0.
+size_t utf8Length(std::string_view text, size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 && c >= 0xC2 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E && c <= 0xF4 ? 4 : 0;
+  if (len > 1) {
+    if (i + len > text.size()) return 0;
+    for (size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
+  }
+  return len;
+}
+
+}  // namespace
+
+size_t invalidUtf8At(std::string_view text) {
+  for (size_t i = 0; i < text.size();) {
+    const size_t len = utf8Length(text, i);
+    if (!len) return i;
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
+int lineOfOffset(std::string_view text, size_t offset) {
+  offset = std::min(offset, text.size());
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+std::string printable(std::string_view text, size_t limit) {
+  std::string out;
+  size_t i = 0;
+  while (i < text.size() && out.size() < limit) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    size_t len = utf8Length(text, i);
+    if (len == 1 && c >= 0x20 && c != 0x7F) {
+      out.push_back(static_cast<char>(c));
+    } else if (len > 1) {
+      out.append(text.substr(i, len));
+    } else {
+      static const char* hex = "0123456789abcdef";
+      if (c == '\n') out += "\\n";
+      else if (c == '\t') out += "\\t";
+      else if (c == '\r') out += "\\r";
+      else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+      len = 1;
+    }
+    i += len;
+  }
+  if (i < text.size()) out += "…";
+  return out;
 }
 
 }  // namespace ogsgg

@@ -25,7 +25,20 @@ std::string trim(std::string_view s);
 std::vector<std::string> nameLines(std::string_view text);
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 
-/** Reads a whole file into out; false when it cannot be opened. */
+/** Reads a whole regular file into out; false when it is missing, unreadable, or not a regular file
+ *  (a device such as /dev/zero, a FIFO, a socket, a folder: reading one could take forever). */
 bool readFile(const std::string& path, std::string& out);
+/** Why readFile(path) fails, as the end of a sentence ("no such file", "is a device or FIFO, not a
+ *  regular file", ...); empty when it would not. */
+std::string fileProblem(const std::string& path);
+/** fileProblem(path), or "cannot be read" when the cause is not known: the end of a sentence after a failed readFile. */
+std::string readProblem(const std::string& path);
+/** Byte offset of the first byte that is not part of well-formed UTF-8, or npos when all of it is. */
+size_t invalidUtf8At(std::string_view text);
+/** 1-based line of a byte offset. */
+int lineOfOffset(std::string_view text, size_t offset);
+/** Text safe to put in a message: control characters and invalid UTF-8 escaped (\n, \x00), at most
+ *  `limit` bytes kept ("…" marks a cut). */
+std::string printable(std::string_view text, size_t limit = 200);
 
 }  // namespace ogsgg

@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "\"rels\": [{\"si\": 0, \"sv\": 2, \"di\": 1, \"v\": [0]}]}]",
                 "([0].rels[0].sv): does not match the class of object 0"},
         BadCase{"MissingHeight", "[{\"id\": 1, \"w\": 640, \"objs\": []}]", "([0].h): missing or not an integer"},
-        BadCase{"TruncatedJson", "[1, 2", "d.json:1: is not valid JSON: syntax error"}),
+        BadCase{"TruncatedJson", "[1, 2", "d.json:1: is not valid JSON: it ends before the document does (truncated?)"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 
 TEST(OgsggJson, MissingFilesAreNamed) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <optional>
@@ -12,6 +13,7 @@
 
 #include "core/util/atomic_file.h"
 #include "core/util/buffered_output.h"
+#include "core/util/json_document.h"
 #include "core/util/text.h"
 #include "core/util/xz.h"
 
@@ -23,7 +25,7 @@ namespace fs = std::filesystem;
 Result<std::string> readMaybeXz(const std::string& path) {
   std::string bytes;
   if (!fs::exists(path)) return makeFileError(path, "no such file");
-  if (!readFile(path, bytes)) return makeFileError(path, "cannot be read");
+  if (!readFile(path, bytes)) return makeFileError(path, readProblem(path));
   if (hasXzMagic(bytes)) {
     auto plain = decompressXz(bytes);
     if (!plain) return makeFileError(path, plain.error().message);
@@ -41,16 +43,8 @@ Error fieldError(const std::string& file, const std::string& field, const std::s
 
 // simdjson says what is wrong but not where; nlohmann finds the place (only on this error path).
 Error syntaxError(const std::string& text, const std::string& file) {
-  try {
-    (void)nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const size_t at = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    std::string why = e.what();
-    if (auto pos = why.find("syntax error"); pos != std::string::npos) why = why.substr(pos);
-    return makeFileError(file, "is not valid JSON: " + why, line);
-  }
-  return makeFileError(file, "is not valid JSON");
+  auto parsed = parseJsonDocument(text, file);
+  return parsed ? makeFileError(file, "is not valid JSON") : parsed.error();
 }
 
 std::string stemOf(const std::string& datasetPath) {
@@ -80,7 +74,8 @@ struct ImageReader {
   static bool integer(simdjson::ondemand::value v, int64_t& out) {
     if (v.get_int64().get(out) == simdjson::SUCCESS) return true;
     double d;
-    if (v.get_double().get(d) == simdjson::SUCCESS && d == static_cast<double>(static_cast<int64_t>(d))) {
+    // Range first: converting a double outside int64's range is undefined behaviour.
+    if (v.get_double().get(d) == simdjson::SUCCESS && std::abs(d) < 9.0e18 && d == static_cast<double>(static_cast<int64_t>(d))) {
       out = static_cast<int64_t>(d);
       return true;
     }
@@ -149,8 +144,9 @@ struct ImageReader {
                               "class id " + std::to_string(cls) + " is outside the " + std::to_string(ds.classes.size()) + " classes of " + namesName);
           }
           if (n != 4) return fieldError(file, ow() + ".bb", "must be [x, y, w, h]");
-          if (c[2] <= 0 || c[3] <= 0) return fieldError(file, ow() + ".bb", "box width and height must be positive");
-          g.objects.push_back({static_cast<int>(cls), {c[0], c[1], c[2], c[3]}});
+          const Box box{c[0], c[1], c[2], c[3]};
+          if (const std::string why = boxProblem(box); !why.empty()) return fieldError(file, ow() + ".bb", why);
+          g.objects.push_back({static_cast<int>(cls), box});
           ++k;
         }
       } else if (key == "rels") {
@@ -204,6 +200,8 @@ struct ImageReader {
     if (w < 0) return fieldError(file, where() + ".w", "missing or not an integer");
     if (h < 0) return fieldError(file, where() + ".h", "missing or not an integer");
     if (w == 0 || h == 0) return fieldError(file, where(), "image size must be positive");
+    if (w > kMaxImageSide) return fieldError(file, where() + ".w", "image width " + std::to_string(w) + " is larger than 1,000,000 pixels");
+    if (h > kMaxImageSide) return fieldError(file, where() + ".h", "image height " + std::to_string(h) + " is larger than 1,000,000 pixels");
     if (!haveObjs) return fieldError(file, where() + ".objs", "missing list");
     g.width = static_cast<int>(w);
     g.height = static_cast<int>(h);
@@ -228,7 +226,12 @@ struct ImageReader {
   }
 };
 
+// JSON has no NaN or infinity: such a value (readers refuse them) is written as null, never as "nan".
 void appendNumber(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
   char buf[32];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, end);
@@ -240,7 +243,9 @@ void appendInt(std::string& out, long long v) {
   out.append(buf, end);
 }
 
-void appendJsonString(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
+void appendJsonString(std::string& out, const std::string& s) {
+  out += nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 }  // namespace
 
@@ -274,12 +279,9 @@ std::string namesPathFor(const std::string& datasetPath) {
 
 Result<Dataset> parseOgsggJson(const std::string& datasetText, const std::string& namesText, const std::string& datasetName,
                                const std::string& namesName) {
-  nlohmann::json names;
-  try {
-    names = nlohmann::json::parse(namesText);
-  } catch (const nlohmann::json::parse_error& e) {
-    return makeFileError(namesName, std::string("is not valid JSON: ") + e.what());
-  }
+  auto parsedNames = parseJsonDocument(namesText, namesName);
+  if (!parsedNames) return parsedNames.error();
+  const nlohmann::json& names = *parsedNames;
   if (!names.is_object()) return makeFileError(namesName, "must hold a JSON object {objs, attrs, rels}");
   Dataset ds;
   auto classes = readNames(names, namesName, "objs");
@@ -314,6 +316,10 @@ Result<Dataset> parseOgsggJson(const std::string& datasetText, const std::string
         if (!g) return g.error();
         ds.images.push_back(std::move(g).value());
       }
+      // Past the list, the document must be over: current_location() only succeeds while tokens remain.
+      const char* rest = nullptr;
+      if (doc.current_location().get(rest) == simdjson::SUCCESS)
+        return makeFileError(datasetName, "has data after the end of its JSON list of images");
       return okStatus();
     } catch (const simdjson::simdjson_error& e) {
       return makeFileError(datasetName, std::string("has a value of the wrong type near image ") + std::to_string(ds.images.size()) + ": " + e.what());
@@ -389,7 +395,7 @@ void appendImage(std::string& out, const SceneGraph& g) {
     out += "]}";
   }
   out += "]";
-  if (!g.tags.empty()) out += ",\"tags\":" + nlohmann::json(g.tags).dump();
+  if (!g.tags.empty()) out += ",\"tags\":" + nlohmann::json(g.tags).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out += "}";
 }
 
@@ -420,7 +426,8 @@ void writeOgsggJsonImages(const Dataset& dataset, BufferedOutput& out) {
 
 std::string writeOgsggJsonNames(const Dataset& dataset) {
   nlohmann::json names{{"objs", dataset.classes.names()}, {"attrs", nlohmann::json::array()}, {"rels", dataset.predicates.names()}};
-  return names.dump(1) + "\n";
+  // Readers refuse names that are not UTF-8; should one slip through, it is written with U+FFFD, never thrown.
+  return names.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 Status writeOgsggJson(const Dataset& dataset, const std::string& datasetPath, const std::string& namesPath) {

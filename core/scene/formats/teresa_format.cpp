@@ -70,7 +70,9 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
   const fs::path dir = folderOf(path);
   const std::string labelsPath = (dir / "labels.txt").string();
   std::string text;
-  if (!readFile(labelsPath, text)) return makeFileError(labelsPath, "cannot be read");
+  if (!readFile(labelsPath, text)) return makeFileError(labelsPath, readProblem(labelsPath));
+  if (const size_t bad = invalidUtf8At(text); bad != std::string::npos)
+    return makeFileError(labelsPath, "is not UTF-8 text (a byte that is not UTF-8 at offset " + std::to_string(bad) + ")", lineOfOffset(text, bad));
   Dataset ds;
   std::map<std::string, int> byKey;  // class name matching key -> id
   int lineNo = 0;
@@ -103,7 +105,7 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
     g.id = file.stem().string();
     g.width = kTeresaWidth;
     g.height = kTeresaHeight;
-    if (!readFile(file.string(), text)) return makeFileError(file.string(), "cannot be read");
+    if (!readFile(file.string(), text)) return makeFileError(file.string(), readProblem(file.string()));
     lineNo = 0;
     for (const std::string& line : lines(text)) {
       ++lineNo;
@@ -117,10 +119,14 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
       if (cls < 0 || cls >= ds.classes.size())
         return makeFileError(file.string(), "class id " + std::to_string(cls) + " is outside the " + std::to_string(ds.classes.size()) +
                                                 " classes of labels.txt", lineNo);
+      for (double x : v)
+        if (!std::isfinite(x) || std::abs(x) > 1e3)  // normalised: a few image sizes off the frame at most
+          return makeFileError(file.string(), "YOLO values must be finite normalised numbers (within ±1000)", lineNo);
       if (v[2] <= 0 || v[3] <= 0) return makeFileError(file.string(), "box width and height must be positive", lineNo);
       // Micro-pixel rounding removes the float noise of normalised coordinates (80.00000000000001 -> 80).
       auto px = [](double x) { return std::round(x * 1e6) / 1e6; };
       Box b{px((v[0] - v[2] / 2) * g.width), px((v[1] - v[3] / 2) * g.height), px(v[2] * g.width), px(v[3] * g.height)};
+      if (const std::string why = boxProblem(b); !why.empty()) return makeFileError(file.string(), why, lineNo);
       g.objects.push_back({cls, b});
     }
     imageIndex[g.id] = ds.images.size();
@@ -129,7 +135,9 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
 
   const std::string relPath = (dir / "relations.txt").string();
   if (!fs::exists(relPath)) return ds;  // boxes only: a set not yet annotated with relations
-  if (!readFile(relPath, text)) return makeFileError(relPath, "cannot be read");
+  if (!readFile(relPath, text)) return makeFileError(relPath, readProblem(relPath));
+  if (const size_t bad = invalidUtf8At(text); bad != std::string::npos)
+    return makeFileError(relPath, "is not UTF-8 text (a byte that is not UTF-8 at offset " + std::to_string(bad) + ")", lineOfOffset(text, bad));
   SceneGraph* current = nullptr;
   // Object `Class#n` of the current image: the n-th object of that class in the image's file order.
   auto objectOf = [&](const std::string& token, int line, int& out) -> Status {

@@ -7,6 +7,7 @@
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_document.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
@@ -80,17 +81,11 @@ Result<Dataset> readVgSgg(const std::string& h5Path, const DatasetReadOptions& o
   std::string text;
   nlohmann::json dicts, imageData;
   if (!readFile(dictsPath, text)) return makeFileError(dictsPath, "cannot be read (VG-SGG needs it beside the h5, or --dicts)");
-  try {
-    dicts = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return makeFileError(dictsPath, std::string("is not valid JSON: ") + e.what());
-  }
+  if (auto j = parseJsonDocument(text, dictsPath); !j) return j.error();
+  else dicts = std::move(*j);
   if (!readFile(imageDataPath, text)) return makeFileError(imageDataPath, "cannot be read (VG-SGG needs it beside the h5, or --image-data)");
-  try {
-    imageData = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return makeFileError(imageDataPath, std::string("is not valid JSON: ") + e.what());
-  }
+  if (auto j = parseJsonDocument(text, imageDataPath); !j) return j.error();
+  else imageData = std::move(*j);
   Dataset ds;
   auto classes = readIndexMap(dicts, "idx_to_label", dictsPath);
   if (!classes) return classes.error();
