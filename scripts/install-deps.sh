@@ -13,8 +13,8 @@ packages=(
   libtorch-dev libopenblas0-pthread
   # GUI
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev libgl-dev
-  # tests, benchmarks, screenshots
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth imagemagick
+  # tests, benchmarks, screenshots; clang with its runtime (libFuzzer) for the fuzz targets
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth imagemagick clang libclang-rt-14-dev
   # lexical resource for the default word vectors
   wordnet-base
 )

@@ -18,3 +18,11 @@ QT_QPA_PLATFORM=offscreen "${offline[@]}" ctest --test-dir build/gui --output-on
 cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF
 cmake --build build/headless -j"$jobs"
 "${offline[@]}" ctest --test-dir build/headless --output-on-failure -j"$jobs"
+
+# AddressSanitizer + UndefinedBehaviorSanitizer, no recovery: every test, GUI ones offscreen, except
+# LibTorch training (LibTorch is not instrumented; training is tested in the builds above).
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_SANITIZE=ON -DOGSGG_TRAINING=OFF -DOGSGG_BUILD_BENCH=OFF
+cmake --build build/asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/tests/sanitizer/lsan.supp" QT_QPA_PLATFORM=offscreen \
+  "${offline[@]}" ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 600

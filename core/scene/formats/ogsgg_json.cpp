@@ -309,11 +309,16 @@ Result<Dataset> parseOgsggJson(const std::string& datasetText, const std::string
       simdjson::ondemand::array images;
       if (doc.get_array().get(images) != simdjson::SUCCESS) return makeFileError(datasetName, "must hold a JSON list of images");
       size_t i = 0;
+      std::unordered_map<std::string, size_t> seenIds;
       for (auto imageValue : images) {
         simdjson::ondemand::object img;
         if (imageValue.get_object().get(img) != simdjson::SUCCESS) return fieldError(datasetName, "[" + std::to_string(i) + "]", "is not an object");
         auto g = reader.image(img, i++);
         if (!g) return g.error();
+        // Ids key scores, exports and the studio's list: two images must never share one.
+        if (auto [at, fresh] = seenIds.emplace(g->id, i - 1); !fresh)
+          return fieldError(datasetName, "[" + std::to_string(i - 1) + "].id",
+                            "repeats the id " + printable(g->id, 80) + " of image [" + std::to_string(at->second) + "]; ids must be unique");
         ds.images.push_back(std::move(g).value());
       }
       // Past the list, the document must be over: current_location() only succeeds while tokens remain.

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz, clang with ASan + UBSan) in build/fuzz, seeds a corpus for
+# each from the repository's own files, and runs every target for N seconds. New crashes, leaks and
+# timeouts are kept in build/fuzz/findings/<target>/; the script exits non-zero if there is any.
+#   bash scripts/fuzz.sh [--seconds N] [--jobs J] [TARGET...]     (default 60 s a target, every target)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=60
+targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seconds) seconds=$2; shift 2 ;;
+    *) targets+=("$1"); shift ;;
+  esac
+done
+all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors)
+[ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
+
+command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
+CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_FUZZ=ON -DOGSGG_BUILD_GUI=OFF \
+  -DOGSGG_BUILD_TESTS=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF > build/fuzz-configure.log 2>&1 ||
+  { cat build/fuzz-configure.log; exit 1; }
+ninja -C build/fuzz $(printf 'tests/fuzz/fuzz_%s ' "${targets[@]}")
+
+corpus=build/fuzz/corpus
+seed() {  # seed TARGET FILE...: copies files (that exist) into the target's corpus
+  local t=$1; shift
+  mkdir -p "$corpus/$t"
+  for f in "$@"; do [ -f "$f" ] && cp "$f" "$corpus/$t/$(echo "$f" | tr '/' '_')"; done
+  return 0
+}
+join_parts() {  # join_parts OUT FILE...: the files separated by "\n----\n" lines (the split the targets use)
+  local out=$1; shift
+  : > "$out"
+  local first=1
+  for f in "$@"; do
+    [ $first -eq 1 ] || printf '\n----\n' >> "$out"
+    first=0
+    head -c 20000 "$f" >> "$out"
+  done
+}
+seed rdfxml tests/data/ontology/kitchen.owl ../shared/reference/pizza.owl ../shared/reference/TeleportaOnto.owl
+seed turtle ontologies/teresa.owl tests/data/ontology/kitchen.ttl tests/data/ontology/flawed.ttl tests/data/ontology/modular-combined.ttl
+seed ntriples tests/data/ontology/kitchen.nt
+seed catalog $(find tests/data/ontology -name catalog-v001.xml)
+mkdir -p "$corpus/ogsgg_json" "$corpus/teresa" "$corpus/npy" "$corpus/scores" "$corpus/gqa_tags" "$corpus/vgsgg" "$corpus/vectors"
+join_parts "$corpus/ogsgg_json/teresa-like" sample_data/teresa-like/teresa-like.json sample_data/teresa-like/teresa-like-names.json
+for f in tests/data/scenes/*.json; do case "$f" in *-names.json) ;; *) seed ogsgg_json "$f" ;; esac; done
+join_parts "$corpus/teresa/sample" sample_data/teresa-like/teresa/labels.txt sample_data/teresa-like/teresa/1.txt sample_data/teresa-like/teresa/relations.txt
+seed name_map resources/maps/synth-teresa.toml tests/data/scenes/teresa-map.toml ../shared/reference/og-sgg-config.toml
+printf '\x93NUMPY\x01\x00\x76\x00{'"'"'descr'"'"': '"'"'<f4'"'"', '"'"'fortran_order'"'"': False, '"'"'shape'"'"': (2, 2), }%*s\n' 58 '' > "$corpus/npy/2x2"
+head -c 16 /dev/zero >> "$corpus/npy/2x2"
+printf '{"predicates": ["on", "near"], "images": [{"id": 1, "objects": 2, "scores": [[0.5, null], [1, 2]]}]}' > "$corpus/scores/json"
+printf '{"1": {"location": "indoors"}, "2": {"location": "outdoors"}}' > "$corpus/gqa_tags/tags"
+printf '\x89HDF\r\n\x1a\n' > "$corpus/vgsgg/magic"
+seed safetensors resources/models/embedded.safetensors
+head -n 20 resources/vectors/wordnet-250.vec > "$corpus/vectors/head"
+
+status=0
+for t in "${targets[@]}"; do
+  findings=build/fuzz/findings/$t
+  mkdir -p "$findings" "$corpus/$t"
+  before=$(ls "$findings" | wc -l)
+  echo "== fuzz_$t: $seconds s"
+  # -timeout: a run over 10 s is a hang; -rss_limit_mb: over 2 GiB is unbounded work.
+  set +e
+  build/fuzz/tests/fuzz/fuzz_$t "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=262144 \
+    -artifact_prefix="$findings/" -print_final_stats=1 > "build/fuzz/$t.log" 2>&1
+  rc=$?
+  set -e
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build/fuzz/$t.log" | tr '\n' ' '; echo
+  after=$(ls "$findings" | wc -l)
+  if [ $rc -ne 0 ] || [ "$after" -gt "$before" ]; then
+    echo "fuzz_$t: FOUND a problem (exit $rc); inputs in $findings, log in build/fuzz/$t.log"
+    grep -E "ERROR|SUMMARY|runtime error" "build/fuzz/$t.log" | head -5
+    status=1
+  fi
+done
+exit $status
