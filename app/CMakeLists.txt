@@ -1,7 +1,7 @@
-# ogsgg: a launcher that links nothing but the C++ runtime, and one module per command group
+# ogsgg: a launcher that links nothing but the C++ runtime (and the module lookup of core/util), and one module per command group
 # (libogsgg_cmd_<group>.so in lib/), loaded for that command alone; see app/cli/command_module.h.
 add_executable(ogsgg cli/main.cpp)
-target_link_libraries(ogsgg PRIVATE ogsgg_defaults ${CMAKE_DL_LIBS})
+target_link_libraries(ogsgg PRIVATE ogsgg_defaults ogsgg_util ${CMAKE_DL_LIBS})
 
 # ogsgg_add_command_module(<group> SOURCES ... LIBS ...)
 function(ogsgg_add_command_module group)

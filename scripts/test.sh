@@ -3,6 +3,8 @@
 # the GUI, and runs every test (GUI tests offscreen). Run from anywhere; needs root or sudo for apt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache: builds with debug info (the sanitizer builds) hit the cache from any checkout folder.
+export CCACHE_NOHASHDIR=1
 bash scripts/install-deps.sh
 jobs=$(nproc)
 
@@ -19,10 +21,3 @@ cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_G
 cmake --build build/headless -j"$jobs"
 "${offline[@]}" ctest --test-dir build/headless --output-on-failure -j"$jobs"
 
-# AddressSanitizer + UndefinedBehaviorSanitizer, no recovery: every test, GUI ones offscreen, except
-# LibTorch training (LibTorch is not instrumented; training is tested in the builds above).
-cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_SANITIZE=ON -DOGSGG_TRAINING=OFF -DOGSGG_BUILD_BENCH=OFF
-cmake --build build/asan -j"$jobs"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  LSAN_OPTIONS=suppressions="$PWD/tests/sanitizer/lsan.supp" QT_QPA_PLATFORM=offscreen \
-  "${offline[@]}" ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 600

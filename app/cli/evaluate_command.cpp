@@ -76,7 +76,7 @@ Result<std::vector<std::string>> sourcePredicateNames(const Options& o, const Sc
   if (o.sourceNames.empty())
     return makeError("--predicate-map needs the score columns' predicate names: --source-names NAMES.json (the training set's names file)");
   std::string text;
-  if (!readFile(o.sourceNames, text)) return makeFileError(o.sourceNames, readProblem(o.sourceNames));
+  if (!readTextFile(o.sourceNames, text)) return makeFileError(o.sourceNames, readProblem(o.sourceNames));
   auto j = parseJsonDocument(text, o.sourceNames);
   if (!j) return j.error();
   try {

@@ -9,6 +9,8 @@
 
 #include <dlfcn.h>
 
+#include "core/util/module_path.h"
+
 namespace {
 
 struct Command {
@@ -40,11 +42,11 @@ void usage(std::ostream& out) {
 
 int loadAndRun(const Command& c, int argc, char** argv) {
   const std::string file = std::string("libogsgg_cmd_") + c.module + ".so";
-  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(ogsgg::modulePath(file).c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const std::string why = ::dlerror();
     const bool training = std::strcmp(c.module, "train") == 0;
-    if (training && why.starts_with(file))
+    if (training && why.find(file + ":") != std::string::npos && why.find("torch") == std::string::npos)
       std::cerr << "ogsgg: " << c.name << " needs the LibTorch training engine, and this build has none (" << file
                 << " was not built: LibTorch was not found when ogsgg was built). Install it (apt-get install libtorch-dev "
                    "libopenblas0-pthread) and rebuild; every other command works without it.\n";

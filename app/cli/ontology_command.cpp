@@ -54,7 +54,8 @@ Result<ClassSelection> classSelection(const std::string& spec) {
   if (spec == "all-loaded") return ClassSelection::allLoaded();
   if (spec == "leaves") return ClassSelection::leaves();
   std::string text;
-  if (!readFile(spec, text)) return makeFileError(spec, "--classes must be all, all-loaded, leaves or a file of class names (one a line); cannot read it");
+  if (!readTextFile(spec, text))
+    return makeFileError(spec, "--classes must be all, all-loaded, leaves or a file of class names (one a line); this one " + readProblem(spec));
   std::vector<std::string> names = nameLines(text);
   if (names.empty()) return makeFileError(spec, "holds no class names");
   return ClassSelection::byNames(std::move(names));
@@ -77,7 +78,11 @@ int runConstraints(const Options& o) {
   auto selection = classSelection(o.classes);
   if (!selection) return fail(selection.error());
   auto tensor = ConstraintTensor::build(*onto, *selection);
-  if (!tensor) return fail(tensor.error());
+  if (!tensor) {
+    Error e = tensor.error();
+    if (e.file.empty() && selection->kind == ClassSelection::Kind::Names) e.file = o.classes;  // the names came from this file
+    return fail(e);
+  }
   const NpyLayout layout = o.packBits ? NpyLayout::PackedBits : NpyLayout::Bool;
   if (o.packBits && !o.output.ends_with(".npy") && !o.output.ends_with(".npy.xz"))
     return fail(makeError("--packbits applies to .npy output; give -o OUT.npy"));

@@ -29,7 +29,7 @@ int fail(const Error& e) {
 
 Result<std::vector<std::string>> readNames(const std::string& path) {
   std::string text;
-  if (!readFile(path, text)) return makeFileError(path, readProblem(path));
+  if (!readTextFile(path, text)) return makeFileError(path, readProblem(path));
   return nameLines(text);
 }
 

@@ -73,7 +73,7 @@ Result<ScoreSet> readZip(const std::string& path) {
     }
     if (st.size > kMaxScoreEntryBytes) {
       zip_close(z);
-      return makeFileError(where, "claims " + std::to_string(st.size) + " bytes; a score array larger than 2 GiB is refused");
+      return makeFileError(where, "claims " + std::to_string(st.size) + " bytes; a score array larger than 512 MiB is refused");
     }
     std::string bytes(static_cast<size_t>(st.size), '\0');
     zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
@@ -128,7 +128,7 @@ Result<ScoreSet> readZip(const std::string& path) {
 
 Result<ScoreSet> readJson(const std::string& path) {
   std::string text;
-  if (!readFile(path, text)) return makeFileError(path, readProblem(path));
+  if (!readTextFile(path, text)) return makeFileError(path, readProblem(path));
   auto parsed = parseJsonDocument(text, path);
   if (!parsed) return parsed.error();
   const nlohmann::json& j = *parsed;

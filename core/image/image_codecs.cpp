@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 
 #include "core/image/image_codecs_module.h"
+#include "core/util/module_path.h"
 
 namespace ogsgg {
 namespace {
@@ -19,7 +20,7 @@ const Codecs& codecs() {
   static Codecs c;
   static std::once_flag once;
   std::call_once(once, [] {
-    void* handle = ::dlopen(kImageCodecsModule, RTLD_NOW | RTLD_LOCAL);
+    void* handle = ::dlopen(modulePath(kImageCodecsModule).c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = ::dlerror();
       c.error = std::string("the image codec module ") + kImageCodecsModule + " cannot be loaded (" +
@@ -38,7 +39,7 @@ const Codecs& codecs() {
 
 bool imageCodecsLoaded() {
   // RTLD_NOLOAD: ask without loading it.
-  void* handle = ::dlopen(kImageCodecsModule, RTLD_NOW | RTLD_NOLOAD);
+  void* handle = ::dlopen(modulePath(kImageCodecsModule).c_str(), RTLD_NOW | RTLD_NOLOAD);
   if (handle) ::dlclose(handle);
   return handle != nullptr;
 }

@@ -2,15 +2,19 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core/util/atomic_file.h"
+#include "core/util/json_document.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
 namespace {
+
+constexpr uint64_t kMaxHeaderBytes = 100'000'000;
 
 float halfToFloat(uint16_t h) {
   const uint32_t sign = static_cast<uint32_t>(h & 0x8000) << 16;
@@ -73,6 +77,26 @@ size_t Tensor::numel() const {
 }
 
 Result<SafeTensors> SafeTensors::read(const std::string& path) {
+  if (std::string why = fileProblem(path); !why.empty()) return makeFileError(path, why);
+  // The header first: a file whose header is not a safetensors header is refused before its data
+  // (which may be gigabytes, or a sparse file of zeros) is read.
+  const std::string lead = readHead(path, 8);
+  if (lead.size() == 8) {
+    uint64_t headerLen = 0;
+    for (int i = 0; i < 8; ++i) headerLen |= static_cast<uint64_t>(static_cast<unsigned char>(lead[static_cast<size_t>(i)])) << (8 * i);
+    std::error_code ec;
+    const uint64_t size = std::filesystem::file_size(path, ec);
+    if (!ec && headerLen > size - 8) return makeFileError(path, "is truncated: its header claims " + std::to_string(headerLen) + " bytes");
+    if (!ec && headerLen <= kMaxHeaderBytes) {
+      const std::string head = readHead(path, static_cast<size_t>(8 + headerLen));
+      if (head.size() == 8 + headerLen) {
+        // An unreadable header fails here exactly as it would after the whole file was read.
+        if (!parseJsonDocument(std::string_view(head).substr(8), path)) return parse(head, path).error();
+      }
+    } else if (!ec && headerLen > kMaxHeaderBytes) {
+      return makeFileError(path, "claims a safetensors header of " + std::to_string(headerLen) + " bytes (more than 100 MB): not a weights file");
+    }
+  }
   std::string bytes;
   if (!readFile(path, bytes)) return makeFileError(path, readProblem(path));
   return parse(bytes, path);

@@ -56,6 +56,14 @@ constexpr long long kMaxVectorDim = 100000;
 
 Result<SemanticVectors> SemanticVectors::load(const std::string& path) {
   std::string bytes;
+  // The first line is text in every format (word2vec binary starts "count dim\n"): a NUL in it means
+  // this is no vector file, found before the whole file is read.
+  {
+    const std::string head = readHead(path, 4096);
+    const size_t eol = head.find('\n');
+    if (head.substr(0, eol).find('\0') != std::string::npos)
+      return makeFileError(path, "is not a word-vector file (a NUL byte in its first line)");
+  }
   if (!readFile(path, bytes)) return makeFileError(path, readProblem(path));
   if (bytes.empty()) return makeFileError(path, "is empty: expected word vectors (.vec text or word2vec binary)");
   SemanticVectors v;

@@ -282,7 +282,7 @@ Status RdfGraph::addFile(const std::string& path, const RdfParseOptions& options
   if (!fs::exists(path, ec)) return makeFileError(path, "no such file");
   if (fs::is_directory(path, ec)) return makeFileError(path, "is a folder, not an RDF file");
   std::string content;
-  if (!readFile(path, content)) return makeFileError(path, readProblem(path));
+  if (!readTextFile(path, content)) return makeFileError(path, readProblem(path));
   RdfParseOptions opts = options;
   if (opts.baseIri.empty()) opts.baseIri = "file://" + fs::absolute(path).lexically_normal().string();
   if (opts.syntax == RdfSyntax::Auto) opts.syntax = detectSyntax(path, content);

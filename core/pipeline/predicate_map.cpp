@@ -56,7 +56,7 @@ Result<NameMapTable> parseNameMap(const std::string& text, const std::string& fi
 
 Result<NameMapTable> readNameMap(const std::string& path, const std::string& mapName, const std::string& kind) {
   std::string text;
-  if (!readFile(path, text)) return makeFileError(path, readProblem(path));
+  if (!readTextFile(path, text)) return makeFileError(path, readProblem(path));
   return parseNameMap(text, path, mapName, kind);
 }
 

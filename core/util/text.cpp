@@ -105,9 +105,31 @@ std::string fileProblem(const std::string& path) {
   return {};
 }
 
+std::string readHead(const std::string& path, size_t n) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::string head(n, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(n));
+  head.resize(static_cast<size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return head;
+}
+
+namespace {
+constexpr size_t kTextProbe = 64 * 1024;
+}  // namespace
+
+bool readTextFile(const std::string& path, std::string& out) {
+  if (readHead(path, kTextProbe).find('\0') != std::string::npos) return false;
+  return readFile(path, out);
+}
+
 std::string readProblem(const std::string& path) {
   std::string why = fileProblem(path);
-  return why.empty() ? "cannot be read" : why;
+  if (!why.empty()) return why;
+  if (readHead(path, kTextProbe).find('\0') != std::string::npos)
+    return "is not a text file (a NUL byte in its first 64 KiB: binary, or a sparse file of zeros)";
+  return "cannot be read";
 }
 
 namespace {

@@ -28,10 +28,16 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 /** Reads a whole regular file into out; false when it is missing, unreadable, or not a regular file
  *  (a device such as /dev/zero, a FIFO, a socket, a folder: reading one could take forever). */
 bool readFile(const std::string& path, std::string& out);
+/** readFile for text formats: also refused when the first 64 KiB hold a NUL byte (a binary file, or a
+ *  sparse one of zeros), judged before the rest is read. */
+bool readTextFile(const std::string& path, std::string& out);
+/** Up to n first bytes of a regular file (empty if it is not one). */
+std::string readHead(const std::string& path, size_t n);
 /** Why readFile(path) fails, as the end of a sentence ("no such file", "is a device or FIFO, not a
  *  regular file", ...); empty when it would not. */
 std::string fileProblem(const std::string& path);
-/** fileProblem(path), or "cannot be read" when the cause is not known: the end of a sentence after a failed readFile. */
+/** fileProblem(path), else a NUL byte near the start (for readTextFile), else "cannot be read": the end
+ *  of a sentence after a failed readFile or readTextFile. */
 std::string readProblem(const std::string& path);
 /** Byte offset of the first byte that is not part of well-formed UTF-8, or npos when all of it is. */
 size_t invalidUtf8At(std::string_view text);

@@ -7,7 +7,10 @@
 namespace ogsgg {
 namespace {
 
-Result<std::string> runStream(lzma_stream& strm, std::string_view data, const char* what) {
+constexpr int kMaxXzRatio = 200;
+
+// maxOut: stop with an error once the output passes it (0: no limit).
+Result<std::string> runStream(lzma_stream& strm, std::string_view data, const char* what, uint64_t maxOut = 0) {
   std::string out;
   char buffer[1 << 16];
   strm.next_in = reinterpret_cast<const uint8_t*>(data.data());
@@ -18,6 +21,11 @@ Result<std::string> runStream(lzma_stream& strm, std::string_view data, const ch
     const lzma_ret ret = lzma_code(&strm, LZMA_FINISH);
     out.append(buffer, sizeof buffer - strm.avail_out);
     if (ret == LZMA_STREAM_END) break;
+    if (maxOut && out.size() > maxOut) {
+      lzma_end(&strm);
+      return makeError(std::string(what) + " stopped: the data expands more than " + std::to_string(kMaxXzRatio) +
+                       "-fold (an xz bomb, not a dataset)");
+    }
     if (ret != LZMA_OK) {
       lzma_end(&strm);
       return makeError(std::string(what) + " failed (liblzma code " + std::to_string(ret) + ")");
@@ -52,7 +60,8 @@ Result<std::string> decompressXz(std::string_view data) {
   mt.memlimit_threading = uint64_t{1} << 32;
   mt.memlimit_stop = UINT64_MAX;
   if (lzma_stream_decoder_mt(&strm, &mt) != LZMA_OK) return makeError("cannot start the xz decoder");
-  return runStream(strm, data, "xz decompression");
+  // Real datasets compress 4-20-fold; a stream that expands far more is refused as it expands.
+  return runStream(strm, data, "xz decompression", std::max<uint64_t>(uint64_t{64} << 20, data.size() * uint64_t{kMaxXzRatio}));
 }
 
 bool hasXzMagic(std::string_view data) {

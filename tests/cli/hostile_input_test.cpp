@@ -437,7 +437,7 @@ TEST(HostileInput, SpecialFiles) {
   const std::string dir = test::scratchDir("hostile-special-files");
 
   // A device as --classes must not be read forever.
-  expectRefused("ontology constraints " + kTeresaOwl + " --classes /dev/zero", "/dev/zero", "cannot read it");
+  expectRefused("ontology constraints " + kTeresaOwl + " --classes /dev/zero", "/dev/zero", "not a regular file");
 
   // A FIFO as --names must not block the open (nobody ever writes to it).
   const std::string fifo = dir + "/names-fifo.json";

@@ -8,7 +8,7 @@ namespace ogsgg {
 
 Result<ImageTags> readGqaTags(const std::string& path) {
   std::string text;
-  if (!readFile(path, text)) return makeFileError(path, readProblem(path));
+  if (!readTextFile(path, text)) return makeFileError(path, readProblem(path));
   simdjson::dom::parser parser;
   simdjson::dom::object root;
   if (parser.parse(text).get_object().get(root) != simdjson::SUCCESS)

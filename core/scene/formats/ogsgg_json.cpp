@@ -25,8 +25,10 @@ namespace fs = std::filesystem;
 Result<std::string> readMaybeXz(const std::string& path) {
   std::string bytes;
   if (!fs::exists(path)) return makeFileError(path, "no such file");
-  if (!readFile(path, bytes)) return makeFileError(path, readProblem(path));
-  if (hasXzMagic(bytes)) {
+  // .xz is binary; plain JSON is text, and a NUL near its start refuses it before it is read whole.
+  const bool xz = hasXzMagic(readHead(path, 6));
+  if (!(xz ? readFile(path, bytes) : readTextFile(path, bytes))) return makeFileError(path, readProblem(path));
+  if (xz) {
     auto plain = decompressXz(bytes);
     if (!plain) return makeFileError(path, plain.error().message);
     bytes = std::move(plain).value();

@@ -70,7 +70,7 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
   const fs::path dir = folderOf(path);
   const std::string labelsPath = (dir / "labels.txt").string();
   std::string text;
-  if (!readFile(labelsPath, text)) return makeFileError(labelsPath, readProblem(labelsPath));
+  if (!readTextFile(labelsPath, text)) return makeFileError(labelsPath, readProblem(labelsPath));
   if (const size_t bad = invalidUtf8At(text); bad != std::string::npos)
     return makeFileError(labelsPath, "is not UTF-8 text (a byte that is not UTF-8 at offset " + std::to_string(bad) + ")", lineOfOffset(text, bad));
   Dataset ds;
@@ -105,7 +105,7 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
     g.id = file.stem().string();
     g.width = kTeresaWidth;
     g.height = kTeresaHeight;
-    if (!readFile(file.string(), text)) return makeFileError(file.string(), readProblem(file.string()));
+    if (!readTextFile(file.string(), text)) return makeFileError(file.string(), readProblem(file.string()));
     lineNo = 0;
     for (const std::string& line : lines(text)) {
       ++lineNo;
@@ -135,7 +135,7 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
 
   const std::string relPath = (dir / "relations.txt").string();
   if (!fs::exists(relPath)) return ds;  // boxes only: a set not yet annotated with relations
-  if (!readFile(relPath, text)) return makeFileError(relPath, readProblem(relPath));
+  if (!readTextFile(relPath, text)) return makeFileError(relPath, readProblem(relPath));
   if (const size_t bad = invalidUtf8At(text); bad != std::string::npos)
     return makeFileError(relPath, "is not UTF-8 text (a byte that is not UTF-8 at offset " + std::to_string(bad) + ")", lineOfOffset(text, bad));
   SceneGraph* current = nullptr;

@@ -80,10 +80,10 @@ Result<Dataset> readVgSgg(const std::string& h5Path, const DatasetReadOptions& o
   const std::string imageDataPath = options.imageDataPath.empty() ? (dir / "image_data.json").string() : options.imageDataPath;
   std::string text;
   nlohmann::json dicts, imageData;
-  if (!readFile(dictsPath, text)) return makeFileError(dictsPath, "cannot be read (VG-SGG needs it beside the h5, or --dicts)");
+  if (!readTextFile(dictsPath, text)) return makeFileError(dictsPath, "cannot be read (VG-SGG needs it beside the h5, or --dicts)");
   if (auto j = parseJsonDocument(text, dictsPath); !j) return j.error();
   else dicts = std::move(*j);
-  if (!readFile(imageDataPath, text)) return makeFileError(imageDataPath, "cannot be read (VG-SGG needs it beside the h5, or --image-data)");
+  if (!readTextFile(imageDataPath, text)) return makeFileError(imageDataPath, "cannot be read (VG-SGG needs it beside the h5, or --image-data)");
   if (auto j = parseJsonDocument(text, imageDataPath); !j) return j.error();
   else imageData = std::move(*j);
   Dataset ds;

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Every test under AddressSanitizer + UndefinedBehaviorSanitizer, no recovery (GUI tests offscreen),
+# except LibTorch training: LibTorch is not instrumented, and training is tested by scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# ccache: builds with debug info hit the cache from any checkout folder.
+export CCACHE_NOHASHDIR=1
+bash scripts/install-deps.sh
+jobs=$(nproc)
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_SANITIZE=ON -DOGSGG_TRAINING=OFF -DOGSGG_BUILD_BENCH=OFF
+cmake --build build/asan -j"$jobs"
+offline=()
+if unshare -n true 2>/dev/null; then offline=(unshare -n); fi
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/tests/sanitizer/lsan.supp" QT_QPA_PLATFORM=offscreen \
+  "${offline[@]}" ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 600
