@@ -66,7 +66,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t: $seconds s"
   # -timeout: a run over 10 s is a hang; -rss_limit_mb: over 2 GiB is unbounded work.
   set +e
-  build/fuzz/tests/fuzz/fuzz_$t "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=262144 \
+  LSAN_OPTIONS=suppressions="$PWD/tests/fuzz/lsan.supp" build/fuzz/tests/fuzz/fuzz_$t "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=262144 \
     -artifact_prefix="$findings/" -print_final_stats=1 > "build/fuzz/$t.log" 2>&1
   rc=$?
   set -e

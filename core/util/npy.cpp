@@ -110,7 +110,7 @@ Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name)
   const std::string_view body = bodyView;
   a.data.resize(count);
   if (width == 4) {
-    std::memcpy(a.data.data(), body.data(), count * 4);
+    if (count) std::memcpy(a.data.data(), body.data(), count * 4);  // an empty array has no data pointer to copy to
   } else {
     for (size_t i = 0; i < count; ++i) {
       double d;
