@@ -18,10 +18,15 @@
 
 #include "core/util/text.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/test_files.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
 namespace {
+
+using test::copyNamesBeside;
+using test::slurp;
+using test::writeBytes;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -37,18 +42,6 @@ const std::string kPredicates =
     R"(["on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"])";
 
 // ---- helpers -------------------------------------------------------------------------------------
-
-void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
-std::string slurp(const std::string& path) {
-  std::string text;
-  EXPECT_TRUE(readFile(path, text)) << "cannot read " << path;
-  return text;
-}
 
 /** `text` with the first `from` replaced by `to`; the test fails if `from` is not there. */
 std::string replaceFirst(std::string text, const std::string& from, const std::string& to) {
@@ -116,12 +109,6 @@ std::string storedZip(const std::vector<ZipEntry>& entries) {
   const std::string end = le32(0x06054b50) + le16(0) + le16(0) + le16(count) + le16(count) +
                           le32(static_cast<uint32_t>(directory.size())) + le32(static_cast<uint32_t>(zip.size())) + le16(0);
   return zip + directory + end;
-}
-
-/** Copies the sample dataset's names file beside `dataset` as <stem>-names.json. */
-void copyNamesBeside(const std::string& dataset) {
-  const fs::path p(dataset);
-  writeBytes((p.parent_path() / (p.stem().string() + "-names.json")).string(), slurp(kNames));
 }
 
 struct TimedRun {

@@ -33,12 +33,17 @@
 #include <gtest/gtest.h>
 
 #include "core/util/text.h"
+#include "tests/support/test_files.h"
 #include "tests/support/test_paths.h"
 
 extern char** environ;
 
 namespace ogsgg {
 namespace {
+
+using test::copyNamesBeside;
+using test::slurp;
+using test::writeBytes;
 
 namespace fs = std::filesystem;
 
@@ -57,24 +62,6 @@ constexpr long kMaxRssKiB = 1024L * 1024L;  // 1 GiB
 constexpr int kFlips = 20;
 
 // ---- helpers (as in hostile_input_test.cpp) ------------------------------------------------------
-
-void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
-std::string slurp(const std::string& path) {
-  std::string text;
-  EXPECT_TRUE(readFile(path, text)) << "cannot read " << path;
-  return text;
-}
-
-/** Copies the sample dataset's names file beside `dataset` as <stem>-names.json. */
-void copyNamesBeside(const std::string& dataset) {
-  const fs::path p(dataset);
-  writeBytes((p.parent_path() / (p.stem().string() + "-names.json")).string(), slurp(kNames));
-}
 
 std::string firstLine(const std::string& text) {
   const size_t end = text.find('\n');
