@@ -11,6 +11,9 @@ function(ogsgg_add_command_module group)
   target_link_libraries(${target} PRIVATE ogsgg_defaults CLI11::CLI11 nlohmann_json::nlohmann_json ${ARG_LIBS})
   target_compile_definitions(${target} PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${target} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${OGSGG_MODULE_DIR}" CXX_VISIBILITY_PRESET hidden)
+  # The static core libraries' symbols stay inside the module: its one export is ogsgg_command_main, and
+  # the loader has thousands fewer symbols to bind at start-up.
+  target_link_options(${target} PRIVATE LINKER:--exclude-libs,ALL)
   add_dependencies(ogsgg ${target})  # `ogsgg <command>` in the build tree always finds a current module
 endfunction()
 

@@ -42,7 +42,7 @@ void usage(std::ostream& out) {
 
 int loadAndRun(const Command& c, int argc, char** argv) {
   const std::string file = std::string("libogsgg_cmd_") + c.module + ".so";
-  void* handle = ::dlopen(ogsgg::modulePath(file).c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(ogsgg::modulePath(file).c_str(), RTLD_LAZY | RTLD_LOCAL);
   if (!handle) {
     const std::string why = ::dlerror();
     const bool training = std::strcmp(c.module, "train") == 0;
