@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -102,11 +101,7 @@ const std::vector<std::string>& ImportResolver::ontologyIrisOf(const std::string
 std::string notAnOntologyFile(const std::string& path) {
   if (std::string why = fileProblem(path); !why.empty()) return why;
   if (isRdfFile(fs::path(path))) return {};
-  std::ifstream in(path, std::ios::binary);
-  std::string head(4096, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  if (RdfGraph::looksLikeRdf(head)) return {};
+  if (RdfGraph::looksLikeRdf(readHead(path, 4096))) return {};
   return "is not an ontology file (no .owl, .rdf, .ttl, .nt or .xml name, and it does not begin like RDF/XML or Turtle)";
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <unordered_set>
 
 #include <raptor2.h>
@@ -236,12 +235,7 @@ void ignoreLog(void*, raptor_log_message*) {}
 }  // namespace
 
 std::vector<std::string> RdfGraph::sniffOntologyIris(const std::string& path, size_t maxBytes) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return {};
-  std::ifstream in(path, std::ios::binary);
-  std::string head(maxBytes, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(maxBytes));
-  head.resize(static_cast<size_t>(in.gcount()));
+  const std::string head = readHead(path, maxBytes);  // empty unless a regular file
   if (!looksLikeRdf(head.substr(0, 4096))) return {};
   const RdfSyntax syntax = detectSyntax(path, head);
   if (syntax == RdfSyntax::RdfXml && xmlDepth(head, kMaxXmlDepth) > kMaxXmlDepth) return {};

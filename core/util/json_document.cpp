@@ -1,14 +1,11 @@
 #include "core/util/json_document.h"
 
+#include "core/util/text.h"
+
 #include <algorithm>
 
 namespace ogsgg {
 namespace {
-
-int lineAt(std::string_view text, size_t byte) {
-  const size_t at = std::min(byte, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
 
 // "syntax error while parsing value - invalid literal; last read: '...'" -> "invalid literal"
 std::string reasonOf(const std::string& what) {
@@ -38,11 +35,11 @@ Result<nlohmann::json> parseJsonDocument(std::string_view text, const std::strin
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    if (at >= text.size()) return makeFileError(name, "is not valid JSON: it ends before the document does (truncated?)", lineAt(text, at));
+    if (at >= text.size()) return makeFileError(name, "is not valid JSON: it ends before the document does (truncated?)", lineOfOffset(text, at));
     const std::string why = reasonOf(e.what());
     if (std::string(e.what()).find("expected end of input") != std::string::npos)
-      return makeFileError(name, "has data after the end of its JSON document", lineAt(text, at));
-    return makeFileError(name, "is not valid JSON (" + why + ")", lineAt(text, at));
+      return makeFileError(name, "has data after the end of its JSON document", lineOfOffset(text, at));
+    return makeFileError(name, "is not valid JSON (" + why + ")", lineOfOffset(text, at));
   } catch (const nlohmann::json::out_of_range&) {
     return makeFileError(name, "holds a number too large for a double (such as 1e400)");
   } catch (const nlohmann::json::exception&) {
