@@ -15,11 +15,11 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors)
+all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors project autosave)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
-CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_FUZZ=ON -DOGSGG_BUILD_GUI=OFF \
+CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_FUZZ=ON \
   -DOGSGG_BUILD_TESTS=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF > build/fuzz-configure.log 2>&1 ||
   { cat build/fuzz-configure.log; exit 1; }
 ninja -C build/fuzz $(printf 'tests/fuzz/fuzz_%s ' "${targets[@]}")
@@ -57,6 +57,9 @@ printf '{"1": {"location": "indoors"}, "2": {"location": "outdoors"}}' > "$corpu
 printf '\x89HDF\r\n\x1a\n' > "$corpus/vgsgg/magic"
 seed safetensors resources/models/embedded.safetensors
 head -n 20 resources/vectors/wordnet-250.vec > "$corpus/vectors/head"
+mkdir -p "$corpus/project" "$corpus/autosave"
+printf '{"ontology": "../ontologies/teresa.owl", "dataset": "teresa-like.json", "images": "images"}' > "$corpus/project/project"
+join_parts "$corpus/autosave/teresa-check" tests/data/scenes/teresa-check.json tests/data/scenes/teresa-check-names.json
 
 status=0
 for t in "${targets[@]}"; do

@@ -1,11 +1,18 @@
+# The documents the studio opens, without any widget: the annotation dataset (edits, undo, autosave,
+# live validation) and the project file. Qt Core and Gui only; the fuzz targets link this alone.
+add_library(ogsgg_document
+  annotate/annotation_document.cpp
+  annotate/edit_command.cpp
+  shell/project_file.cpp)
+set_target_properties(ogsgg_document PROPERTIES AUTOMOC ON)
+target_link_libraries(ogsgg_document PUBLIC ogsgg_defaults ogsgg_ontology ogsgg_scene ogsgg_model Qt6::Gui)
+
 # Qt widgets by feature; the app's main window only assembles them.
 add_library(ogsgg_widgets
   annotate/annotate_workspace.cpp
   annotate/annotation_canvas.cpp
-  annotate/annotation_document.cpp
   annotate/annotation_models.cpp
   annotate/choice_popup.cpp
-  annotate/edit_command.cpp
   predict/graph_layout.cpp
   predict/predict_panel.cpp
   predict/prediction.cpp
@@ -18,4 +25,4 @@ add_library(ogsgg_widgets
   ontology/rotated_header_view.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model Qt6::Widgets Qt6::Concurrent Qt6::Charts PRIVATE PkgConfig::GVC)
+target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model Qt6::Widgets Qt6::Concurrent Qt6::Charts PRIVATE PkgConfig::GVC)

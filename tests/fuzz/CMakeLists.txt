@@ -22,3 +22,8 @@ ogsgg_add_fuzzer(npy SOURCES fuzz_npy.cpp LIBS ogsgg_util)
 ogsgg_add_fuzzer(scores SOURCES fuzz_scores.cpp LIBS ogsgg_eval)
 ogsgg_add_fuzzer(safetensors SOURCES fuzz_safetensors.cpp LIBS ogsgg_model)
 ogsgg_add_fuzzer(vectors SOURCES fuzz_vectors.cpp LIBS ogsgg_model)
+# The studio's own files (Qt Core and Gui, no widgets): only when the GUI is built.
+if(TARGET ogsgg_document)
+  ogsgg_add_fuzzer(project SOURCES fuzz_project.cpp LIBS ogsgg_document)
+  ogsgg_add_fuzzer(autosave SOURCES fuzz_autosave.cpp LIBS ogsgg_document DEFINES OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -12,6 +12,7 @@ endfunction()
 ogsgg_add_gui_test(ontology_window)
 ogsgg_add_gui_test(annotate)
 ogsgg_add_gui_test(predict)
+ogsgg_add_gui_test(project_file)
 target_compile_definitions(test_widgets_predict PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_widgets_predict ogsgg)
 

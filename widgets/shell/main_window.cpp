@@ -7,12 +7,9 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -27,39 +24,6 @@
 #include "widgets/predict/predict_panel.h"
 
 namespace ogsgg {
-
-std::optional<Project> Project::read(const QString& path, QString* error) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) {
-    if (error) *error = QObject::tr("%1: cannot be opened (%2)").arg(path, f.errorString());
-    return std::nullopt;
-  }
-  QJsonParseError parse;
-  const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
-  if (!doc.isObject() || !doc.object().contains(QStringLiteral("dataset"))) {
-    if (error) *error = QObject::tr("%1: not a project file (%2)").arg(path, parse.error ? parse.errorString() : QObject::tr("no \"dataset\" field"));
-    return std::nullopt;
-  }
-  const QDir base = QFileInfo(path).absoluteDir();
-  auto field = [&](const char* key) {
-    const QString v = doc.object().value(QLatin1String(key)).toString();
-    return v.isEmpty() ? v : base.absoluteFilePath(v);
-  };
-  return Project{field("ontology"), field("dataset"), field("images")};
-}
-
-bool Project::write(const QString& path, QString* error) const {
-  const QDir base = QFileInfo(path).absoluteDir();
-  QJsonObject o{{QStringLiteral("ontology"), base.relativeFilePath(ontology)},
-                {QStringLiteral("dataset"), base.relativeFilePath(dataset)},
-                {QStringLiteral("images"), base.relativeFilePath(images)}};
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
-    if (error) *error = QObject::tr("%1: cannot be written (%2)").arg(path, f.errorString());
-    return false;
-  }
-  return true;
-}
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_document(new AnnotationDocument(this)), m_ontologyPanel(new OntologyPanel),

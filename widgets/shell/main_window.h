@@ -9,6 +9,7 @@
 #include <QMainWindow>
 
 #include "core/ontology/ontology.h"
+#include "widgets/shell/project_file.h"
 
 class QLabel;
 class QTabWidget;
@@ -19,14 +20,6 @@ class AnnotateWorkspace;
 class AnnotationDocument;
 class OntologyPanel;
 class PredictPanel;
-
-/** What a project file (.ogsgg-project, JSON) remembers. */
-struct Project {
-  QString ontology, dataset, images;
-  bool operator==(const Project&) const = default;
-  static std::optional<Project> read(const QString& path, QString* error);
-  bool write(const QString& path, QString* error) const;
-};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT

@@ -1,0 +1,81 @@
+#include "widgets/shell/project_file.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QObject>
+#include <QSaveFile>
+
+#include "core/util/text.h"
+
+namespace ogsgg {
+namespace {
+
+QString shown(const QString& path) { return QString::fromStdString(printable(path.toStdString())); }
+
+bool hasControl(const QString& s) {
+  return std::any_of(s.begin(), s.end(), [](QChar c) { return c.unicode() < 0x20 || c.unicode() == 0x7f; });
+}
+
+}  // namespace
+
+std::optional<Project> Project::read(const QString& path, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = QObject::tr("%1: %2").arg(shown(path), why);
+    return std::nullopt;
+  };
+  const std::string file = path.toStdString();
+  if (const std::string problem = fileProblem(file); !problem.empty()) return fail(QString::fromStdString(problem));
+  if (QFileInfo(path).size() > kMaxBytes)
+    return fail(QObject::tr("is %1 bytes; a project file is at most %2 (is this a project file?)").arg(QFileInfo(path).size()).arg(kMaxBytes));
+  std::string bytes;
+  if (!readFile(file, bytes)) return fail(QString::fromStdString(readProblem(file)));
+  if (static_cast<qint64>(bytes.size()) > kMaxBytes) return fail(QObject::tr("grew past %1 bytes while being read").arg(kMaxBytes));
+  QJsonParseError parse;
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(bytes), &parse);
+  if (parse.error != QJsonParseError::NoError)
+    return fail(QObject::tr("not a project file: line %1: %2")
+                    .arg(lineOfOffset(bytes, static_cast<size_t>(std::max(0, parse.offset))))
+                    .arg(parse.errorString()));
+  if (!doc.isObject()) return fail(QObject::tr("not a project file: the top level is not a JSON object"));
+  const QDir base = QFileInfo(path).absoluteDir();
+  const QJsonObject o = doc.object();
+  Project p;
+  for (auto [key, out, required] : {std::tuple{"ontology", &p.ontology, false}, std::tuple{"dataset", &p.dataset, true},
+                                    std::tuple{"images", &p.images, false}}) {
+    const QJsonValue v = o.value(QLatin1String(key));
+    if (v.isUndefined() || v.isNull()) {
+      if (required) return fail(QObject::tr("not a project file: no \"%1\" field").arg(QLatin1String(key)));
+      continue;
+    }
+    if (!v.isString()) return fail(QObject::tr("field \"%1\": expected a path (a string)").arg(QLatin1String(key)));
+    const QString s = v.toString();
+    if (hasControl(s)) return fail(QObject::tr("field \"%1\": the path holds a control character").arg(QLatin1String(key)));
+    if (s.isEmpty()) {
+      if (required) return fail(QObject::tr("field \"%1\": the path is empty").arg(QLatin1String(key)));
+      continue;
+    }
+    *out = QDir::cleanPath(base.absoluteFilePath(s));
+  }
+  return p;
+}
+
+bool Project::write(const QString& path, QString* error) const {
+  const QDir base = QFileInfo(path).absoluteDir();
+  auto relative = [&](const QString& p) { return p.isEmpty() ? p : base.relativeFilePath(p); };
+  QJsonObject o{{QStringLiteral("ontology"), relative(ontology)},
+                {QStringLiteral("dataset"), relative(dataset)},
+                {QStringLiteral("images"), relative(images)}};
+  QSaveFile f(path);
+  if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
+    if (error) *error = QObject::tr("%1: cannot be written (%2)").arg(shown(path), f.errorString());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ogsgg
