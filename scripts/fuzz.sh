@@ -19,7 +19,7 @@ all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map np
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
-CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_FUZZ=ON \
+CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_FUZZ=ON -DOGSGG_BUILD_GUI=ON \
   -DOGSGG_BUILD_TESTS=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF > build/fuzz-configure.log 2>&1 ||
   { cat build/fuzz-configure.log; exit 1; }
 ninja -C build/fuzz $(printf 'tests/fuzz/fuzz_%s ' "${targets[@]}")
