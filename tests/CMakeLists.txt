@@ -26,7 +26,7 @@ ogsgg_add_test(pipeline stratifier SOURCES pipeline/stratifier_test.cpp LIBS ogs
 ogsgg_add_test(eval metrics SOURCES eval/metrics_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval metric_properties SOURCES eval/metrics_property_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogsgg_eval)
-ogsgg_add_test(eval score_io SOURCES eval/score_io_test.cpp LIBS ogsgg_eval PkgConfig::LIBZIP)
+ogsgg_add_test(scores score_io SOURCES scores/score_io_test.cpp LIBS ogsgg_scores PkgConfig::LIBZIP)
 ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval nlohmann_json::nlohmann_json)
 
 ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LIBS ogsgg_model)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "core/ontology/constraint_tensor.h"
 #include "core/ontology/ontology.h"
 #include "core/scene/scene_graph.h"

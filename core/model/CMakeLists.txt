@@ -12,5 +12,5 @@ add_library(ogsgg_model
   semantic_vectors.cpp
   vrd_rans.cpp
   wordnet_embedding.cpp)
-target_link_libraries(ogsgg_model PUBLIC ogsgg_eval ogsgg_scene ogsgg_util PRIVATE ogsgg_image Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc opencv_dnn)
+target_link_libraries(ogsgg_model PUBLIC ogsgg_scores ogsgg_scene ogsgg_util PRIVATE ogsgg_image Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc opencv_dnn)
 target_include_directories(ogsgg_model PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "core/model/box_mask.h"
 #include "core/scene/scene_graph.h"
 

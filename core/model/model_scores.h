@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "core/model/scene_graph_model.h"
 #include "core/scene/dataset.h"
 

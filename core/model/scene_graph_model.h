@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "core/model/feature_backbone.h"
 #include "core/model/model_spec.h"
 #include "core/model/safetensors.h"

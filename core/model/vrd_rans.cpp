@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 
 namespace ogsgg {
 

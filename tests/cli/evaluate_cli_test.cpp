@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/util/text.h"
 #include "tests/support/cli_run.h"

@@ -132,7 +132,7 @@ test::CliRun expectRefused(const std::string& args, const std::string& file, con
   EXPECT_THAT(t.run.out, HasSubstr(phrase));
   EXPECT_THAT(t.run.out, Not(HasSubstr("terminate called")));
   EXPECT_THAT(t.run.out, Not(HasSubstr("json.exception")));
-  EXPECT_LT(t.seconds, 2.0);
+  EXPECT_LT(t.seconds, 2.0 * test::kTimeScale);
   return t.run;
 }
 
@@ -395,7 +395,7 @@ TEST(HostileInput, Ontologies) {
     EXPECT_THAT(t.run.out, HasSubstr("missing-ontology"));
     EXPECT_THAT(t.run.out, HasSubstr("could not be resolved offline"));
     EXPECT_THAT(t.run.out, Not(HasSubstr("terminate called")));
-    EXPECT_LT(t.seconds, 2.0);
+    EXPECT_LT(t.seconds, 2.0 * test::kTimeScale);
     fs::remove(folder + "/big.ttl");  // 30 MB: not left behind in /tmp
   }
 }

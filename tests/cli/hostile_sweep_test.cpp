@@ -56,7 +56,7 @@ const std::string kNames = test::repoPath("sample_data/teresa-like/teresa-like-n
 const std::string kTeresaFolder = test::repoPath("sample_data/teresa-like/teresa");
 const std::string kVectors = test::repoPath("resources/vectors/wordnet-250.vec");
 
-constexpr double kMaxSeconds = 5.0;
+constexpr double kMaxSeconds = 5.0 * test::kTimeScale;
 constexpr double kKillSeconds = 20.0;
 constexpr long kMaxRssKiB = 1024L * 1024L;  // 1 GiB
 constexpr int kFlips = 20;

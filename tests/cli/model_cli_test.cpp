@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/test_paths.h"
 

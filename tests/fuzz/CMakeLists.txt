@@ -19,7 +19,7 @@ ogsgg_add_fuzzer(vgsgg SOURCES fuzz_vgsgg.cpp LIBS ogsgg_scene)
 ogsgg_add_fuzzer(gqa_tags SOURCES fuzz_gqa_tags.cpp LIBS ogsgg_scene)
 ogsgg_add_fuzzer(name_map SOURCES fuzz_name_map.cpp LIBS ogsgg_pipeline)
 ogsgg_add_fuzzer(npy SOURCES fuzz_npy.cpp LIBS ogsgg_util)
-ogsgg_add_fuzzer(scores SOURCES fuzz_scores.cpp LIBS ogsgg_eval)
+ogsgg_add_fuzzer(scores SOURCES fuzz_scores.cpp LIBS ogsgg_scores)
 ogsgg_add_fuzzer(safetensors SOURCES fuzz_safetensors.cpp LIBS ogsgg_model)
 ogsgg_add_fuzzer(vectors SOURCES fuzz_vectors.cpp LIBS ogsgg_model)
 # The studio's own files (Qt Core and Gui, no widgets): only when the GUI is built.

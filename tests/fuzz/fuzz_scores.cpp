@@ -1,5 +1,5 @@
 // Score files: a zip of <image id>.npy when the input starts like a zip, else score JSON.
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -12,6 +12,13 @@
 
 namespace ogsgg::test {
 
+/** Bounds on time (never on results) widen in a sanitized build, which runs several times slower. */
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr double kTimeScale = 5.0;
+#else
+inline constexpr double kTimeScale = 1.0;
+#endif
+
 inline void writeBytes(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

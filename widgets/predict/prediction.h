@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/eval/post_processor.h"
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 #include "core/model/scene_graph_model.h"
 #include "core/model/semantic_vectors.h"
 #include "core/ontology/ontology.h"

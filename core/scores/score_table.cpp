@@ -1,4 +1,4 @@
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -211,6 +211,9 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
     return writeFileAtomic(path, j.dump() + "\n");
   }
   // Build the zip beside the target, then rename it into place.
+  for (const auto& [id, t] : scores.images)
+    if (const std::string why = entryNameProblem(id); !why.empty())
+      return makeFileError(path, "image id \"" + printable(id, 80) + "\" cannot name a zip entry: " + why);
   const std::string tmp = path + ".partial";
   std::remove(tmp.c_str());
   int err = 0;
@@ -218,9 +221,6 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
   if (!z) return makeFileError(path, "cannot create the zip");
   std::vector<std::string> buffers;  // libzip reads the sources at zip_close
   buffers.reserve(scores.images.size());
-  for (const auto& [id, t] : scores.images)
-    if (const std::string why = entryNameProblem(id); !why.empty())
-      return makeFileError(path, "image id \"" + printable(id, 80) + "\" cannot name a zip entry: " + why);
   for (const auto& [id, t] : scores.images) {
     buffers.push_back(encodeNpyFloat32(t.data(), {static_cast<size_t>(t.rows()), static_cast<size_t>(t.predicates())}));
     zip_source_t* src = zip_source_buffer(z, buffers.back().data(), buffers.back().size(), 0);
@@ -234,7 +234,10 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
     zip_discard(z);
     return makeFileError(path, "cannot write the zip");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return makeFileError(path, "cannot replace the file");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return makeFileError(path, "cannot replace the file");
+  }
   return okStatus();
 }
 

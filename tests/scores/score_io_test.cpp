@@ -1,6 +1,6 @@
 // Score files: the paper's zip of <image id>.npy read back exactly; npy versions and dtypes; bad row counts.
 
-#include "core/eval/score_table.h"
+#include "core/scores/score_table.h"
 
 #include <cstring>
 
