@@ -36,7 +36,7 @@ target_include_directories(test_model_feature_backbone PRIVATE ${OpenCV_INCLUDE_
 ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
 
 if(OGSGG_WITH_TORCH)
-  ogsgg_add_test(train train SOURCES train/train_test.cpp LIBS ogsgg_train ogsgg_synth ogsgg_eval)
+  ogsgg_add_test(train train SOURCES train/train_test.cpp LIBS ogsgg_train ogsgg_synth ogsgg_pipeline ogsgg_eval)
 endif()
 
 ogsgg_add_test(cli ogsgg SOURCES cli/ogsgg_cli_test.cpp LIBS ogsgg_scene)

@@ -13,9 +13,7 @@ add_library(ogsgg_widgets
   annotate/annotation_canvas.cpp
   annotate/annotation_models.cpp
   annotate/choice_popup.cpp
-  predict/graph_layout.cpp
   predict/predict_panel.cpp
-  predict/prediction.cpp
   predict/scene_graph_view.cpp
   ontology/class_tree_model.cpp
   ontology/constraint_matrix_model.cpp
@@ -25,4 +23,4 @@ add_library(ogsgg_widgets
   ontology/rotated_header_view.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model Qt6::Widgets Qt6::Concurrent Qt6::Charts PRIVATE PkgConfig::GVC)
+target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model ogsgg_inspect Qt6::Widgets Qt6::Concurrent Qt6::Charts)

@@ -140,15 +140,8 @@ int run(const Options& o) {
       t = adaptScores(t, sourcesOf);
     }
     scores->predicates = test->predicates.names();
-  } else if (!scores->predicates.empty() && scores->predicates != test->predicates.names()) {
-    // Named columns in another order (a model's, a JSON file's): put them in the test set's order.
-    const std::vector<std::vector<int>> columnOf = columnsByName(scores->predicates, test->predicates.names());
-    for (int j = 0; j < P; ++j)
-      if (columnOf[static_cast<size_t>(j)].empty())
-        return fail(makeError("the scores have no column for the test predicate \"" + test->predicates.name(j) +
-                              "\"; give --predicate-map to adapt source predicates"));
-    for (auto& [id, t] : scores->images) t = adaptScores(t, columnOf);
-    scores->predicates = test->predicates.names();
+  } else if (auto aligned = alignScores(*scores, test->predicates.names(), o.scores.empty() ? o.model : o.scores); !aligned) {
+    return fail(aligned.error());  // named columns (a model's, a JSON file's) are put in the test set's order
   }
   if (auto s = checkScores(*scores, *test, P, o.scores); !s) return fail(s.error());
 

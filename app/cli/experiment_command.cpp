@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "app/cli/model_commands.h"
-#include "core/train/experiment.h"
+#include "core/experiment/experiment.h"
 
 namespace ogsgg::cli {
 

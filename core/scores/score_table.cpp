@@ -286,4 +286,46 @@ ScoreTable adaptScores(const ScoreTable& source, const std::vector<std::vector<i
   return out;
 }
 
+namespace {
+
+Status missingColumns(const std::vector<std::vector<int>>& columnOf, const std::vector<std::string>& names, const std::vector<std::string>& wanted,
+                      const std::string& file) {
+  for (size_t j = 0; j < wanted.size(); ++j)
+    if (columnOf[j].empty())
+      return makeFileError(file, "the scores have no column for the predicate \"" + printable(wanted[j], 80) + "\" (their " +
+                                     std::to_string(names.size()) + " columns are named " + printable(join(names, ", "), 160) +
+                                     "); give a predicate map to adapt source predicates");
+  return okStatus();
+}
+
+}  // namespace
+
+Status alignScores(ScoreSet& scores, const std::vector<std::string>& wanted, const std::string& file, MissingColumn missing) {
+  if (scores.predicates.empty() || scores.predicates == wanted) return okStatus();
+  const std::vector<std::vector<int>> columnOf = columnsByName(scores.predicates, wanted);
+  if (missing == MissingColumn::Error)
+    if (auto s = missingColumns(columnOf, scores.predicates, wanted, file); !s) return s;
+  const int names = static_cast<int>(scores.predicates.size());
+  for (auto& [id, t] : scores.images) {
+    if (t.predicates() != names)
+      return makeFileError(file, "image " + printable(id, 80) + ": " + std::to_string(t.predicates()) + " score columns, but " +
+                                     std::to_string(names) + " predicates are named");
+    t = adaptScores(t, columnOf);
+  }
+  scores.predicates = wanted;
+  return okStatus();
+}
+
+Result<ScoreTable> alignScores(const ScoreTable& table, const std::vector<std::string>& names, const std::vector<std::string>& wanted,
+                               MissingColumn missing) {
+  if (names.empty() || names == wanted) return table;
+  if (table.predicates() != static_cast<int>(names.size()))
+    return makeError("a score table has " + std::to_string(table.predicates()) + " columns, but " + std::to_string(names.size()) +
+                     " predicates are named");
+  const std::vector<std::vector<int>> columnOf = columnsByName(names, wanted);
+  if (missing == MissingColumn::Error)
+    if (auto s = missingColumns(columnOf, names, wanted, "scores"); !s) return s.error();
+  return adaptScores(table, columnOf);
+}
+
 }  // namespace ogsgg

@@ -70,4 +70,19 @@ ScoreTable adaptScores(const ScoreTable& source, const std::vector<std::vector<i
 /** sourcesOf for named columns put in another order: wanted[t] takes the columns of `names` with the same matching key (none: NaN). */
 std::vector<std::vector<int>> columnsByName(const std::vector<std::string>& names, const std::vector<std::string>& wanted);
 
+/** What alignScores does with a wanted predicate that no column is named for. */
+enum class MissingColumn { Error, NaN };
+
+/**
+ * The one place score columns are put in a dataset's predicate order: named columns (scores.predicates)
+ * are matched to `wanted` by matching key and reordered; afterwards scores.predicates == wanted. Unnamed
+ * columns are taken to be in `wanted`'s order already (checkScores then checks their count). A table with
+ * a column count other than the names', or (MissingColumn::Error) a wanted predicate without a column, is
+ * an error naming `file`.
+ */
+Status alignScores(ScoreSet& scores, const std::vector<std::string>& wanted, const std::string& file, MissingColumn missing = MissingColumn::Error);
+/** One table whose columns are named `names`. */
+Result<ScoreTable> alignScores(const ScoreTable& table, const std::vector<std::string>& names, const std::vector<std::string>& wanted,
+                               MissingColumn missing = MissingColumn::NaN);
+
 }  // namespace ogsgg

@@ -7,8 +7,8 @@
 
 #include "core/ontology/ontology.h"
 #include "core/scene/formats/dataset_format.h"
-#include "widgets/predict/graph_layout.h"
-#include "widgets/predict/prediction.h"
+#include "core/inspect/image_comparison.h"
+#include "core/inspect/loaded_model.h"
 #include "widgets/predict/scene_graph_view.h"
 
 namespace {
@@ -30,8 +30,8 @@ void BM_PredictCompareLayoutDraw(benchmark::State& state) {
   for (auto _ : state) {
     auto scores = predictImage(**model, *ds, *image, "");
     const ImageComparison c = compareImage(*onto, *ds, *image, *scores, 16, 1, PostLevel::Axioms);
-    baseline.setGraph(layoutGraph(graphInputOf(*ds, *image, c.baseline, &c.pruned)));
-    ogsgg.setGraph(layoutGraph(graphInputOf(*ds, *image, c.ogsgg)));
+    baseline.setGraph(layoutSceneGraph(drawingOf(*ds, *image, c.baseline, &c.pruned)));
+    ogsgg.setGraph(layoutSceneGraph(drawingOf(*ds, *image, c.ogsgg)));
     benchmark::DoNotOptimize(baseline.grab().size());
     benchmark::DoNotOptimize(ogsgg.grab().size());
   }

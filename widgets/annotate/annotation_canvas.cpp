@@ -10,6 +10,8 @@
 #include <QMouseEvent>
 #include <QPainterPath>
 #include <QScrollBar>
+
+#include "core/inspect/palette.h"
 #include <QWheelEvent>
 
 #include "widgets/annotate/annotation_document.h"
@@ -38,11 +40,9 @@ QGraphicsSimpleTextItem* label(QGraphicsScene* scene, const QString& text, const
 
 }  // namespace
 
-QColor objectColor(int object) {
-  static const QColor palette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),  QColor(214, 39, 40),
-                                   QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
-                                   QColor(188, 189, 34),  QColor(23, 190, 207)};
-  return palette[static_cast<size_t>(object) % std::size(palette)];
+QColor boxColor(int object) {
+  const Rgb c = objectColor(object);
+  return QColor(c.r, c.g, c.b);
 }
 
 AnnotationCanvas::AnnotationCanvas(QWidget* parent) : QGraphicsView(parent) {
@@ -136,7 +136,7 @@ void AnnotationCanvas::rebuild() {
 
   for (size_t i = 0; i < g.objects.size(); ++i) {
     const int obj = static_cast<int>(i);
-    const QColor c = objectColor(obj);
+    const QColor c = boxColor(obj);
     const bool strong = obj == m_selected || obj == m_subject || m_highlighted.count(obj);
     QPen pen(c, (strong ? 3.5 : 2.0) * px);
     auto* rect = s->addRect(boxRect(obj), pen, QColor(c.red(), c.green(), c.blue(), strong ? 60 : 25));
@@ -160,7 +160,7 @@ void AnnotationCanvas::rebuild() {
     path.lineTo(b - dir * head + normal * head * 0.5);
     path.moveTo(b);
     path.lineTo(b - dir * head - normal * head * 0.5);
-    QPen pen(objectColor(from), 2.0 * px);
+    QPen pen(boxColor(from), 2.0 * px);
     if (dashed) pen.setStyle(Qt::DashLine);
     auto* item = s->addPath(path, pen);
     item->setZValue(3);

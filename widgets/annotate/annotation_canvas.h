@@ -15,7 +15,8 @@ namespace ogsgg {
 
 class AnnotationDocument;
 
-QColor objectColor(int object);
+/** Object i's box colour (core/inspect/palette.h: the same as its node in scene graph drawings). */
+QColor boxColor(int object);
 
 class AnnotationCanvas : public QGraphicsView {
   Q_OBJECT

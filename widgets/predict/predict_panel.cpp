@@ -59,9 +59,10 @@ Dataset vocabularyOf(const Dataset& d) {
 QString name(const Dataset& ds, const SceneGraph& g, int o) { return QString::fromStdString(objectLabel(ds.classes, g, o)); }
 
 
-// A score table's named columns in a vocabulary's order (NaN where it has none); unnamed columns as they are.
+// An imported table (columns named `names`) in the vocabulary's current order: NaN for predicates added since.
 ScoreTable byName(const ScoreTable& from, const std::vector<std::string>& names, const Vocabulary& to) {
-  return names.empty() ? from : adaptScores(from, columnsByName(names, to.names()));
+  auto aligned = alignScores(from, names, to.names(), MissingColumn::NaN);
+  return aligned ? std::move(aligned).value() : ScoreTable(from.objects(), to.size());
 }
 
 bool writeText(const QString& path, const QByteArray& bytes, QString* error) {
@@ -197,6 +198,24 @@ bool PredictPanel::importScores(const QString& path, QString* error) {
     if (error) *error = QString::fromStdString(s.error().what());
     return false;
   }
+  // Columns in the document's predicate order now (named ones by name, NaN where the file has none);
+  // unnamed columns must already be that many. Named after the document's predicates from here on, so a
+  // vocabulary that grows later gets NaN columns for the new predicates.
+  const std::vector<std::string> names = m_document->dataset().predicates.names();
+  if (auto aligned = alignScores(*s, names, path.toStdString(), MissingColumn::NaN); !aligned) {
+    if (error) *error = QString::fromStdString(aligned.error().what());
+    return false;
+  }
+  for (const auto& [id, t] : s->images)
+    if (t.predicates() != static_cast<int>(names.size())) {
+      if (error)
+        *error = tr("%1: image %2 has %3 score columns, but the dataset has %4 predicates")
+                     .arg(path, QString::fromStdString(printable(id, 80)))
+                     .arg(t.predicates())
+                     .arg(names.size());
+      return false;
+    }
+  s->predicates = names;
   m_imported = std::move(s).value();
   m_scores.clear();
   refresh();
@@ -297,16 +316,11 @@ void PredictPanel::showComparison() {
   const Dataset& ds = m_document->dataset();
   const SceneGraph& g = m_document->image(m_image);
   const ImageComparison& c = *m_comparison;
-  m_baselineView->setGraph(layoutGraph(graphInputOf(ds, g, c.baseline, &c.pruned)));
-  m_ogsggView->setGraph(layoutGraph(graphInputOf(ds, g, c.ogsgg)));
+  m_baselineView->setGraph(layoutSceneGraph(drawingOf(ds, g, c.baseline, &c.pruned)));
+  m_ogsggView->setGraph(layoutSceneGraph(drawingOf(ds, g, c.ogsgg)));
   m_pruned->clear();
   for (const PrunedTriplet& p : c.pruned) {
-    QString text = tr("%1 %2 %3 (%4): %5")
-                       .arg(name(ds, g, p.s), QString::fromStdString(ds.predicates.name(p.p)), name(ds, g, p.o))
-                       .arg(static_cast<double>(p.score), 0, 'f', 2)
-                       .arg(QString::fromStdString(p.axiom));
-    if (p.conflict)
-      text += tr("; conflicts with %1 %2 %3").arg(name(ds, g, p.conflict->s), QString::fromStdString(ds.predicates.name(p.conflict->p)), name(ds, g, p.conflict->o));
+    const QString text = QString::fromStdString(prunedLine(ds, g, p));
     m_pruned->addItem(text);
     m_pruned->item(m_pruned->count() - 1)->setToolTip(text);
   }
@@ -425,8 +439,8 @@ void PredictPanel::evaluateDataset() {
 bool PredictPanel::exportGraph(bool ogsgg, const QString& path, QString* error) const {
   const SceneGraphView* view = ogsgg ? m_ogsggView : m_baselineView;
   const QString ext = QFileInfo(path).suffix().toLower();
-  if (ext == QStringLiteral("dot")) return writeText(path, view->graph().dot.toUtf8(), error);
-  if (ext == QStringLiteral("svg")) return writeText(path, view->graph().svg.toUtf8(), error);
+  if (ext == QStringLiteral("dot")) return writeText(path, QByteArray::fromStdString(view->graph().dot), error);
+  if (ext == QStringLiteral("svg")) return writeText(path, QByteArray::fromStdString(view->graph().svg), error);
   if (ext == QStringLiteral("png")) {
     if (view->toImage().save(path)) return true;
     if (error) *error = tr("%1: cannot be written").arg(path);

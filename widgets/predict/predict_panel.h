@@ -11,7 +11,8 @@
 #include <QWidget>
 
 #include "core/eval/evaluation.h"
-#include "widgets/predict/prediction.h"
+#include "core/inspect/image_comparison.h"
+#include "core/inspect/loaded_model.h"
 
 class QComboBox;
 class QLabel;

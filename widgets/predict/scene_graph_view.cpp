@@ -18,59 +18,71 @@ SceneGraphView::SceneGraphView(QWidget* parent) : QGraphicsView(parent) {
   setBackgroundBrush(Qt::white);
 }
 
-void SceneGraphView::setGraph(const GraphLayout& layout) {
+namespace {
+
+QColor qcolor(Rgb c) { return QColor(c.r, c.g, c.b); }
+QPointF qpoint(Point p) { return QPointF(p.x, p.y); }
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+void SceneGraphView::setGraph(const SceneGraphLayout& layout) {
   m_layout = layout;
   QGraphicsScene* s = scene();
   s->clear();
   for (const auto& e : layout.edges) {
-    const bool pruned = e.kind == GraphInput::Edge::Kind::Pruned;
-    const QColor c = e.kind == GraphInput::Edge::Kind::Matched   ? QColor(44, 154, 44)
-                     : e.kind == GraphInput::Edge::Kind::Implied ? QColor(122, 122, 122)
-                     : pruned                                    ? QColor(230, 126, 34)
-                                                                 : QColor(192, 57, 43);
+    const bool pruned = e.kind == EdgeKind::Pruned;
+    const QColor c = qcolor(edgeColor(e.kind));
     QPen pen(c, pruned ? 2.6 : 1.6);
-    if (e.kind == GraphInput::Edge::Kind::Implied) pen.setStyle(Qt::DashLine);
+    if (e.kind == EdgeKind::Implied) pen.setStyle(Qt::DashLine);
     if (pruned) pen.setStyle(Qt::DotLine);
-    QPainterPath path = e.path;
+    QPainterPath path;
+    if (!e.spline.empty()) {
+      path.moveTo(qpoint(e.spline[0]));
+      for (size_t k = 1; k + 2 < e.spline.size(); k += 3) path.cubicTo(qpoint(e.spline[k]), qpoint(e.spline[k + 1]), qpoint(e.spline[k + 2]));
+    }
     // Arrow head from the spline's end to Graphviz's arrow point.
-    const QLineF shaft(e.headFrom, e.headTo);
+    const QPointF headFrom = qpoint(e.headFrom), headTo = qpoint(e.headTo);
+    const QLineF shaft(headFrom, headTo);
     if (shaft.length() > 0.5) {
-      const QPointF d = (e.headTo - e.headFrom) / shaft.length(), n(-d.y(), d.x());
-      path.moveTo(e.headTo);
-      path.lineTo(e.headTo - d * 9 + n * 4);
-      path.moveTo(e.headTo);
-      path.lineTo(e.headTo - d * 9 - n * 4);
-      path.moveTo(e.headFrom);
-      path.lineTo(e.headTo);
+      const QPointF d = (headTo - headFrom) / shaft.length(), n(-d.y(), d.x());
+      path.moveTo(headTo);
+      path.lineTo(headTo - d * 9 + n * 4);
+      path.moveTo(headTo);
+      path.lineTo(headTo - d * 9 - n * 4);
+      path.moveTo(headFrom);
+      path.lineTo(headTo);
     }
     auto* item = s->addPath(path, pen);
     item->setData(0, e.from);
     item->setData(1, e.to);
-    item->setToolTip(e.label);
-    auto* text = s->addSimpleText(pruned ? QStringLiteral("✗ ") + e.label : e.label);
+    item->setToolTip(qs(e.label));
+    auto* text = s->addSimpleText(pruned ? QStringLiteral("✗ ") + qs(e.label) : qs(e.label));
     QFont f = text->font();
     f.setPointSizeF(8.5);
     f.setBold(pruned);
     text->setFont(f);
     text->setBrush(c.darker(120));
-    text->setPos(e.labelAt - QPointF(text->boundingRect().width() / 2, text->boundingRect().height() / 2));
+    text->setPos(qpoint(e.labelAt) - QPointF(text->boundingRect().width() / 2, text->boundingRect().height() / 2));
     text->setData(0, e.from);
     text->setData(1, e.to);
   }
   for (const auto& n : layout.nodes) {
+    const QRectF rect(n.x, n.y, n.width, n.height);
+    const QColor color = qcolor(n.color);
     QPainterPath box;
-    box.addRoundedRect(n.rect, 5, 5);
-    s->addPath(box, QPen(n.color.darker(130), 1.2), n.color)->setZValue(2);
-    auto* text = s->addSimpleText(n.label);
+    box.addRoundedRect(rect, 5, 5);
+    s->addPath(box, QPen(color.darker(130), 1.2), color)->setZValue(2);
+    auto* text = s->addSimpleText(qs(n.label));
     QFont f = text->font();
     f.setPointSizeF(9);
     f.setBold(true);
     text->setFont(f);
     text->setBrush(n.color.lightness() > 150 ? Qt::black : Qt::white);
-    text->setPos(n.rect.center() - QPointF(text->boundingRect().width() / 2, text->boundingRect().height() / 2));
+    text->setPos(rect.center() - QPointF(text->boundingRect().width() / 2, text->boundingRect().height() / 2));
     text->setZValue(3);
   }
-  s->setSceneRect(layout.bounds.adjusted(-10, -10, 10, 10));
+  s->setSceneRect(QRectF(0, 0, layout.width, layout.height).adjusted(-10, -10, 10, 10));
   fitInView(sceneRect(), Qt::KeepAspectRatio);
 }
 

@@ -1,10 +1,10 @@
 #pragma once
-// Draws a laid-out scene graph (GraphLayout) in Qt: nodes coloured like their boxes, edges green when
+// Draws a laid-out scene graph (core/inspect's SceneGraphLayout) in Qt: nodes coloured like their boxes, edges green when
 // the annotation has them, red when not, dashed grey when implied. Hovering an edge reports its pair.
 
 #include <QGraphicsView>
 
-#include "widgets/predict/graph_layout.h"
+#include "core/inspect/scene_graph_layout.h"
 
 namespace ogsgg {
 
@@ -12,8 +12,8 @@ class SceneGraphView : public QGraphicsView {
   Q_OBJECT
  public:
   explicit SceneGraphView(QWidget* parent = nullptr);
-  void setGraph(const GraphLayout& layout);
-  const GraphLayout& graph() const { return m_layout; }
+  void setGraph(const SceneGraphLayout& layout);
+  const SceneGraphLayout& graph() const { return m_layout; }
   QImage toImage(double scale = 2.0) const;
 
  signals:
@@ -24,7 +24,7 @@ class SceneGraphView : public QGraphicsView {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
-  GraphLayout m_layout;
+  SceneGraphLayout m_layout;
 };
 
 }  // namespace ogsgg

@@ -1,33 +1,19 @@
 #pragma once
-// What the predict view computes for one image (no Qt): the model's scores on the annotated boxes
-// (predicate detection, as the paper), adapted to the dataset's predicates by name; then the baseline
-// (no pruning) and the OG-SGG ranking at a post level, each triplet marked matched / not matched
-// against the annotation, the pruned triplets with their reasons, and R@K / mR@K of both.
+// What inspection shows for one image, in one place for the studio and `ogsgg inspect`: the baseline
+// (no pruning) and the OG-SGG ranking at a post level, each triplet marked matched / not matched against
+// the annotation, the pruned triplets with the axiom and the triplet they conflict with, R@K / mR@K of
+// both for this image (as `ogsgg evaluate` computes them), captions, and the exports built from them.
 
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/eval/post_processor.h"
-#include "core/scores/score_table.h"
-#include "core/model/scene_graph_model.h"
-#include "core/model/semantic_vectors.h"
+#include "core/inspect/scene_graph_layout.h"
 #include "core/ontology/ontology.h"
 #include "core/scene/dataset.h"
+#include "core/scores/score_table.h"
 
 namespace ogsgg {
-
-/** A loaded model and the vectors its classes go through; shared by the UI and its worker thread. */
-struct LoadedModel {
-  std::string path;
-  std::unique_ptr<SceneGraphModel> model;
-  std::unique_ptr<SemanticVectors> vectors;
-  std::unique_ptr<FeatureBackbone> backbone;  // VRD-RANS only
-  static Result<std::shared_ptr<const LoadedModel>> load(const std::string& weights, const std::string& vectors);
-};
-
-/** Scores of every ordered pair of the image's objects, columns = the dataset's predicates (NaN where the model has none). */
-Result<ScoreTable> predictImage(const LoadedModel& model, const Dataset& dataset, const SceneGraph& image, const std::string& imageFile);
 
 struct GraphTriplet {
   RankedTriplet triplet;  // p: the dataset predicate
@@ -53,5 +39,13 @@ std::string captions(const Dataset& dataset, const SceneGraph& image, const std:
 
 /** The image as RDF Turtle individuals of the ontology: each object typed by its class, each triplet a property assertion. */
 std::string sceneTurtle(const Ontology& ontology, const Dataset& dataset, const SceneGraph& image, const std::vector<GraphTriplet>& graph);
+
+/** "person 1 sitting on cup 1 (0.93): domain of sitting on is …; conflicts with …": one pruned triplet, as the studio lists it. */
+std::string prunedLine(const Dataset& dataset, const SceneGraph& image, const PrunedTriplet& pruned);
+
+/** The drawing of ranked triplets: objects as nodes coloured like their boxes, edges by kind; `pruned`
+ *  (the triplets OG-SGG removed) drawn as such, in the baseline graph. */
+SceneGraphDrawing drawingOf(const Dataset& dataset, const SceneGraph& image, const std::vector<GraphTriplet>& triplets,
+                            const std::vector<PrunedTriplet>* pruned = nullptr);
 
 }  // namespace ogsgg

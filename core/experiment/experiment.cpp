@@ -1,4 +1,4 @@
-#include "core/train/experiment.h"
+#include "core/experiment/experiment.h"
 
 #include <chrono>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <map>
 #include <sstream>
 
-#include <graphviz/gvc.h>
 #include <nlohmann/json.hpp>
 
 #include "core/eval/post_processor.h"
+#include "core/inspect/image_comparison.h"
 #include "core/model/model_scores.h"
 #include "core/ontology/scene_binding.h"
 #include "core/pipeline/prepare.h"
@@ -40,35 +40,6 @@ ModelSpec specFor(const std::string& arch) {
     if (arch == "simple-semantic-positional") s.hidden = 512;
   }
   return s;
-}
-
-std::string svgOf(const std::string& dot) {
-  GVC_t* gvc = gvContext();
-  Agraph_t* g = agmemread(dot.c_str());
-  std::string svg;
-  if (g) {
-    gvLayout(gvc, g, "dot");
-    char* data = nullptr;
-    unsigned int length = 0;
-    if (gvRenderData(gvc, g, "svg", &data, &length) == 0 && data) svg.assign(data, length);
-    gvFreeRenderData(data);
-    gvFreeLayout(gvc, g);
-    agclose(g);
-  }
-  gvFreeContext(gvc);
-  return svg;
-}
-
-std::string graphDot(const Dataset& ds, const SceneGraph& g, const PostResult& r) {
-  std::string dot = "digraph scene {\n  rankdir=LR; node [shape=box, style=\"rounded,filled\", fillcolor=\"#dde8f5\", fontname=\"DejaVu Sans\"];\n"
-                    "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n";
-  for (const RankedTriplet& t : r.ranked) {
-    const bool matched = g.hasTriplet({t.s, t.p, t.o});
-    dot += "  \"" + objectLabel(ds.classes, g, t.s) + "\" -> \"" + objectLabel(ds.classes, g, t.o) + "\" [label=\"" + ds.predicates.name(t.p) + "\", color=\"" +
-           (t.implied ? "#7a7a7a\", style=dashed" : matched ? "#2c9a2c\"" : "#c0392b\"") + ", fontcolor=\"" +
-           (t.implied ? "#7a7a7a" : matched ? "#2c9a2c" : "#c0392b") + "\"];\n";
-  }
-  return dot + "}\n";
 }
 
 struct Stat {
@@ -123,7 +94,6 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
   auto table = readNameMap(o.predicateMapPath, o.mapName, "predicate_map");
   if (!table) return table.error();
   const SceneBinding testBinding = SceneBinding::bind(*onto, test->classes, test->predicates);
-  const PostBinding postBinding{testBinding.predicates, testBinding.classes, testBinding.predicateOf};
 
   ExperimentResult result;
   std::string statsText, qualitative;
@@ -173,30 +143,31 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         if (!model) return model.error();
         auto scores = predictDataset(*model, *test, *vectors, {{o.threads, {}}, {}, nullptr});
         if (!scores) return scores.error();
-        for (auto& [id, scoreTable] : scores->images)
-          scoreTable = adaptScores(scoreTable, v.adapt ? map->sourcesOf(test->predicates) : columnsByName(scores->predicates, test->predicates.names()));
-        scores->predicates = test->predicates.names();
+        if (v.adapt) {
+          for (auto& [id, scoreTable] : scores->images) scoreTable = adaptScores(scoreTable, map->sourcesOf(test->predicates));
+          scores->predicates = test->predicates.names();
+        } else if (auto s = alignScores(*scores, test->predicates.names(), tag, MissingColumn::NaN); !s) {
+          return s.error();
+        }
         const TrainingTriplets seen = trainingTriplets(*v.train);
         if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, eval, arch + " / " + v.name, report); !s) return s.error();
         // The qualitative page: the first seed's filtered + augmented models, a few test images.
         if (si == 0 && v.name == "filtered+augmented") {
-          const PostProcessor none(*onto, postBinding, PostLevel::None), axioms(*onto, postBinding, PostLevel::Axioms);
           qualitative += "## " + arch + " (filtered + augmented)\n\n| image | baseline (top 16, k = 1) | OG-SGG, axioms (top 16, k = 1) |\n|---|---|---|\n";
           for (int i = 0; i < o.qualitativeImages && i < static_cast<int>(test->images.size()); ++i) {
             const SceneGraph& g = test->images[static_cast<size_t>(i)];
-            const ScoreTable& st = scores->images.at(g.id);
-            PostResult a, b;
-            none.run(g, st, 1, 16, a);
-            axioms.run(g, st, 1, 16, b);
+            // What the studio's predict view shows for the image (the same comparison and renderer).
+            const ImageComparison c = compareImage(*onto, *test, g, scores->images.at(g.id), 16, 1, PostLevel::Axioms);
             const std::string stem = arch + "-" + g.id;
-            for (auto [which, r] : {std::pair<std::string, const PostResult*>{"baseline", &a}, {"ogsgg", &b}}) {
-              const std::string dot = graphDot(*test, g, *r);
-              (void)writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ".dot")).string(), dot);
-              (void)writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ".svg")).string(), svgOf(dot));
+            for (auto [which, drawing] : {std::pair{std::string("baseline"), drawingOf(*test, g, c.baseline, &c.pruned)},
+                                          std::pair{std::string("ogsgg"), drawingOf(*test, g, c.ogsgg)}}) {
+              const SceneGraphLayout layout = layoutSceneGraph(drawing);
+              (void)writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ".dot")).string(), layout.dot);
+              (void)writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ".svg")).string(), layout.svg);
             }
             qualitative += "| " + g.id + " | ![](graphs/" + stem + "-baseline.svg) | ![](graphs/" + stem + "-ogsgg.svg) |\n";
           }
-          qualitative += "\nGreen: in the annotation; red: not; dashed grey: implied by the ontology (not counted towards K).\n\n";
+          qualitative += "\nGreen: in the annotation; red: not; dashed grey: implied by the ontology (not counted towards K); dotted orange (baseline): pruned by OG-SGG.\n\n";
         }
       }
     result.reports.push_back(std::move(report));

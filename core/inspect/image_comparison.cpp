@@ -1,47 +1,17 @@
-#include "widgets/predict/prediction.h"
+#include "core/inspect/image_comparison.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <map>
+#include <set>
+#include <tuple>
 
 #include "core/eval/metrics.h"
-#include "core/model/feature_backbone.h"
 #include "core/ontology/scene_binding.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
-
-Result<std::shared_ptr<const LoadedModel>> LoadedModel::load(const std::string& weights, const std::string& vectorsPath) {
-  auto m = std::make_shared<LoadedModel>();
-  m->path = weights;
-  auto model = SceneGraphModel::load(weights);
-  if (!model) return model.error();
-  m->model = std::make_unique<SceneGraphModel>(std::move(model).value());
-  auto vectors = SemanticVectors::load(vectorsPath);
-  if (!vectors) return vectors.error();
-  m->vectors = std::make_unique<SemanticVectors>(std::move(vectors).value());
-  if (m->model->spec().rans()) {
-    auto b = makeBackbone(m->model->spec().backbone);
-    if (!b) return b.error();
-    m->backbone = std::move(b).value();
-  }
-  return std::shared_ptr<const LoadedModel>(std::move(m));
-}
-
-Result<ScoreTable> predictImage(const LoadedModel& m, const Dataset& dataset, const SceneGraph& image, const std::string& imageFile) {
-  auto vecs = classVectors(image, dataset.classes.names(), *m.vectors);
-  if (!vecs) return vecs.error();
-  std::vector<Box> boxes;
-  for (const SceneObject& o : image.objects) boxes.push_back(o.box);
-  std::optional<FeatureMap> features;
-  if (m.backbone && image.objects.size() >= 2) {
-    auto f = m.backbone->featuresOfFile(imageFile);
-    if (!f) return f.error();
-    features = std::move(f).value();
-  }
-  const ScoreTable raw = m.model->predict(*vecs, boxes, image.width, image.height, features ? &*features : nullptr, {1, {}});
-  return adaptScores(raw, columnsByName(m.model->spec().predicates, dataset.predicates.names()));  // model columns -> dataset predicates
-}
 
 namespace {
 
@@ -130,6 +100,36 @@ std::string sceneTurtle(const Ontology& onto, const Dataset& ds, const SceneGrap
     out += individual(g.triplet.s) + " <" + onto.property(p).iri + "> " + individual(g.triplet.o) + " .\n";
   }
   return out;
+}
+
+std::string prunedLine(const Dataset& ds, const SceneGraph& image, const PrunedTriplet& p) {
+  char score[32];
+  std::snprintf(score, sizeof score, "%.2f", static_cast<double>(p.score));
+  std::string line = objectLabel(ds.classes, image, p.s) + " " + ds.predicates.name(p.p) + " " + objectLabel(ds.classes, image, p.o) + " (" + score +
+                     "): " + p.axiom;
+  if (p.conflict)
+    line += "; conflicts with " + objectLabel(ds.classes, image, p.conflict->s) + " " + ds.predicates.name(p.conflict->p) + " " +
+            objectLabel(ds.classes, image, p.conflict->o);
+  return line;
+}
+
+SceneGraphDrawing drawingOf(const Dataset& ds, const SceneGraph& image, const std::vector<GraphTriplet>& triplets, const std::vector<PrunedTriplet>* pruned) {
+  SceneGraphDrawing d;
+  std::set<int> used;
+  std::set<std::tuple<int, int, int>> removed;
+  if (pruned)
+    for (const PrunedTriplet& p : *pruned) removed.insert({p.s, p.p, p.o});
+  for (const GraphTriplet& t : triplets) {
+    used.insert(t.triplet.s);
+    used.insert(t.triplet.o);
+    const EdgeKind kind = removed.count({t.triplet.s, t.triplet.p, t.triplet.o}) ? EdgeKind::Pruned
+                          : t.triplet.implied                                    ? EdgeKind::Implied
+                          : t.matched                                            ? EdgeKind::Matched
+                                                                                 : EdgeKind::Unmatched;
+    d.edges.push_back({t.triplet.s, t.triplet.o, ds.predicates.name(t.triplet.p), kind});
+  }
+  for (int o : used) d.nodes.push_back({o, objectLabel(ds.classes, image, o), objectColor(o)});
+  return d;
 }
 
 }  // namespace ogsgg
