@@ -33,6 +33,7 @@ ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LI
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 ogsgg_add_test(model feature_backbone SOURCES model/feature_backbone_test.cpp LIBS ogsgg_model ogsgg_image opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(test_model_feature_backbone PRIVATE ${OpenCV_INCLUDE_DIRS})
+ogsgg_add_test(inspect inspect SOURCES inspect/inspect_test.cpp LIBS ogsgg_inspect ogsgg_eval ogsgg_scores Threads::Threads)
 ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
 
 if(OGSGG_WITH_TORCH)
