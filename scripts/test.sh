@@ -21,3 +21,6 @@ cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_G
 cmake --build build/headless -j"$jobs"
 "${offline[@]}" ctest --test-dir build/headless --output-on-failure -j"$jobs"
 
+
+# Every test again under AddressSanitizer + UndefinedBehaviorSanitizer (no recovery), GUI tests offscreen.
+bash scripts/test-sanitizers.sh
