@@ -1,5 +1,6 @@
 #include "app/cli/dataset_command.h"
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 
 #include <cstring>
@@ -36,11 +37,6 @@ struct Options {
   unsigned seed = 3135134162u;
   int threads = 0;
 };
-
-int fail(const Error& e) {
-  std::cerr << "ogsgg: " << e.what() << "\n";
-  return 1;
-}
 
 Result<Dataset> load(const Options& o, const std::string& input) {
   DatasetReadOptions r;

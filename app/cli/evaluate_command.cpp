@@ -1,5 +1,6 @@
 #include "app/cli/evaluate_command.h"
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 
 #include <filesystem>
@@ -32,11 +33,6 @@ struct Options {
   std::string output;
   int threads = 0;
 };
-
-int fail(const Error& e) {
-  std::cerr << "ogsgg: " << e.what() << "\n";
-  return 1;
-}
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;

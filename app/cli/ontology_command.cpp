@@ -1,5 +1,6 @@
 #include "app/cli/ontology_command.h"
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 
 #include <cstring>
@@ -31,11 +32,6 @@ struct Options {
   std::vector<std::string> importPaths;
   bool strictImports = false;
 };
-
-int fail(const Error& e) {
-  std::cerr << "ogsgg: " << e.what() << "\n";
-  return 1;
-}
 
 Result<Ontology> loadOntology(const Options& o) {
   OntologyLoadOptions options;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "app/cli/progress_bar.h"
@@ -20,34 +21,19 @@ struct Options {
 
 int run(const Options& o) {
   auto model = SceneGraphModel::load(o.model);
-  if (!model) {
-    std::cerr << "ogsgg: " << model.error().what() << "\n";
-    return 1;
-  }
+  if (!model) return fail(model.error());
   auto vectors = SemanticVectors::load(o.vectors);
-  if (!vectors) {
-    std::cerr << "ogsgg: " << vectors.error().what() << "\n";
-    return 1;
-  }
+  if (!vectors) return fail(vectors.error());
   DatasetReadOptions r;
   r.namesPath = o.names;
   r.split = DatasetSplit::Test;
   auto test = readDataset(o.test, r);
-  if (!test) {
-    std::cerr << "ogsgg: " << test.error().what() << "\n";
-    return 1;
-  }
+  if (!test) return fail(test.error());
   const auto start = std::chrono::steady_clock::now();
   auto scores = predictDataset(*model, *test, *vectors,
                                {{o.threads, progressBar("predict")}, o.images.empty() ? defaultImagesDir(o.test) : o.images, nullptr});
-  if (!scores) {
-    std::cerr << "ogsgg: " << scores.error().what() << "\n";
-    return 1;
-  }
-  if (auto s = writeScores(*scores, o.output); !s) {
-    std::cerr << "ogsgg: " << s.error().what() << "\n";
-    return 1;
-  }
+  if (!scores) return fail(scores.error());
+  if (auto s = writeScores(*scores, o.output); !s) return fail(s.error());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "wrote " << o.output << ": " << scores->images.size() << " images, " << scores->predicates.size() << " predicates ("
             << model->spec().architecture << "), " << 1000 * secs / std::max<size_t>(1, scores->images.size()) << " ms per image\n";

@@ -1,5 +1,6 @@
 #include "app/cli/synth_command.h"
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 
 #include <atomic>
@@ -40,10 +41,7 @@ int run(const Options& o) {
   const RunOptions run{o.threads, progressBar("synth")};
   const Dataset ds = gen.dataset(o.images, run);
   const std::string stem = (fs::path(o.out) / synth::profileName(profile)).string();
-  if (auto s = writeOgsggJson(ds, stem + ".json", stem + "-names.json"); !s) {
-    std::cerr << "ogsgg: " << s.error().what() << "\n";
-    return 1;
-  }
+  if (auto s = writeOgsggJson(ds, stem + ".json", stem + "-names.json"); !s) return fail(s.error());
   if (profile == synth::Profile::TeresaLike)
     if (auto s = TeresaFormat().write(ds, (fs::path(o.out) / "teresa").string()); !s) {
       std::cerr << "ogsgg: " << s.error().what() << "\n";

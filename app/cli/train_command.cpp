@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "core/scene/formats/dataset_format.h"
@@ -19,11 +20,6 @@ struct Options {
   unsigned seed = 3135134162u;
   bool half = false, resume = false;
 };
-
-int fail(const Error& e) {
-  std::cerr << "ogsgg: " << e.what() << "\n";
-  return 1;
-}
 
 int run(const Options& o) {
   auto vectors = SemanticVectors::load(o.vectors);

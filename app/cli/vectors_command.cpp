@@ -1,5 +1,6 @@
 #include "app/cli/vectors_command.h"
 
+#include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 
 #include <chrono>
@@ -21,11 +22,6 @@ struct Options {
   int dim = 250;
   unsigned long long seed = 20221;
 };
-
-int fail(const Error& e) {
-  std::cerr << "ogsgg: " << e.what() << "\n";
-  return 1;
-}
 
 Result<std::vector<std::string>> readNames(const std::string& path) {
   std::string text;

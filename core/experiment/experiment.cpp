@@ -14,6 +14,7 @@
 #include "core/ontology/scene_binding.h"
 #include "core/pipeline/prepare.h"
 #include "core/scene/formats/dataset_format.h"
+#include "core/scene/image_files.h"
 #include "core/synth/scene_generator.h"
 #include "core/train/trainer.h"
 #include "core/util/atomic_file.h"
@@ -136,7 +137,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         t.lossCsv = (fs::path(o.outDir) / ("loss-" + tag + ".csv")).string();
         t.lossPng = (fs::path(o.outDir) / ("loss-" + tag + ".png")).string();
         if (!o.sourcePath.empty())  // VRD-RANS: the source's images (every split keeps the source's image ids)
-          t.trainImages = t.valImages = (fs::path(o.sourcePath).parent_path() / "images").string();
+          t.trainImages = t.valImages = imagesDirBeside(o.sourcePath);
         auto weights = trainModel(*v.train, *v.val, *vectors, t);
         if (!weights) return weights.error();
         auto model = SceneGraphModel::fromTensors(*weights, tag);

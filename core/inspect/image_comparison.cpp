@@ -15,6 +15,33 @@ namespace ogsgg {
 
 namespace {
 
+// Names from a dataset can hold anything: an IRI part keeps letters, digits, '-', '.', '_' and UTF-8,
+// spaces become '_', the rest is percent-encoded; a string literal escapes quotes, backslashes, controls.
+std::string iriPart(const std::string& s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c >= 0x80) out += static_cast<char>(c);
+    else if (c == ' ') out += '_';
+    else out += {'%', hex[c >> 4], hex[c & 15]};
+  }
+  return out;
+}
+
+std::string turtleString(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') out += {'\\', static_cast<char>(c)};
+    else if (c == '\n') out += "\\n";
+    else if (c < 0x20 || c == 0x7f) {
+      char u[8];
+      std::snprintf(u, sizeof u, "\\u%04X", c);
+      out += u;
+    } else out += static_cast<char>(c);
+  }
+  return out;
+}
+
 std::vector<GraphTriplet> marked(const PostResult& r, const SceneGraph& image) {
   std::vector<GraphTriplet> out;
   for (const RankedTriplet& t : r.ranked) out.push_back({t, image.hasTriplet({t.s, t.p, t.o})});
@@ -77,12 +104,8 @@ std::string captions(const Dataset& ds, const SceneGraph& image, const std::vect
 
 std::string sceneTurtle(const Ontology& onto, const Dataset& ds, const SceneGraph& image, const std::vector<GraphTriplet>& graph) {
   const SceneBinding binding = SceneBinding::bind(onto, ds.classes, ds.predicates);
-  const std::string base = "urn:ogsgg:scene:" + image.id + ":";
-  auto individual = [&](int o) {
-    std::string name = objectLabel(ds.classes, image, o);
-    std::replace(name.begin(), name.end(), ' ', '_');
-    return "<" + base + name + ">";
-  };
+  const std::string base = "urn:ogsgg:scene:" + iriPart(image.id) + ":";
+  auto individual = [&](int o) { return "<" + base + iriPart(objectLabel(ds.classes, image, o)) + ">"; };
   std::string out = "@prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .\n"
                     "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
                     "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n\n";
@@ -91,7 +114,7 @@ std::string sceneTurtle(const Ontology& onto, const Dataset& ds, const SceneGrap
     const int c = binding.ontologyClass(image.objects[i].cls);
     out += individual(o) + " a owl:NamedIndividual";
     if (c >= 0) out += ", <" + onto.cls(c).iri + ">";
-    out += " ;\n    rdfs:label \"" + objectLabel(ds.classes, image, o) + "\" .\n";
+    out += " ;\n    rdfs:label \"" + turtleString(objectLabel(ds.classes, image, o)) + "\" .\n";
   }
   out += "\n";
   for (const GraphTriplet& g : graph) {
@@ -111,6 +134,31 @@ std::string prunedLine(const Dataset& ds, const SceneGraph& image, const PrunedT
     line += "; conflicts with " + objectLabel(ds.classes, image, p.conflict->s) + " " + ds.predicates.name(p.conflict->p) + " " +
             objectLabel(ds.classes, image, p.conflict->o);
   return line;
+}
+
+std::string metricsMarkdown(const ImageComparison& c, int K) {
+  const std::string k = std::to_string(K);
+  const struct {
+    std::string name;
+    double baseline, ogsgg;
+  } rows[] = {{"R@" + k + ", k=1", c.baselineMetrics.recallK1, c.ogsggMetrics.recallK1},
+              {"R@" + k + ", k=P", c.baselineMetrics.recallKP, c.ogsggMetrics.recallKP},
+              {"mR@" + k + ", k=1", c.baselineMetrics.meanRecallK1, c.ogsggMetrics.meanRecallK1},
+              {"mR@" + k + ", k=P", c.baselineMetrics.meanRecallKP, c.ogsggMetrics.meanRecallKP}};
+  std::string out = "| metric | baseline | OG-SGG | Δ |\n|---|---:|---:|---:|\n";
+  for (const auto& r : rows) {
+    char line[160];
+    std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %+.1f |\n", r.name.c_str(), r.baseline, r.ogsgg, r.ogsgg - r.baseline);
+    out += line;
+  }
+  return out;
+}
+
+std::string prunedMarkdown(const Dataset& ds, const SceneGraph& image, const ImageComparison& c, PostLevel level) {
+  std::string out = "# Pruned by OG-SGG (" + std::string(postLevelName(level)) + "), image " + image.id + "\n\n";
+  if (c.pruned.empty()) return out + "Nothing was pruned.\n";
+  for (const PrunedTriplet& p : c.pruned) out += "- " + prunedLine(ds, image, p) + "\n";
+  return out;
 }
 
 SceneGraphDrawing drawingOf(const Dataset& ds, const SceneGraph& image, const std::vector<GraphTriplet>& triplets, const std::vector<PrunedTriplet>* pruned) {

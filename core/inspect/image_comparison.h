@@ -43,6 +43,11 @@ std::string sceneTurtle(const Ontology& ontology, const Dataset& dataset, const 
 /** "person 1 sitting on cup 1 (0.93): domain of sitting on is …; conflicts with …": one pruned triplet, as the studio lists it. */
 std::string prunedLine(const Dataset& dataset, const SceneGraph& image, const PrunedTriplet& pruned);
 
+/** The image's metrics as a Markdown table (rows R@K / mR@K at k = 1 and k = P; baseline, OG-SGG, Δ), as the studio's table. */
+std::string metricsMarkdown(const ImageComparison& comparison, int K);
+/** The pruned triplets as a Markdown list of prunedLine()s. */
+std::string prunedMarkdown(const Dataset& dataset, const SceneGraph& image, const ImageComparison& comparison, PostLevel level);
+
 /** The drawing of ranked triplets: objects as nodes coloured like their boxes, edges by kind; `pruned`
  *  (the triplets OG-SGG removed) drawn as such, in the baseline graph. */
 SceneGraphDrawing drawingOf(const Dataset& dataset, const SceneGraph& image, const std::vector<GraphTriplet>& triplets,

@@ -186,15 +186,4 @@ Result<std::unique_ptr<FeatureBackbone>> makeBackbone(const BackboneSpec& spec) 
 
 Result<cv::Mat> readImage(const std::string& path) { return readImageFile(path); }
 
-Result<std::string> findImage(const std::string& dir, const std::string& id) {
-  std::string tried;
-  for (const char* ext : {"", ".png", ".jpg", ".jpeg", ".bmp", ".tif"}) {
-    const fs::path p = fs::path(dir) / (id + ext);
-    std::error_code ec;
-    if (fs::is_regular_file(p, ec)) return p.string();
-    if (*ext) tried += std::string(tried.empty() ? "" : ", ") + ext;
-  }
-  return makeFileError(dir, "has no image file for image " + id + " (tried " + id + " with no extension and with " + tried + ")");
-}
-
 }  // namespace ogsgg

@@ -53,7 +53,5 @@ Result<std::unique_ptr<FeatureBackbone>> makeBackbone(const BackboneSpec& spec);
 
 /** The 8-bit BGR image of a file, or an error saying it does not exist or cannot be decoded. */
 Result<cv::Mat> readImage(const std::string& path);
-/** `dir/<id>` as given, else with .png, .jpg, .jpeg, .bmp, .tif; an error lists what was tried. */
-Result<std::string> findImage(const std::string& dir, const std::string& id);
 
 }  // namespace ogsgg

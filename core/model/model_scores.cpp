@@ -3,6 +3,7 @@
 #include <optional>
 #include <set>
 
+#include "core/scene/image_files.h"
 #include "core/util/text.h"
 
 namespace ogsgg {

@@ -143,7 +143,8 @@ Result<std::vector<std::vector<float>>> classVectors(const SceneGraph& image, co
     if (!v.found() && std::find(missing.begin(), missing.end(), name) == missing.end()) missing.push_back(name);
     out.push_back(std::move(v.vector));
   }
-  if (!missing.empty()) return makeError("the word vectors have no vector for the class(es) " + join(missing, ", "));
+  if (!missing.empty())
+    return makeError("image " + printable(image.id, 80) + ": the word vectors have no vector for the class(es) " + printable(join(missing, ", "), 300));
   return out;
 }
 

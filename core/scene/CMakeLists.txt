@@ -1,4 +1,5 @@
 add_library(ogsgg_scene
+  image_files.cpp
   scene_graph.cpp
   vocabulary.cpp
   formats/dataset_format.cpp

@@ -18,6 +18,7 @@
 #endif
 
 #include "core/model/box_mask.h"
+#include "core/scene/image_files.h"
 #include "core/train/loss_curve.h"
 
 namespace ogsgg {

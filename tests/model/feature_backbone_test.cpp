@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/scene/image_files.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {

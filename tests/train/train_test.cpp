@@ -16,6 +16,7 @@
 #include "core/eval/evaluation.h"
 #include "core/pipeline/dataset_filter.h"
 #include "core/scene/formats/ogsgg_json.h"
+#include "core/scene/image_files.h"
 #include "core/synth/scene_generator.h"
 #include "tests/support/test_paths.h"
 

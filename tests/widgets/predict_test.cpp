@@ -126,6 +126,56 @@ class PredictTest : public QObject {
     QVERIFY(panel->exportScores(tmp.filePath(QStringLiteral("scores.zip")), &error));
   }
 
+  // What the studio shows for an image is what `ogsgg inspect` writes for it, byte for byte.
+  void exportsEqualOgsggInspect() {
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    w.workspace()->setImage(5);
+    PredictPanel* panel = w.predictPanel();
+    panel->setK(20);
+    panel->setGraphConstraint(1);
+    panel->setLevel(PostLevel::Axioms);
+    predictAndWait(panel);
+    QVERIFY(panel->comparison().has_value());
+    const QString id = QString::fromStdString(w.document()->image(5).id);
+    QTemporaryDir tmp;
+    QString error;
+    QVERIFY2(panel->exportGraph(false, tmp.filePath(QStringLiteral("studio-baseline.svg")), &error), qPrintable(error));
+    QVERIFY2(panel->exportGraph(false, tmp.filePath(QStringLiteral("studio-baseline.dot")), &error), qPrintable(error));
+    QVERIFY2(panel->exportGraph(true, tmp.filePath(QStringLiteral("studio-ogsgg.svg")), &error), qPrintable(error));
+    QVERIFY2(panel->exportGraph(true, tmp.filePath(QStringLiteral("studio-ogsgg.dot")), &error), qPrintable(error));
+    QVERIFY2(panel->exportTurtle(tmp.filePath(QStringLiteral("studio-ogsgg.ttl")), &error), qPrintable(error));
+    QProcess cli;
+    cli.start(QStringLiteral(OGSGG_CLI), {QStringLiteral("inspect"), QStringLiteral("--ontology"), repo("ontologies/teresa.owl"), QStringLiteral("--test"),
+                                          repo("sample_data/teresa-like/teresa-like.json"), QStringLiteral("--model"),
+                                          repo("resources/models/embedded.safetensors"), QStringLiteral("--image"), id, QStringLiteral("--K"),
+                                          QStringLiteral("20"), QStringLiteral("--k"), QStringLiteral("1"), QStringLiteral("--post"),
+                                          QStringLiteral("axioms"), QStringLiteral("-o"), tmp.filePath(QStringLiteral("cli"))});
+    QVERIFY(cli.waitForFinished(60000));
+    QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+    auto bytes = [&](const QString& name) {
+      QFile f(tmp.filePath(name));
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(missing)");
+    };
+    for (const char* name : {"baseline.svg", "baseline.dot", "ogsgg.svg", "ogsgg.dot", "ogsgg.ttl"}) {
+      const QByteArray studio = bytes(QStringLiteral("studio-") + QLatin1String(name)), inspect = bytes(QStringLiteral("cli/") + QLatin1String(name));
+      QVERIFY2(studio.size() > 100, name);
+      QVERIFY2(studio == inspect, name);
+    }
+    // The pruned list and the captions, line for line; the metrics table's numbers.
+    QStringList pruned;
+    for (const QString& line : QString::fromUtf8(bytes(QStringLiteral("cli/pruned.md"))).split(QLatin1Char('\n')))
+      if (line.startsWith(QStringLiteral("- "))) pruned << line.mid(2);
+    QCOMPARE(pruned.size(), panel->prunedList()->count());
+    for (int i = 0; i < pruned.size(); ++i) QCOMPARE(panel->prunedList()->item(i)->text(), pruned[i]);
+    QCOMPARE(panel->captionsBox()->toPlainText() + QLatin1Char('\n'), QString::fromUtf8(bytes(QStringLiteral("cli/captions.txt"))));
+    const QString metrics = QString::fromUtf8(bytes(QStringLiteral("cli/metrics.md")));
+    QVERIFY2(metrics.contains(QStringLiteral("| R@20, k=1 | %1 | %2 |").arg(panel->metricsTable()->item(0, 0)->text(), panel->metricsTable()->item(0, 1)->text())),
+             qPrintable(metrics));
+  }
+
   void datasetEvaluationEqualsTheCli() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });

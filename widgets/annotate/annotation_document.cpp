@@ -8,7 +8,7 @@
 #include <QFileInfo>
 #include <QImageReader>
 
-#include "core/model/feature_backbone.h"
+#include "core/scene/image_files.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "widgets/annotate/edit_command.h"
@@ -19,7 +19,6 @@ namespace {
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 std::string ss(const QString& s) { return s.toStdString(); }
 QString autosaveNames(const QString& datasetPath) { return datasetPath + QStringLiteral(".autosave-names.json"); }
-const QStringList kImageExtensions{QStringLiteral("png"), QStringLiteral("jpg"), QStringLiteral("jpeg"), QStringLiteral("bmp"), QStringLiteral("tif")};
 
 }  // namespace
 
@@ -61,7 +60,7 @@ bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesD
 
 bool AnnotationDocument::openImageFolder(const QString& dir, QString* error) {
   QStringList files = QDir(dir).entryList(QDir::Files);
-  files.erase(std::remove_if(files.begin(), files.end(), [](const QString& f) { return !kImageExtensions.contains(QFileInfo(f).suffix().toLower()); }),
+  files.erase(std::remove_if(files.begin(), files.end(), [](const QString& f) { return !isImageFileName(f.toStdString()); }),
               files.end());
   if (files.isEmpty()) {
     if (error) *error = tr("%1: no PNG, JPEG, BMP or TIFF images in this folder").arg(dir);

@@ -17,6 +17,7 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include "core/scene/image_files.h"
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
@@ -259,7 +260,7 @@ bool MainWindow::confirmDiscard() {
 bool MainWindow::openProject(const Project& project) {
   if (!confirmDiscard()) return false;
   if (!project.ontology.isEmpty() && project.ontology != m_project.ontology && !openOntology(project.ontology)) return false;
-  const QString images = project.images.isEmpty() ? QFileInfo(project.dataset).absoluteDir().filePath(QStringLiteral("images")) : project.images;
+  const QString images = project.images.isEmpty() ? QString::fromStdString(imagesDirBeside(project.dataset.toStdString())) : project.images;
   bool recover = false;
   if (AnnotationDocument::hasNewerAutosave(project.dataset)) {
     recover = m_recoveryAnswer ? m_recoveryAnswer(project.dataset)

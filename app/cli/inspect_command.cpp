@@ -1,0 +1,120 @@
+// `ogsgg inspect`: what the studio's predict view shows for one image, as files — the baseline and
+// OG-SGG graphs (SVG, DOT), the pruned triplets with their reasons, the image's metrics, the captions,
+// and the OG-SGG graph as Turtle individuals. Everything is computed by core/inspect, as in the studio.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/command_error.h"
+#include "app/cli/command_module.h"
+#include "app/cli/model_commands.h"
+#include "core/inspect/image_comparison.h"
+#include "core/inspect/loaded_model.h"
+#include "core/scene/formats/dataset_format.h"
+#include "core/scene/image_files.h"
+#include "core/util/atomic_file.h"
+#include "core/util/text.h"
+
+namespace ogsgg::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string ontology, test, names, model, scores, vectors = defaultVectorsPath(), images, image, post = "axioms", out;
+  int K = 16, k = 1;
+};
+
+Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGraph& g) {
+  if (!o.model.empty()) {
+    auto model = LoadedModel::load(o.model, o.vectors);
+    if (!model) return model.error();
+    std::string file;
+    if ((*model)->backbone) {  // VRD-RANS looks at the image
+      auto found = findImage(o.images.empty() ? imagesDirBeside(o.test) : o.images, g.id);
+      if (!found) return found.error();
+      file = *found;
+    }
+    return predictImage(**model, ds, g, file);
+  }
+  auto set = readScores(o.scores);
+  if (!set) return set.error();
+  if (auto s = alignScores(*set, ds.predicates.names(), o.scores); !s) return s.error();
+  auto it = set->images.find(g.id);
+  if (it == set->images.end()) return makeFileError(o.scores, "has no scores for image " + printable(g.id, 80));
+  const int n = static_cast<int>(g.objects.size());
+  if (it->second.rows() != n * (n - 1) || it->second.predicates() != ds.predicates.size())
+    return makeFileError(o.scores, "image " + printable(g.id, 80) + ": a " + std::to_string(it->second.rows()) + " x " +
+                                       std::to_string(it->second.predicates()) + " table, but its " + std::to_string(n) + " objects and " +
+                                       std::to_string(ds.predicates.size()) + " predicates need " + std::to_string(n * (n - 1)) + " x " +
+                                       std::to_string(ds.predicates.size()));
+  return it->second;
+}
+
+int run(const Options& o) {
+  if (o.model.empty() == o.scores.empty()) return fail(makeError("give --model or --scores (one of them)"));
+  if (o.K < 1) return fail(makeError("--K must be at least 1"));
+  auto level = parsePostLevel(o.post);
+  if (!level) return fail(level.error());
+  auto onto = Ontology::load(o.ontology);
+  if (!onto) return fail(onto.error());
+  DatasetReadOptions r;
+  r.namesPath = o.names;
+  r.split = DatasetSplit::Test;
+  auto ds = readDataset(o.test, r);
+  if (!ds) return fail(ds.error());
+  const SceneGraph* g = nullptr;
+  for (const SceneGraph& image : ds->images)
+    if (image.id == o.image) g = &image;
+  if (!g) return fail(makeFileError(o.test, "has no image with the id " + printable(o.image, 80)));
+  const int P = ds->predicates.size();
+  if (o.k < 1 || o.k > P) return fail(makeError("--k must be from 1 to the number of predicates (" + std::to_string(P) + ")"));
+  auto scores = scoresOf(o, *ds, *g);
+  if (!scores) return fail(scores.error());
+
+  const ImageComparison c = compareImage(*onto, *ds, *g, *scores, o.K, o.k, *level);
+  const SceneGraphLayout baseline = layoutSceneGraph(drawingOf(*ds, *g, c.baseline, &c.pruned));
+  const SceneGraphLayout ogsgg = layoutSceneGraph(drawingOf(*ds, *g, c.ogsgg));
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) return fail(makeFileError(o.out, "cannot create the folder: " + ec.message()));
+  const std::pair<const char*, std::string> files[] = {
+      {"baseline.svg", baseline.svg},
+      {"baseline.dot", baseline.dot},
+      {"ogsgg.svg", ogsgg.svg},
+      {"ogsgg.dot", ogsgg.dot},
+      {"pruned.md", prunedMarkdown(*ds, *g, c, *level)},
+      {"metrics.md", metricsMarkdown(c, o.K)},
+      {"captions.txt", captions(*ds, *g, c.ogsgg) + "\n"},
+      {"ogsgg.ttl", sceneTurtle(*onto, *ds, *g, c.ogsgg)},
+  };
+  for (const auto& [name, text] : files)
+    if (auto s = writeFileAtomic((fs::path(o.out) / name).string(), text); !s) return fail(s.error());
+  std::cerr << "wrote " << o.out << ": image " << printable(g->id, 80) << ", " << c.baseline.size() << " baseline and " << c.ogsgg.size()
+            << " OG-SGG triplets, " << c.pruned.size() << " pruned (" << postLevelName(*level) << ", top " << o.K << ", k = " << o.k << ")\n";
+  return 0;
+}
+
+void addInspectCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("inspect", "What the studio's predict view shows for one image, as files: graphs, pruned triplets, metrics, captions, Turtle");
+  cmd->add_option("--ontology", o->ontology, "the ontology (OWL: RDF/XML, Turtle, N-Triples)")->required();
+  cmd->add_option("--test", o->test, "the annotated dataset (any readable format)")->required();
+  cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");
+  cmd->add_option("--model", o->model, "weights (.safetensors): run the model on the image's boxes");
+  cmd->add_option("--scores", o->scores, "or a score file (.zip of <image id>.npy, or .json)");
+  cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
+  cmd->add_option("--images", o->images, "VRD-RANS: folder of the images (default: images/ beside the dataset)");
+  cmd->add_option("--image", o->image, "the image's id")->required();
+  cmd->add_option("--K", o->K, "triplets shown (top K; default 16, as the studio)");
+  cmd->add_option("--k", o->k, "graph constraint: predicates per pair (default 1)");
+  cmd->add_option("--post", o->post, "post-processing level: none, constraints, axioms (default)");
+  cmd->add_option("-o,--output", o->out, "folder for the files")->required();
+  cmd->callback([o, &exitCode] { exitCode = run(*o); });
+}
+
+}  // namespace
+}  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addInspectCommand)
