@@ -5,8 +5,8 @@
 #   bash scripts/fuzz.sh [--seconds N] [--jobs J] [TARGET...]     (default 60 s a target, every target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# ccache: builds with debug info (the sanitizer builds) hit the cache from any checkout folder.
-export CCACHE_NOHASHDIR=1
+# ccache: paths relative to the checkout, so builds (debug info included) hit the cache from any checkout folder.
+export CCACHE_NOHASHDIR=1 CCACHE_BASEDIR="$PWD"
 seconds=60
 targets=()
 while [ $# -gt 0 ]; do

@@ -3,8 +3,8 @@
 # except LibTorch training: LibTorch is not instrumented, and training is tested by scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# ccache: builds with debug info hit the cache from any checkout folder.
-export CCACHE_NOHASHDIR=1
+# ccache: paths relative to the checkout, so builds (debug info included) hit the cache from any checkout folder.
+export CCACHE_NOHASHDIR=1 CCACHE_BASEDIR="$PWD"
 bash scripts/install-deps.sh
 jobs=$(nproc)
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_SANITIZE=ON -DOGSGG_TRAINING=OFF -DOGSGG_BUILD_BENCH=OFF

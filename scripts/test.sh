@@ -3,8 +3,8 @@
 # the GUI, and runs every test (GUI tests offscreen). Run from anywhere; needs root or sudo for apt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# ccache: builds with debug info (the sanitizer builds) hit the cache from any checkout folder.
-export CCACHE_NOHASHDIR=1
+# ccache: paths relative to the checkout, so builds (debug info included) hit the cache from any checkout folder.
+export CCACHE_NOHASHDIR=1 CCACHE_BASEDIR="$PWD"
 bash scripts/install-deps.sh
 jobs=$(nproc)
 
