@@ -79,7 +79,7 @@ Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ont
       // Fixed chunks merged in order: the numbers do not depend on the thread count.
       const size_t chunk = 256, chunks = (test.images.size() + chunk - 1) / chunk;
       std::vector<MetricsAccumulator> parts(chunks, MetricsAccumulator(P, Ks, k, options.divisor));
-      parallelFor(chunks, options.run, [&](size_t c) {
+      const bool finished = parallelFor(chunks, options.run, [&](size_t c) {
         PostResult ranked;
         for (size_t i = c * chunk; i < std::min(test.images.size(), (c + 1) * chunk); ++i) {
           const SceneGraph& g = test.images[i];
@@ -88,6 +88,7 @@ Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ont
           parts[c].add(static_cast<int>(g.objects.size()), g.triplets, zero[i], ranked);
         }
       });
+      if (!finished) return cancelledError("evaluation");
       MetricsAccumulator all(P, Ks, k, options.divisor);
       for (const auto& p : parts) all.merge(p);
       for (int K : Ks) row.values[k][K] = all.values(K);

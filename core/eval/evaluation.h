@@ -42,7 +42,8 @@ TrainingTriplets trainingTriplets(const Dataset& train);
 
 /**
  * Evaluates `scores` (columns = test.predicates) on `test`. Rows for every level are appended to
- * `report` (which may already hold other variants: their settings must agree).
+ * `report` (which may already hold other variants: their settings must agree). A progress callback
+ * (options.run) that returns false stops it with a cancelled error ("evaluation cancelled").
  */
 Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ontology, const SceneBinding& binding,
                 const TrainingTriplets* train, const EvaluationOptions& options, const std::string& variant, EvaluationReport& report);

@@ -47,7 +47,7 @@ Result<ScoreSet> predictDataset(const SceneGraphModel& model, const Dataset& dat
   std::vector<ScoreTable> tables(dataset.images.size());
   std::vector<std::optional<Error>> errors(dataset.images.size());
   RunOptions one{1, {}};  // parallel over images; each image on one thread
-  parallelFor(dataset.images.size(), options.run, [&](size_t i) {
+  const bool finished = parallelFor(dataset.images.size(), options.run, [&](size_t i) {
     const SceneGraph& g = dataset.images[i];
     std::vector<Box> boxes;
     for (const SceneObject& o : g.objects) boxes.push_back(o.box);
@@ -62,6 +62,7 @@ Result<ScoreSet> predictDataset(const SceneGraphModel& model, const Dataset& dat
     }
     tables[i] = model.predict(vecs[i], boxes, g.width, g.height, features ? &*features : nullptr, one);
   });
+  if (!finished) return cancelledError("prediction");
   for (auto& e : errors)
     if (e) return *e;
   for (size_t i = 0; i < dataset.images.size(); ++i) out.images[dataset.images[i].id] = std::move(tables[i]);

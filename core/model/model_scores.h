@@ -15,7 +15,8 @@ struct PredictOptions {
   const FeatureBackbone* backbone = nullptr;  // VRD-RANS: default, the one the weights' header names
 };
 
-/** Columns follow the model's predicates (ScoreSet::predicates names them). Images run in parallel. */
+/** Columns follow the model's predicates (ScoreSet::predicates names them). Images run in parallel; a progress
+ *  callback that returns false stops the work, and the result is then a cancelled error ("prediction cancelled"). */
 Result<ScoreSet> predictDataset(const SceneGraphModel& model, const Dataset& dataset, const SemanticVectors& vectors,
                                 const PredictOptions& options = {});
 

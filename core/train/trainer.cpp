@@ -423,6 +423,7 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     std::shuffle(order.begin(), order.end(), rng);
     double sum = 0;
     for (size_t i : order) {
+      if (options.cancelled && options.cancelled()) return cancelledError("training");
       const SceneGraph& g = train.images[i];
       const auto rows = sampleMinibatch(g, static_cast<unsigned>(rng()));
       const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], trainIn->features[i], g, rows, P);

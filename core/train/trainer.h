@@ -29,6 +29,7 @@ struct TrainOptions {
   bool resume = false;       // continue from checkpointDir's state
   std::string trainImages;   // VRD-RANS: folders of the images (<image id>.png, .jpg, …)
   std::string valImages;
+  std::function<bool()> cancelled;  // polled between minibatches: true stops training ("training cancelled")
   Status check() const;
 };
 

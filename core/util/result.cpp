@@ -29,4 +29,10 @@ Error makeFileError(std::string file, std::string message, int line) {
   return e;
 }
 
+Error cancelledError(const std::string& work) {
+  Error e = makeError(work + " cancelled");
+  e.cancelled = true;
+  return e;
+}
+
 }  // namespace ogsgg

@@ -16,6 +16,7 @@ struct Error {
   int line = 0;
   std::string field;
   std::string message;
+  bool cancelled = false;  // the user stopped the work (a progress callback said stop): not a failure to report
 
   /** "file:line: message" / "file (field): message" / "message". */
   std::string what() const;
@@ -23,6 +24,8 @@ struct Error {
 
 Error makeError(std::string message);
 Error makeFileError(std::string file, std::string message, int line = 0);
+/** "<work> cancelled", with Error::cancelled set. */
+Error cancelledError(const std::string& work);
 
 template <typename T>
 class [[nodiscard]] Result {

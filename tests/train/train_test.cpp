@@ -283,6 +283,25 @@ TEST(Training, CheckpointResumeAndLossCurve) {
   EXPECT_FALSE(trainModel(train, val, *vectors, o));
 }
 
+TEST(Training, ACancelStopsWithACancelledError) {
+  auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
+  ASSERT_TRUE(vectors);
+  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 5);
+  Dataset train = gen.dataset(40), val = gen.dataset(10);
+  TrainOptions o;
+  o.spec.hidden = 32;
+  o.epochs = 50;
+  o.patience = 50;
+  int polls = 0, epochs = 0;
+  o.cancelled = [&] { return ++polls > 60; };  // one and a half epochs of 40 minibatches
+  auto r = trainModel(train, val, *vectors, o, [&](const EpochReport&) { ++epochs; });
+  ASSERT_FALSE(r);
+  EXPECT_TRUE(r.error().cancelled);
+  EXPECT_EQ(r.error().what(), "training cancelled");
+  EXPECT_EQ(epochs, 1);
+  EXPECT_EQ(polls, 61);
+}
+
 TEST(Training, ShortRunLearnsSomething) {
   auto onto = Ontology::load(test::repoPath("ontologies/teresa.owl"));
   ASSERT_TRUE(onto);

@@ -4,6 +4,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QDir>
+#include <QGraphicsScene>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -11,11 +12,14 @@
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QProcess>
+#include <QSignalSpy>
 #include <QStandardItemModel>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 
 #include "core/scene/formats/ogsgg_json.h"
 #include "widgets/annotate/annotate_workspace.h"
@@ -98,6 +102,98 @@ class AnnotateTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  // Naming a class or predicate the dataset does not have grows its vocabulary; Ctrl+Z takes it away again.
+  void vocabularyGrowthIsUndone() {
+    QTemporaryDir tmp;
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    QVERIFY(openWindow(w, imageFolder(tmp)));
+    AnnotationDocument* doc = w.document();
+    const int classes = doc->dataset().classes.size(), predicates = doc->dataset().predicates.size();
+    drawBox(w, {100, 150}, {220, 400}, QStringLiteral("person"));
+    drawBox(w, {300, 250}, {420, 430}, QStringLiteral("chair"));
+    QVERIFY(doc->dataset().classes.find("person") && doc->dataset().classes.find("chair"));
+    const int withBoxes = doc->dataset().classes.size();
+    QVERIFY(withBoxes > classes || classes >= 2);
+    QVERIFY(doc->addTriplet(0, 0, QStringLiteral("watching over"), 1));  // no dataset or ontology predicate of that name
+    QCOMPARE(doc->dataset().predicates.size(), predicates + 1);
+    QVERIFY(doc->dataset().predicates.find("watching over"));
+    QTest::keyClick(w.workspace()->canvas(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(doc->dataset().predicates.size(), predicates);
+    QVERIFY(!doc->dataset().predicates.find("watching over"));
+    QVERIFY(doc->image(0).triplets.empty());
+    QTest::keyClick(w.workspace()->canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);  // redo
+    QVERIFY(doc->dataset().predicates.find("watching over"));
+    QCOMPARE(doc->image(0).triplets.size(), size_t{1});
+    // Undo everything: the vocabularies are as they were before the first box.
+    while (doc->undoStack()->canUndo()) QTest::keyClick(w.workspace()->canvas(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(doc->dataset().classes.size(), classes);
+    QCOMPARE(doc->dataset().predicates.size(), predicates);
+  }
+
+  // An autosave that cannot be written is shown, in the status bar and under the validation counts, and retried.
+  void aFailingAutosaveIsShown() {
+    QTemporaryDir tmp;
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    const QString folder = imageFolder(tmp);
+    QVERIFY(openWindow(w, folder));
+    AnnotationDocument* doc = w.document();
+    QSignalSpy changed(doc, &AnnotationDocument::autosaveChanged);
+    // The autosave side file's place is taken by a folder: no write can succeed (root ignores permissions).
+    QVERIFY(QDir().mkpath(AnnotationDocument::autosavePath(doc->datasetPath()) + QStringLiteral("/blocked")));
+    drawBox(w, {100, 150}, {220, 400}, QStringLiteral("person"));
+    QVERIFY(!doc->writeAutosave());
+    QCOMPARE(changed.count(), 1);
+    QVERIFY2(doc->autosaveError().contains(QStringLiteral("Autosave failed")), qPrintable(doc->autosaveError()));
+    QVERIFY2(w.workspace()->datasetViolationsLabel()->text().contains(QStringLiteral("Autosave failed")),
+             qPrintable(w.workspace()->datasetViolationsLabel()->text()));
+    QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("Autosave failed")));
+    // Once the place is free again, the retry succeeds and the warning goes.
+    QVERIFY(QDir(AnnotationDocument::autosavePath(doc->datasetPath())).removeRecursively());
+    QVERIFY(doc->writeAutosave());
+    QCOMPARE(changed.count(), 2);
+    QVERIFY(doc->autosaveError().isEmpty());
+    QVERIFY(!w.workspace()->datasetViolationsLabel()->text().contains(QStringLiteral("Autosave")));
+    QVERIFY(QFile::exists(AnnotationDocument::autosavePath(doc->datasetPath())));
+  }
+
+  // A wheel step and a selection change redraw nothing but what shows them; a resize keeps the user's zoom.
+  void zoomAndSelectionKeepTheDrawing() {
+    QTemporaryDir tmp;
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    QVERIFY(openWindow(w, imageFolder(tmp)));
+    drawBox(w, {100, 150}, {220, 400}, QStringLiteral("person"));
+    drawBox(w, {300, 250}, {420, 430}, QStringLiteral("chair"));
+    AnnotationCanvas* canvas = w.workspace()->canvas();
+    const int rebuilds = canvas->rebuildCount();
+    const qsizetype items = canvas->scene()->items().size();
+    const double fitted = canvas->transform().m11();
+    const QPointF at = canvas->viewport()->rect().center();
+    QWheelEvent wheel(at, canvas->viewport()->mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas->viewport(), &wheel);
+    const QTransform zoomed = canvas->transform();
+    QVERIFY(zoomed.m11() > fitted * 1.2);
+    canvas->selectObject(0);
+    canvas->selectObject(1);
+    canvas->highlight({0, 1});
+    QCOMPARE(canvas->rebuildCount(), rebuilds);
+    QCOMPARE(canvas->scene()->items().size(), items);
+    // The window grows: the zoom stays as the user left it.
+    w.resize(w.width() + 160, w.height() + 90);
+    QTest::qWait(50);
+    QCOMPARE(canvas->transform(), zoomed);
+    // F fits again, and from then on resizes refit.
+    QTest::keyClick(canvas, Qt::Key_F);
+    QVERIFY(!canvas->userZoomed());
+    QVERIFY(std::abs(canvas->transform().m11() - zoomed.m11()) > 1e-6);
+    // An edit redraws the boxes (and only then).
+    w.document()->setBox(0, 0, {110, 150, 110, 250});
+    QCOMPARE(canvas->rebuildCount(), rebuilds + 1);
+    QCOMPARE(canvas->scene()->items().size(), items);
+  }
 
   void annotateValidateUndoSaveReopen() {
     QTemporaryDir tmp;

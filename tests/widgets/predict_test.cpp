@@ -176,6 +176,37 @@ class PredictTest : public QObject {
              qPrintable(metrics));
   }
 
+  // Cancel says so; closing the window mid-evaluation leaves no worker writing to freed widgets (the
+  // sanitizer build runs this too).
+  void evaluationCancelsAndCloses() {
+    {
+      MainWindow w;
+      w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+      w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+      QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+      QSignalSpy cancelled(w.predictPanel(), &PredictPanel::datasetEvaluationCancelled);
+      QSignalSpy evaluated(w.predictPanel(), &PredictPanel::datasetEvaluated);
+      w.predictPanel()->cancelEvaluation();  // before it starts: a stale cancel must not stop the next run
+      w.predictPanel()->evaluateDataset();
+      QVERIFY(w.predictPanel()->isEvaluating());
+      w.predictPanel()->cancelEvaluation();  // lands long before the worker's first image is done
+      QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() + evaluated.count() == 1, 30000);
+      QCOMPARE(cancelled.count(), 1);
+      QVERIFY(!w.predictPanel()->isEvaluating());
+    }
+    for (int run = 0; run < 3; ++run) {
+      auto* w = new MainWindow;
+      w->setCloseAnswer([] { return int(QMessageBox::Discard); });
+      w->predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+      QVERIFY(w->openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+      w->predictPanel()->evaluateDataset();
+      QTest::qWait(run * 20);
+      w->close();
+      delete w;  // the panel stops and joins its worker
+      QTest::qWait(50);  // queued progress updates for the deleted bar are dropped, not delivered
+    }
+  }
+
   void datasetEvaluationEqualsTheCli() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });

@@ -152,6 +152,7 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
     m_canvas->setFocus();
   });
   connect(document, &AnnotationDocument::violationsChanged, this, &AnnotateWorkspace::updateCounts);
+  connect(document, &AnnotationDocument::autosaveChanged, this, &AnnotateWorkspace::updateCounts);
   connect(document, &AnnotationDocument::reset, this, [this] {
     m_image = -1;
     setImage(m_document->imageCount() ? 0 : -1);
@@ -197,9 +198,11 @@ void AnnotateWorkspace::deleteSelection() {
 void AnnotateWorkspace::updateCounts() {
   m_progress->setText(tr("%1 of %2 annotated").arg(m_document->annotatedImages()).arg(m_document->imageCount()));
   const int total = m_document->totalViolations();
-  m_datasetCount->setText(total ? tr("Dataset: %1 violations in %2 images").arg(total).arg(m_document->imagesWithViolations())
-                                : tr("Dataset: no violations"));
-  m_datasetCount->setStyleSheet(total ? QStringLiteral("color:#b01e1e;") : QStringLiteral("color:#2c782c;"));
+  QString text = total ? tr("Dataset: %1 violations in %2 images").arg(total).arg(m_document->imagesWithViolations()) : tr("Dataset: no violations");
+  const QString autosave = m_document->autosaveError();
+  if (!autosave.isEmpty()) text += QLatin1Char('\n') + autosave;  // the one thing crash recovery relies on
+  m_datasetCount->setText(text);
+  m_datasetCount->setStyleSheet(total || !autosave.isEmpty() ? QStringLiteral("color:#b01e1e;") : QStringLiteral("color:#2c782c;"));
 }
 
 void AnnotateWorkspace::showClassPicker(const QRectF& box, const QPoint& at) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QGraphicsLineItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
@@ -10,10 +11,9 @@
 #include <QMouseEvent>
 #include <QPainterPath>
 #include <QScrollBar>
-
-#include "core/inspect/palette.h"
 #include <QWheelEvent>
 
+#include "core/inspect/palette.h"
 #include "widgets/annotate/annotation_document.h"
 
 namespace ogsgg {
@@ -21,7 +21,8 @@ namespace {
 
 constexpr double kHandle = 7.0;  // corner handle size, in view pixels
 
-QGraphicsSimpleTextItem* label(QGraphicsScene* scene, const QString& text, const QColor& color, const QPointF& at, double scale) {
+// A label of constant screen size (it ignores the zoom), its top left at an image point.
+QGraphicsRectItem* label(QGraphicsScene* scene, const QString& text, const QColor& color, const QPointF& at) {
   auto* bg = scene->addRect(QRectF(), Qt::NoPen, QColor(color.red(), color.green(), color.blue(), 215));
   auto* t = new QGraphicsSimpleTextItem(text, bg);
   QFont f = t->font();
@@ -34,8 +35,13 @@ QGraphicsSimpleTextItem* label(QGraphicsScene* scene, const QString& text, const
   bg->setFlag(QGraphicsItem::ItemIgnoresTransformations);
   bg->setPos(at);
   bg->setZValue(5);
-  (void)scale;
-  return t;
+  return bg;
+}
+
+QPen cosmetic(const QColor& color, double width, Qt::PenStyle style = Qt::SolidLine) {
+  QPen pen(color, width, style);
+  pen.setCosmetic(true);  // in view pixels at any zoom: nothing to redraw on a wheel step
+  return pen;
 }
 
 }  // namespace
@@ -65,16 +71,25 @@ void AnnotationCanvas::setDocument(AnnotationDocument* document) {
 
 void AnnotationCanvas::setImage(int image) {
   m_image = image;
-  // The photo is read once per image; rebuild() runs on every edit, zoom step and selection.
-  m_photo = QPixmap();
+  // The photo is read once per image and stays one item; edits redraw the boxes and arrows over it,
+  // selection and zoom change no item but the ones that show them.
+  QPixmap photo;
   if (m_document && image >= 0 && image < m_document->imageCount()) {
-    m_photo = QPixmap(m_document->imageFile(image));
-    if (m_photo.isNull()) {
+    photo = QPixmap(m_document->imageFile(image));
+    if (photo.isNull()) {
       const SceneGraph& g = m_document->image(image);
-      m_photo = QPixmap(std::max(1, g.width), std::max(1, g.height));
-      m_photo.fill(QColor(90, 90, 96));
+      photo = QPixmap(std::max(1, g.width), std::max(1, g.height));
+      photo.fill(QColor(90, 90, 96));
     }
   }
+  if (!m_photoItem) {
+    m_photoItem = scene()->addPixmap(photo);
+    m_photoItem->setZValue(0);
+  } else {
+    m_photoItem->setPixmap(photo);
+  }
+  m_imageSize = photo.size();
+  scene()->setSceneRect(QRectF(QPointF(0, 0), m_imageSize).adjusted(-40, -40, 40, 40));
   m_selected = -1;
   m_subject = -1;
   m_highlighted.clear();
@@ -86,7 +101,7 @@ void AnnotationCanvas::setMode(Mode mode) {
   m_mode = mode;
   m_subject = -1;
   setCursor(mode == Mode::Select ? Qt::ArrowCursor : Qt::CrossCursor);
-  rebuild();
+  restyle();
   emit modeChanged(mode);
 }
 
@@ -97,19 +112,19 @@ void AnnotationCanvas::setShowImplied(bool show) {
 
 void AnnotationCanvas::selectObject(int object) {
   m_selected = object;
-  rebuild();
+  restyle();
   emit objectSelected(object);
 }
 
 void AnnotationCanvas::highlight(const std::vector<int>& objects) {
   m_highlighted = std::set<int>(objects.begin(), objects.end());
-  rebuild();
+  restyle();
 }
 
 void AnnotationCanvas::fit() {
+  m_userZoom = false;
   if (m_imageSize.isEmpty()) return;
   fitInView(QRectF(QPointF(0, 0), m_imageSize), Qt::KeepAspectRatio);
-  rebuild();  // line widths and handles are in view pixels
 }
 
 QPoint AnnotationCanvas::viewportPoint(const QPointF& imagePoint) const { return mapFromScene(imagePoint); }
@@ -119,64 +134,99 @@ QRectF AnnotationCanvas::boxRect(int object) const {
   return {b.x, b.y, b.w, b.h};
 }
 
-void AnnotationCanvas::rebuild() {
-  QGraphicsScene* s = scene();
-  s->clear();
+void AnnotationCanvas::clearDrawing() {
+  for (ObjectItems& o : m_objects) {
+    delete o.box;  // (its label and handles are separate top-level items)
+    delete o.label;
+    for (QGraphicsRectItem* h : o.handles) delete h;
+  }
+  m_objects.clear();
+  for (ArrowItems& a : m_arrows) {
+    delete a.line;
+    delete a.head;
+    delete a.label;
+  }
+  m_arrows.clear();
+  delete m_rubber;
+  delete m_dragged;
   m_rubber = nullptr;
   m_dragged = nullptr;
-  if (!m_document || m_image < 0 || m_image >= m_document->imageCount()) {
-    m_imageSize = {};
-    return;
-  }
-  const SceneGraph& g = m_document->image(m_image);
-  s->addPixmap(m_photo)->setZValue(0);
-  m_imageSize = m_photo.size();
-  s->setSceneRect(QRectF(QPointF(0, 0), m_imageSize).adjusted(-40, -40, 40, 40));
-  const double px = 1.0 / std::max(1e-6, transform().m11());  // one view pixel in image pixels
+}
 
+void AnnotationCanvas::rebuild() {
+  ++m_rebuilds;
+  clearDrawing();
+  if (!m_document || m_image < 0 || m_image >= m_document->imageCount()) return;
+  QGraphicsScene* s = scene();
+  const SceneGraph& g = m_document->image(m_image);
   for (size_t i = 0; i < g.objects.size(); ++i) {
     const int obj = static_cast<int>(i);
     const QColor c = boxColor(obj);
-    const bool strong = obj == m_selected || obj == m_subject || m_highlighted.count(obj);
-    QPen pen(c, (strong ? 3.5 : 2.0) * px);
-    auto* rect = s->addRect(boxRect(obj), pen, QColor(c.red(), c.green(), c.blue(), strong ? 60 : 25));
-    rect->setZValue(1);
-    rect->setData(0, obj);
-    rect->setToolTip(m_document->objectName(m_image, obj));
-    label(s, m_document->objectName(m_image, obj), c, boxRect(obj).topLeft(), px);
-    if (obj == m_selected)
-      for (const QPointF& corner : {boxRect(obj).topLeft(), boxRect(obj).topRight(), boxRect(obj).bottomRight(), boxRect(obj).bottomLeft()})
-        s->addRect(QRectF(corner - QPointF(kHandle, kHandle) * px / 2, QSizeF(kHandle, kHandle) * px), QPen(Qt::white, px), c)->setZValue(6);
+    ObjectItems items;
+    items.box = s->addRect(boxRect(obj));
+    items.box->setZValue(1);
+    items.box->setData(0, obj);
+    items.box->setToolTip(m_document->objectName(m_image, obj));
+    items.label = label(s, m_document->objectName(m_image, obj), c, boxRect(obj).topLeft());
+    const QRectF r = boxRect(obj);
+    const QPointF corners[] = {r.topLeft(), r.topRight(), r.bottomRight(), r.bottomLeft()};
+    for (int k = 0; k < 4; ++k) {
+      auto* h = s->addRect(QRectF(-kHandle / 2, -kHandle / 2, kHandle, kHandle), cosmetic(Qt::white, 1), c);
+      h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+      h->setPos(corners[k]);
+      h->setZValue(6);
+      items.handles[static_cast<size_t>(k)] = h;
+    }
+    m_objects.push_back(items);
   }
   auto arrow = [&](int from, int to, const QString& text, bool dashed) {
     const QPointF a = boxRect(from).center(), b = boxRect(to).center();
     const QLineF line(a, b);
     if (line.length() < 1) return;
-    QPainterPath path(a);
-    path.lineTo(b);
-    const QPointF dir = (b - a) / line.length(), normal(-dir.y(), dir.x());
-    const double head = 10 * px;
-    path.moveTo(b);
-    path.lineTo(b - dir * head + normal * head * 0.5);
-    path.moveTo(b);
-    path.lineTo(b - dir * head - normal * head * 0.5);
-    QPen pen(boxColor(from), 2.0 * px);
-    if (dashed) pen.setStyle(Qt::DashLine);
-    auto* item = s->addPath(path, pen);
-    item->setZValue(3);
-    item->setToolTip(m_document->objectName(m_image, from) + QLatin1Char(' ') + text + QLatin1Char(' ') + m_document->objectName(m_image, to));
-    // Labels of every arrow only on sparse images; on dense ones, those of the selected or highlighted objects.
-    const bool focus = m_selected >= 0 || !m_highlighted.empty();
-    const bool labelled = g.triplets.size() <= 10 ? true
-                          : focus ? (from == m_selected || to == m_selected || (m_highlighted.count(from) && m_highlighted.count(to)))
-                                  : false;
-    if (labelled) label(s, text, dashed ? QColor(230, 230, 230) : QColor(255, 255, 255), (a + b) / 2, px)->setBrush(QColor(20, 20, 20));
+    const QColor c = boxColor(from);
+    ArrowItems items{from, to, dashed, nullptr, nullptr, nullptr};
+    items.line = s->addLine(line, cosmetic(c, 2.0, dashed ? Qt::DashLine : Qt::SolidLine));
+    items.line->setZValue(3);
+    items.line->setToolTip(m_document->objectName(m_image, from) + QLatin1Char(' ') + text + QLatin1Char(' ') + m_document->objectName(m_image, to));
+    QPainterPath head;  // in view pixels, pointing along +x, its tip at the object's centre
+    head.moveTo(-10, -5);
+    head.lineTo(0, 0);
+    head.lineTo(-10, 5);
+    items.head = s->addPath(head, cosmetic(c, 2.0));
+    items.head->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    items.head->setPos(b);
+    items.head->setRotation(-line.angle());
+    items.head->setZValue(3);
+    items.label = label(s, text, dashed ? QColor(230, 230, 230) : QColor(255, 255, 255), (a + b) / 2);
+    if (auto* t = dynamic_cast<QGraphicsSimpleTextItem*>(items.label->childItems().value(0))) t->setBrush(QColor(20, 20, 20));
+    m_arrows.push_back(items);
   };
   for (const Triplet& t : g.triplets)
     if (t.s >= 0 && t.o >= 0 && t.s < static_cast<int>(g.objects.size()) && t.o < static_cast<int>(g.objects.size()))
       arrow(t.s, t.o, m_document->predicateName(t.p), false);
   if (m_showImplied)
     for (const Implication& imp : m_document->implied(m_image)) arrow(imp.triplet.s, imp.triplet.o, m_document->predicateName(imp.triplet.p), true);
+  m_denseArrows = g.triplets.size() > 10;
+  restyle();
+}
+
+void AnnotationCanvas::restyle() {
+  for (size_t i = 0; i < m_objects.size(); ++i) {
+    const int obj = static_cast<int>(i);
+    const QColor c = boxColor(obj);
+    const bool strong = obj == m_selected || obj == m_subject || m_highlighted.count(obj);
+    m_objects[i].box->setPen(cosmetic(c, strong ? 3.5 : 2.0));
+    m_objects[i].box->setBrush(QColor(c.red(), c.green(), c.blue(), strong ? 60 : 25));
+    for (QGraphicsRectItem* h : m_objects[i].handles) h->setVisible(obj == m_selected);
+  }
+  // Labels of every arrow on sparse images; on dense ones, those of the selected or highlighted objects.
+  const bool focus = m_selected >= 0 || !m_highlighted.empty();
+  for (ArrowItems& a : m_arrows) {
+    const bool labelled = !m_denseArrows ? true
+                          : focus ? (a.from == m_selected || a.to == m_selected || (m_highlighted.count(a.from) && m_highlighted.count(a.to)))
+                                  : false;
+    a.label->setVisible(labelled);
+  }
 }
 
 int AnnotationCanvas::objectAt(const QPointF& p) const {
@@ -221,7 +271,7 @@ void AnnotationCanvas::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || !m_document || m_image < 0) return;
   if (m_mode == Mode::Box) {
     m_drag = Drag::NewBox;
-    m_rubber = scene()->addRect(QRectF(m_pressScene, QSizeF(0, 0)), QPen(Qt::yellow, 2.0 / transform().m11(), Qt::DashLine));
+    m_rubber = scene()->addRect(QRectF(m_pressScene, QSizeF(0, 0)), cosmetic(Qt::yellow, 2.0, Qt::DashLine));
     m_rubber->setZValue(10);
     return;
   }
@@ -230,11 +280,11 @@ void AnnotationCanvas::mousePressEvent(QMouseEvent* event) {
     if (hit < 0) return;
     if (m_subject < 0) {
       m_subject = hit;
-      rebuild();
+      restyle();
     } else if (hit != m_subject) {
       const int subject = m_subject;
       m_subject = -1;
-      rebuild();
+      restyle();
       emit relationRequested(subject, hit, m_pressView);
     }
     return;
@@ -275,7 +325,7 @@ void AnnotationCanvas::mouseMoveEvent(QMouseEvent* event) {
         if (m_corner == 0 || m_corner == 1) r.setTop(p.y());
         if (m_corner == 2 || m_corner == 3) r.setBottom(p.y());
       }
-      if (!m_dragged) m_dragged = scene()->addRect(r, QPen(Qt::white, 1.5 / transform().m11(), Qt::DashLine));
+      if (!m_dragged) m_dragged = scene()->addRect(r, cosmetic(Qt::white, 1.5, Qt::DashLine));
       m_dragged->setRect(r.normalized());
       m_dragged->setZValue(10);
       return;
@@ -310,16 +360,16 @@ void AnnotationCanvas::mouseReleaseEvent(QMouseEvent* event) {
   }
   if ((drag == Drag::Move || drag == Drag::Resize) && m_dragged && m_selected >= 0) {
     const ogsgg::Box b = clampedBox(m_dragged->rect());
+    delete m_dragged;
     m_dragged = nullptr;
     if (b.w >= 2 && b.h >= 2) m_document->setBox(m_image, m_selected, b);
-    else rebuild();
   }
 }
 
 void AnnotationCanvas::wheelEvent(QWheelEvent* event) {
   const double factor = std::pow(1.0015, event->angleDelta().y());
-  scale(factor, factor);
-  rebuild();  // line widths and handles follow the zoom
+  scale(factor, factor);  // pens are cosmetic and labels and handles ignore the zoom: nothing to redraw
+  m_userZoom = true;
 }
 
 void AnnotationCanvas::keyPressEvent(QKeyEvent* event) {
@@ -345,7 +395,7 @@ void AnnotationCanvas::keyPressEvent(QKeyEvent* event) {
 
 void AnnotationCanvas::resizeEvent(QResizeEvent* event) {
   QGraphicsView::resizeEvent(event);
-  fit();
+  if (!m_userZoom) fit();  // a zoom the user chose survives a resize (F fits again)
 }
 
 }  // namespace ogsgg

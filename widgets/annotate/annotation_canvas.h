@@ -4,12 +4,18 @@
 // with the arrow keys, delete), box (drag a new box; W) and relation (click subject then object; R).
 // Wheel zooms about the cursor, the middle button pans, F fits.
 
+#include <array>
 #include <set>
+#include <vector>
 
 #include <QGraphicsView>
-#include <QPixmap>
 
 #include "core/scene/scene_graph.h"
+
+class QGraphicsLineItem;
+class QGraphicsPathItem;
+class QGraphicsPixmapItem;
+class QGraphicsRectItem;
 
 namespace ogsgg {
 
@@ -38,8 +44,11 @@ class AnnotationCanvas : public QGraphicsView {
   void fit();
   /** Where an image pixel is in viewport coordinates (for tests and tooltips). */
   QPoint viewportPoint(const QPointF& imagePoint) const;
-  /** Rebuilds the drawing from the document. */
+  /** Redraws the boxes and arrows from the document (edits); the photo item stays. */
   void rebuild();
+  /** How many times the drawing was rebuilt (tests: zoom and selection must not rebuild). */
+  int rebuildCount() const { return m_rebuilds; }
+  bool userZoomed() const { return m_userZoom; }
 
  signals:
   void boxDrawn(const QRectF& box, const QPoint& viewportAt);
@@ -61,6 +70,22 @@ class AnnotationCanvas : public QGraphicsView {
   int cornerAt(const QPointF& scenePoint) const;  // 0..3 of the selected box, or −1
   QRectF boxRect(int object) const;
   ogsgg::Box clampedBox(const QRectF& r) const;
+  /** Pens, brushes, handles and arrow labels for the selection, subject and highlight: no items made. */
+  void restyle();
+  void clearDrawing();
+
+  struct ObjectItems {
+    QGraphicsRectItem* box = nullptr;
+    QGraphicsRectItem* label = nullptr;
+    std::array<QGraphicsRectItem*, 4> handles{};
+  };
+  struct ArrowItems {
+    int from, to;
+    bool implied;
+    QGraphicsLineItem* line;
+    QGraphicsPathItem* head;
+    QGraphicsRectItem* label;
+  };
 
   AnnotationDocument* m_document = nullptr;
   int m_image = -1;
@@ -75,10 +100,15 @@ class AnnotationCanvas : public QGraphicsView {
   QPoint m_pressView;
   QRectF m_startRect;
   int m_corner = -1;
-  class QGraphicsRectItem* m_rubber = nullptr;
+  QGraphicsRectItem* m_rubber = nullptr;
   QGraphicsRectItem* m_dragged = nullptr;
   QSizeF m_imageSize;
-  QPixmap m_photo;  // the current image, or a grey stand-in when its file is missing
+  QGraphicsPixmapItem* m_photoItem = nullptr;  // the current image, or a grey stand-in when its file is missing
+  std::vector<ObjectItems> m_objects;
+  std::vector<ArrowItems> m_arrows;
+  bool m_denseArrows = false;
+  bool m_userZoom = false;
+  int m_rebuilds = 0;
 };
 
 }  // namespace ogsgg

@@ -24,7 +24,7 @@ QString autosaveNames(const QString& datasetPath) { return datasetPath + QString
 
 AnnotationDocument::AnnotationDocument(QObject* parent) : QObject(parent) {
   m_autosaveTimer.setSingleShot(true);
-  m_autosaveTimer.setInterval(2000);
+  m_autosaveTimer.setInterval(m_autosaveDelay);
   connect(&m_autosaveTimer, &QTimer::timeout, this, &AnnotationDocument::writeAutosave);
   connect(&m_undo, &QUndoStack::indexChanged, this, [this] { m_autosaveTimer.start(); });
 }
@@ -128,42 +128,38 @@ void AnnotationDocument::revalidateAll() {
   emit violationsChanged();
 }
 
-int AnnotationDocument::classId(const QString& name) {
-  if (auto id = m_dataset.classes.find(ss(name))) return *id;
-  const int id = m_dataset.classes.add(ss(name));
-  rebind();
-  return id;
+void AnnotationDocument::pushEdit(int i, Draft after, const QString& text, int mergeId) {
+  m_undo.push(new ImageEditCommand(this, i, {image(i), m_dataset.classes, m_dataset.predicates},
+                                   {std::move(after.image), std::move(after.classes), std::move(after.predicates)}, text, mergeId));
 }
 
-int AnnotationDocument::predicateId(const QString& name) {
-  if (auto id = m_dataset.predicates.find(ss(name))) return *id;
-  const int id = m_dataset.predicates.add(ss(name));
-  rebind();
-  return id;
-}
-
-void AnnotationDocument::pushEdit(int i, SceneGraph after, const QString& text, int mergeId) {
-  m_undo.push(new ImageEditCommand(this, i, image(i), std::move(after), text, mergeId));
-}
-
-void AnnotationDocument::replaceImage(int i, const SceneGraph& graph) {
+void AnnotationDocument::apply(int i, const SceneGraph& graph, const Vocabulary& classes, const Vocabulary& predicates) {
+  const bool vocabulary = !(classes == m_dataset.classes) || !(predicates == m_dataset.predicates);
   m_dataset.images.at(static_cast<size_t>(i)) = graph;
-  revalidate(i);
+  if (vocabulary) {
+    m_dataset.classes = classes;
+    m_dataset.predicates = predicates;
+    rebind();
+    revalidateAll();
+  } else {
+    revalidate(i);
+  }
   emit imageEdited(i);
   emit violationsChanged();
 }
 
 int AnnotationDocument::addObject(int i, const QString& className, const Box& box) {
-  SceneGraph g = image(i);
-  g.objects.push_back({classId(className), box});
-  const int index = static_cast<int>(g.objects.size()) - 1;
-  pushEdit(i, std::move(g), tr("Add %1").arg(className));
+  Draft d = draft(i);
+  d.image.objects.push_back({d.classId(className), box});
+  const int index = static_cast<int>(d.image.objects.size()) - 1;
+  pushEdit(i, std::move(d), tr("Add %1").arg(className));
   return index;
 }
 
 void AnnotationDocument::removeObject(int i, int object) {
   const QString name = objectName(i, object);
-  SceneGraph g = image(i);
+  Draft d = draft(i);
+  SceneGraph& g = d.image;
   g.objects.erase(g.objects.begin() + object);
   std::vector<Triplet> kept;
   for (Triplet t : g.triplets) {
@@ -173,41 +169,41 @@ void AnnotationDocument::removeObject(int i, int object) {
     kept.push_back(t);
   }
   g.triplets = std::move(kept);
-  pushEdit(i, std::move(g), tr("Delete %1").arg(name));
+  pushEdit(i, std::move(d), tr("Delete %1").arg(name));
 }
 
 void AnnotationDocument::setBox(int i, int object, const Box& box, bool merge) {
-  SceneGraph g = image(i);
-  if (g.objects.at(static_cast<size_t>(object)).box == box) return;
-  g.objects[static_cast<size_t>(object)].box = box;
-  pushEdit(i, std::move(g), tr("Move %1").arg(objectName(i, object)), merge ? i * 65536 + object : -1);
+  Draft d = draft(i);
+  if (d.image.objects.at(static_cast<size_t>(object)).box == box) return;
+  d.image.objects[static_cast<size_t>(object)].box = box;
+  pushEdit(i, std::move(d), tr("Move %1").arg(objectName(i, object)), merge ? i * 65536 + object : -1);
 }
 
 void AnnotationDocument::setObjectClass(int i, int object, const QString& className) {
-  SceneGraph g = image(i);
+  Draft d = draft(i);
   const QString before = objectName(i, object);
-  g.objects.at(static_cast<size_t>(object)).cls = classId(className);
-  pushEdit(i, std::move(g), tr("%1 is a %2").arg(before, className));
+  d.image.objects.at(static_cast<size_t>(object)).cls = d.classId(className);
+  pushEdit(i, std::move(d), tr("%1 is a %2").arg(before, className));
 }
 
 bool AnnotationDocument::addTriplet(int i, int subject, const QString& predicate, int object) {
-  SceneGraph g = image(i);
-  if (subject == object || !g.addTriplet({subject, predicateId(predicate), object})) return false;
-  pushEdit(i, std::move(g), tr("%1 %2 %3").arg(objectName(i, subject), predicate, objectName(i, object)));
+  Draft d = draft(i);
+  if (subject == object || !d.image.addTriplet({subject, d.predicateId(predicate), object})) return false;
+  pushEdit(i, std::move(d), tr("%1 %2 %3").arg(objectName(i, subject), predicate, objectName(i, object)));
   return true;
 }
 
 void AnnotationDocument::removeTriplet(int i, int t) {
-  SceneGraph g = image(i);
-  const Triplet gone = g.triplets.at(static_cast<size_t>(t));
-  g.triplets.erase(g.triplets.begin() + t);
-  pushEdit(i, std::move(g), tr("Delete %1 %2 %3").arg(objectName(i, gone.s), predicateName(gone.p), objectName(i, gone.o)));
+  Draft d = draft(i);
+  const Triplet gone = d.image.triplets.at(static_cast<size_t>(t));
+  d.image.triplets.erase(d.image.triplets.begin() + t);
+  pushEdit(i, std::move(d), tr("Delete %1 %2 %3").arg(objectName(i, gone.s), predicateName(gone.p), objectName(i, gone.o)));
 }
 
 void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predicate) {
-  SceneGraph g = image(i);
-  g.triplets.at(static_cast<size_t>(t)).p = predicateId(predicate);
-  pushEdit(i, std::move(g), tr("Change predicate to %1").arg(predicate));
+  Draft d = draft(i);
+  d.image.triplets.at(static_cast<size_t>(t)).p = d.predicateId(predicate);
+  pushEdit(i, std::move(d), tr("Change predicate to %1").arg(predicate));
 }
 
 QString AnnotationDocument::className(int cls) const {
@@ -291,6 +287,12 @@ bool AnnotationDocument::saveAs(const QString& path, QString* error) {
   m_path = path;
   m_namesPath = names;
   m_undo.setClean();
+  m_autosaveTimer.stop();
+  m_autosaveTimer.setInterval(m_autosaveDelay);
+  if (!m_autosaveError.isEmpty()) {
+    m_autosaveError.clear();
+    emit autosaveChanged();
+  }
   return true;
 }
 
@@ -309,9 +311,21 @@ bool AnnotationDocument::hasNewerAutosave(const QString& datasetPath) {
   return autosave.exists() && (!dataset.exists() || autosave.lastModified() >= dataset.lastModified());
 }
 
-void AnnotationDocument::writeAutosave() {
-  if (m_path.isEmpty() || !isModified()) return;
-  (void)writeOgsggJson(m_dataset, ss(autosavePath(m_path)), ss(autosaveNames(m_path)));
+bool AnnotationDocument::writeAutosave() {
+  if (m_path.isEmpty() || !isModified()) return true;
+  const Status written = writeOgsggJson(m_dataset, ss(autosavePath(m_path)), ss(autosaveNames(m_path)));
+  const QString error = written ? QString() : tr("Autosave failed (your edits are not protected against a crash; retrying): %1").arg(qs(written.error().what()));
+  if (!written) {
+    m_autosaveTimer.setInterval(kAutosaveRetryMs);
+    m_autosaveTimer.start();
+  } else {
+    m_autosaveTimer.setInterval(m_autosaveDelay);
+  }
+  if (error != m_autosaveError) {
+    m_autosaveError = error;
+    emit autosaveChanged();
+  }
+  return bool(written);
 }
 
 void AnnotationDocument::discardAutosave() {

@@ -44,6 +44,7 @@ class AnnotationDocument : public QObject {
   QString datasetPath() const { return m_path; }
   QString imagesDir() const { return m_imagesDir; }
   const Ontology* ontology() const { return m_ontology.get(); }
+  std::shared_ptr<const Ontology> ontologyPtr() const { return m_ontology; }
   QUndoStack* undoStack() { return &m_undo; }
 
   // Edits (each one undoable). Class and predicate names are added to the vocabularies as needed.
@@ -55,8 +56,6 @@ class AnnotationDocument : public QObject {
   bool addTriplet(int image, int subject, const QString& predicate, int object);
   void removeTriplet(int image, int triplet);
   void setTripletPredicate(int image, int triplet, const QString& predicate);
-  /** Used by the undo commands: replaces an image wholesale. */
-  void replaceImage(int image, const SceneGraph& graph);
 
   QString objectName(int image, int object) const;  // "chair 2"
   QString className(int cls) const;
@@ -79,22 +78,37 @@ class AnnotationDocument : public QObject {
   /** The side file autosaves go to, and whether one newer than the dataset is waiting. */
   static QString autosavePath(const QString& datasetPath);
   static bool hasNewerAutosave(const QString& datasetPath);
-  void writeAutosave();
+  /** Writes the side file now; on failure keeps the error (autosaveError()), emits autosaveChanged() and
+   *  tries again after kAutosaveRetryMs, until a write succeeds or the document is saved. */
+  bool writeAutosave();
   void discardAutosave();
-  void setAutosaveDelay(int ms) { m_autosaveTimer.setInterval(ms); }
+  void setAutosaveDelay(int ms) { m_autosaveDelay = ms; m_autosaveTimer.setInterval(ms); }
+  /** Why the last autosave failed; empty when it did not. */
+  QString autosaveError() const { return m_autosaveError; }
+  static constexpr int kAutosaveRetryMs = 10000;
 
  signals:
   void reset();               // a new dataset or ontology: everything changes
   void imageEdited(int image);
   void violationsChanged();
+  void autosaveChanged();  // an autosave failed, or succeeded after failing
 
  private:
+  friend class ImageEditCommand;
+  /** The undo commands' one way in: an image and the vocabularies, replaced wholesale. */
+  void apply(int image, const SceneGraph& graph, const Vocabulary& classes, const Vocabulary& predicates);
   void rebind();
   void revalidate(int image);
   void revalidateAll();
-  int classId(const QString& name);
-  int predicateId(const QString& name);
-  void pushEdit(int image, SceneGraph after, const QString& text, int mergeId = -1);
+  /** An edit in the making: the image and vocabularies it will leave (a new name is added to these copies). */
+  struct Draft {
+    SceneGraph image;
+    Vocabulary classes, predicates;
+    int classId(const QString& name) { return classes.add(name.toStdString()); }
+    int predicateId(const QString& name) { return predicates.add(name.toStdString()); }
+  };
+  Draft draft(int image) const { return {this->image(image), m_dataset.classes, m_dataset.predicates}; }
+  void pushEdit(int image, Draft after, const QString& text, int mergeId = -1);
 
   Dataset m_dataset;
   std::shared_ptr<const Ontology> m_ontology;
@@ -103,6 +117,8 @@ class AnnotationDocument : public QObject {
   QString m_path, m_namesPath, m_imagesDir;
   QUndoStack m_undo;
   QTimer m_autosaveTimer;
+  int m_autosaveDelay = 2000;
+  QString m_autosaveError;
 };
 
 }  // namespace ogsgg

@@ -4,13 +4,13 @@
 
 namespace ogsgg {
 
-ImageEditCommand::ImageEditCommand(AnnotationDocument* document, int image, SceneGraph before, SceneGraph after, const QString& text, int mergeKey)
+ImageEditCommand::ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, int mergeKey)
     : m_document(document), m_image(image), m_before(std::move(before)), m_after(std::move(after)), m_mergeKey(mergeKey) {
   setText(text);
 }
 
-void ImageEditCommand::undo() { m_document->replaceImage(m_image, m_before); }
-void ImageEditCommand::redo() { m_document->replaceImage(m_image, m_after); }
+void ImageEditCommand::undo() { m_document->apply(m_image, m_before.image, m_before.classes, m_before.predicates); }
+void ImageEditCommand::redo() { m_document->apply(m_image, m_after.image, m_after.classes, m_after.predicates); }
 
 bool ImageEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = dynamic_cast<const ImageEditCommand*>(other);

@@ -1,9 +1,12 @@
 #pragma once
-// One undoable edit of one image: the image before and after. Moves of the same object merge.
+// One undoable edit of one image: the image before and after, and the vocabularies before and after (an
+// edit that names a new class or predicate grows them; undo takes the name away again). Moves of the
+// same object merge.
 
 #include <QUndoCommand>
 
 #include "core/scene/scene_graph.h"
+#include "core/scene/vocabulary.h"
 
 namespace ogsgg {
 
@@ -11,7 +14,11 @@ class AnnotationDocument;
 
 class ImageEditCommand : public QUndoCommand {
  public:
-  ImageEditCommand(AnnotationDocument* document, int image, SceneGraph before, SceneGraph after, const QString& text, int mergeKey);
+  struct State {
+    SceneGraph image;
+    Vocabulary classes, predicates;
+  };
+  ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, int mergeKey);
   void undo() override;
   void redo() override;
   int id() const override { return m_mergeKey < 0 ? -1 : 1; }
@@ -20,7 +27,7 @@ class ImageEditCommand : public QUndoCommand {
  private:
   AnnotationDocument* m_document;
   int m_image;
-  SceneGraph m_before, m_after;
+  State m_before, m_after;
   int m_mergeKey;  // image·65536 + object for box moves, else −1
 };
 

@@ -18,6 +18,7 @@
 #include <QListWidget>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QPointer>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSpinBox>
@@ -28,6 +29,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "core/inspect/dataset_evaluation.h"
 #include "core/ontology/scene_binding.h"
 #include "core/util/text.h"
 #include "widgets/annotate/annotation_canvas.h"
@@ -171,7 +173,11 @@ PredictPanel::PredictPanel(AnnotationDocument* document, QString weights, QStrin
   refresh();
 }
 
-PredictPanel::~PredictPanel() { m_cancel = true; }
+PredictPanel::~PredictPanel() {
+  // A running evaluation reads nothing of ours, but its finished() handler would: stop it and wait.
+  m_cancel->store(true);
+  m_evaluation.waitForFinished();
+}
 
 QString PredictPanel::modelName() const {
   if (m_imported) return tr("imported scores");
@@ -217,6 +223,7 @@ bool PredictPanel::importScores(const QString& path, QString* error) {
     }
   s->predicates = names;
   m_imported = std::move(s).value();
+  m_importedFile = path;
   m_scores.clear();
   refresh();
   return true;
@@ -297,7 +304,14 @@ void PredictPanel::refresh() {
                             .arg(level)
                             .arg(m_K)
                             .arg(m_k));
-  const auto it = m_scores.find(m_image);
+  auto it = m_scores.find(m_image);
+  // A table from before the vocabulary changed (an edit elsewhere named a new predicate, or undid one) is stale.
+  if (it != m_scores.end() && m_image >= 0 && m_image < m_document->imageCount() &&
+      (it->second.predicates() != m_document->dataset().predicates.size() ||
+       it->second.objects() != static_cast<int>(m_document->image(m_image).objects.size()))) {
+    m_scores.erase(it);
+    it = m_scores.end();
+  }
   if (it == m_scores.end() || !m_document->ontology() || m_image < 0 || m_image >= m_document->imageCount()) {
     m_comparison.reset();
     m_baselineView->setGraph({});
@@ -348,92 +362,85 @@ void PredictPanel::evaluateDataset() {
       return;
     }
   }
-  m_cancel = false;
+  if (m_evaluation.isRunning()) return;  // one at a time
+  m_cancel = std::make_shared<std::atomic<bool>>(false);
   m_progress->setRange(0, m_document->imageCount());
   m_progress->setValue(0);
   m_progress->show();
   m_cancelButton->show();
-  struct Evaluated {
-    QString report, error;
-    std::map<std::string, double> recall20;  // level -> R@20 (k = 1)
-    bool cancelled = false;
-  };
+  using Evaluated = EvaluationOutcome;
   auto* watcher = new QFutureWatcher<Evaluated>(this);
   connect(watcher, &QFutureWatcher<Evaluated>::finished, this, [this, watcher] {
     const Evaluated e = watcher->result();
     watcher->deleteLater();
     m_progress->hide();
     m_cancelButton->hide();
-    if (e.cancelled) return;
+    if (e.cancelled) {
+      m_status->setText(tr("Dataset evaluation cancelled"));
+      emit datasetEvaluationCancelled();
+      return;
+    }
     if (!e.error.isEmpty()) {
       emit failed(e.error);
       return;
     }
     m_report = e.report;
     m_reportView->setMarkdown(e.report);
-    auto* set = new QBarSet(tr("R@20, k = 1"));
-    QStringList levels;
-    for (const auto& [level, value] : e.recall20) {
-      levels << QString::fromStdString(level);
-      *set << value;
-    }
-    auto* series = new QBarSeries;
-    series->append(set);
-    auto* chart = new QChart;
-    chart->addSeries(series);
-    chart->setTitle(tr("%1 on %2 images").arg(modelName()).arg(m_document->imageCount()));
-    auto* x = new QBarCategoryAxis;
-    x->append(levels);
-    auto* y = new QValueAxis;
-    y->setRange(0, 100);
-    chart->addAxis(x, Qt::AlignBottom);
-    chart->addAxis(y, Qt::AlignLeft);
-    series->attachAxis(x);
-    series->attachAxis(y);
-    chart->legend()->hide();
-    m_chart->setChart(chart);
+    showRecallChart(e.recall20);
     emit datasetEvaluated();
   });
-  const Dataset dataset = m_document->dataset();
-  const Ontology* onto = m_document->ontology();
-  std::vector<std::string> files;
-  for (int i = 0; i < m_document->imageCount(); ++i) files.push_back(m_document->imageFile(i).toStdString());
-  watcher->setFuture(QtConcurrent::run([this, dataset, onto, files, model = m_model, imported = m_imported, variant = modelName().toStdString()] {
+  // The worker owns copies of what it reads, and reports through a queued call on the progress bar;
+  // the destructor cancels it and waits for it, so it never outlives the panel.
+  QPointer<QProgressBar> bar = m_progress;
+  const RunOptions run{0, [bar, cancel = m_cancel](size_t done, size_t total) {
+                         if (bar)
+                           QMetaObject::invokeMethod(bar, [bar, done, total] {
+                             if (!bar) return;
+                             bar->setRange(0, static_cast<int>(total));
+                             bar->setValue(static_cast<int>(done));
+                           }, Qt::QueuedConnection);
+                         return !cancel->load();
+                       }};
+  m_evaluation = QtConcurrent::run([dataset = m_document->dataset(), onto = m_document->ontologyPtr(), images = m_document->imagesDir().toStdString(),
+                                    model = m_model, imported = m_imported, importedFile = m_importedFile.toStdString(),
+                                    variant = modelName().toStdString(), run] {
     Evaluated out;
-    ScoreSet scores;
-    scores.predicates = dataset.predicates.names();
-    for (size_t i = 0; i < dataset.images.size(); ++i) {
-      if (m_cancel) {
-        out.cancelled = true;
-        return out;
-      }
-      const SceneGraph& g = dataset.images[i];
-      QMetaObject::invokeMethod(m_progress, "setValue", Qt::QueuedConnection, Q_ARG(int, static_cast<int>(i + 1)));
-      if (g.objects.size() < 2) continue;
-      if (imported) {
-        auto it = imported->images.find(g.id);
-        if (it != imported->images.end()) scores.images[g.id] = byName(it->second, imported->predicates, dataset.predicates);
-        continue;
-      }
-      Outcome o = predictOne(*model, dataset, g, files[i]);
-      if (!o.ok) {
-        out.error = tr("image %1: %2").arg(QString::fromStdString(g.id), o.error);
-        return out;
-      }
-      scores.images[g.id] = std::move(o.scores);
-    }
-    EvaluationOptions options;
-    options.ks = {1, dataset.predicates.size()};
-    EvaluationReport report;
-    const SceneBinding binding = SceneBinding::bind(*onto, dataset.classes, dataset.predicates);
-    if (auto s = evaluate(dataset, scores, *onto, binding, nullptr, options, variant, report); !s) {
-      out.error = QString::fromStdString(s.error().what());
+    auto report = imported ? evaluateScoresOn(dataset, *onto, *imported, importedFile, variant, run)
+                           : evaluateModelOn(dataset, *onto, *model, images, variant, run);
+    if (!report) {
+      out.cancelled = report.error().cancelled;
+      out.error = QString::fromStdString(report.error().what());
       return out;
     }
-    out.report = QString::fromStdString(formatReport(report, ReportFormat::Markdown));
-    for (const EvaluationRow& row : report.rows) out.recall20[postLevelName(row.level)] = 100.0 * row.values.at(1).at(20).recall;
+    out.report = QString::fromStdString(formatReport(*report, ReportFormat::Markdown));
+    for (const EvaluationRow& row : report->rows) out.recall20[postLevelName(row.level)] = 100.0 * row.values.at(1).at(20).recall;
     return out;
-  }));
+  });
+  watcher->setFuture(m_evaluation);
+}
+
+void PredictPanel::showRecallChart(const std::map<std::string, double>& recall20) {
+  auto* set = new QBarSet(tr("R@20, k = 1"));
+  QStringList levels;
+  for (const auto& [level, value] : recall20) {
+    levels << QString::fromStdString(level);
+    *set << value;
+  }
+  auto* series = new QBarSeries;
+  series->append(set);
+  auto* chart = new QChart;
+  chart->addSeries(series);
+  chart->setTitle(tr("%1 on %2 images").arg(modelName()).arg(m_document->imageCount()));
+  auto* x = new QBarCategoryAxis;
+  x->append(levels);
+  auto* y = new QValueAxis;
+  y->setRange(0, 100);
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  series->attachAxis(x);
+  series->attachAxis(y);
+  chart->legend()->hide();
+  m_chart->setChart(chart);
 }
 
 bool PredictPanel::exportGraph(bool ogsgg, const QString& path, QString* error) const {

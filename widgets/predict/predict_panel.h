@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include <QFuture>
 #include <QWidget>
 
 #include "core/eval/evaluation.h"
@@ -50,7 +51,8 @@ class PredictPanel : public QWidget {
   bool importScores(const QString& path, QString* error);
   /** Runs the model over every annotated image and evaluates none / constraints / axioms, as `ogsgg evaluate`. */
   void evaluateDataset();
-  void cancelEvaluation() { m_cancel = true; }
+  void cancelEvaluation() { m_cancel->store(true); }
+  bool isEvaluating() const { return m_evaluation.isRunning(); }
 
   void setK(int K);
   void setGraphConstraint(int k);
@@ -71,22 +73,31 @@ class PredictPanel : public QWidget {
   void predicted(int image);
   void failed(const QString& message);
   void datasetEvaluated();
+  void datasetEvaluationCancelled();
   void hoveredPair(int subject, int object);
 
  private:
+  struct EvaluationOutcome {
+    QString report, error;
+    std::map<std::string, double> recall20;  // level -> R@20 (k = 1)
+    bool cancelled = false;
+  };
   void refresh();
   void showComparison();
+  void showRecallChart(const std::map<std::string, double>& recall20);
 
   AnnotationDocument* m_document;
   QString m_weights, m_vectors;
   std::shared_ptr<const LoadedModel> m_model;
   std::optional<ScoreSet> m_imported;
+  QString m_importedFile;
   std::map<int, ScoreTable> m_scores;  // per image of the document
   int m_image = -1, m_K = 16, m_k = 1;
   PostLevel m_level = PostLevel::Constraints;
   std::optional<ImageComparison> m_comparison;
   QString m_report;
-  std::atomic<bool> m_cancel{false};
+  std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);  // shared with the worker
+  QFuture<EvaluationOutcome> m_evaluation;
   QComboBox *m_kCombo, *m_levelCombo;
   QSpinBox* m_gcSpin;
   QLabel *m_status, *m_baselineTitle, *m_ogsggTitle;

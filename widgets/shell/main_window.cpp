@@ -64,6 +64,11 @@ MainWindow::MainWindow(QWidget* parent)
   connect(m_workspace, &AnnotateWorkspace::imageChanged, this, [this](int i) {
     if (i >= 0) statusBar()->showMessage(tr("Image %1 of %2: %3").arg(i + 1).arg(m_document->imageCount()).arg(QString::fromStdString(m_document->image(i).id)));
   });
+  connect(m_document, &AnnotationDocument::autosaveChanged, this, [this] {
+    const QString error = m_document->autosaveError();
+    if (!error.isEmpty()) statusBar()->showMessage(error);
+    else statusBar()->showMessage(tr("Autosave works again"), 5000);
+  });
   statusBar()->showMessage(tr("Open a project (Ctrl+O) or an image folder; F1 lists the keys"));
   resize(1500, 1000);
 }
