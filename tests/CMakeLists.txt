@@ -79,3 +79,6 @@ endif()
 if(OGSGG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The layer rules of README.md, on the source tree.
+add_test(NAME layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-layers.sh" "${PROJECT_SOURCE_DIR}")

@@ -21,3 +21,9 @@ set(smoke_png "${CMAKE_CURRENT_BINARY_DIR}/smoke.png")
 add_test(NAME widgets/studio_smoke
   COMMAND sh -c "rm -f '${smoke_png}' && '$<TARGET_FILE:ogsgg-studio>' '${PROJECT_SOURCE_DIR}/ontologies/teresa.owl' --screenshot '${smoke_png}' && test -s '${smoke_png}'")
 set_tests_properties(widgets/studio_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Hermetic: an autosave beside the sample data and a user's recent projects change nothing (issue 16).
+add_test(NAME widgets/hermetic
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/hermetic_check.sh" "${PROJECT_SOURCE_DIR}"
+          $<TARGET_FILE:test_widgets_annotate> $<TARGET_FILE:test_widgets_predict> $<TARGET_FILE:test_widgets_ontology_window>)
+set_tests_properties(widgets/hermetic PROPERTIES RUN_SERIAL TRUE TIMEOUT 400)

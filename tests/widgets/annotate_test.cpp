@@ -27,6 +27,7 @@
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/annotate/annotation_models.h"
 #include "widgets/annotate/choice_popup.h"
+#include "tests/widgets/gui_test_support.h"
 #include "widgets/shell/main_window.h"
 
 using namespace ogsgg;
@@ -101,7 +102,7 @@ bool openWindow(MainWindow& w, const QString& folder) {
 class AnnotateTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void initTestCase() { test::hermeticGuiTest("annotate"); }
 
   // Naming a class or predicate the dataset does not have grows its vocabulary; Ctrl+Z takes it away again.
   void vocabularyGrowthIsUndone() {
@@ -287,7 +288,8 @@ class AnnotateTest : public QObject {
     QTemporaryDir tmp;
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    QTemporaryDir sample;
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
     AnnotateWorkspace* ws = w.workspace();
     QAbstractItemModelTester t1(ws->imageModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     QAbstractItemModelTester t2(ws->tripletModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);

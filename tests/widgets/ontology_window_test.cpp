@@ -8,6 +8,7 @@
 #include <QTableView>
 #include <QTest>
 
+#include "tests/widgets/gui_test_support.h"
 #include "widgets/ontology/class_tree_model.h"
 #include "widgets/ontology/constraint_matrix_model.h"
 #include "widgets/ontology/import_tree_widget.h"
@@ -38,6 +39,7 @@ int rowOf(const QAbstractItemModel* m, const QString& text) {
 class OntologyWindowTest : public QObject {
   Q_OBJECT
  private slots:
+  void initTestCase() { test::hermeticGuiTest("ontology_window"); }
   void opensTeresaAndShowsClassesAndPredicates() {
     MainWindow w;
     w.show();

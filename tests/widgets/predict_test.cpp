@@ -24,6 +24,7 @@
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/scene_graph_view.h"
+#include "tests/widgets/gui_test_support.h"
 #include "widgets/shell/main_window.h"
 
 using namespace ogsgg;
@@ -43,13 +44,14 @@ void predictAndWait(PredictPanel* panel) {
 class PredictTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void initTestCase() { test::hermeticGuiTest("predict"); }
 
   void predictCompareExport() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
     w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
-    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    QTemporaryDir sample;
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
     w.workspace()->setImage(3);
     PredictPanel* panel = w.predictPanel();
     predictAndWait(panel);
@@ -131,7 +133,8 @@ class PredictTest : public QObject {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
     w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
-    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    QTemporaryDir sample;
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
     w.workspace()->setImage(5);
     PredictPanel* panel = w.predictPanel();
     panel->setK(20);
@@ -183,7 +186,8 @@ class PredictTest : public QObject {
       MainWindow w;
       w.setCloseAnswer([] { return int(QMessageBox::Discard); });
       w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
-      QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+      QTemporaryDir sample;
+      QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
       QSignalSpy cancelled(w.predictPanel(), &PredictPanel::datasetEvaluationCancelled);
       QSignalSpy evaluated(w.predictPanel(), &PredictPanel::datasetEvaluated);
       w.predictPanel()->cancelEvaluation();  // before it starts: a stale cancel must not stop the next run
@@ -198,7 +202,8 @@ class PredictTest : public QObject {
       auto* w = new MainWindow;
       w->setCloseAnswer([] { return int(QMessageBox::Discard); });
       w->predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
-      QVERIFY(w->openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+      QTemporaryDir sample;
+      QVERIFY(w->openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
       w->predictPanel()->evaluateDataset();
       QTest::qWait(run * 20);
       w->close();
@@ -211,7 +216,8 @@ class PredictTest : public QObject {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
     w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
-    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), repo("sample_data/teresa-like/teresa-like.json"), {}}));
+    QTemporaryDir sample;
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
     QSignalSpy done(w.predictPanel(), &PredictPanel::datasetEvaluated);
     w.predictPanel()->evaluateDataset();
     QVERIFY(done.wait(60000));
