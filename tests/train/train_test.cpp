@@ -3,6 +3,7 @@
 #include "core/train/trainer.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +95,36 @@ INSTANTIATE_TEST_SUITE_P(Architectures, Parity, ::testing::Values("simple-semant
                                   : info.param == "vrd-rans"      ? std::string("VrdRans")
                                                                   : std::string("SemanticPositional");
                          });
+
+// Writes the stored references tests/model/reference_test.cpp checks the Eigen engine against in a build
+// without LibTorch: per architecture, random weights, random inputs and LibTorch's scores on them.
+// Run by hand when an architecture changes: OGSGG_WRITE_MODEL_REFERENCE=tests/data/model build/.../test_train_train
+TEST(Parity, WriteStoredReferences) {
+  const char* dir = std::getenv("OGSGG_WRITE_MODEL_REFERENCE");
+  if (!dir) GTEST_SKIP() << "set OGSGG_WRITE_MODEL_REFERENCE=DIR to write the stored references";
+  std::filesystem::create_directories(dir);
+  for (const std::string arch : {"simple-semantic", "simple-semantic-positional", "vrd-rans"}) {
+    const SafeTensors w = randomWeights(spec(arch), 41);
+    auto model = SceneGraphModel::fromTensors(w, "reference");
+    ASSERT_TRUE(model) << model.error().what();
+    const Inputs in = randomInputs(6, 20, 42);
+    const FeatureMap features = randomFeatures(model->spec().backbone.channels, 43);
+    const FeatureMap* f = model->spec().rans() ? &features : nullptr;
+    const ScoreTable torch = torchPredict(w, in.vectors, in.boxes, 640, 480, 1, f);
+    SafeTensors ref;
+    ref.metadata["what"] = "inputs and LibTorch scores for " + arch + " (tests/train: Parity.WriteStoredReferences)";
+    Tensor vectors{{in.vectors.size(), in.vectors[0].size()}, {}}, boxes{{in.boxes.size(), 4}, {}};
+    for (const auto& v : in.vectors) vectors.data.insert(vectors.data.end(), v.begin(), v.end());
+    for (const Box& b : in.boxes)
+      for (double x : {b.x, b.y, b.w, b.h}) boxes.data.push_back(static_cast<float>(x));
+    ref.tensors["vectors"] = vectors;
+    ref.tensors["boxes"] = boxes;
+    if (f) ref.tensors["features"] = Tensor{{static_cast<size_t>(f->channels), static_cast<size_t>(kFeatureCells)}, f->data};
+    ref.tensors["scores"] = Tensor{{static_cast<size_t>(torch.rows()), static_cast<size_t>(torch.predicates())}, torch.data()};
+    ASSERT_TRUE(w.write(std::string(dir) + "/" + arch + ".safetensors"));
+    ASSERT_TRUE(ref.write(std::string(dir) + "/" + arch + "-reference.safetensors"));
+  }
+}
 
 // The real parts together: a sample robot image through the builtin backbone into both engines.
 TEST(Parity, VrdRansOnASampleImage) {
