@@ -58,7 +58,6 @@ Dataset vocabularyOf(const Dataset& d) {
   return v;
 }
 
-QString name(const Dataset& ds, const SceneGraph& g, int o) { return QString::fromStdString(objectLabel(ds.classes, g, o)); }
 
 
 // An imported table (columns named `names`) in the vocabulary's current order: NaN for predicates added since.
