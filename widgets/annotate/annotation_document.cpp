@@ -30,8 +30,10 @@ AnnotationDocument::AnnotationDocument(QObject* parent) : QObject(parent) {
 }
 
 AnnotationDocument::~AnnotationDocument() {
-  // ~QUndoStack clears itself and emits indexChanged, after m_autosaveTimer (declared later) is gone.
-  disconnect(&m_undo, nullptr, this, nullptr);
+  // ~QUndoStack clears itself and emits indexChanged and cleanChanged: by then m_autosaveTimer (declared
+  // later) is gone, and a receiver that owns this document (the main window, whose QWidget destructor is
+  // deleting its children) is half destroyed. No receiver of any kind hears those signals.
+  QObject::disconnect(&m_undo, nullptr, nullptr, nullptr);
 }
 
 bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave) {
