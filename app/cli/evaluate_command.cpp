@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/model_commands.h"
+#include "core/scene/image_files.h"
 #include "app/cli/progress_bar.h"
 #include "core/model/model_scores.h"
 #include "core/util/json_document.h"
@@ -113,7 +114,7 @@ int run(const Options& o) {
     if (!model) return model.error();
     auto vectors = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
     if (!vectors) return vectors.error();
-    return predictDataset(*model, *test, *vectors, {{o.threads, {}}, o.images.empty() ? defaultImagesDir(o.test) : o.images, nullptr});
+    return predictDataset(*model, *test, *vectors, {{o.threads, {}}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
   }();
   if (!scores) return fail(scores.error());
   const int P = test->predicates.size();

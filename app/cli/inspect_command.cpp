@@ -41,14 +41,13 @@ Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGrap
   auto set = readScores(o.scores);
   if (!set) return set.error();
   if (auto s = alignScores(*set, ds.predicates.names(), o.scores); !s) return s.error();
+  Dataset one;  // the image alone, for the same shape check `ogsgg evaluate` makes
+  one.classes = ds.classes;
+  one.predicates = ds.predicates;
+  one.images = {g};
+  if (auto s = checkScores(*set, one, ds.predicates.size(), o.scores); !s) return s.error();
   auto it = set->images.find(g.id);
   if (it == set->images.end()) return makeFileError(o.scores, "has no scores for image " + printable(g.id, 80));
-  const int n = static_cast<int>(g.objects.size());
-  if (it->second.rows() != n * (n - 1) || it->second.predicates() != ds.predicates.size())
-    return makeFileError(o.scores, "image " + printable(g.id, 80) + ": a " + std::to_string(it->second.rows()) + " x " +
-                                       std::to_string(it->second.predicates()) + " table, but its " + std::to_string(n) + " objects and " +
-                                       std::to_string(ds.predicates.size()) + " predicates need " + std::to_string(n * (n - 1)) + " x " +
-                                       std::to_string(ds.predicates.size()));
   return it->second;
 }
 

@@ -13,7 +13,5 @@ void addExperimentCommand(CLI::App& app, int& exitCode);
 
 /** The shipped vectors, beside the executable's source tree. */
 std::string defaultVectorsPath();
-/** Where a dataset's images are when --images is not given: `images/` beside the dataset file or folder. */
-std::string defaultImagesDir(const std::string& dataset);
 
 }  // namespace ogsgg::cli

@@ -6,6 +6,7 @@
 #include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
+#include "core/scene/image_files.h"
 #include "app/cli/progress_bar.h"
 #include "core/model/model_scores.h"
 #include "core/scene/formats/dataset_format.h"
@@ -31,7 +32,7 @@ int run(const Options& o) {
   if (!test) return fail(test.error());
   const auto start = std::chrono::steady_clock::now();
   auto scores = predictDataset(*model, *test, *vectors,
-                               {{o.threads, progressBar("predict")}, o.images.empty() ? defaultImagesDir(o.test) : o.images, nullptr});
+                               {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
   if (!scores) return fail(scores.error());
   if (auto s = writeScores(*scores, o.output); !s) return fail(s.error());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,6 +6,7 @@
 #include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
+#include "core/scene/image_files.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/train/trainer.h"
 
@@ -50,8 +51,8 @@ int run(const Options& o) {
   if (o.backbone == "builtin") t.spec.backbone.channels = builtinBackbone()->channels();
   else if (o.backboneChannels > 0) t.spec.backbone.channels = o.backboneChannels;
   else return fail(makeError("--backbone opencv-dnn needs --backbone-channels (the tapped layer's channel count)"));
-  t.trainImages = o.trainImages.empty() ? defaultImagesDir(o.train) : o.trainImages;
-  t.valImages = o.valImages.empty() ? defaultImagesDir(o.val) : o.valImages;
+  t.trainImages = o.trainImages.empty() ? imagesDirBeside(o.train) : o.trainImages;
+  t.valImages = o.valImages.empty() ? imagesDirBeside(o.val) : o.valImages;
   t.spec.vectors = o.vectors;
   t.epochs = o.epochs;
   t.learningRate = o.lr;
