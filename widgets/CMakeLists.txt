@@ -13,7 +13,10 @@ add_library(ogsgg_widgets
   annotate/annotation_canvas.cpp
   annotate/annotation_models.cpp
   annotate/choice_popup.cpp
+  predict/comparison_view.cpp
+  predict/dataset_evaluation_view.cpp
   predict/predict_panel.cpp
+  predict/prediction_runner.cpp
   predict/scene_graph_view.cpp
   ontology/class_tree_model.cpp
   ontology/constraint_matrix_model.cpp

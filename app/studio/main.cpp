@@ -10,6 +10,7 @@
 
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/predict/predict_panel.h"
+#include "widgets/predict/prediction_runner.h"
 #include "widgets/shell/main_window.h"
 
 int main(int argc, char** argv) {
@@ -35,8 +36,8 @@ int main(int argc, char** argv) {
   parser.process(app);
 
   ogsgg::MainWindow window;
-  window.predictPanel()->setDefaultModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/embedded.safetensors"),
-                                         QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
+  window.predictPanel()->runner()->setDefaultModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/embedded.safetensors"),
+                                                   QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
   const QStringList args = parser.positionalArguments();
   const QString data = QStringLiteral(OGSGG_DATA_DIR);
   if (parser.isSet(project)) {

@@ -3,7 +3,10 @@
 // updating graphs and metrics, the dataset evaluation equal to `ogsgg evaluate`, the Turtle export
 // loading back through our RdfGraph with every individual typed by its class.
 
+#include <map>
 #include <numeric>
+#include <set>
+#include <tuple>
 
 #include <QDir>
 #include <QFile>
@@ -22,7 +25,10 @@
 #include "core/ontology/scene_binding.h"
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_document.h"
+#include "widgets/predict/comparison_view.h"
+#include "widgets/predict/dataset_evaluation_view.h"
 #include "widgets/predict/predict_panel.h"
+#include "widgets/predict/prediction_runner.h"
 #include "widgets/predict/scene_graph_view.h"
 #include "tests/widgets/gui_test_support.h"
 #include "widgets/shell/main_window.h"
@@ -49,16 +55,16 @@ class PredictTest : public QObject {
   void predictCompareExport() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-    w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+    w.predictPanel()->runner()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
     QTemporaryDir sample;
     QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
     w.workspace()->setImage(3);
     PredictPanel* panel = w.predictPanel();
     predictAndWait(panel);
     QVERIFY(panel->comparison().has_value());
-    QVERIFY(!panel->baselineView()->graph().edges.empty());
-    QVERIFY(!panel->ogsggView()->graph().edges.empty());
-    QVERIFY(panel->prunedList()->count() > 0);
+    QVERIFY(!panel->view()->baselineView()->graph().edges.empty());
+    QVERIFY(!panel->view()->ogsggView()->graph().edges.empty());
+    QVERIFY(panel->view()->prunedList()->count() > 0);
 
     const Ontology& onto = *w.document()->ontology();
     const Dataset& ds = w.document()->dataset();
@@ -103,8 +109,8 @@ class PredictTest : public QObject {
     QVERIFY(panel->comparison()->ogsgg.size() > static_cast<size_t>(counted16));
     QVERIFY(matched() > matched16);
     QVERIFY(panel->comparison()->ogsggMetrics.recallK1 != r16);  // (R@K divides by min(K, |GT|): it may go either way)
-    QVERIFY(panel->metricsTable()->item(0, 1)->text().toDouble() == QString::number(panel->comparison()->ogsggMetrics.recallK1, 'f', 1).toDouble());
-    QVERIFY(!panel->captionsBox()->toPlainText().isEmpty());
+    QVERIFY(panel->view()->metricsTable()->item(0, 1)->text().toDouble() == QString::number(panel->comparison()->ogsggMetrics.recallK1, 'f', 1).toDouble());
+    QVERIFY(!panel->view()->captionsBox()->toPlainText().isEmpty());
 
     // Exports: Turtle back through RdfGraph, every object an individual of its class; DOT, SVG, PNG, scores.
     QTemporaryDir tmp;
@@ -123,16 +129,16 @@ class PredictTest : public QObject {
         }
     }
     QCOMPARE(typed, static_cast<int>(g.objects.size()));
-    for (const char* name : {"og.dot", "og.svg", "og.png"}) QVERIFY2(panel->exportGraph(true, tmp.filePath(QString::fromLatin1(name)), &error), qPrintable(error));
+    for (const char* name : {"og.dot", "og.svg", "og.png"}) QVERIFY2(panel->view()->ogsggView()->save(tmp.filePath(QString::fromLatin1(name)), &error), qPrintable(error));
     QVERIFY(QFile(tmp.filePath(QStringLiteral("og.svg"))).size() > 500);
-    QVERIFY(panel->exportScores(tmp.filePath(QStringLiteral("scores.zip")), &error));
+    QVERIFY(panel->runner()->exportScores(tmp.filePath(QStringLiteral("scores.zip")), &error));
   }
 
   // What the studio shows for an image is what `ogsgg inspect` writes for it, byte for byte.
   void exportsEqualOgsggInspect() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-    w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+    w.predictPanel()->runner()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
     QTemporaryDir sample;
     QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
     w.workspace()->setImage(5);
@@ -145,10 +151,10 @@ class PredictTest : public QObject {
     const QString id = QString::fromStdString(w.document()->image(5).id);
     QTemporaryDir tmp;
     QString error;
-    QVERIFY2(panel->exportGraph(false, tmp.filePath(QStringLiteral("studio-baseline.svg")), &error), qPrintable(error));
-    QVERIFY2(panel->exportGraph(false, tmp.filePath(QStringLiteral("studio-baseline.dot")), &error), qPrintable(error));
-    QVERIFY2(panel->exportGraph(true, tmp.filePath(QStringLiteral("studio-ogsgg.svg")), &error), qPrintable(error));
-    QVERIFY2(panel->exportGraph(true, tmp.filePath(QStringLiteral("studio-ogsgg.dot")), &error), qPrintable(error));
+    QVERIFY2(panel->view()->baselineView()->save(tmp.filePath(QStringLiteral("studio-baseline.svg")), &error), qPrintable(error));
+    QVERIFY2(panel->view()->baselineView()->save(tmp.filePath(QStringLiteral("studio-baseline.dot")), &error), qPrintable(error));
+    QVERIFY2(panel->view()->ogsggView()->save(tmp.filePath(QStringLiteral("studio-ogsgg.svg")), &error), qPrintable(error));
+    QVERIFY2(panel->view()->ogsggView()->save(tmp.filePath(QStringLiteral("studio-ogsgg.dot")), &error), qPrintable(error));
     QVERIFY2(panel->exportTurtle(tmp.filePath(QStringLiteral("studio-ogsgg.ttl")), &error), qPrintable(error));
     QProcess cli;
     cli.start(QStringLiteral(OGSGG_CLI), {QStringLiteral("inspect"), QStringLiteral("--ontology"), repo("ontologies/teresa.owl"), QStringLiteral("--test"),
@@ -171,11 +177,11 @@ class PredictTest : public QObject {
     QStringList pruned;
     for (const QString& line : QString::fromUtf8(bytes(QStringLiteral("cli/pruned.md"))).split(QLatin1Char('\n')))
       if (line.startsWith(QStringLiteral("- "))) pruned << line.mid(2);
-    QCOMPARE(pruned.size(), panel->prunedList()->count());
-    for (int i = 0; i < pruned.size(); ++i) QCOMPARE(panel->prunedList()->item(i)->text(), pruned[i]);
-    QCOMPARE(panel->captionsBox()->toPlainText() + QLatin1Char('\n'), QString::fromUtf8(bytes(QStringLiteral("cli/captions.txt"))));
+    QCOMPARE(pruned.size(), panel->view()->prunedList()->count());
+    for (int i = 0; i < pruned.size(); ++i) QCOMPARE(panel->view()->prunedList()->item(i)->text(), pruned[i]);
+    QCOMPARE(panel->view()->captionsBox()->toPlainText() + QLatin1Char('\n'), QString::fromUtf8(bytes(QStringLiteral("cli/captions.txt"))));
     const QString metrics = QString::fromUtf8(bytes(QStringLiteral("cli/metrics.md")));
-    QVERIFY2(metrics.contains(QStringLiteral("| R@20, k=1 | %1 | %2 |").arg(panel->metricsTable()->item(0, 0)->text(), panel->metricsTable()->item(0, 1)->text())),
+    QVERIFY2(metrics.contains(QStringLiteral("| R@20, k=1 | %1 | %2 |").arg(panel->view()->metricsTable()->item(0, 0)->text(), panel->view()->metricsTable()->item(0, 1)->text())),
              qPrintable(metrics));
   }
 
@@ -185,26 +191,26 @@ class PredictTest : public QObject {
     {
       MainWindow w;
       w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-      w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+      w.predictPanel()->runner()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
       QTemporaryDir sample;
       QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
-      QSignalSpy cancelled(w.predictPanel(), &PredictPanel::datasetEvaluationCancelled);
-      QSignalSpy evaluated(w.predictPanel(), &PredictPanel::datasetEvaluated);
-      w.predictPanel()->cancelEvaluation();  // before it starts: a stale cancel must not stop the next run
-      w.predictPanel()->evaluateDataset();
-      QVERIFY(w.predictPanel()->isEvaluating());
-      w.predictPanel()->cancelEvaluation();  // lands long before the worker's first image is done
+      QSignalSpy cancelled(w.predictPanel()->datasetEvaluation(), &DatasetEvaluationView::cancelled);
+      QSignalSpy evaluated(w.predictPanel()->datasetEvaluation(), &DatasetEvaluationView::evaluated);
+      w.predictPanel()->datasetEvaluation()->cancel();  // before it starts: a stale cancel must not stop the next run
+      w.predictPanel()->datasetEvaluation()->evaluate();
+      QVERIFY(w.predictPanel()->datasetEvaluation()->isRunning());
+      w.predictPanel()->datasetEvaluation()->cancel();  // lands long before the worker's first image is done
       QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() + evaluated.count() == 1, 30000);
       QCOMPARE(cancelled.count(), 1);
-      QVERIFY(!w.predictPanel()->isEvaluating());
+      QVERIFY(!w.predictPanel()->datasetEvaluation()->isRunning());
     }
     for (int run = 0; run < 3; ++run) {
       auto* w = new MainWindow;
       w->setCloseAnswer([] { return int(QMessageBox::Discard); });
-      w->predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+      w->predictPanel()->runner()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
       QTemporaryDir sample;
       QVERIFY(w->openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
-      w->predictPanel()->evaluateDataset();
+      w->predictPanel()->datasetEvaluation()->evaluate();
       QTest::qWait(run * 20);
       w->close();
       delete w;  // the panel stops and joins its worker
@@ -215,11 +221,11 @@ class PredictTest : public QObject {
   void datasetEvaluationEqualsTheCli() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-    w.predictPanel()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
+    w.predictPanel()->runner()->setDefaultModel(repo("resources/models/embedded.safetensors"), repo("resources/vectors/wordnet-250.vec"));
     QTemporaryDir sample;
     QVERIFY(w.openProject({repo("ontologies/teresa.owl"), test::sampleDatasetCopy(sample), {}}));
-    QSignalSpy done(w.predictPanel(), &PredictPanel::datasetEvaluated);
-    w.predictPanel()->evaluateDataset();
+    QSignalSpy done(w.predictPanel()->datasetEvaluation(), &DatasetEvaluationView::evaluated);
+    w.predictPanel()->datasetEvaluation()->evaluate();
     QVERIFY(done.wait(60000));
     QTemporaryDir tmp;
     const QString report = tmp.filePath(QStringLiteral("cli.md"));
@@ -233,7 +239,7 @@ class PredictTest : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QString expected = QString::fromUtf8(f.readAll());
     QVERIFY(expected.contains(QStringLiteral("R@K (k = 1) @20")));
-    QCOMPARE(w.predictPanel()->datasetReport(), expected);
+    QCOMPARE(w.predictPanel()->datasetEvaluation()->report(), expected);
   }
 };
 

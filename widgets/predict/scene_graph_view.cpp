@@ -5,9 +5,13 @@
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPathStroker>
+#include <QSaveFile>
+
+#include "core/util/atomic_file.h"
 
 namespace ogsgg {
 
@@ -94,6 +98,25 @@ QImage SceneGraphView::toImage(double scale) const {
   painter.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
   scene()->render(&painter, QRectF(QPointF(0, 0), r.size() * scale), r);
   return image;
+}
+
+bool SceneGraphView::save(const QString& path, QString* error) const {
+  const QString ext = QFileInfo(path).suffix().toLower();
+  if (ext == QStringLiteral("dot") || ext == QStringLiteral("svg")) {
+    if (auto s = writeFileAtomic(path.toStdString(), ext == QStringLiteral("dot") ? m_layout.dot : m_layout.svg); !s) {
+      if (error) *error = QString::fromStdString(s.error().what());
+      return false;
+    }
+    return true;
+  }
+  if (ext == QStringLiteral("png")) {
+    QSaveFile f(path);
+    if (f.open(QIODevice::WriteOnly) && toImage().save(&f, "PNG") && f.commit()) return true;
+    if (error) *error = tr("%1: cannot be written (%2)").arg(path, f.errorString());
+    return false;
+  }
+  if (error) *error = tr("%1: export as .dot, .svg or .png").arg(path);
+  return false;
 }
 
 void SceneGraphView::mouseMoveEvent(QMouseEvent* event) {

@@ -15,6 +15,9 @@ class SceneGraphView : public QGraphicsView {
   void setGraph(const SceneGraphLayout& layout);
   const SceneGraphLayout& graph() const { return m_layout; }
   QImage toImage(double scale = 2.0) const;
+  /** Saves the graph by the file's extension: .dot and .svg as core lays them out (what `ogsgg inspect`
+   *  writes), .png as drawn here at twice the size. Atomic; false with a message naming the file on failure. */
+  bool save(const QString& path, QString* error) const;
 
  signals:
   void edgeHovered(int subject, int object);  // −1, −1 when leaving

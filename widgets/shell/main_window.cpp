@@ -22,13 +22,17 @@
 #include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/ontology/ontology_panel.h"
+#include "widgets/predict/comparison_view.h"
+#include "widgets/predict/dataset_evaluation_view.h"
 #include "widgets/predict/predict_panel.h"
+#include "widgets/predict/prediction_runner.h"
+#include "widgets/predict/scene_graph_view.h"
 
 namespace ogsgg {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_document(new AnnotationDocument(this)), m_ontologyPanel(new OntologyPanel),
-      m_workspace(new AnnotateWorkspace(m_document)), m_predict(new PredictPanel(m_document, {}, {})), m_tabs(new QTabWidget),
+      m_workspace(new AnnotateWorkspace(m_document)), m_predict(new PredictPanel(m_document)), m_tabs(new QTabWidget),
       m_errorBanner(new QLabel) {
   setWindowTitle(tr("OG-SGG Studio"));
   m_errorBanner->setObjectName(QStringLiteral("errorBanner"));
@@ -55,7 +59,7 @@ MainWindow::MainWindow(QWidget* parent)
   addDockWidget(Qt::BottomDockWidgetArea, graphs);
   resizeDocks({graphs}, {470}, Qt::Vertical);
   connect(m_workspace, &AnnotateWorkspace::imageChanged, m_predict, &PredictPanel::setImage);
-  connect(m_predict, &PredictPanel::hoveredPair, this, [this](int s, int o) {
+  connect(m_predict->view(), &ComparisonView::hoveredPair, this, [this](int s, int o) {
     m_workspace->canvas()->highlight(s >= 0 ? std::vector<int>{s, o} : std::vector<int>{});
   });
   connect(m_predict, &PredictPanel::failed, this, &MainWindow::showError);
@@ -123,12 +127,12 @@ void MainWindow::buildMenus() {
   add(file, tr("Open &Model Weights..."), QKeySequence(), tr("Use another scene graph model (.safetensors written by ogsgg train)"), [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Open Model Weights"), {}, tr("Weights (*.safetensors)"));
     QString error;
-    if (!p.isEmpty() && !m_predict->setModel(p, &error)) showError(error);
+    if (!p.isEmpty() && !m_predict->runner()->setModel(p, &error)) showError(error);
   });
   add(file, tr("&Import Scores..."), QKeySequence(), tr("Use a score file (zip of <image id>.npy, or JSON) instead of a model"), [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Import Scores"), {}, tr("Scores (*.zip *.json)"));
     QString error;
-    if (!p.isEmpty() && !m_predict->importScores(p, &error)) showError(error);
+    if (!p.isEmpty() && !m_predict->runner()->importScores(p, &error)) showError(error);
   });
   QMenu* exports = file->addMenu(tr("E&xport Scene Graph"));
   exports->setToolTipsVisible(true);
@@ -137,7 +141,7 @@ void MainWindow::buildMenus() {
         tr("The graph as drawn, by the file's extension"), [this, ogsgg] {
           const QString p = QFileDialog::getSaveFileName(this, tr("Export Graph"), {}, tr("SVG (*.svg);;PNG (*.png);;Graphviz DOT (*.dot)"));
           QString error;
-          if (!p.isEmpty() && !m_predict->exportGraph(ogsgg, p, &error)) showError(error);
+          if (!p.isEmpty() && !(ogsgg ? m_predict->view()->ogsggView() : m_predict->view()->baselineView())->save(p, &error)) showError(error);
         });
   add(exports, tr("Scene Graph as &Turtle..."), QKeySequence(), tr("The OG-SGG graph as RDF individuals of the ontology"), [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Export Turtle"), {}, tr("Turtle (*.ttl)"));
@@ -147,7 +151,7 @@ void MainWindow::buildMenus() {
   add(exports, tr("&Scores..."), QKeySequence(), tr("The predicted images' scores as a score zip (ogsgg evaluate --scores)"), [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Export Scores"), {}, tr("Score zip (*.zip)"));
     QString error;
-    if (!p.isEmpty() && !m_predict->exportScores(p, &error)) showError(error);
+    if (!p.isEmpty() && !m_predict->runner()->exportScores(p, &error)) showError(error);
   });
   file->addSeparator();
   add(file, tr("&Quit"), QKeySequence::Quit, tr("Quit (asks about unsaved changes)"), [this] { close(); });
@@ -185,7 +189,7 @@ void MainWindow::buildMenus() {
   add(tools, tr("&Predict"), QKeySequence(Qt::Key_F5), tr("Run the model on this image's boxes; baseline and OG-SGG graphs below"),
       [this] { m_predict->predict(); });
   add(tools, tr("&Evaluate Dataset"), QKeySequence(), tr("Predict every annotated image and report R@K / mR@K as ogsgg evaluate"),
-      [this] { m_predict->evaluateDataset(); });
+      [this] { m_predict->datasetEvaluation()->evaluate(); });
   add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));

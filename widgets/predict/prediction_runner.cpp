@@ -1,0 +1,164 @@
+#include "widgets/predict/prediction_runner.h"
+
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QtConcurrent>
+
+#include "core/util/text.h"
+#include "widgets/annotate/annotation_document.h"
+
+namespace ogsgg {
+namespace {
+
+struct Outcome {
+  bool ok = false;
+  ScoreTable scores;
+  QString error;
+};
+
+// What a worker needs of the dataset: its vocabularies, copied (the document may change meanwhile).
+Dataset vocabularyOf(const Dataset& d) {
+  Dataset v;
+  v.classes = d.classes;
+  v.predicates = d.predicates;
+  return v;
+}
+
+}  // namespace
+
+PredictionRunner::PredictionRunner(AnnotationDocument* document, QObject* parent) : QObject(parent), m_document(document) {
+  connect(document, &AnnotationDocument::reset, this, [this] {
+    m_scores.clear();
+    emit changed(-1);
+  });
+  connect(document, &AnnotationDocument::imageEdited, this, [this](int i) {
+    m_scores.erase(i);  // the boxes changed: the prediction is stale
+    emit changed(i);
+  });
+}
+
+void PredictionRunner::setDefaultModel(const QString& weights, const QString& vectors) {
+  m_weights = weights;
+  m_vectors = vectors;
+  m_model.reset();
+}
+
+QString PredictionRunner::modelName() const {
+  if (m_imported) return tr("imported scores");
+  return QFileInfo(m_weights).completeBaseName();
+}
+
+bool PredictionRunner::setModel(const QString& weights, QString* error) {
+  auto m = LoadedModel::load(weights.toStdString(), m_vectors.toStdString());
+  if (!m) {
+    if (error) *error = QString::fromStdString(m.error().what());
+    return false;
+  }
+  m_model = *m;
+  m_weights = weights;
+  m_imported.reset();
+  m_scores.clear();
+  emit changed(-1);
+  return true;
+}
+
+std::shared_ptr<const LoadedModel> PredictionRunner::model(QString* error) {
+  if (!m_model && !setModel(m_weights, error)) return nullptr;
+  return m_model;
+}
+
+bool PredictionRunner::importScores(const QString& path, QString* error) {
+  auto s = readScores(path.toStdString());
+  if (!s) {
+    if (error) *error = QString::fromStdString(s.error().what());
+    return false;
+  }
+  // Columns in the document's predicate order now (named ones by name, NaN where the file has none);
+  // unnamed columns must already be that many. Named after the document's predicates from here on, so a
+  // vocabulary that grows later gets NaN columns for the new predicates.
+  const std::vector<std::string> names = m_document->dataset().predicates.names();
+  if (auto aligned = alignScores(*s, names, path.toStdString(), MissingColumn::NaN); !aligned) {
+    if (error) *error = QString::fromStdString(aligned.error().what());
+    return false;
+  }
+  for (const auto& [id, t] : s->images)
+    if (t.predicates() != static_cast<int>(names.size())) {
+      if (error)
+        *error = tr("%1: image %2 has %3 score columns, but the dataset has %4 predicates")
+                     .arg(path, QString::fromStdString(printable(id, 80)))
+                     .arg(t.predicates())
+                     .arg(names.size());
+      return false;
+    }
+  s->predicates = names;
+  m_imported = std::move(s).value();
+  m_importedFile = path;
+  m_scores.clear();
+  emit changed(-1);
+  return true;
+}
+
+const ScoreTable* PredictionRunner::scores(int image) {
+  auto it = m_scores.find(image);
+  if (it == m_scores.end()) return nullptr;
+  // A table from before the vocabulary changed (an edit elsewhere named a new predicate, or undid one) is stale.
+  if (image < 0 || image >= m_document->imageCount() || it->second.predicates() != m_document->dataset().predicates.size() ||
+      it->second.objects() != static_cast<int>(m_document->image(image).objects.size())) {
+    m_scores.erase(it);
+    return nullptr;
+  }
+  return &it->second;
+}
+
+void PredictionRunner::predict(int image) {
+  auto fail = [this](const QString& message) {
+    QMetaObject::invokeMethod(this, [this, message] { emit failed(message); }, Qt::QueuedConnection);
+  };
+  if (image < 0 || image >= m_document->imageCount()) return fail(tr("no image to predict"));
+  const SceneGraph& g = m_document->image(image);
+  if (m_imported) {
+    auto it = m_imported->images.find(g.id);
+    if (it == m_imported->images.end() || it->second.rows() != static_cast<int>(g.objects.size() * (g.objects.size() - 1)))
+      return fail(tr("the score file has no table of the right size for image %1").arg(QString::fromStdString(printable(g.id, 80))));
+    // In the vocabulary's current order: NaN for predicates added since the import.
+    auto aligned = alignScores(it->second, m_imported->predicates, m_document->dataset().predicates.names(), MissingColumn::NaN);
+    m_scores[image] = aligned ? std::move(aligned).value() : ScoreTable(it->second.objects(), m_document->dataset().predicates.size());
+    QMetaObject::invokeMethod(this, [this, image] { emit predicted(image); }, Qt::QueuedConnection);
+    return;
+  }
+  QString error;
+  if (!model(&error)) return fail(error);
+  ++m_running;
+  // The worker owns copies of what it reads; the watcher is ours, so a result that arrives after we are
+  // gone is dropped with it.
+  auto* watcher = new QFutureWatcher<Outcome>(this);
+  connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, image] {
+    const Outcome out = watcher->result();
+    watcher->deleteLater();
+    --m_running;
+    if (!out.ok) {
+      emit failed(out.error);
+      return;
+    }
+    m_scores[image] = out.scores;
+    emit predicted(image);
+  });
+  watcher->setFuture(QtConcurrent::run([model = m_model, vocab = vocabularyOf(m_document->dataset()), g, file = m_document->imageFile(image).toStdString()] {
+    auto r = predictImage(*model, vocab, g, file);
+    if (!r) return Outcome{false, {}, QString::fromStdString(r.error().what())};
+    return Outcome{true, std::move(r).value(), {}};
+  }));
+}
+
+bool PredictionRunner::exportScores(const QString& path, QString* error) const {
+  ScoreSet set;
+  set.predicates = m_document->dataset().predicates.names();
+  for (const auto& [i, t] : m_scores) set.images[m_document->image(i).id] = t;
+  if (auto s = writeScores(set, path.toStdString()); !s) {
+    if (error) *error = QString::fromStdString(s.error().what());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ogsgg

@@ -1,0 +1,59 @@
+#pragma once
+// Where the predict view's scores come from: a scene graph model (loaded on first use, run on one image's
+// annotated boxes off the UI thread) or an imported score file. Holds the score table of each image predicted
+// so far and drops it when the image's boxes or the vocabulary change, since it no longer fits.
+
+#include <map>
+#include <memory>
+#include <optional>
+
+#include <QObject>
+#include <QString>
+
+#include "core/inspect/loaded_model.h"
+#include "core/scores/score_table.h"
+
+namespace ogsgg {
+
+class AnnotationDocument;
+
+class PredictionRunner : public QObject {
+  Q_OBJECT
+ public:
+  explicit PredictionRunner(AnnotationDocument* document, QObject* parent = nullptr);
+
+  /** The weights and vectors used until setModel() picks others (loaded on the first prediction). */
+  void setDefaultModel(const QString& weights, const QString& vectors);
+  bool setModel(const QString& weights, QString* error);
+  /** Uses a score file's tables for the images it has, instead of a model. */
+  bool importScores(const QString& path, QString* error);
+  /** Scores the document's image `image`: predicted(image) or failed(message) follows, queued. */
+  void predict(int image);
+  bool isPredicting() const { return m_running > 0; }
+  /** The image's table, columns in the document's predicate order; null when not predicted or stale. */
+  const ScoreTable* scores(int image);
+  bool exportScores(const QString& path, QString* error) const;
+  QString modelName() const;
+
+  /** The model for a whole-dataset run (loaded now if need be); null with `error` set when it cannot load. */
+  std::shared_ptr<const LoadedModel> model(QString* error);
+  const std::optional<ScoreSet>& imported() const { return m_imported; }
+  const QString& importedFile() const { return m_importedFile; }
+
+ signals:
+  void predicted(int image);
+  void failed(const QString& message);
+  /** Tables were dropped or the source changed: image −1 means every image. */
+  void changed(int image);
+
+ private:
+  AnnotationDocument* m_document;
+  QString m_weights, m_vectors;
+  std::shared_ptr<const LoadedModel> m_model;
+  std::optional<ScoreSet> m_imported;  // columns named after the document's predicates when imported
+  QString m_importedFile;
+  std::map<int, ScoreTable> m_scores;  // per image of the document
+  int m_running = 0;
+};
+
+}  // namespace ogsgg
