@@ -46,7 +46,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Every target links this: language level, warnings, Qt hygiene.
 add_library(ogsgg_defaults INTERFACE)
 target_compile_features(ogsgg_defaults INTERFACE cxx_std_20)
-target_compile_options(ogsgg_defaults INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast)
+# Aggregates whose later members have default initializers ({cls, box} for a SceneObject with no score) are
+# initialised on purpose: -Wextra's missing-field-initializers would flag every such brace list.
+target_compile_options(ogsgg_defaults INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Wno-missing-field-initializers)
 target_compile_definitions(ogsgg_defaults INTERFACE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
 target_include_directories(ogsgg_defaults INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 if(OGSGG_NATIVE)

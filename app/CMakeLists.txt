@@ -22,6 +22,7 @@ ogsgg_add_command_module(dataset SOURCES cli/dataset_command.cpp LIBS ogsgg_pipe
 ogsgg_add_command_module(evaluate SOURCES cli/evaluate_command.cpp cli/model_paths.cpp LIBS ogsgg_eval ogsgg_model ogsgg_ontology ogsgg_pipeline ogsgg_scene)
 ogsgg_add_command_module(inspect SOURCES cli/inspect_command.cpp cli/model_paths.cpp LIBS ogsgg_inspect ogsgg_scene ogsgg_ontology ogsgg_util)
 ogsgg_add_command_module(predict SOURCES cli/predict_command.cpp cli/model_paths.cpp LIBS ogsgg_model ogsgg_scores ogsgg_scene)
+ogsgg_add_command_module(detect SOURCES cli/detect_command.cpp LIBS ogsgg_detect ogsgg_scene ogsgg_util)
 ogsgg_add_command_module(vectors SOURCES cli/vectors_command.cpp LIBS ogsgg_model ogsgg_scene)
 ogsgg_add_command_module(synth SOURCES cli/synth_command.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_scene)
 if(OGSGG_WITH_TORCH)

@@ -2,6 +2,9 @@
 add_library(ogsgg_test_support STATIC support/test_main.cpp support/test_paths.cpp)
 target_link_libraries(ogsgg_test_support PUBLIC ogsgg_defaults GTest::gtest GTest::gmock)
 target_compile_definitions(ogsgg_test_support PUBLIC OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Detector networks (Darknet .cfg/.weights, ONNX) that the tests write themselves.
+add_library(ogsgg_test_networks STATIC support/onnx_writer.cpp support/darknet_writer.cpp)
+target_link_libraries(ogsgg_test_networks PUBLIC ogsgg_defaults)
 
 ogsgg_add_test(util util SOURCES util/util_test.cpp LIBS ogsgg_util)
 ogsgg_add_test(ontology rdf_graph SOURCES ontology/rdf_graph_test.cpp LIBS ogsgg_ontology)
@@ -28,6 +31,7 @@ ogsgg_add_test(eval metrics SOURCES eval/metrics_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval metric_properties SOURCES eval/metrics_property_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(scores score_io SOURCES scores/score_io_test.cpp LIBS ogsgg_scores PkgConfig::LIBZIP)
+ogsgg_add_test(eval detection_recall SOURCES eval/detection_recall_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval nlohmann_json::nlohmann_json)
 
 ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LIBS ogsgg_model)
@@ -37,6 +41,7 @@ ogsgg_add_test(model reference SOURCES model/reference_test.cpp LIBS ogsgg_model
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 ogsgg_add_test(model feature_backbone SOURCES model/feature_backbone_test.cpp LIBS ogsgg_model ogsgg_image opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(test_model_feature_backbone PRIVATE ${OpenCV_INCLUDE_DIRS})
+ogsgg_add_test(inspect triplet_suggestions SOURCES inspect/triplet_suggestions_test.cpp LIBS ogsgg_inspect ogsgg_eval)
 ogsgg_add_test(inspect inspect SOURCES inspect/inspect_test.cpp LIBS ogsgg_inspect ogsgg_eval ogsgg_scores Threads::Threads)
 ogsgg_add_test(synth synth SOURCES synth/synth_test.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_ontology)
 
@@ -57,6 +62,9 @@ add_dependencies(test_cli_dataset ogsgg)
 ogsgg_add_test(cli evaluate SOURCES cli/evaluate_cli_test.cpp LIBS ogsgg_eval ogsgg_scene)
 target_compile_definitions(test_cli_evaluate PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_evaluate ogsgg)
+ogsgg_add_test(cli detect SOURCES cli/detect_cli_test.cpp LIBS ogsgg_scene ogsgg_test_networks nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_detect PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
+add_dependencies(test_cli_detect ogsgg)
 ogsgg_add_test(cli inspect SOURCES cli/inspect_cli_test.cpp LIBS ogsgg_ontology)
 target_compile_definitions(test_cli_inspect PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_cli_inspect ogsgg)
@@ -84,3 +92,8 @@ endif()
 
 # The layer rules of README.md, on the source tree.
 add_test(NAME layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-layers.sh" "${PROJECT_SOURCE_DIR}")
+
+# Object proposals: networks written by the tests run through OpenCV dnn.
+ogsgg_add_test(detect yolo_decoder SOURCES detect/yolo_decoder_test.cpp LIBS ogsgg_detect)
+ogsgg_add_test(detect dnn_detector SOURCES detect/dnn_detector_test.cpp LIBS ogsgg_detect ogsgg_test_networks)
+ogsgg_add_test(detect detector_labels SOURCES detect/detector_labels_test.cpp LIBS ogsgg_detect ogsgg_image ogsgg_test_networks)

@@ -13,6 +13,8 @@ add_library(ogsgg_widgets
   annotate/annotation_canvas.cpp
   annotate/annotation_models.cpp
   annotate/choice_popup.cpp
+  assist/assist_actions.cpp
+  assist/assist_controller.cpp
   predict/comparison_view.cpp
   predict/dataset_evaluation_view.cpp
   predict/predict_panel.cpp
@@ -26,4 +28,4 @@ add_library(ogsgg_widgets
   ontology/rotated_header_view.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model ogsgg_inspect Qt6::Widgets Qt6::Concurrent Qt6::Charts)
+target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model ogsgg_inspect ogsgg_detect ogsgg_image Qt6::Widgets Qt6::Concurrent Qt6::Charts)

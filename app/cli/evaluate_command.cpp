@@ -15,6 +15,7 @@
 #include "app/cli/progress_bar.h"
 #include "core/model/model_scores.h"
 #include "core/util/json_document.h"
+#include "core/eval/detection_recall.h"
 #include "core/eval/evaluation.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/formats/dataset_format.h"
@@ -32,6 +33,8 @@ struct Options {
   std::string divisor = "min";
   std::string variant;
   std::string output;
+  std::string detections, detectionNames;
+  double iou = 0.5;
   int threads = 0;
 };
 
@@ -83,7 +86,50 @@ Result<std::vector<std::string>> sourcePredicateNames(const Options& o, const Sc
   }
 }
 
+// SGDet beside predicate detection: the model run on the detector's boxes, matched to the annotation by IoU.
+Result<DetectionRecallReport> detectionRecall(const Options& o, const EvaluationOptions& evaluation, const Ontology& onto, const Dataset& test) {
+  DatasetReadOptions r;
+  r.namesPath = o.detectionNames;
+  auto detections = readDataset(o.detections, r);
+  if (!detections) return detections.error();
+  detections->predicates = test.predicates;
+  auto model = SceneGraphModel::load(o.model);
+  if (!model) return model.error();
+  auto vectors = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
+  if (!vectors) return vectors.error();
+  auto scores = predictDataset(*model, *detections, *vectors, {{o.threads, {}}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
+  if (!scores) return scores.error();
+  if (auto aligned = alignScores(*scores, test.predicates.names(), o.model); !aligned) return aligned.error();
+  DetectionRecallOptions d;
+  d.levels = evaluation.levels;
+  d.Ks = evaluation.Ks;
+  d.k = evaluation.ks.front();
+  d.iou = o.iou;
+  return evaluateDetections(test, *detections, *scores, onto, d);
+}
+
+// The SGDet table after the report: Markdown and text as a second table, JSON as a "sgdet" member; CSV has one table only.
+Status appendDetectionRecall(std::string& file, const DetectionRecallReport& r, ReportFormat format) {
+  if (file.empty() || format == ReportFormat::Csv) return okStatus();
+  if (format != ReportFormat::Json) {
+    file += "\n" + formatDetectionRecall(r, format);
+    return okStatus();
+  }
+  nlohmann::json j = nlohmann::json::parse(file, nullptr, false);
+  if (j.is_discarded()) return makeError("internal: the JSON report does not parse");
+  nlohmann::json rows = nlohmann::json::array();
+  for (const DetectionRecallRow& row : r.rows) {
+    nlohmann::json jr{{"post", postLevelName(row.level)}, {"metrics", nlohmann::json::array()}};
+    for (int K : r.Ks) jr["metrics"].push_back({{"K", K}, {"R", row.recall.at(K)}, {"mR", row.meanRecall.at(K)}});
+    rows.push_back(std::move(jr));
+  }
+  j["sgdet"] = {{"k", r.k}, {"iou", r.iou}, {"images", r.images}, {"images_without_detections", r.withoutDetections}, {"rows", rows}};
+  file = j.dump(1) + "\n";
+  return okStatus();
+}
+
 int run(const Options& o) {
+  if (!o.detections.empty() && o.model.empty()) return fail(makeError("--detections needs --model: the model is run on the detected boxes"));
   EvaluationOptions options;
   options.levels.clear();
   for (const std::string& name : splitList(o.post)) {
@@ -155,9 +201,16 @@ int run(const Options& o) {
   EvaluationReport report;
   const std::string variant = !o.variant.empty() ? o.variant : std::filesystem::path(o.model.empty() ? o.scores : o.model).stem().string();
   if (auto s = evaluate(*test, *scores, *onto, binding, train ? &*train : nullptr, options, variant, report); !s) return fail(s.error());
-  std::cout << formatReport(report, ReportFormat::Text);
+  std::string text = formatReport(report, ReportFormat::Text), file = o.output.empty() ? "" : formatReport(report, reportFormatFor(o.output));
+  if (!o.detections.empty()) {
+    auto sgdet = detectionRecall(o, options, *onto, *test);
+    if (!sgdet) return fail(sgdet.error());
+    text += "\n" + formatDetectionRecall(*sgdet, ReportFormat::Text);
+    if (auto s = appendDetectionRecall(file, *sgdet, reportFormatFor(o.output)); !s) return fail(s.error());
+  }
+  std::cout << text;
   if (!o.output.empty()) {
-    if (auto s = writeFileAtomic(o.output, formatReport(report, reportFormatFor(o.output))); !s) return fail(s.error());
+    if (auto s = writeFileAtomic(o.output, file); !s) return fail(s.error());
     std::cerr << "wrote " << o.output << "\n";
   }
   return 0;
@@ -186,6 +239,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--divisor", o->divisor, "recall divisor: min = min(K, |GT|) as the paper, gt = |GT|")->check(CLI::IsMember({"min", "gt"}));
   cmd->add_option("--variant", o->variant, "row name (default: the score file's name)");
   cmd->add_option("-o,--output", o->output, "also write the report: .md, .csv, .json or text");
+  cmd->add_option("--detections", o->detections, "also SGDet: run --model on these detected boxes (ogsgg detect's dataset) and match by IoU");
+  cmd->add_option("--detection-names", o->detectionNames, "names file of the detections (default: beside them)");
+  cmd->add_option("--iou", o->iou, "SGDet: box overlap for a match (default 0.5)");
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
   cmd->callback([o, &exitCode] { exitCode = run(*o); });
 }

@@ -27,6 +27,7 @@ constexpr Command kCommands[] = {
     {"vectors", "vectors", "Semantic vectors for class names (OG-SGG §3.1)"},
     {"synth", "synth", "Generate a synthetic dataset: vg-like (source) or teresa-like (robot test set)"},
     {"predict", "predict", "Run a scene graph model on a dataset's annotated boxes (predicate detection); write a score file"},
+    {"detect", "detect", "Propose object boxes with a YOLO detector (Darknet or ONNX via OpenCV dnn): a pre-annotated dataset"},
     {"inspect", "inspect", "What the studio's predict view shows for one image, as files: graphs, pruned triplets, metrics, captions, Turtle"},
     {"train", "train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)"},
     {"experiment", "train", "The paper's experiment end to end: prepare, train, evaluate, report (LibTorch)"},

@@ -1,4 +1,5 @@
 add_library(ogsgg_eval
+  detection_recall.cpp
   evaluation.cpp
   metrics.cpp
   post_processor.cpp)

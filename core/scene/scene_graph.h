@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ std::string boxProblem(const Box& box);
 struct SceneObject {
   int cls = -1;  // index into the class vocabulary
   Box box;
+  /** A detector's confidence in [0, 1] for a proposed box; none for an annotated one. */
+  std::optional<float> score;
   bool operator==(const SceneObject&) const = default;
 };
 

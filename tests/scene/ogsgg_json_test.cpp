@@ -47,6 +47,34 @@ TEST(OgsggJson, RoundTripPlainAndXz) {
   EXPECT_EQ(defaultNamesPath(dir + "/out.json.xz"), dir + "/out-names.json");
 }
 
+// A detector's proposals carry their confidence; annotated boxes have none, and none is written for them.
+TEST(OgsggJson, ProposalScoresRoundTrip) {
+  auto ds = parseOgsggJson(
+      R"([{"id": "a", "w": 64, "h": 48, "objs": [{"v": 0, "bb": [1, 2, 3, 4], "score": 0.8125}, {"v": 1, "bb": [5, 6, 7, 8]}, {"v": 2, "bb": [1, 1, 2, 2], "score": 0.1}]}])",
+      kNames, "d.json", "n.json");
+  ASSERT_TRUE(ds) << ds.error().what();
+  const auto& objects = ds->images[0].objects;
+  EXPECT_EQ(objects[0].score, 0.8125f);
+  EXPECT_FALSE(objects[1].score.has_value());
+  const std::string dir = test::scratchDir("ogsgg-json-scores");
+  ASSERT_TRUE(writeOgsggJson(*ds, dir + "/d.json", dir + "/d-names.json"));
+  std::ifstream in(dir + "/d.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("\"score\":0.1}"));
+  size_t scores = 0;
+  for (size_t at = text.find("\"score\""); at != std::string::npos; at = text.find("\"score\"", at + 1)) ++scores;
+  EXPECT_EQ(scores, 2u) << text;
+  auto back = readOgsggJson(dir + "/d.json", dir + "/d-names.json");
+  ASSERT_TRUE(back) << back.error().what();
+  EXPECT_EQ(back->images[0].objects, objects);
+  for (const char* bad : {"1.5", "-0.1", "\"high\"", "null"}) {
+    const std::string images = std::string(R"([{"id": 1, "w": 64, "h": 48, "objs": [{"v": 0, "bb": [1, 2, 3, 4], "score": )") + bad + "}]}]";
+    auto r = parseOgsggJson(images, kNames, "d.json", "n.json");
+    ASSERT_FALSE(r) << bad;
+    EXPECT_THAT(r.error().what(), HasSubstr("([0].objs[0].score): must be a number from 0 to 1"));
+  }
+}
+
 struct BadCase {
   const char* name;
   const char* images;

@@ -13,6 +13,7 @@ ogsgg_add_gui_test(ontology_window)
 ogsgg_add_gui_test(annotate)
 ogsgg_add_gui_test(predict)
 ogsgg_add_gui_test(project_file)
+ogsgg_add_gui_test(assist_document)
 target_compile_definitions(test_widgets_predict PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
 add_dependencies(test_widgets_predict ogsgg)
 

@@ -208,6 +208,64 @@ void AnnotationCanvas::rebuild() {
     for (const Implication& imp : m_document->implied(m_image)) arrow(imp.triplet.s, imp.triplet.o, m_document->predicateName(imp.triplet.p), true);
   m_denseArrows = g.triplets.size() > 10;
   restyle();
+  drawReview();
+}
+
+void AnnotationCanvas::setReview(const CanvasReview& review) {
+  m_review = review;
+  drawReview();
+}
+
+void AnnotationCanvas::drawReview() {
+  for (QGraphicsItem* item : m_reviewItems) delete item;
+  m_reviewItems.clear();
+  if (!m_document || m_image < 0 || m_image >= m_document->imageCount()) return;
+  QGraphicsScene* s = scene();
+  const QColor proposal(255, 170, 0), suggestion(170, 80, 255);
+  int flat = 0;
+  for (const Proposal& p : m_review.proposals) {
+    const bool current = flat++ == m_review.current;
+    auto* box = s->addRect(QRectF(p.box.x, p.box.y, p.box.w, p.box.h), cosmetic(proposal, current ? 3.5 : 1.5, Qt::DashLine),
+                           current ? QBrush(QColor(255, 170, 0, 45)) : QBrush(Qt::NoBrush));
+    box->setZValue(7);
+    const QString name = p.className.empty() ? QString::fromStdString(p.detectorLabel) + tr(" (no class)") : QString::fromStdString(p.className);
+    box->setToolTip(tr("Proposal: %1, confidence %2 (Enter accepts, X rejects, Tab: next)").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2));
+    QGraphicsRectItem* text = label(s, QStringLiteral("%1? %2").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2),
+                                    current ? proposal : proposal.lighter(130), QPointF(p.box.x, p.box.y + p.box.h));
+    text->setZValue(8);
+    m_reviewItems.push_back(box);
+    m_reviewItems.push_back(text);
+  }
+  const int n = static_cast<int>(m_document->image(m_image).objects.size());
+  for (const CanvasReview::Edge& e : m_review.suggestions) {
+    const bool current = flat++ == m_review.current;
+    if (e.triplet.s < 0 || e.triplet.o < 0 || e.triplet.s >= n || e.triplet.o >= n) continue;
+    const QPointF a = boxRect(e.triplet.s).center(), b = boxRect(e.triplet.o).center();
+    if (QLineF(a, b).length() < 1) continue;
+    QColor c = suggestion;
+    c.setAlpha(current ? 255 : 150);
+    auto* line = s->addLine(QLineF(a, b), cosmetic(c, current ? 3.5 : 1.5, Qt::DashDotLine));
+    line->setZValue(7);
+    const QString text = QString::fromStdString(e.predicate) + QLatin1Char('?');
+    line->setToolTip(tr("Suggested: %1 %2 %3 (Enter accepts, X rejects, Tab: next)")
+                         .arg(m_document->objectName(m_image, e.triplet.s), QString::fromStdString(e.predicate), m_document->objectName(m_image, e.triplet.o)));
+    QPainterPath head;
+    head.moveTo(-10, -5);
+    head.lineTo(0, 0);
+    head.lineTo(-10, 5);
+    auto* tip = s->addPath(head, cosmetic(c, current ? 3.5 : 1.5));
+    tip->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    tip->setPos(b);
+    tip->setRotation(-QLineF(a, b).angle());
+    tip->setZValue(7);
+    m_reviewItems.push_back(line);
+    m_reviewItems.push_back(tip);
+    if (current || m_review.suggestions.size() <= 12) {
+      QGraphicsRectItem* l = label(s, text, c, (a + b) / 2 + QPointF(0, 8));
+      l->setZValue(8);
+      m_reviewItems.push_back(l);
+    }
+  }
 }
 
 void AnnotationCanvas::restyle() {

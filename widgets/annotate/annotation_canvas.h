@@ -11,6 +11,7 @@
 #include <QGraphicsView>
 
 #include "core/scene/scene_graph.h"
+#include "widgets/annotate/image_assist.h"
 
 class QGraphicsLineItem;
 class QGraphicsPathItem;
@@ -46,6 +47,9 @@ class AnnotationCanvas : public QGraphicsView {
   QPoint viewportPoint(const QPointF& imagePoint) const;
   /** Redraws the boxes and arrows from the document (edits); the photo item stays. */
   void rebuild();
+  /** Proposals and suggestions under review, drawn over the annotation (dashed, "?" labels); the current one stands out. */
+  void setReview(const CanvasReview& review);
+  const CanvasReview& review() const { return m_review; }
   /** How many times the drawing was rebuilt (tests: zoom and selection must not rebuild). */
   int rebuildCount() const { return m_rebuilds; }
   bool userZoomed() const { return m_userZoom; }
@@ -73,6 +77,7 @@ class AnnotationCanvas : public QGraphicsView {
   /** Pens, brushes, handles and arrow labels for the selection, subject and highlight: no items made. */
   void restyle();
   void clearDrawing();
+  void drawReview();
 
   struct ObjectItems {
     QGraphicsRectItem* box = nullptr;
@@ -109,6 +114,8 @@ class AnnotationCanvas : public QGraphicsView {
   bool m_denseArrows = false;
   bool m_userZoom = false;
   int m_rebuilds = 0;
+  CanvasReview m_review;
+  std::vector<QGraphicsItem*> m_reviewItems;
 };
 
 }  // namespace ogsgg

@@ -1,6 +1,7 @@
 #include "widgets/annotate/annotation_document.h"
 
 #include <algorithm>
+#include <set>
 
 #include <QCollator>
 #include <QDateTime>
@@ -49,6 +50,7 @@ bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesD
     return false;
   }
   m_undo.clear();
+  m_assist.clear();
   m_dataset = std::move(ds).value();
   m_path = datasetPath;
   m_namesPath = qs(defaultNamesPath(ss(datasetPath)));
@@ -89,6 +91,7 @@ bool AnnotationDocument::openImageFolder(const QString& dir, QString* error) {
     for (const ObjectProperty& p : m_ontology->properties()) ds.predicates.add(p.label);  // the evaluation needs every predicate
   }
   m_undo.clear();
+  m_assist.clear();
   m_dataset = std::move(ds);
   m_path = QDir(dir).filePath(QStringLiteral("annotations.json"));
   m_namesPath.clear();
@@ -131,16 +134,19 @@ void AnnotationDocument::revalidateAll() {
 }
 
 void AnnotationDocument::pushEdit(int i, Draft after, const QString& text, int mergeId) {
-  m_undo.push(new ImageEditCommand(this, i, {image(i), m_dataset.classes, m_dataset.predicates},
-                                   {std::move(after.image), std::move(after.classes), std::move(after.predicates)}, text, mergeId));
+  m_undo.push(new ImageEditCommand(this, i, {image(i), m_dataset.classes, m_dataset.predicates, assist(i)},
+                                   {std::move(after.image), std::move(after.classes), std::move(after.predicates), std::move(after.assist)}, text,
+                                   mergeId));
 }
 
-void AnnotationDocument::apply(int i, const SceneGraph& graph, const Vocabulary& classes, const Vocabulary& predicates) {
-  const bool vocabulary = !(classes == m_dataset.classes) || !(predicates == m_dataset.predicates);
-  m_dataset.images.at(static_cast<size_t>(i)) = graph;
+void AnnotationDocument::apply(int i, const ImageEditCommand::State& state) {
+  const bool vocabulary = !(state.classes == m_dataset.classes) || !(state.predicates == m_dataset.predicates);
+  m_dataset.images.at(static_cast<size_t>(i)) = state.image;
+  m_assist.resize(m_dataset.images.size());
+  m_assist[static_cast<size_t>(i)] = state.assist;
   if (vocabulary) {
-    m_dataset.classes = classes;
-    m_dataset.predicates = predicates;
+    m_dataset.classes = state.classes;
+    m_dataset.predicates = state.predicates;
     rebind();
     revalidateAll();
   } else {
@@ -171,6 +177,14 @@ void AnnotationDocument::removeObject(int i, int object) {
     kept.push_back(t);
   }
   g.triplets = std::move(kept);
+  std::set<Triplet> rejected;  // object indices after the removed one shift down
+  for (Triplet t : d.assist.rejected) {
+    if (t.s == object || t.o == object) continue;
+    if (t.s > object) --t.s;
+    if (t.o > object) --t.o;
+    rejected.insert(t);
+  }
+  d.assist.rejected = std::move(rejected);
   pushEdit(i, std::move(d), tr("Delete %1").arg(name));
 }
 
@@ -206,6 +220,73 @@ void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predic
   Draft d = draft(i);
   d.image.triplets.at(static_cast<size_t>(t)).p = d.predicateId(predicate);
   pushEdit(i, std::move(d), tr("Change predicate to %1").arg(predicate));
+}
+
+const ImageAssist& AnnotationDocument::assist(int i) const {
+  static const ImageAssist none;
+  return i >= 0 && static_cast<size_t>(i) < m_assist.size() ? m_assist[static_cast<size_t>(i)] : none;
+}
+
+void AnnotationDocument::setProposals(int i, std::vector<Proposal> proposals) {
+  Draft d = draft(i);
+  if (d.assist.proposals == proposals) return;
+  const size_t n = proposals.size();
+  d.assist.proposals = std::move(proposals);
+  pushEdit(i, std::move(d), tr("Detect objects (%1 proposals)").arg(n));
+}
+
+int AnnotationDocument::acceptProposal(int i, int proposal, const QString& className) {
+  Draft d = draft(i);
+  const Proposal p = d.assist.proposals.at(static_cast<size_t>(proposal));
+  const QString cls = !className.isEmpty() ? className : qs(p.className.empty() ? p.detectorLabel : p.className);
+  d.image.objects.push_back({d.classId(cls), p.box});
+  d.assist.proposals.erase(d.assist.proposals.begin() + proposal);
+  const int index = static_cast<int>(d.image.objects.size()) - 1;
+  pushEdit(i, std::move(d), tr("Accept %1 (%2)").arg(cls).arg(static_cast<double>(p.confidence), 0, 'f', 2));
+  return index;
+}
+
+void AnnotationDocument::rejectProposal(int i, int proposal) {
+  Draft d = draft(i);
+  const Proposal p = d.assist.proposals.at(static_cast<size_t>(proposal));
+  d.assist.proposals.erase(d.assist.proposals.begin() + proposal);
+  pushEdit(i, std::move(d), tr("Reject proposal %1").arg(qs(p.className.empty() ? p.detectorLabel : p.className)));
+}
+
+int AnnotationDocument::acceptProposalsAbove(int i, float threshold) {
+  Draft d = draft(i);
+  std::vector<Proposal> kept;
+  int accepted = 0;
+  for (const Proposal& p : d.assist.proposals) {
+    if (p.confidence < threshold) {
+      kept.push_back(p);
+      continue;
+    }
+    d.image.objects.push_back({d.classId(qs(p.className.empty() ? p.detectorLabel : p.className)), p.box});
+    ++accepted;
+  }
+  if (!accepted) return 0;
+  d.assist.proposals = std::move(kept);
+  pushEdit(i, std::move(d), tr("Accept %1 proposals ≥ %2").arg(accepted).arg(static_cast<double>(threshold), 0, 'f', 2));
+  return accepted;
+}
+
+int AnnotationDocument::acceptSuggestions(int i, const std::vector<Triplet>& triplets) {
+  Draft d = draft(i);
+  const int n = static_cast<int>(d.image.objects.size());
+  int added = 0;
+  for (const Triplet& t : triplets)
+    if (t.s >= 0 && t.s < n && t.o >= 0 && t.o < n && t.s != t.o && t.p >= 0 && t.p < d.predicates.size() && d.image.addTriplet(t)) ++added;
+  if (!added) return 0;
+  pushEdit(i, std::move(d), added == 1 ? tr("Accept %1 %2 %3").arg(objectName(i, triplets.front().s), predicateName(triplets.front().p), objectName(i, triplets.front().o))
+                                       : tr("Accept %1 suggested triplets").arg(added));
+  return added;
+}
+
+void AnnotationDocument::rejectSuggestion(int i, const Triplet& t) {
+  Draft d = draft(i);
+  if (!d.assist.rejected.insert(t).second) return;
+  pushEdit(i, std::move(d), tr("Reject %1 %2 %3").arg(objectName(i, t.s), predicateName(t.p), objectName(i, t.o)));
 }
 
 QString AnnotationDocument::className(int cls) const {

@@ -15,6 +15,8 @@
 #include "core/ontology/ontology.h"
 #include "core/ontology/reasoner.h"
 #include "core/scene/dataset.h"
+#include "widgets/annotate/edit_command.h"
+#include "widgets/annotate/image_assist.h"
 
 namespace ogsgg {
 
@@ -57,6 +59,19 @@ class AnnotationDocument : public QObject {
   void removeTriplet(int image, int triplet);
   void setTripletPredicate(int image, int triplet, const QString& predicate);
 
+  // Model assistance (each step undoable): proposals to accept or reject, suggestions to accept or reject.
+  const ImageAssist& assist(int image) const;
+  /** Replaces the image's proposals (a detector's run). */
+  void setProposals(int image, std::vector<Proposal> proposals);
+  /** The proposal becomes an object (of `className` if given, else its own class, else its detector label); returns the object. */
+  int acceptProposal(int image, int proposal, const QString& className = {});
+  void rejectProposal(int image, int proposal);
+  /** Every proposal at or above `threshold`, in one step; returns how many. */
+  int acceptProposalsAbove(int image, float threshold);
+  /** Triplets (dataset predicate ids) added in one step, as "accept top N" does; returns how many were new. */
+  int acceptSuggestions(int image, const std::vector<Triplet>& triplets);
+  void rejectSuggestion(int image, const Triplet& triplet);
+
   QString objectName(int image, int object) const;  // "chair 2"
   QString className(int cls) const;
   QString predicateName(int p) const;
@@ -95,8 +110,8 @@ class AnnotationDocument : public QObject {
 
  private:
   friend class ImageEditCommand;
-  /** The undo commands' one way in: an image and the vocabularies, replaced wholesale. */
-  void apply(int image, const SceneGraph& graph, const Vocabulary& classes, const Vocabulary& predicates);
+  /** The undo commands' one way in: an image, the vocabularies and the image's review state, replaced wholesale. */
+  void apply(int image, const ImageEditCommand::State& state);
   void rebind();
   void revalidate(int image);
   void revalidateAll();
@@ -104,16 +119,18 @@ class AnnotationDocument : public QObject {
   struct Draft {
     SceneGraph image;
     Vocabulary classes, predicates;
+    ImageAssist assist;
     int classId(const QString& name) { return classes.add(name.toStdString()); }
     int predicateId(const QString& name) { return predicates.add(name.toStdString()); }
   };
-  Draft draft(int image) const { return {this->image(image), m_dataset.classes, m_dataset.predicates}; }
+  Draft draft(int image) const { return {this->image(image), m_dataset.classes, m_dataset.predicates, assist(image)}; }
   void pushEdit(int image, Draft after, const QString& text, int mergeId = -1);
 
   Dataset m_dataset;
   std::shared_ptr<const Ontology> m_ontology;
   std::unique_ptr<Reasoner> m_reasoner;
   std::vector<std::vector<Violation>> m_violations;
+  std::vector<ImageAssist> m_assist;  // per image
   QString m_path, m_namesPath, m_imagesDir;
   QUndoStack m_undo;
   QTimer m_autosaveTimer;

@@ -9,8 +9,8 @@ ImageEditCommand::ImageEditCommand(AnnotationDocument* document, int image, Stat
   setText(text);
 }
 
-void ImageEditCommand::undo() { m_document->apply(m_image, m_before.image, m_before.classes, m_before.predicates); }
-void ImageEditCommand::redo() { m_document->apply(m_image, m_after.image, m_after.classes, m_after.predicates); }
+void ImageEditCommand::undo() { m_document->apply(m_image, m_before); }
+void ImageEditCommand::redo() { m_document->apply(m_image, m_after); }
 
 bool ImageEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = dynamic_cast<const ImageEditCommand*>(other);

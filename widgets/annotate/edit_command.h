@@ -1,12 +1,14 @@
 #pragma once
-// One undoable edit of one image: the image before and after, and the vocabularies before and after (an
-// edit that names a new class or predicate grows them; undo takes the name away again). Moves of the
+// One undoable edit of one image: the image before and after, the vocabularies before and after (an
+// edit that names a new class or predicate grows them; undo takes the name away again), and the image's
+// review state (accepting a proposal adds a box and takes the proposal away, in one step). Moves of the
 // same object merge.
 
 #include <QUndoCommand>
 
 #include "core/scene/scene_graph.h"
 #include "core/scene/vocabulary.h"
+#include "widgets/annotate/image_assist.h"
 
 namespace ogsgg {
 
@@ -17,6 +19,7 @@ class ImageEditCommand : public QUndoCommand {
   struct State {
     SceneGraph image;
     Vocabulary classes, predicates;
+    ImageAssist assist;  // proposals waiting for review, rejected suggestions
   };
   ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, int mergeKey);
   void undo() override;

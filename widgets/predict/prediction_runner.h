@@ -37,6 +37,10 @@ class PredictionRunner : public QObject {
 
   /** The model for a whole-dataset run (loaded now if need be); null with `error` set when it cannot load. */
   std::shared_ptr<const LoadedModel> model(QString* error);
+  /** The model if it is loaded (never loads it: for workers that load it themselves off the UI thread). */
+  std::shared_ptr<const LoadedModel> loadedModel() const { return m_model; }
+  const QString& weightsPath() const { return m_weights; }
+  const QString& vectorsPath() const { return m_vectors; }
   const std::optional<ScoreSet>& imported() const { return m_imported; }
   const QString& importedFile() const { return m_importedFile; }
 

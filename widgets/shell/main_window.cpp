@@ -21,6 +21,8 @@
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
+#include "widgets/assist/assist_actions.h"
+#include "widgets/assist/assist_controller.h"
 #include "widgets/ontology/ontology_panel.h"
 #include "widgets/predict/comparison_view.h"
 #include "widgets/predict/dataset_evaluation_view.h"
@@ -32,7 +34,8 @@ namespace ogsgg {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_document(new AnnotationDocument(this)), m_ontologyPanel(new OntologyPanel),
-      m_workspace(new AnnotateWorkspace(m_document)), m_predict(new PredictPanel(m_document)), m_tabs(new QTabWidget),
+      m_workspace(new AnnotateWorkspace(m_document)), m_predict(new PredictPanel(m_document)),
+      m_assist(new AssistController(m_document, m_predict->runner(), this)), m_tabs(new QTabWidget),
       m_errorBanner(new QLabel) {
   setWindowTitle(tr("OG-SGG Studio"));
   m_errorBanner->setObjectName(QStringLiteral("errorBanner"));
@@ -59,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent)
   addDockWidget(Qt::BottomDockWidgetArea, graphs);
   resizeDocks({graphs}, {470}, Qt::Vertical);
   connect(m_workspace, &AnnotateWorkspace::imageChanged, m_predict, &PredictPanel::setImage);
+  connect(m_workspace, &AnnotateWorkspace::imageChanged, m_assist, &AssistController::setImage);
   connect(m_predict->view(), &ComparisonView::hoveredPair, this, [this](int s, int o) {
     m_workspace->canvas()->highlight(s >= 0 ? std::vector<int>{s, o} : std::vector<int>{});
   });
@@ -191,6 +195,9 @@ void MainWindow::buildMenus() {
   add(tools, tr("&Evaluate Dataset"), QKeySequence(), tr("Predict every annotated image and report R@K / mR@K as ogsgg evaluate"),
       [this] { m_predict->datasetEvaluation()->evaluate(); });
   add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
+  addAssistActions(tools, tools,
+                   {m_assist, m_workspace->canvas(), m_document, this, [this](const QString& m) { showError(m); },
+                    [this](const QString& m) { statusBar()->showMessage(m, 8000); }});
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));
   go->setToolTipsVisible(true);

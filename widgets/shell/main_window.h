@@ -18,6 +18,7 @@ namespace ogsgg {
 
 class AnnotateWorkspace;
 class AnnotationDocument;
+class AssistController;
 class OntologyPanel;
 class PredictPanel;
 
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   OntologyPanel* ontologyPanel() const { return m_ontologyPanel; }
   AnnotateWorkspace* workspace() const { return m_workspace; }
   PredictPanel* predictPanel() const { return m_predict; }
+  AssistController* assist() const { return m_assist; }
   AnnotationDocument* document() const { return m_document; }
   QTabWidget* tabs() const { return m_tabs; }
   std::shared_ptr<const Ontology> ontology() const { return m_ontology; }
@@ -63,6 +65,7 @@ class MainWindow : public QMainWindow {
   OntologyPanel* m_ontologyPanel;
   AnnotateWorkspace* m_workspace;
   PredictPanel* m_predict;
+  AssistController* m_assist;
   QTabWidget* m_tabs;
   QLabel* m_errorBanner;
   class QMenu* m_recentMenu = nullptr;

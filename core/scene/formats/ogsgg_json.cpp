@@ -123,12 +123,18 @@ struct ImageReader {
           bool haveClass = false;
           double c[4];
           int n = -1;
+          std::optional<float> score;
           for (auto of : o) {
             std::string_view ok;
             if (of.unescaped_key().get(ok) != simdjson::SUCCESS) return fieldError(file, ow(), "has a malformed key");
             if (ok == "v") {
               if (!integer(of.value(), cls)) return fieldError(file, ow() + ".v", "missing or not an integer");
               haveClass = true;
+            } else if (ok == "score") {
+              double d;
+              if (of.value().get_double().get(d) != simdjson::SUCCESS || !(d >= 0 && d <= 1))
+                return fieldError(file, ow() + ".score", "must be a number from 0 to 1");
+              score = static_cast<float>(d);
             } else if (ok == "bb") {
               simdjson::ondemand::array bb;
               if (of.value().get_array().get(bb) != simdjson::SUCCESS) return fieldError(file, ow() + ".bb", "must be [x, y, w, h]");
@@ -148,7 +154,7 @@ struct ImageReader {
           if (n != 4) return fieldError(file, ow() + ".bb", "must be [x, y, w, h]");
           const Box box{c[0], c[1], c[2], c[3]};
           if (const std::string why = boxProblem(box); !why.empty()) return fieldError(file, ow() + ".bb", why);
-          g.objects.push_back({static_cast<int>(cls), box});
+          g.objects.push_back({static_cast<int>(cls), box, score});
           ++k;
         }
       } else if (key == "rels") {
@@ -374,7 +380,14 @@ void appendImage(std::string& out, const SceneGraph& g) {
     appendNumber(out, o.box.w);
     out += ',';
     appendNumber(out, o.box.h);
-    out += "]}";
+    out += ']';
+    if (o.score) {  // shortest text that reads back as the same float
+      char buf[24];
+      const auto written = std::to_chars(buf, buf + sizeof buf, *o.score);
+      out += ",\"score\":";
+      out.append(buf, written.ptr);
+    }
+    out += '}';
   }
   out += "],\"rels\":[";
   // Predicates grouped by ordered pair, pairs in first-appearance order.

@@ -1,0 +1,94 @@
+// `ogsgg detect`: a YOLO detector (Darknet or ONNX, through OpenCV dnn) over a folder of images, written as a
+// pre-annotated og-sgg JSON dataset: boxes with their confidences, classes through an optional class map,
+// no triplets. The studio opens it for review; `ogsgg evaluate --detections` scores scene graphs on it.
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/command_error.h"
+#include "app/cli/command_module.h"
+#include "app/cli/progress_bar.h"
+#include "core/detect/detect_images.h"
+#include "core/detect/dnn_detector.h"
+#include "core/scene/formats/ogsgg_json.h"
+
+namespace ogsgg::cli {
+namespace {
+
+struct Options {
+  DetectorOptions detector;
+  std::string classMap, mapName = "teresa", unmapped = "drop", images, out, names;
+  std::string size;
+};
+
+int run(Options o) {
+  if (!o.size.empty()) {
+    const size_t x = o.size.find('x');
+    try {
+      o.detector.inputWidth = std::stoi(o.size.substr(0, x));
+      o.detector.inputHeight = x == std::string::npos ? o.detector.inputWidth : std::stoi(o.size.substr(x + 1));
+    } catch (...) {
+      return fail(makeError("--size: expected W or WxH, e.g. 640 or 640x480"));
+    }
+  }
+  if (o.unmapped != "drop" && o.unmapped != "keep") return fail(makeError("--unmapped: expected drop or keep"));
+  auto files = imageFilesIn(o.images);
+  if (!files) return fail(files.error());
+  auto detector = DnnDetector::load(o.detector);
+  if (!detector) return fail(detector.error());
+  DetectorLabels labels = DetectorLabels::identity((*detector)->classNames());
+  if (!o.classMap.empty()) {
+    auto map = readNameMap(o.classMap, o.mapName, "class_map");
+    if (!map) return fail(map.error());
+    auto mapped = DetectorLabels::fromMap(*map, (*detector)->classNames());
+    if (!mapped) return fail(mapped.error());
+    labels = std::move(mapped).value();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto ds = detectImages(**detector, labels, *files, o.unmapped == "keep" ? Unmapped::Keep : Unmapped::Drop, {1, progressBar("detect")});
+  if (!ds) return fail(ds.error());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string names = o.names;
+  if (names.empty()) {  // <stem>-names.json beside the dataset, where readers look first
+    std::string stem = std::filesystem::path(o.out).filename().string();
+    for (const char* ext : {".xz", ".json"})
+      if (stem.size() > std::strlen(ext) && stem.ends_with(ext)) stem.resize(stem.size() - std::strlen(ext));
+    names = (std::filesystem::path(o.out).parent_path() / (stem + "-names.json")).string();
+  }
+  if (auto s = writeOgsggJson(*ds, o.out, names); !s) return fail(s.error());
+  size_t boxes = 0;
+  for (const SceneGraph& g : ds->images) boxes += g.objects.size();
+  std::cerr << "wrote " << o.out << " and " << names << ": " << ds->images.size() << " images, " << boxes << " proposals (" << yoloHeadName((*detector)->head())
+            << " head, input " << (*detector)->inputWidth() << "x" << (*detector)->inputHeight() << ", " << labels.mappedCount() << " of "
+            << labels.detectorNames.size() << " detector classes mapped); " << std::fixed << std::setprecision(1)
+            << static_cast<double>(ds->images.size()) / std::max(seconds, 1e-9) << " images/s\n";
+  return 0;
+}
+
+void addDetectCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("detect", "Propose object boxes with a YOLO detector (Darknet or ONNX via OpenCV dnn): a pre-annotated dataset");
+  cmd->add_option("--detector", o->detector.model, "the network: a Darknet .cfg (with --weights) or an .onnx export (YOLOv5- or YOLOv8-style head)")
+      ->required();
+  cmd->add_option("--weights", o->detector.weights, "Darknet .weights");
+  cmd->add_option("--names", o->detector.names, "the detector's class names, one a line (coco.names style)")->required();
+  cmd->add_option("--class-map", o->classMap, "TOML with [<map-name>.class_map]: dataset class = [detector classes]");
+  cmd->add_option("--map-name", o->mapName, "the class map's table name (default teresa)");
+  cmd->add_option("--unmapped", o->unmapped, "detections of classes the map does not name: drop (default) or keep under the detector's name");
+  cmd->add_option("--conf", o->detector.decode.confidence, "confidence threshold (default 0.25)");
+  cmd->add_option("--nms", o->detector.decode.nms, "IoU threshold of class-wise non-maximum suppression (default 0.45)");
+  cmd->add_option("--size", o->size, "network input W or WxH, multiples of 32 (default: the .cfg's [net], 640 for ONNX)");
+  cmd->add_option("--images", o->images, "folder of images (.png, .jpg, ...)")->required();
+  cmd->add_option("-o,--output", o->out, "the dataset to write (og-sgg JSON, .json or .json.xz)")->required();
+  cmd->add_option("--names-out", o->names, "its names file (default <stem>-names.json beside it)");
+  cmd->callback([o, &exitCode] { exitCode = run(*o); });
+}
+
+}  // namespace
+}  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addDetectCommand)

@@ -1,0 +1,54 @@
+#include "core/detect/detect_images.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/image/image_codecs.h"
+#include "core/scene/image_files.h"
+
+namespace ogsgg {
+
+int datasetClassOf(const DetectorLabels& labels, int detectorClass, Unmapped unmapped, Vocabulary& classes) {
+  if (detectorClass < 0 || detectorClass >= static_cast<int>(labels.classOf.size())) return -1;
+  const int mapped = labels.classOf[static_cast<size_t>(detectorClass)];
+  if (mapped >= 0) return mapped;
+  return unmapped == Unmapped::Keep ? classes.add(labels.detectorNames[static_cast<size_t>(detectorClass)]) : -1;
+}
+
+Result<std::vector<std::string>> imageFilesIn(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return makeFileError(dir, "is not a folder");
+  std::vector<std::string> files;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && isImageFileName(it->path().filename().string())) files.push_back(it->path().string());
+  if (ec) return makeFileError(dir, "cannot be listed (" + ec.message() + ")");
+  if (files.empty()) return makeFileError(dir, "holds no images (" + std::to_string(imageExtensions().size()) + " extensions tried: .png, .jpg, ...)");
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+Result<Dataset> detectImages(ObjectDetector& detector, const DetectorLabels& labels, const std::vector<std::string>& files, Unmapped unmapped,
+                             const RunOptions& run) {
+  Dataset out;
+  out.classes = labels.classes;
+  for (size_t i = 0; i < files.size(); ++i) {
+    auto image = readImageFile(files[i]);
+    if (!image) return image.error();
+    auto found = detector.detect(*image);
+    if (!found) return makeFileError(files[i], found.error().what());
+    SceneGraph g;
+    g.id = std::filesystem::path(files[i]).stem().string();
+    g.width = image->cols;
+    g.height = image->rows;
+    for (const Detection& d : *found) {
+      const int cls = datasetClassOf(labels, d.label, unmapped, out.classes);
+      if (cls >= 0) g.objects.push_back({cls, d.box, d.confidence});
+    }
+    out.images.push_back(std::move(g));
+    if (run.progress && !run.progress(i + 1, files.size())) return cancelledError("detection");
+  }
+  return out;
+}
+
+}  // namespace ogsgg

@@ -1,0 +1,151 @@
+#include "core/detect/dnn_detector.h"
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/dnn.hpp>
+
+#include "core/detect/detector_labels.h"
+#include "core/util/text.h"
+
+namespace ogsgg {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  std::string tail = s.substr(s.size() - suffix.size());
+  for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return tail == suffix;
+}
+
+// width= and height= of a Darknet .cfg's [net] section (0 when absent).
+void netSize(const std::string& cfg, int& width, int& height) {
+  std::string section;
+  size_t start = 0;
+  while (start < cfg.size()) {
+    size_t end = cfg.find('\n', start);
+    if (end == std::string::npos) end = cfg.size();
+    const std::string line = trim(std::string_view(cfg).substr(start, end - start));
+    start = end + 1;
+    if (line.empty() || line[0] == '#' || line[0] == ';') continue;
+    if (line[0] == '[') {
+      section = line;
+      continue;
+    }
+    if (section != "[net]" && section != "[network]") continue;
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = trim(std::string_view(line).substr(0, eq)), value = trim(std::string_view(line).substr(eq + 1));
+    int v = 0;
+    try {
+      v = std::stoi(value);
+    } catch (...) {
+      continue;
+    }
+    if (key == "width") width = v;
+    if (key == "height") height = v;
+  }
+}
+
+}  // namespace
+
+struct DnnDetector::Net {
+  cv::dnn::Net net;
+  std::vector<std::string> outputs;
+};
+
+DnnDetector::~DnnDetector() = default;
+
+std::string DetectorOptions::check() const {
+  if (model.empty()) return "detector: no model file given";
+  if (names.empty()) return "names: no class names file given";
+  if (endsWith(model, ".cfg") && weights.empty()) return "weights: a Darknet .cfg needs its .weights";
+  if (!endsWith(model, ".cfg") && !endsWith(model, ".onnx")) return "detector: " + model + ": expected a Darknet .cfg or an .onnx file";
+  if (inputWidth < 0 || inputHeight < 0 || inputWidth > 8192 || inputHeight > 8192 || inputWidth % 32 || inputHeight % 32)
+    return "input size: width and height must be multiples of 32 up to 8192";
+  if (!(decode.confidence >= 0 && decode.confidence <= 1)) return "conf: must be from 0 to 1";
+  if (!(decode.nms >= 0 && decode.nms <= 1)) return "nms: must be from 0 to 1";
+  return {};
+}
+
+Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o) {
+  if (const std::string why = o.check(); !why.empty()) return makeError(why);
+  auto names = readClassNames(o.names);
+  if (!names) return names.error();
+  const bool darknet = endsWith(o.model, ".cfg");
+  std::string cfg;
+  for (const std::string& f : darknet ? std::vector<std::string>{o.model, o.weights} : std::vector<std::string>{o.model})
+    if (const std::string why = fileProblem(f); !why.empty()) return makeFileError(f, why);
+  if (darknet && !readTextFile(o.model, cfg)) return makeFileError(o.model, readProblem(o.model));
+  std::unique_ptr<DnnDetector> d(new DnnDetector);
+  d->m_names = std::move(names).value();
+  d->m_decode = o.decode;
+  d->m_file = o.model;
+  d->m_width = o.inputWidth;
+  d->m_height = o.inputHeight;
+  if (darknet && (d->m_width == 0 || d->m_height == 0)) {
+    int w = 0, h = 0;
+    netSize(cfg, w, h);
+    if (d->m_width == 0) d->m_width = w;
+    if (d->m_height == 0) d->m_height = h;
+    if (d->m_width <= 0 || d->m_height <= 0 || d->m_width > 8192 || d->m_height > 8192)
+      return makeFileError(o.model, "[net] has no usable width and height (give --size)");
+  }
+  if (d->m_width == 0) d->m_width = 640;
+  if (d->m_height == 0) d->m_height = 640;
+  d->m_net = std::make_unique<Net>();
+  try {
+    d->m_net->net = darknet ? cv::dnn::readNetFromDarknet(o.model, o.weights) : cv::dnn::readNetFromONNX(o.model);
+    if (d->m_net->net.empty()) return makeFileError(o.model, "OpenCV read no network from it");
+    d->m_net->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+    d->m_net->net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+    d->m_net->outputs = d->m_net->net.getUnconnectedOutLayersNames();
+    if (darknet) {
+      // OpenCV reads a .weights file without checking its length: one cut short, or of another network, would
+      // give garbage. Every parameter blob but the [yolo]/[region] anchors comes from the file, in order.
+      size_t parameters = 0;
+      for (const std::string& name : d->m_net->net.getLayerNames()) {
+        cv::Ptr<cv::dnn::Layer> layer = d->m_net->net.getLayer(name);
+        if (layer->type == "Region") continue;
+        for (const cv::Mat& blob : layer->blobs) parameters += blob.total();
+      }
+      std::error_code ec;
+      const auto bytes = std::filesystem::file_size(o.weights, ec);
+      int32_t version[2] = {0, 0};
+      std::ifstream(o.weights, std::ios::binary).read(reinterpret_cast<char*>(version), sizeof version);
+      const size_t header = version[0] * 10 + version[1] >= 2 ? 20 : 16;
+      if (ec || bytes < header || (bytes - header) != parameters * sizeof(float))
+        return makeFileError(o.weights, "holds " + std::to_string(ec || bytes < header ? 0 : (bytes - header) / sizeof(float)) + " parameters, but " +
+                                            o.model + " needs " + std::to_string(parameters) + " (cut short, or the weights of another network?)");
+    }
+  } catch (const cv::Exception& e) {
+    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, "OpenCV cannot load the network: " + printable(trim(e.what()), 400));
+  }
+  // One pass on a grey image: a weights file that does not fit its .cfg, or outputs that do not fit the names, fail here.
+  auto first = d->detect(cv::Mat(d->m_height, d->m_width, CV_8UC3, cv::Scalar::all(114)));
+  if (!first) return makeFileError(o.model, first.error().what() + " (names: " + o.names + ")");
+  return d;
+}
+
+Result<std::vector<Detection>> DnnDetector::detect(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) return makeError("detect: expected an 8-bit colour image");
+  const Letterbox lb = Letterbox::fit(bgr.cols, bgr.rows, m_width, m_height);
+  std::vector<cv::Mat> outs;
+  try {
+    const cv::Mat blob = cv::dnn::blobFromImage(lb.apply(bgr), 1.0 / 255, cv::Size(), cv::Scalar(), /*swapRB=*/true, /*crop=*/false);
+    m_net->net.setInput(blob);
+    m_net->net.forward(outs, m_net->outputs);
+  } catch (const cv::Exception& e) {
+    return makeFileError(m_file, "OpenCV cannot run the network: " + printable(trim(e.what()), 400));
+  }
+  for (cv::Mat& m : outs)
+    if (m.type() != CV_32F) return makeFileError(m_file, "the network's output is not 32-bit float");
+  auto head = yoloHeadOf(outs, static_cast<int>(m_names.size()));
+  if (!head) return head.error();
+  m_head = *head;
+  return decodeYolo(outs, static_cast<int>(m_names.size()), lb, bgr.cols, bgr.rows, m_decode);
+}
+
+}  // namespace ogsgg

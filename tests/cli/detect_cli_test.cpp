@@ -1,0 +1,136 @@
+// `ogsgg detect` end to end: a Darknet YOLO written here, run by OpenCV dnn over the sample images, the
+// proposals written as an og-sgg JSON dataset the rest of the tools read; clear errors for bad inputs.
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/scene/formats/ogsgg_json.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/darknet_writer.h"
+#include "tests/support/test_paths.h"
+
+namespace ogsgg {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Detector {
+  std::string cfg, weights, names, map;
+};
+
+// Every cell of a 4 × 4 grid proposes an 8 × 8 box (of a 32 × 32 input) of class "human", confidence σ(4)·σ(3).
+Detector writeDetector(const std::string& dir) {
+  test::DarknetYolo net;
+  net.biases = {0, 0, 0, 0, 4, 3, /**/ 0, 0, 0, 0, 2, 3, /**/ 0, 0, 0, 0, -6, 3};
+  Detector d{dir + "/tiny.cfg", dir + "/tiny.weights", dir + "/tiny.names", dir + "/map.toml"};
+  test::writeFile(d.cfg, net.cfg());
+  test::writeFile(d.weights, net.weights());
+  test::writeFile(d.names, "human\n");
+  test::writeFile(d.map, "[teresa.class_map]\nperson = [\"human\"]\n");
+  return d;
+}
+
+TEST(DetectCli, SampleImagesBecomeAPreAnnotatedDataset) {
+  const std::string dir = test::scratchDir("detect-cli");
+  const Detector d = writeDetector(dir);
+  const auto r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + d.names + " --class-map " + d.map +
+                             " --images " + test::repoPath("sample_data/teresa-like/images") + " -o " + dir + "/proposals.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("25 images, 400 proposals (darknet head, input 32x32, 1 of 1 detector classes mapped)"));
+  EXPECT_THAT(r.out, HasSubstr("images/s"));
+  auto ds = readOgsggJson(dir + "/proposals.json", dir + "/proposals-names.json");
+  ASSERT_TRUE(ds) << ds.error().what();
+  ASSERT_EQ(ds->images.size(), 25u);
+  EXPECT_EQ(ds->classes.names(), (std::vector<std::string>{"person"}));
+  const SceneGraph& g = ds->images.front();
+  EXPECT_EQ(g.width, 640);
+  EXPECT_EQ(g.height, 480);
+  ASSERT_EQ(g.objects.size(), 16u);
+  for (const SceneObject& o : g.objects) {
+    ASSERT_TRUE(o.score.has_value());
+    EXPECT_NEAR(*o.score, 0.9355, 1e-3);
+    EXPECT_GE(o.box.x, 0);
+    EXPECT_LE(o.box.x + o.box.w, 640.001);
+  }
+  EXPECT_TRUE(g.triplets.empty());
+}
+
+TEST(DetectCli, ClearErrors) {
+  const std::string dir = test::scratchDir("detect-cli-errors");
+  const Detector d = writeDetector(dir);
+  const std::string images = " --images " + test::repoPath("sample_data/teresa-like/images") + " -o " + dir + "/out.json";
+  auto r = test::ogsgg("detect --detector " + d.cfg + " --weights " + dir + "/missing.weights --names " + d.names + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr(dir + "/missing.weights: no such file"));
+  test::writeFile(dir + "/two.names", "human\nrobot\n");
+  r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + dir + "/two.names" + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("does not have 5 + 2 columns"));
+  test::writeFile(dir + "/bad-map.toml", "[teresa.class_map]\nperson = [\"humanoid\"]\n");
+  r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + d.names + " --class-map " + dir + "/bad-map.toml" + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("names detector classes the names file does not have: \"humanoid\" (line 2)"));
+  r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + d.names + " --images " + dir + " -o " + dir + "/out.json");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("holds no images"));
+  r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + d.names + " --size 30" + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("multiples of 32"));
+}
+
+// SGDet beside predicate detection. On the annotated boxes themselves SGDet is predicate detection with every
+// predicate of a pair kept (k = P) and recall over |GT|; on boxes moved off their objects nothing matches.
+TEST(EvaluateDetectionsCli, OnTheAnnotatedBoxesSgdetIsPredicateDetection) {
+  const std::string dir = test::scratchDir("evaluate-detections");
+  const std::string sample = test::repoPath("sample_data/teresa-like/teresa-like.json");
+  auto ds = readOgsggJson(sample, test::repoPath("sample_data/teresa-like/teresa-like-names.json"));
+  ASSERT_TRUE(ds) << ds.error().what();
+  Dataset same = *ds, moved = *ds;
+  for (Dataset* d : {&same, &moved})
+    for (SceneGraph& g : d->images) {
+      g.triplets.clear();
+      for (SceneObject& o : g.objects) {
+        o.score = 0.9f;
+        if (d == &moved) o.box.x += 0.7 * o.box.w;  // IoU 0.18
+      }
+    }
+  ASSERT_TRUE(writeOgsggJson(same, dir + "/same.json", dir + "/same-names.json"));
+  ASSERT_TRUE(writeOgsggJson(moved, dir + "/moved.json", dir + "/moved-names.json"));
+  const std::string common = "evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + sample + " --model " +
+                             test::repoPath("resources/models/embedded.safetensors") + " --k P --divisor gt --K 20,50 ";
+  for (const std::string name : {"same", "moved"}) {
+    const auto r = test::ogsgg(common + "--detections " + dir + "/" + name + ".json -o " + dir + "/" + name + "-report.json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("SGDet: the detector's boxes, k = "));
+    std::ifstream in(dir + "/" + name + "-report.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_TRUE(j.contains("sgdet")) << j.dump();
+    EXPECT_EQ(j["sgdet"]["images"], 25);
+    EXPECT_EQ(j["sgdet"]["images_without_detections"], 0);
+    ASSERT_EQ(j["sgdet"]["rows"].size(), j["rows"].size());
+    for (size_t level = 0; level < j["rows"].size(); ++level)
+      for (const auto& m : j["rows"][level]["metrics"]) {
+        if (m["k"] == 1) continue;
+        const int K = m["K"];
+        double sgdet = -1;
+        for (const auto& s : j["sgdet"]["rows"][level]["metrics"])
+          if (s["K"] == K) sgdet = s["R"];
+        if (name == "same") EXPECT_NEAR(sgdet, m["R"].get<double>(), 1e-9) << j["rows"][level]["post"] << " @" << K;
+        else EXPECT_EQ(sgdet, 0.0);
+        if (name == "same") EXPECT_GT(sgdet, 0.3);
+      }
+  }
+  // A score file has no boxes to run on again: SGDet needs the model.
+  const auto r = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + sample + " --scores " + dir +
+                             "/none.zip --detections " + dir + "/same.json");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("--detections needs --model"));
+}
+
+}  // namespace
+}  // namespace ogsgg

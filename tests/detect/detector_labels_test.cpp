@@ -1,0 +1,121 @@
+// Detector class names and class maps, and a folder of images detected into a pre-annotated dataset.
+
+#include "core/detect/detector_labels.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/detect/detect_images.h"
+#include "core/image/image_codecs.h"
+#include "tests/support/darknet_writer.h"
+#include "tests/support/test_paths.h"
+
+namespace ogsgg {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ClassNames, OneALineAsCocoNames) {
+  auto n = parseClassNames("person\r\nbicycle \ncar\n\n", "coco.names");
+  ASSERT_TRUE(n) << n.error().what();
+  EXPECT_EQ(*n, (std::vector<std::string>{"person", "bicycle", "car"}));
+}
+
+TEST(ClassNames, BadFilesNameTheLine) {
+  auto n = parseClassNames("person\n\ncar\n", "x.names");
+  ASSERT_FALSE(n);
+  EXPECT_EQ(n.error().what(), "x.names:2: empty class name (class ids are line numbers, so a blank line would shift them)");
+  n = parseClassNames("cup\nchair\ncup\n", "x.names");
+  ASSERT_FALSE(n);
+  EXPECT_EQ(n.error().what(), "x.names:3: repeats the class name \"cup\" of line 1");
+  n = parseClassNames("a\x01" "b\n", "x.names");
+  ASSERT_FALSE(n);
+  EXPECT_THAT(n.error().what(), HasSubstr("x.names:1: class name \"a\\x01b\" is not plain UTF-8 text"));
+  EXPECT_FALSE(parseClassNames("\n\n", "x.names"));
+  EXPECT_THAT(readClassNames("/nonexistent.names").error().what(), HasSubstr("/nonexistent.names: no such file"));
+}
+
+TEST(DetectorLabels, ClassMapTurnsDetectorClassesIntoOntologyClasses) {
+  auto map = parseNameMap("[teresa.class_map]\nperson = [\"person\"]\nfurniture = [\"chair\", \"couch\"]\n", "m.toml", "teresa", "class_map");
+  ASSERT_TRUE(map) << map.error().what();
+  auto l = DetectorLabels::fromMap(*map, {"person", "bicycle", "chair", "couch"});
+  ASSERT_TRUE(l) << l.error().what();
+  EXPECT_EQ(l->classes.names(), (std::vector<std::string>{"person", "furniture"}));
+  EXPECT_EQ(l->classOf, (std::vector<int>{0, -1, 1, 1}));
+  EXPECT_EQ(l->mappedCount(), 3);
+  Vocabulary grown = l->classes;
+  EXPECT_EQ(datasetClassOf(*l, 1, Unmapped::Drop, grown), -1);
+  EXPECT_EQ(datasetClassOf(*l, 1, Unmapped::Keep, grown), 2);  // under the detector's name
+  EXPECT_EQ(grown.name(2), "bicycle");
+  EXPECT_EQ(datasetClassOf(*l, 3, Unmapped::Keep, grown), 1);
+}
+
+TEST(DetectorLabels, MapErrorsNameTheFileAndLine) {
+  auto map = parseNameMap("[t.class_map]\nperson = [\"human\"]\nseat = [\"chair\"]\nfurniture = [\"chair\"]\n", "m.toml", "t", "class_map");
+  ASSERT_TRUE(map);
+  auto l = DetectorLabels::fromMap(*map, {"person", "chair"});
+  ASSERT_FALSE(l);
+  EXPECT_THAT(l.error().what(), HasSubstr("m.toml:4: [t.class_map] maps the detector class \"chair\" to both \"seat\" (line 3) and \"furniture\""));
+  auto unknown = parseNameMap("[t.class_map]\nperson = [\"human\"]\n", "m.toml", "t", "class_map");
+  ASSERT_TRUE(unknown);
+  l = DetectorLabels::fromMap(*unknown, {"person"});
+  ASSERT_FALSE(l);
+  EXPECT_THAT(l.error().what(), HasSubstr("names detector classes the names file does not have: \"human\" (line 2)"));
+}
+
+// Proposes the same boxes for every image: two of "person", one of "bicycle".
+class FixedDetector : public ObjectDetector {
+ public:
+  const std::vector<std::string>& classNames() const override { return m_names; }
+  Result<std::vector<Detection>> detect(const cv::Mat& bgr) override {
+    ++calls;
+    return std::vector<Detection>{{0, 0.9f, {1, 2, 10, 20}}, {1, 0.5f, {5, 5, 5, 5}}, {0, 0.4f, {0, 0, static_cast<double>(bgr.cols), 4}}};
+  }
+  int calls = 0;
+
+ private:
+  std::vector<std::string> m_names{"person", "bicycle"};
+};
+
+TEST(DetectImages, AFolderBecomesAPreAnnotatedDataset) {
+  const std::string dir = test::scratchDir("detect-images");
+  for (const char* name : {"b.png", "a.png"}) {
+    auto png = encodePng(cv::Mat(30, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
+    ASSERT_TRUE(png);
+    test::writeFile(dir + "/" + name, std::string(png->begin(), png->end()));
+  }
+  test::writeFile(dir + "/notes.txt", "not an image");
+  auto files = imageFilesIn(dir);
+  ASSERT_TRUE(files) << files.error().what();
+  ASSERT_EQ(files->size(), 2u);
+  FixedDetector detector;
+  const DetectorLabels labels = DetectorLabels::identity({"person", "bicycle"});
+  DetectorLabels onlyPeople = labels;
+  onlyPeople.classOf[1] = -1;
+  size_t progressCalls = 0;
+  auto ds = detectImages(detector, onlyPeople, *files, Unmapped::Drop, {0, [&](size_t, size_t) { return ++progressCalls > 0; }});
+  ASSERT_TRUE(ds) << ds.error().what();
+  ASSERT_EQ(ds->images.size(), 2u);
+  EXPECT_EQ(ds->images[0].id, "a");
+  EXPECT_EQ(ds->images[0].width, 40);
+  ASSERT_EQ(ds->images[0].objects.size(), 2u);  // the bicycle dropped
+  EXPECT_EQ(ds->images[0].objects[0].score, 0.9f);
+  EXPECT_EQ(ds->images[0].objects[1].box, (Box{0, 0, 40, 4}));
+  EXPECT_TRUE(ds->images[0].triplets.empty());
+  EXPECT_EQ(progressCalls, 2u);
+  ds = detectImages(detector, onlyPeople, *files, Unmapped::Keep);
+  ASSERT_TRUE(ds);
+  EXPECT_EQ(ds->images[0].objects.size(), 3u);
+  EXPECT_EQ(ds->classes.names(), (std::vector<std::string>{"person", "bicycle"}));
+  // Cancelled after the first image.
+  detector.calls = 0;
+  ds = detectImages(detector, labels, *files, Unmapped::Drop, {0, [](size_t done, size_t) { return done < 1; }});
+  ASSERT_FALSE(ds);
+  EXPECT_TRUE(ds.error().cancelled);
+  EXPECT_EQ(detector.calls, 1);
+  EXPECT_FALSE(imageFilesIn(dir + "/notes.txt"));
+  EXPECT_THAT(imageFilesIn(test::scratchDir("detect-empty")).error().what(), HasSubstr("holds no images"));
+}
+
+}  // namespace
+}  // namespace ogsgg

@@ -1,0 +1,48 @@
+#include "tests/support/darknet_writer.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+namespace ogsgg::test {
+
+std::string DarknetYolo::cfg() const {
+  const int filters = 3 * (5 + classes);
+  std::string anchorText;
+  for (size_t i = 0; i < anchors.size(); ++i) anchorText += (i ? "," : "") + std::to_string(anchors[i]);
+  return "[net]\nwidth=" + std::to_string(side) + "\nheight=" + std::to_string(side) + "\nchannels=3\n\n[maxpool]\nsize=" + std::to_string(side / 4) +
+         "\nstride=" + std::to_string(side / 4) +
+         (batchNorm ? "\n\n[convolutional]\nbatch_normalize=1\nfilters=4\nsize=1\nstride=1\npad=0\nactivation=leaky" : "") +
+         "\n\n[convolutional]\nfilters=" + std::to_string(filters) +
+         "\nsize=1\nstride=1\npad=0\nactivation=linear\n\n[yolo]\nmask=0,1,2\nanchors=" + anchorText + "\nclasses=" + std::to_string(classes) +
+         "\nnum=3\n";
+}
+
+std::string DarknetYolo::weights() const {
+  const int filters = 3 * (5 + classes);
+  std::string out;
+  const int32_t header[3] = {0, 2, 0};
+  const uint64_t seen = 0;
+  out.append(reinterpret_cast<const char*>(header), sizeof header);
+  out.append(reinterpret_cast<const char*>(&seen), sizeof seen);
+  auto floats = [&out](const std::vector<float>& v) { out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float)); };
+  if (batchNorm) {
+    floats(std::vector<float>(4, 0.0f));  // biases (the normalisation's shift)
+    floats(std::vector<float>(4, 1.0f));  // scales
+    floats(std::vector<float>(4, 0.0f));  // rolling mean
+    floats(std::vector<float>(4, 1.0f));  // rolling variance
+    floats(std::vector<float>(4 * 3, 0.0f));
+  }
+  std::vector<float> b = biases;
+  b.resize(static_cast<size_t>(filters), 0.0f);
+  out.append(reinterpret_cast<const char*>(b.data()), b.size() * sizeof(float));
+  const std::vector<float> w(static_cast<size_t>(filters * (batchNorm ? 4 : 3)), 0.0f);
+  out.append(reinterpret_cast<const char*>(w.data()), w.size() * sizeof(float));
+  return out;
+}
+
+void writeFile(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace ogsgg::test

@@ -1,0 +1,23 @@
+#pragma once
+// A small Darknet YOLO network written by the tests (no downloaded weights): [net] → [maxpool] to a 4 × 4 grid →
+// a 1 × 1 [convolutional] with zero weights (its biases decide every cell's output) → [yolo] with three anchors.
+
+#include <string>
+#include <vector>
+
+namespace ogsgg::test {
+
+struct DarknetYolo {
+  int side = 32;                // network input
+  int classes = 1;
+  std::vector<int> anchors{8, 8, 10, 10, 24, 24};  // pixels, three (w, h)
+  std::vector<float> biases;    // 3 · (5 + classes): per anchor tx, ty, tw, th, objectness, class logits
+  bool batchNorm = false;       // a 4-filter batch-normalised 1 × 1 convolution first (zero weights, unit scale)
+  std::string cfg() const;
+  /** The .weights bytes: header (0.2.0, seen), then biases and weights of the one convolution. */
+  std::string weights() const;
+};
+
+void writeFile(const std::string& path, const std::string& bytes);
+
+}  // namespace ogsgg::test

@@ -1,0 +1,89 @@
+// Model assistance in the document: proposals are not annotations until accepted; accepting, rejecting,
+// accepting all above a threshold and accepting suggestions are each one undo step; a rejected suggestion
+// follows its objects when an earlier object is deleted.
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "tests/widgets/gui_test_support.h"
+#include "widgets/annotate/annotation_document.h"
+
+using namespace ogsgg;
+
+class AssistDocumentTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { test::hermeticGuiTest("assist_document"); }
+
+  void proposalsAcceptRejectUndo() {
+    QTemporaryDir tmp;
+    AnnotationDocument doc;
+    QVERIFY(doc.open(test::sampleDatasetCopy(tmp), tmp.filePath(QStringLiteral("teresa-like/images")), nullptr));
+    const SceneGraph before = doc.image(0);
+    const int classes = doc.dataset().classes.size();
+    doc.setProposals(0, {{"person", "person", 0.9f, {10, 10, 50, 100}}, {"", "dog", 0.6f, {100, 100, 30, 30}}, {"chair", "chair", 0.3f, {5, 5, 20, 20}}});
+    QCOMPARE(doc.image(0), before);  // not annotations
+    QCOMPARE(doc.assist(0).proposals.size(), size_t(3));
+    const int object = doc.acceptProposal(0, 0);
+    QCOMPARE(object, static_cast<int>(before.objects.size()));
+    QCOMPARE(doc.className(doc.image(0).objects.back().cls), QStringLiteral("person"));
+    QCOMPARE(doc.image(0).objects.back().box, (Box{10, 10, 50, 100}));
+    QCOMPARE(doc.assist(0).proposals.size(), size_t(2));
+    // An unmapped class is relabelled as it is accepted.
+    doc.acceptProposal(0, 0, QStringLiteral("plant"));
+    QCOMPARE(doc.className(doc.image(0).objects.back().cls), QStringLiteral("plant"));
+    doc.rejectProposal(0, 0);
+    QVERIFY(doc.assist(0).proposals.empty());
+    QCOMPARE(doc.image(0).objects.size(), before.objects.size() + 2);
+    // Undo: the rejected proposal returns; then the relabelled one; then the first; then they were never proposed.
+    doc.undoStack()->undo();
+    QCOMPARE(doc.assist(0).proposals.size(), size_t(1));
+    doc.undoStack()->undo();
+    QCOMPARE(doc.assist(0).proposals.size(), size_t(2));
+    QCOMPARE(doc.image(0).objects.size(), before.objects.size() + 1);
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    QCOMPARE(doc.image(0), before);
+    QVERIFY(doc.assist(0).proposals.empty());
+    QCOMPARE(doc.dataset().classes.size(), classes);
+    doc.undoStack()->redo();
+    QCOMPARE(doc.assist(0).proposals.size(), size_t(3));
+    // Accept every proposal at or above 0.5 in one step.
+    QCOMPARE(doc.acceptProposalsAbove(0, 0.5f), 2);
+    QCOMPARE(doc.assist(0).proposals.size(), size_t(1));
+    QCOMPARE(doc.className(doc.image(0).objects.back().cls), QStringLiteral("dog"));  // under the detector's label
+    doc.undoStack()->undo();
+    QCOMPARE(doc.image(0), before);
+  }
+
+  void suggestionsAcceptRejectUndo() {
+    QTemporaryDir tmp;
+    AnnotationDocument doc;
+    QVERIFY(doc.open(test::sampleDatasetCopy(tmp), tmp.filePath(QStringLiteral("teresa-like/images")), nullptr));
+    SceneGraph g = doc.image(1);
+    QVERIFY(g.objects.size() >= 4);
+    const int nextTo = *doc.dataset().predicates.find("next to");
+    std::vector<Triplet> fresh;
+    for (int s = 0; s < 4 && fresh.size() < 2; ++s)
+      for (int o = 0; o < 4 && fresh.size() < 2; ++o)
+        if (s != o && !g.hasTriplet({s, nextTo, o})) fresh.push_back({s, nextTo, o});
+    QCOMPARE(doc.acceptSuggestions(1, fresh), 2);
+    QVERIFY(doc.image(1).hasTriplet(fresh[0]) && doc.image(1).hasTriplet(fresh[1]));
+    QCOMPARE(doc.acceptSuggestions(1, fresh), 0);  // nothing new: no step
+    doc.undoStack()->undo();
+    QCOMPARE(doc.image(1), g);
+    // Rejected suggestions are remembered with their objects: deleting object 0 shifts them.
+    const Triplet rejected{2, nextTo, 3};
+    doc.rejectSuggestion(1, rejected);
+    QVERIFY(doc.assist(1).rejected.count(rejected));
+    doc.removeObject(1, 0);
+    QVERIFY(doc.assist(1).rejected.count(Triplet{1, nextTo, 2}));
+    doc.undoStack()->undo();
+    QVERIFY(doc.assist(1).rejected.count(rejected));
+    doc.undoStack()->undo();
+    QVERIFY(doc.assist(1).rejected.empty());
+  }
+};
+
+QTEST_MAIN(AssistDocumentTest)
+#include "assist_document_test.moc"

@@ -1,0 +1,40 @@
+#pragma once
+// What model assistance leaves on an image for the annotator to review, beside the annotation itself:
+// a detector's proposals (not annotations until accepted) and the triplet suggestions already rejected
+// (not offered again). Part of each undo step, so accepting and rejecting are undone like any edit.
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/scene/scene_graph.h"
+
+namespace ogsgg {
+
+struct Proposal {
+  std::string className;      // the dataset class it would get; empty: the detector's class maps to none
+  std::string detectorLabel;  // what the detector called it
+  float confidence = 0;
+  Box box;
+  bool operator==(const Proposal&) const = default;
+};
+
+struct ImageAssist {
+  std::vector<Proposal> proposals;    // most confident first
+  std::set<Triplet> rejected;         // rejected triplet suggestions (object indices of the image)
+  bool operator==(const ImageAssist&) const = default;
+};
+
+/** What the canvas draws for review: the image's proposals as dashed boxes, suggestions as ghost arrows. */
+struct CanvasReview {
+  std::vector<Proposal> proposals;
+  struct Edge {
+    Triplet triplet;
+    std::string predicate;
+    bool implied = false;
+  };
+  std::vector<Edge> suggestions;
+  int current = -1;  // flat: proposals first, then suggestions; −1 none
+};
+
+}  // namespace ogsgg

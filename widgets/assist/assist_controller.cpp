@@ -1,0 +1,313 @@
+#include "widgets/assist/assist_controller.h"
+
+#include <QFutureWatcher>
+#include <QtConcurrent>
+
+#include "core/detect/dnn_detector.h"
+#include "core/image/image_codecs.h"
+#include "core/inspect/loaded_model.h"
+#include "widgets/annotate/annotation_document.h"
+#include "widgets/predict/prediction_runner.h"
+
+namespace ogsgg {
+namespace {
+
+std::vector<Proposal> proposalsOf(const std::vector<Detection>& found, const DetectorLabels& labels) {
+  std::vector<Proposal> out;
+  for (const Detection& d : found) {
+    if (d.label < 0 || d.label >= static_cast<int>(labels.detectorNames.size())) continue;
+    const int cls = labels.classOf[static_cast<size_t>(d.label)];
+    out.push_back({cls >= 0 ? labels.classes.name(cls) : std::string(), labels.detectorNames[static_cast<size_t>(d.label)], d.confidence, d.box});
+  }
+  return out;
+}
+
+struct SuggestOutcome {
+  std::vector<Suggestion> suggestions;
+  std::shared_ptr<const LoadedModel> model;
+  QString error;
+};
+
+}  // namespace
+
+AssistController::AssistController(AnnotationDocument* document, PredictionRunner* runner, QObject* parent)
+    : QObject(parent), m_document(document), m_runner(runner) {
+  connect(document, &AnnotationDocument::reset, this, [this] {
+    m_cancel->store(true);
+    m_suggestions.clear();
+    m_following.clear();
+    m_current.reset();
+    ++m_generation;
+    emit currentChanged();
+  });
+  connect(document, &AnnotationDocument::imageEdited, this, [this](int i) {
+    if (i != m_image) return;
+    clampCurrent();
+    emit suggestionsChanged(i);  // (accepted or rejected ones drop out at once)
+    if (m_following.count(i)) startSuggesting();
+  });
+}
+
+AssistController::~AssistController() {
+  // Workers read only their own copies and post to us; stop the detection loop and wait for it.
+  m_cancel->store(true);
+  m_detection.waitForFinished();
+}
+
+void AssistController::setDetector(std::shared_ptr<ObjectDetector> detector, DetectorLabels labels) {
+  m_detection.waitForFinished();
+  m_detector = std::move(detector);
+  m_labels = std::move(labels);
+}
+
+bool AssistController::loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName,
+                                    QString* error) {
+  auto fail = [error](const Error& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  };
+  DetectorOptions o;
+  o.model = model.toStdString();
+  o.weights = weights.toStdString();
+  o.names = names.toStdString();
+  auto d = DnnDetector::load(o);
+  if (!d) return fail(d.error());
+  DetectorLabels labels = DetectorLabels::identity((*d)->classNames());
+  if (!classMap.isEmpty()) {
+    auto map = readNameMap(classMap.toStdString(), mapName.toStdString(), "class_map");
+    if (!map) return fail(map.error());
+    auto mapped = DetectorLabels::fromMap(*map, (*d)->classNames());
+    if (!mapped) return fail(mapped.error());
+    labels = std::move(mapped).value();
+  }
+  setDetector(std::shared_ptr<ObjectDetector>(std::move(d).value()), std::move(labels));
+  return true;
+}
+
+void AssistController::setImage(int image) {
+  if (image == m_image) return;
+  m_image = image;
+  m_current.reset();
+  clampCurrent();
+  emit suggestionsChanged(image);
+}
+
+void AssistController::detect() {
+  if (m_image < 0 || m_image >= m_document->imageCount()) return;
+  runDetection({m_image});
+}
+
+void AssistController::detectAll() {
+  std::vector<int> all(static_cast<size_t>(m_document->imageCount()));
+  for (int i = 0; i < m_document->imageCount(); ++i) all[static_cast<size_t>(i)] = i;
+  runDetection(all);
+}
+
+void AssistController::runDetection(const std::vector<int>& images) {
+  if (!m_detector) {
+    emit failed(tr("No detector: Tools → Open Detector… (a Darknet .cfg + .weights or an ONNX export, and its class names)"));
+    return;
+  }
+  if (m_detection.isRunning() || images.empty()) return;
+  m_cancel = std::make_shared<std::atomic<bool>>(false);
+  std::vector<std::pair<int, std::string>> files;
+  for (int i : images) files.emplace_back(i, m_document->imageFile(i).toStdString());
+  const int generation = m_generation;
+  m_detection = QtConcurrent::run([this, detector = m_detector, mutex = m_detectorMutex, labels = m_labels, files, cancel = m_cancel, generation] {
+    int done = 0;
+    for (const auto& [image, file] : files) {
+      if (cancel->load()) break;
+      Result<std::vector<Detection>> found = makeError("");
+      if (file.empty()) {
+        found = makeError("image " + std::to_string(image + 1) + ": its file is not in the images folder");
+      } else if (auto bgr = readImageFile(file); !bgr) {
+        found = bgr.error();
+      } else {
+        const std::lock_guard<std::mutex> lock(*mutex);
+        found = detector->detect(*bgr);
+      }
+      ++done;
+      // Delivered on the UI thread; our destructor waits for this loop, so `this` outlives every post.
+      QMetaObject::invokeMethod(this, [this, image = image, found = std::move(found), labels, generation, done, total = static_cast<int>(files.size())] {
+        if (generation != m_generation) return;  // another dataset since
+        if (!found) {
+          emit failed(QString::fromStdString(found.error().what()));
+        } else {
+          m_document->setProposals(image, proposalsOf(*found, labels));
+          if (image == m_image) clampCurrent();
+          emit detected(image);
+        }
+        emit detectionProgress(done, total);
+      }, Qt::QueuedConnection);
+    }
+    QMetaObject::invokeMethod(this, [this, cancelled = cancel->load()] { emit detectionFinished(cancelled); }, Qt::QueuedConnection);
+  });
+}
+
+void AssistController::suggest() {
+  if (m_image < 0 || m_image >= m_document->imageCount() || !m_document->ontology()) return;
+  m_following[m_image] = true;
+  startSuggesting();
+}
+
+void AssistController::startSuggesting() {
+  if (m_suggesting) {
+    m_again = true;  // after the one in hand: the image changed meanwhile
+    return;
+  }
+  m_suggesting = true;
+  m_again = false;
+  const int image = m_image;
+  Dataset vocabulary;
+  vocabulary.classes = m_document->dataset().classes;
+  vocabulary.predicates = m_document->dataset().predicates;
+  auto* watcher = new QFutureWatcher<SuggestOutcome>(this);
+  connect(watcher, &QFutureWatcher<SuggestOutcome>::finished, this, [this, watcher, image, generation = m_generation] {
+    const SuggestOutcome out = watcher->result();
+    watcher->deleteLater();
+    m_suggesting = false;
+    if (generation != m_generation) return;
+    if (out.model) m_model = out.model;
+    if (!out.error.isEmpty()) {
+      m_following.erase(image);
+      emit failed(out.error);
+    } else {
+      m_suggestions[image] = out.suggestions;
+      if (image == m_image) clampCurrent();
+      emit suggestionsChanged(image);
+    }
+    if (m_again && m_following.count(m_image)) startSuggesting();
+  });
+  // The model is loaded in the worker the first time (a second or so), never on the UI thread.
+  std::shared_ptr<const LoadedModel> model = m_model ? m_model : m_runner->loadedModel();
+  watcher->setFuture(QtConcurrent::run([model, weights = m_runner->weightsPath().toStdString(), vectors = m_runner->vectorsPath().toStdString(),
+                                        onto = m_document->ontologyPtr(), vocabulary = std::move(vocabulary), g = m_document->image(image),
+                                        file = m_document->imageFile(image).toStdString(), rejected = m_document->assist(image).rejected, limit = m_limit] {
+    SuggestOutcome out;
+    out.model = model;
+    if (!out.model) {
+      auto loaded = LoadedModel::load(weights, vectors);
+      if (!loaded) {
+        out.error = QString::fromStdString(loaded.error().what());
+        return out;
+      }
+      out.model = *loaded;
+    }
+    auto scores = predictImage(*out.model, vocabulary, g, file);
+    if (!scores) {
+      out.error = QString::fromStdString(scores.error().what());
+      return out;
+    }
+    out.suggestions = suggestTriplets(*onto, vocabulary, g, *scores, limit, rejected);
+    return out;
+  }));
+}
+
+std::vector<Suggestion> AssistController::suggestions() const {
+  std::vector<Suggestion> out;
+  auto it = m_suggestions.find(m_image);
+  if (it == m_suggestions.end() || m_image < 0 || m_image >= m_document->imageCount()) return out;
+  const SceneGraph& g = m_document->image(m_image);
+  const int n = static_cast<int>(g.objects.size()), P = m_document->dataset().predicates.size();
+  const auto& rejected = m_document->assist(m_image).rejected;
+  for (const Suggestion& s : it->second) {
+    const Triplet& t = s.triplet;
+    if (t.s >= n || t.o >= n || t.p >= P || g.hasTriplet(t) || rejected.count(t)) continue;  // stale until the refresh lands
+    out.push_back(s);
+  }
+  return out;
+}
+
+int AssistController::reviewCount() const {
+  return static_cast<int>(m_document->assist(m_image).proposals.size() + suggestions().size());
+}
+
+void AssistController::clampCurrent() {
+  const int proposals = static_cast<int>(m_document->assist(m_image).proposals.size()), suggested = static_cast<int>(suggestions().size());
+  std::optional<Item> before = m_current;
+  if (m_current) {
+    // The item that took the reviewed one's place, or the one before it at the end of a list; else the other list.
+    Item& c = *m_current;
+    const int size = c.kind == Item::Kind::Proposal ? proposals : suggested;
+    if (c.index >= size) c.index = size - 1;
+    if (c.index < 0) m_current.reset();
+  }
+  if (!m_current) {
+    if (proposals) m_current = Item{Item::Kind::Proposal, 0};
+    else if (suggested) m_current = Item{Item::Kind::Suggestion, 0};
+  }
+  if (before != m_current) emit currentChanged();
+}
+
+std::optional<AssistController::Item> AssistController::current() const { return m_current; }
+
+CanvasReview AssistController::review() const {
+  CanvasReview r;
+  if (m_image < 0 || m_image >= m_document->imageCount()) return r;
+  r.proposals = m_document->assist(m_image).proposals;
+  for (const Suggestion& s : suggestions()) r.suggestions.push_back({s.triplet, m_document->predicateName(s.triplet.p).toStdString(), s.implied});
+  if (m_current) r.current = m_current->kind == Item::Kind::Proposal ? m_current->index : static_cast<int>(r.proposals.size()) + m_current->index;
+  return r;
+}
+
+void AssistController::select(Item item) {
+  m_current = item;
+  clampCurrent();
+  emit currentChanged();
+}
+
+void AssistController::next() {
+  const int proposals = static_cast<int>(m_document->assist(m_image).proposals.size()), suggested = static_cast<int>(suggestions().size());
+  if (proposals + suggested == 0) return;
+  int flat = !m_current ? -1 : m_current->kind == Item::Kind::Proposal ? m_current->index : proposals + m_current->index;
+  flat = (flat + 1) % (proposals + suggested);
+  m_current = flat < proposals ? Item{Item::Kind::Proposal, flat} : Item{Item::Kind::Suggestion, flat - proposals};
+  emit currentChanged();
+}
+
+bool AssistController::acceptCurrent() {
+  clampCurrent();
+  if (!m_current) return false;
+  const Item item = *m_current;
+  if (item.kind == Item::Kind::Proposal) {
+    m_document->acceptProposal(m_image, item.index);
+  } else {
+    const std::vector<Suggestion> s = suggestions();
+    m_document->acceptSuggestions(m_image, {s.at(static_cast<size_t>(item.index)).triplet});
+  }
+  clampCurrent();
+  return true;
+}
+
+bool AssistController::rejectCurrent() {
+  clampCurrent();
+  if (!m_current) return false;
+  const Item item = *m_current;
+  if (item.kind == Item::Kind::Proposal) {
+    m_document->rejectProposal(m_image, item.index);
+  } else {
+    const std::vector<Suggestion> s = suggestions();
+    m_document->rejectSuggestion(m_image, s.at(static_cast<size_t>(item.index)).triplet);
+  }
+  clampCurrent();
+  return true;
+}
+
+int AssistController::acceptProposalsAbove(float threshold) {
+  const int n = m_image >= 0 ? m_document->acceptProposalsAbove(m_image, threshold) : 0;
+  clampCurrent();
+  return n;
+}
+
+int AssistController::acceptTopSuggestions(int n) {
+  std::vector<Triplet> top;
+  for (const Suggestion& s : suggestions()) {
+    if (static_cast<int>(top.size()) == n) break;
+    top.push_back(s.triplet);
+  }
+  const int added = m_image >= 0 ? m_document->acceptSuggestions(m_image, top) : 0;
+  clampCurrent();
+  return added;
+}
+
+}  // namespace ogsgg

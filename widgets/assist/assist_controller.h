@@ -1,0 +1,104 @@
+#pragma once
+// Model-assisted annotation for the studio: a detector's proposals for one image (D) or all (Shift+D,
+// cancellable) and the network's triplet suggestions (S, refreshed after each edit of the image), both off
+// the UI thread; and the review of them: a current item (Tab moves on), accept (Enter / A), reject (X),
+// accept all proposals at or above a threshold, accept the top N suggestions. What is accepted or rejected
+// goes through the document's undo stack.
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include <QFuture>
+#include <QObject>
+
+#include "core/detect/detection.h"
+#include "core/detect/detector_labels.h"
+#include "core/inspect/triplet_suggestions.h"
+#include "widgets/annotate/image_assist.h"
+
+namespace ogsgg {
+
+class AnnotationDocument;
+class PredictionRunner;
+struct LoadedModel;
+
+class AssistController : public QObject {
+  Q_OBJECT
+ public:
+  AssistController(AnnotationDocument* document, PredictionRunner* runner, QObject* parent = nullptr);
+  ~AssistController() override;
+
+  /** The detector and how its classes become dataset classes (shared with worker threads). */
+  void setDetector(std::shared_ptr<ObjectDetector> detector, DetectorLabels labels);
+  bool hasDetector() const { return m_detector != nullptr; }
+  /** A Darknet or ONNX detector through OpenCV dnn, with an optional class map; false with `error` set. */
+  bool loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName, QString* error);
+
+  void setImage(int image);
+  int image() const { return m_image; }
+  /** Proposals for the current image; detected(image) or failed(message) follows. */
+  void detect();
+  /** Proposals for every image, one after another; cancelDetection() stops after the image in hand. */
+  void detectAll();
+  void cancelDetection() { m_cancel->store(true); }
+  bool isDetecting() const { return m_detection.isRunning(); }
+  /** Suggestions for the current image, refreshed after each of its edits from now on. */
+  void suggest();
+  bool isSuggesting() const { return m_suggesting; }
+  /** The current image's suggestions not yet accepted or rejected, best first. */
+  std::vector<Suggestion> suggestions() const;
+  int suggestionLimit() const { return m_limit; }
+  void setSuggestionLimit(int limit) { m_limit = limit; }
+
+  /** The item under review: a proposal or a suggestion of the current image. */
+  struct Item {
+    enum class Kind { Proposal, Suggestion } kind = Kind::Proposal;
+    int index = 0;  // into the document's proposals, or into suggestions()
+    bool operator==(const Item&) const = default;
+  };
+  std::optional<Item> current() const;
+  /** What the canvas shows for the current image's review. */
+  CanvasReview review() const;
+  /** Tab: the next item (proposals first, then suggestions), wrapping. */
+  void next();
+  void select(Item item);
+  bool acceptCurrent();
+  bool rejectCurrent();
+  int acceptProposalsAbove(float threshold);
+  int acceptTopSuggestions(int n);
+
+ signals:
+  void detected(int image);
+  void detectionFinished(bool cancelled);
+  void detectionProgress(int done, int total);
+  void suggestionsChanged(int image);
+  void currentChanged();
+  void failed(const QString& message);
+
+ private:
+  void runDetection(const std::vector<int>& images);
+  void startSuggesting();
+  int reviewCount() const;
+  void clampCurrent();
+
+  AnnotationDocument* m_document;
+  PredictionRunner* m_runner;
+  std::shared_ptr<ObjectDetector> m_detector;
+  std::shared_ptr<std::mutex> m_detectorMutex = std::make_shared<std::mutex>();  // OpenCV's Net runs one pass at a time
+  DetectorLabels m_labels;
+  int m_image = -1;
+  std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
+  QFuture<void> m_detection;
+  std::map<int, std::vector<Suggestion>> m_suggestions;  // per image, as last computed
+  std::map<int, bool> m_following;                       // images whose suggestions refresh after edits
+  bool m_suggesting = false, m_again = false;
+  int m_limit = 30;
+  std::optional<Item> m_current;
+  std::shared_ptr<const LoadedModel> m_model;  // loaded by the first suggestion's worker
+  int m_generation = 0;                        // a new dataset: results of older work are dropped
+};
+
+}  // namespace ogsgg
