@@ -9,6 +9,7 @@
 #include <QTimer>
 
 #include "widgets/annotate/annotate_workspace.h"
+#include "widgets/assist/assist_controller.h"
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/shell/main_window.h"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   ogsgg::MainWindow window;
   window.predictPanel()->runner()->setDefaultModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/embedded.safetensors"),
                                                    QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
+  window.assist()->setSuggestionModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/robot-assist.safetensors"),
+                                      QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
   const QStringList args = parser.positionalArguments();
   const QString data = QStringLiteral(OGSGG_DATA_DIR);
   if (parser.isSet(project)) {

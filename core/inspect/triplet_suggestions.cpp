@@ -23,10 +23,17 @@ std::vector<Suggestion> suggestTriplets(const Ontology& ontology, const Dataset&
   const PostProcessor post(ontology, {binding.predicates, binding.classes, binding.predicateOf}, PostLevel::Axioms);
   PostResult result;
   post.run(image, ranked, dataset.predicates.size(), static_cast<int>(image.triplets.size()) + limit, result);
+  // An implied triplet comes right after the one that implies it; a later, counted one that an earlier
+  // triplet implies (the other direction of a symmetric or inverse pair) is the same fact again.
+  std::set<Triplet> implied;
   for (const RankedTriplet& r : result.ranked) {
     const Triplet t{r.s, r.p, r.o};
-    if (image.hasTriplet(t) || rejected.count(t)) continue;
-    out.push_back({t, r.score, r.implied});
+    if (r.implied) {  // follows from the annotation or a suggestion: "Show implied triplets" (I) draws it
+      implied.insert(t);
+      continue;
+    }
+    if (image.hasTriplet(t) || rejected.count(t) || implied.count(t)) continue;
+    out.push_back({t, r.score});
     if (static_cast<int>(out.size()) == limit) break;
   }
   return out;

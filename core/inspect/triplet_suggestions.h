@@ -3,8 +3,8 @@
 // axioms with the triplets already annotated ranked first, so nothing the ontology refuses given the current
 // annotation is suggested: not a predicate outside its domain and range, nor a second object of a functional
 // predicate's subject, nor the reverse of an annotated asymmetric triplet. Annotated and rejected triplets
-// are left out; one the axioms imply (an inverse, a symmetric twin) is offered, marked, as datasets often
-// hold both directions.
+// are left out, and so are those the axioms imply from the annotation or a better suggestion (an inverse, a
+// symmetric twin): they follow, and the studio draws them with "Show implied triplets".
 
 #include <set>
 #include <vector>
@@ -19,7 +19,6 @@ namespace ogsgg {
 struct Suggestion {
   Triplet triplet;  // p: the dataset predicate
   float score = 0;
-  bool implied = false;  // the inverse or symmetric twin of an annotated or suggested triplet
 };
 
 /** At most `limit` suggestions, best first; `scores` columns = dataset.predicates. */

@@ -7,6 +7,10 @@ add_executable(bench_dataset dataset_bench.cpp vg_like.cpp)
 target_link_libraries(bench_dataset PRIVATE ogsgg_defaults ogsgg_pipeline benchmark::benchmark)
 target_compile_definitions(bench_dataset PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_detect detect_bench.cpp)
+target_link_libraries(bench_detect PRIVATE ogsgg_defaults ogsgg_detect ogsgg_test_networks benchmark::benchmark)
+target_compile_definitions(bench_detect PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(bench_eval eval_bench.cpp)
 target_link_libraries(bench_eval PRIVATE ogsgg_defaults ogsgg_eval benchmark::benchmark)
 target_compile_definitions(bench_eval PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

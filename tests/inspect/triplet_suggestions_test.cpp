@@ -30,10 +30,11 @@ TEST_F(Suggestions, NothingTheAnnotationRulesOut) {
   ASSERT_TRUE(got.count(t(0, "holding", 3)));
   ASSERT_TRUE(got.count(t(1, "next to", 2)));
   EXPECT_EQ(out.front().triplet, t(0, "holding", 3));  // best first
-  // next to is symmetric: its twin is offered too, marked as implied.
-  bool twin = false;
-  for (const Suggestion& x : out) twin |= x.triplet == t(2, "next to", 1) && x.implied;
-  EXPECT_TRUE(twin);
+  // next to is symmetric: its twin is the same fact, not offered even when the model likes it too.
+  EXPECT_FALSE(got.count(t(2, "next to", 1)));
+  ScoreTable both = s;
+  both.at(ScoreTable::rowOf(2, 1, 4), pred("next to")) = 0.5f;
+  for (const Suggestion& x : suggestTriplets(*onto, data, g, both, 10)) EXPECT_NE(x.triplet, t(2, "next to", 1));
   // The limit, and a rejected suggestion is not offered again.
   EXPECT_EQ(suggestTriplets(*onto, data, g, s, 1).size(), 1u);
   const auto again = suggestTriplets(*onto, data, g, s, 10, {t(0, "holding", 3)});

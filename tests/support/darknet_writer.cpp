@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 namespace ogsgg::test {
 
@@ -39,6 +40,43 @@ std::string DarknetYolo::weights() const {
   const std::vector<float> w(static_cast<size_t>(filters * (batchNorm ? 4 : 3)), 0.0f);
   out.append(reinterpret_cast<const char*>(w.data()), w.size() * sizeof(float));
   return out;
+}
+
+void writeDarknetBackbone(const std::string& dir, int classes) {
+  struct Conv {
+    int filters;
+    bool pool;
+  };
+  const std::vector<Conv> layers{{16, true}, {32, true}, {64, true}, {128, true}, {256, true}, {512, false}, {256, false}};
+  std::string cfg = "[net]\nwidth=416\nheight=416\nchannels=3\n\n";
+  std::vector<float> params;
+  std::mt19937 rng(7);
+  std::normal_distribution<float> weight(0.0f, 0.05f);
+  int channels = 3;
+  for (const Conv& c : layers) {
+    cfg += "[convolutional]\nbatch_normalize=1\nfilters=" + std::to_string(c.filters) + "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n";
+    for (float v : {0.0f, 1.0f, 0.0f, 1.0f})  // biases, scales, rolling mean, rolling variance
+      params.insert(params.end(), static_cast<size_t>(c.filters), v);
+    for (int k = 0; k < c.filters * channels * 9; ++k) params.push_back(weight(rng));
+    channels = c.filters;
+    if (c.pool) cfg += "[maxpool]\nsize=2\nstride=2\n\n";
+  }
+  const int head = 3 * (5 + classes);
+  cfg += "[convolutional]\nfilters=" + std::to_string(head) + "\nsize=1\nstride=1\npad=0\nactivation=linear\n\n";
+  params.insert(params.end(), static_cast<size_t>(head), -2.0f);
+  for (int k = 0; k < head * channels; ++k) params.push_back(weight(rng));
+  cfg += "[yolo]\nmask=0,1,2\nanchors=81,82, 135,169, 344,319\nclasses=" + std::to_string(classes) + "\nnum=3\n";
+  writeFile(dir + "/bench.cfg", cfg);
+  std::string w;
+  const int32_t header[3] = {0, 2, 0};
+  const uint64_t seen = 0;
+  w.append(reinterpret_cast<const char*>(header), sizeof header);
+  w.append(reinterpret_cast<const char*>(&seen), sizeof seen);
+  w.append(reinterpret_cast<const char*>(params.data()), params.size() * sizeof(float));
+  writeFile(dir + "/bench.weights", w);
+  std::string names;
+  for (int c = 0; c < classes; ++c) names += "class" + std::to_string(c) + "\n";
+  writeFile(dir + "/bench.names", names);
 }
 
 void writeFile(const std::string& path, const std::string& bytes) {

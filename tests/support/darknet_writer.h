@@ -20,4 +20,9 @@ struct DarknetYolo {
 
 void writeFile(const std::string& path, const std::string& bytes);
 
+/** A detector of realistic cost, ~11 MB: a YOLOv3-tiny-like backbone (seven batch-normalised 3 × 3 convolutions,
+ *  16 … 512 filters, five max pools), 416 × 416 input, a [yolo] head; seeded random weights. Writes
+ *  dir/bench.cfg, bench.weights and bench.names (`classes` names). */
+void writeDarknetBackbone(const std::string& dir, int classes);
+
 }  // namespace ogsgg::test

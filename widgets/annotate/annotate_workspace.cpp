@@ -1,5 +1,7 @@
 #include "widgets/annotate/annotate_workspace.h"
 
+#include <utility>
+
 #include <QHeaderView>
 #include <QSignalBlocker>
 #include <QLabel>
@@ -121,12 +123,21 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
   connect(m_classPicker, &ChoicePopup::chosen, this, [this](const QString& cls, bool) {
     m_recentClasses.removeAll(cls);
     m_recentClasses.prepend(cls);
+    if (m_classThen) {
+      const auto then = std::exchange(m_classThen, {});
+      then(cls);
+      m_canvas->setFocus();
+      return;
+    }
     const QRectF& r = m_pendingBox;
     const int object = m_document->addObject(m_image, cls, {r.x(), r.y(), r.width(), r.height()});
     m_canvas->selectObject(object);
     m_canvas->setFocus();
   });
-  connect(m_classPicker, &ChoicePopup::cancelled, m_canvas, [this] { m_canvas->setFocus(); });
+  connect(m_classPicker, &ChoicePopup::cancelled, m_canvas, [this] {
+    m_classThen = {};
+    m_canvas->setFocus();
+  });
   connect(m_predicatePicker, &ChoicePopup::chosen, this, [this](const QString& predicate, bool allowed) {
     if (!allowed) {
       QString reason;
@@ -205,7 +216,13 @@ void AnnotateWorkspace::updateCounts() {
   m_datasetCount->setStyleSheet(total || !autosave.isEmpty() ? QStringLiteral("color:#b01e1e;") : QStringLiteral("color:#2c782c;"));
 }
 
+void AnnotateWorkspace::pickClass(const QPoint& viewportAt, std::function<void(const QString&)> then) {
+  showClassPicker({}, viewportAt);
+  m_classThen = std::move(then);
+}
+
 void AnnotateWorkspace::showClassPicker(const QRectF& box, const QPoint& at) {
+  m_classThen = {};
   m_pendingBox = box;
   std::vector<Choice> recent, rest;
   for (const auto& [label, path] : m_document->classOptions())

@@ -37,6 +37,8 @@ class AnnotateWorkspace : public QWidget {
   void showViolation(int row);
 
   AnnotationCanvas* canvas() const { return m_canvas; }
+  /** The class picker for something other than a drawn box (relabelling a proposal as it is accepted). */
+  void pickClass(const QPoint& viewportAt, std::function<void(const QString&)> then);
   QListView* imageList() const { return m_imageList; }
   QLineEdit* imageFilter() const { return m_filter; }
   QTableView* tripletTable() const { return m_triplets; }
@@ -78,6 +80,7 @@ class AnnotateWorkspace : public QWidget {
   ViolationListModel* m_violationModel;
   QStringList m_recentClasses;
   QRectF m_pendingBox;
+  std::function<void(const QString&)> m_classThen;  // set while the class picker serves pickClass()
   int m_pendingSubject = -1, m_pendingObject = -1;
   int m_editedTriplet = -1;  // the triplet row whose predicate the picker changes, or −1 for a new triplet
   bool m_refusedConfirmed = false;

@@ -31,7 +31,6 @@ struct CanvasReview {
   struct Edge {
     Triplet triplet;
     std::string predicate;
-    bool implied = false;
   };
   std::vector<Edge> suggestions;
   int current = -1;  // flat: proposals first, then suggestions; −1 none

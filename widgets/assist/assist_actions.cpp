@@ -6,6 +6,7 @@
 #include <QInputDialog>
 #include <QMenu>
 
+#include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/assist/assist_controller.h"
@@ -43,6 +44,12 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
         if (!c.assist->loadDetector(model, weights, names, map, mapName, &error)) c.showError(error);
         else c.showStatus(QObject::tr("Detector %1 ready: D proposes boxes for this image, Shift+D for all").arg(QFileInfo(model).fileName()));
       });
+  add(file, QObject::tr("Open Su&ggestion Model..."), {}, QObject::tr("The network whose triplets S suggests (.safetensors written by ogsgg train)"), [c] {
+    const QString p = QFileDialog::getOpenFileName(c.window, QObject::tr("Suggestion model"), {}, QObject::tr("Weights (*.safetensors)"));
+    if (p.isEmpty()) return;
+    c.assist->setSuggestionModel(p, {});  // the vectors it had
+    c.showStatus(QObject::tr("S suggests with %1").arg(QFileInfo(p).completeBaseName()));
+  });
   if (file != tools) tools->addSeparator();
   add(tools, QObject::tr("&Detect Objects"), {QKeySequence(Qt::Key_D)}, QObject::tr("Propose boxes for this image with the detector (dashed until accepted)"),
       [assist] { assist->detect(); });
@@ -56,6 +63,13 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
   QList<QAction*> review;
   review << add(tools, QObject::tr("Accept"), {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter), QKeySequence(Qt::Key_A)},
                 QObject::tr("Accept the proposal or suggestion under review"), [assist] { assist->acceptCurrent(); });
+  review << add(tools, QObject::tr("Accept As..."), {QKeySequence(Qt::Key_C)}, QObject::tr("Accept the proposal under review with another class (the class picker)"),
+                [assist, canvas, workspace = c.workspace] {
+                  const auto item = assist->current();
+                  if (!item || item->kind != AssistController::Item::Kind::Proposal) return;
+                  const Proposal& p = assist->review().proposals.at(static_cast<size_t>(item->index));
+                  workspace->pickClass(canvas->viewportPoint({p.box.x, p.box.y + p.box.h}), [assist](const QString& cls) { assist->acceptCurrentAs(cls); });
+                });
   review << add(tools, QObject::tr("Reject"), {QKeySequence(Qt::Key_X)}, QObject::tr("Reject the proposal or suggestion under review"),
                 [assist] { assist->rejectCurrent(); });
   review << add(tools, QObject::tr("Next Proposal or Suggestion"), {QKeySequence(Qt::Key_Tab)}, QObject::tr("Review the next one"), [assist] { assist->next(); });

@@ -13,12 +13,14 @@ class QWidget;
 
 namespace ogsgg {
 
+class AnnotateWorkspace;
 class AnnotationCanvas;
 class AnnotationDocument;
 class AssistController;
 
 struct AssistActionsContext {
   AssistController* assist;
+  AnnotateWorkspace* workspace;
   AnnotationCanvas* canvas;
   AnnotationDocument* document;
   QWidget* window;  // parent of the file dialogs and owner of the actions

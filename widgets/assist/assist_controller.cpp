@@ -84,6 +84,15 @@ bool AssistController::loadDetector(const QString& model, const QString& weights
   return true;
 }
 
+void AssistController::setSuggestionModel(const QString& weights, const QString& vectors) {
+  m_weights = weights;
+  if (!vectors.isEmpty()) m_vectors = vectors;
+  m_model.reset();
+  m_suggestions.clear();
+}
+
+QString AssistController::suggestionModel() const { return m_weights.isEmpty() ? m_runner->weightsPath() : m_weights; }
+
 void AssistController::setImage(int image) {
   if (image == m_image) return;
   m_image = image;
@@ -179,8 +188,10 @@ void AssistController::startSuggesting() {
     if (m_again && m_following.count(m_image)) startSuggesting();
   });
   // The model is loaded in the worker the first time (a second or so), never on the UI thread.
-  std::shared_ptr<const LoadedModel> model = m_model ? m_model : m_runner->loadedModel();
-  watcher->setFuture(QtConcurrent::run([model, weights = m_runner->weightsPath().toStdString(), vectors = m_runner->vectorsPath().toStdString(),
+  std::shared_ptr<const LoadedModel> model = m_model ? m_model : m_weights.isEmpty() ? m_runner->loadedModel() : nullptr;
+  const QString weightsPath = m_weights.isEmpty() ? m_runner->weightsPath() : m_weights;
+  const QString vectorsPath = m_weights.isEmpty() || m_vectors.isEmpty() ? m_runner->vectorsPath() : m_vectors;
+  watcher->setFuture(QtConcurrent::run([model, weights = weightsPath.toStdString(), vectors = vectorsPath.toStdString(),
                                         onto = m_document->ontologyPtr(), vocabulary = std::move(vocabulary), g = m_document->image(image),
                                         file = m_document->imageFile(image).toStdString(), rejected = m_document->assist(image).rejected, limit = m_limit] {
     SuggestOutcome out;
@@ -245,7 +256,7 @@ CanvasReview AssistController::review() const {
   CanvasReview r;
   if (m_image < 0 || m_image >= m_document->imageCount()) return r;
   r.proposals = m_document->assist(m_image).proposals;
-  for (const Suggestion& s : suggestions()) r.suggestions.push_back({s.triplet, m_document->predicateName(s.triplet.p).toStdString(), s.implied});
+  for (const Suggestion& s : suggestions()) r.suggestions.push_back({s.triplet, m_document->predicateName(s.triplet.p).toStdString()});
   if (m_current) r.current = m_current->kind == Item::Kind::Proposal ? m_current->index : static_cast<int>(r.proposals.size()) + m_current->index;
   return r;
 }
@@ -275,6 +286,14 @@ bool AssistController::acceptCurrent() {
     const std::vector<Suggestion> s = suggestions();
     m_document->acceptSuggestions(m_image, {s.at(static_cast<size_t>(item.index)).triplet});
   }
+  clampCurrent();
+  return true;
+}
+
+bool AssistController::acceptCurrentAs(const QString& className) {
+  clampCurrent();
+  if (!m_current || m_current->kind != Item::Kind::Proposal) return false;
+  m_document->acceptProposal(m_image, m_current->index, className);
   clampCurrent();
   return true;
 }

@@ -37,6 +37,11 @@ class AssistController : public QObject {
   /** A Darknet or ONNX detector through OpenCV dnn, with an optional class map; false with `error` set. */
   bool loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName, QString* error);
 
+  /** The network that suggests triplets (default: the predict view's model), loaded off the UI thread on first use;
+   *  empty `vectors` keeps the ones set before (or the predict view's). */
+  void setSuggestionModel(const QString& weights, const QString& vectors);
+  QString suggestionModel() const;
+
   void setImage(int image);
   int image() const { return m_image; }
   /** Proposals for the current image; detected(image) or failed(message) follows. */
@@ -66,6 +71,8 @@ class AssistController : public QObject {
   void next();
   void select(Item item);
   bool acceptCurrent();
+  /** The current proposal, accepted as `className` (the class picker's choice). */
+  bool acceptCurrentAs(const QString& className);
   bool rejectCurrent();
   int acceptProposalsAbove(float threshold);
   int acceptTopSuggestions(int n);
@@ -98,6 +105,7 @@ class AssistController : public QObject {
   int m_limit = 30;
   std::optional<Item> m_current;
   std::shared_ptr<const LoadedModel> m_model;  // loaded by the first suggestion's worker
+  QString m_weights, m_vectors;                // empty: the predict view's
   int m_generation = 0;                        // a new dataset: results of older work are dropped
 };
 

@@ -196,7 +196,7 @@ void MainWindow::buildMenus() {
       [this] { m_predict->datasetEvaluation()->evaluate(); });
   add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
   addAssistActions(tools, tools,
-                   {m_assist, m_workspace->canvas(), m_document, this, [this](const QString& m) { showError(m); },
+                   {m_assist, m_workspace, m_workspace->canvas(), m_document, this, [this](const QString& m) { showError(m); },
                     [this](const QString& m) { statusBar()->showMessage(m, 8000); }});
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));

@@ -1,0 +1,399 @@
+// One sample image annotated from empty twice through the real widgets, counting every user action (key
+// press, click, drag): by hand (W, drag, class; R, click, click, predicate), and with assistance (D: a
+// detector's proposals, accepted with Enter, relabelled with C, rejected with X; S: the network's
+// suggestions, accepted with Enter or rejected with X; by hand what is still missing). Both must give the
+// image's ground truth. Also: the UI thread never blocks for long while detection and suggestion run.
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QListView>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include "core/detect/detector_labels.h"
+#include "core/ontology/reasoner.h"
+#include "core/ontology/scene_binding.h"
+#include "core/scene/formats/ogsgg_json.h"
+#include "tests/support/darknet_writer.h"
+#include "tests/support/test_files.h"
+#include "tests/widgets/gui_test_support.h"
+#include "widgets/annotate/annotate_workspace.h"
+#include "widgets/annotate/annotation_canvas.h"
+#include "widgets/annotate/annotation_document.h"
+#include "widgets/annotate/choice_popup.h"
+#include "widgets/assist/assist_controller.h"
+#include "widgets/predict/predict_panel.h"
+#include "widgets/predict/prediction_runner.h"
+#include "widgets/shell/main_window.h"
+
+using namespace ogsgg;
+
+namespace {
+
+const char* kImage = "3";  // 12 objects, 26 triplets
+
+// Proposes the image's annotated boxes with a detector's kind of mistakes: one box of the wrong class, one
+// missed, one spurious; confidences falling from 0.95.
+class NoisyDetector : public ObjectDetector {
+ public:
+  NoisyDetector(const Dataset& truth, const SceneGraph& image) : m_names(truth.classes.names()) {
+    for (size_t i = 0; i < image.objects.size(); ++i) {
+      if (i == 1) continue;  // missed
+      int label = image.objects[i].cls;
+      if (i == 0) label = (label + 1) % static_cast<int>(m_names.size());  // the wrong class
+      m_found.push_back({label, 0.95f - 0.02f * static_cast<float>(i), image.objects[i].box});
+    }
+    m_found.push_back({0, 0.35f, {500, 20, 40, 40}});  // nothing there
+  }
+  const std::vector<std::string>& classNames() const override { return m_names; }
+  Result<std::vector<Detection>> detect(const cv::Mat&) override { return m_found; }
+
+ private:
+  std::vector<std::string> m_names;
+  std::vector<Detection> m_found;
+};
+
+void mouse(QWidget* w, QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, QPointF(at), w->mapToGlobal(QPointF(at)), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+// The user: every key press, click and drag goes through here and is counted.
+struct User {
+  MainWindow& w;
+  int actions = 0;
+  AnnotationCanvas* canvas() const { return w.workspace()->canvas(); }
+  AnnotationDocument* doc() const { return w.document(); }
+
+  void key(Qt::Key k, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    QTest::keyClick(canvas(), k, m);
+    ++actions;
+  }
+  void drag(QPointF from, QPointF to) {
+    QWidget* vp = canvas()->viewport();
+    const QPoint a = canvas()->viewportPoint(from), b = canvas()->viewportPoint(to);
+    mouse(vp, QEvent::MouseButtonPress, a, Qt::LeftButton);
+    mouse(vp, QEvent::MouseMove, (a + b) / 2, Qt::LeftButton);
+    mouse(vp, QEvent::MouseMove, b, Qt::LeftButton);
+    mouse(vp, QEvent::MouseButtonRelease, b, Qt::NoButton);
+    ++actions;
+  }
+  void click(QPointF at) {
+    const QPoint p = canvas()->viewportPoint(at);
+    mouse(canvas()->viewport(), QEvent::MouseButtonPress, p, Qt::LeftButton);
+    mouse(canvas()->viewport(), QEvent::MouseButtonRelease, p, Qt::NoButton);
+    ++actions;
+  }
+  // Types as few letters as it takes for `text` to be the choice Enter takes, then Enter.
+  void choose(ChoicePopup* popup, const QString& text) {
+    QVERIFY2(popup->isVisible(), "the picker did not open");
+    auto first = [popup] {
+      QModelIndex i = popup->list()->currentIndex();
+      if (!i.isValid()) i = popup->list()->model()->index(0, 0);
+      return i.data(Qt::UserRole).toString();
+    };
+    for (int typed = 0; first() != text; ++typed) {
+      QVERIFY2(typed < text.size(), qPrintable(QStringLiteral("the picker never offers ") + text));
+      QTest::keyClick(popup->filter(), text[typed].toLatin1());
+      ++actions;
+    }
+    QTest::keyClick(popup->filter(), Qt::Key_Return);
+    ++actions;
+  }
+  void drawBox(const SceneObject& o, const QString& cls) {
+    if (canvas()->mode() != AnnotationCanvas::Mode::Box) key(Qt::Key_W);
+    drag({o.box.x, o.box.y}, {o.box.x + o.box.w, o.box.y + o.box.h});
+    choose(w.workspace()->classPicker(), cls);
+  }
+  // A point that hits `object` (the canvas takes the smallest box under the point).
+  QPointF inside(int object) const {
+    const SceneGraph& g = doc()->image(0);
+    const Box& b = g.objects[static_cast<size_t>(object)].box;
+    for (int gy = 1; gy < 8; ++gy)
+      for (int gx = 1; gx < 8; ++gx) {
+        const QPointF p(b.x + b.w * gx / 8, b.y + b.h * gy / 8);
+        bool smaller = false;
+        for (size_t j = 0; j < g.objects.size(); ++j) {
+          const Box& c = g.objects[j].box;
+          if (static_cast<int>(j) != object && c.w * c.h <= b.w * b.h && p.x() >= c.x && p.x() < c.x + c.w && p.y() >= c.y && p.y() < c.y + c.h) smaller = true;
+        }
+        if (!smaller) return p;
+      }
+    return {b.x + b.w / 2, b.y + b.h / 2};
+  }
+  void relate(int s, int o, const QString& predicate) {
+    if (canvas()->mode() != AnnotationCanvas::Mode::Relation) key(Qt::Key_R);
+    click(inside(s));
+    click(inside(o));
+    choose(w.workspace()->predicatePicker(), predicate);
+  }
+};
+
+// The document's object for each annotated one (same class name and box), -1 where there is none.
+std::vector<int> objectMap(const Dataset& truth, const SceneGraph& gt, const AnnotationDocument& doc) {
+  std::vector<int> map(gt.objects.size(), -1);
+  const SceneGraph& g = doc.image(0);
+  for (size_t i = 0; i < gt.objects.size(); ++i)
+    for (size_t j = 0; j < g.objects.size(); ++j)
+      if (g.objects[j].box == gt.objects[i].box && doc.className(g.objects[j].cls).toStdString() == truth.classes.name(gt.objects[i].cls))
+        map[i] = static_cast<int>(j);
+  return map;
+}
+
+using Statement = std::tuple<int, std::string, int>;  // (annotated object, predicate name, annotated object)
+
+// The triplets as facts about the annotated objects, with the other direction of every symmetric or inverse
+// pair added: "chair 1 next to chair 2" and "chair 2 next to chair 1" are one fact under the ontology.
+std::set<Statement> facts(const Ontology& onto, const Vocabulary& classes, const Vocabulary& predicates, const SceneGraph& g, const std::vector<int>& objectOf) {
+  const Reasoner reasoner(onto, SceneBinding::bind(onto, classes, predicates));
+  std::vector<Implication> implied;
+  reasoner.closure(g, {}, &implied);
+  std::set<Statement> out;
+  auto add = [&](const Triplet& t) {
+    if (objectOf[static_cast<size_t>(t.s)] >= 0 && objectOf[static_cast<size_t>(t.o)] >= 0)
+      out.insert({objectOf[static_cast<size_t>(t.s)], predicates.name(t.p), objectOf[static_cast<size_t>(t.o)]});
+  };
+  for (const Triplet& t : g.triplets) add(t);
+  for (const Implication& i : implied)
+    if (i.rule == "symmetric" || i.rule.rfind("inverse", 0) == 0) add(i.triplet);
+  return out;
+}
+
+std::vector<int> identity(size_t n) {
+  std::vector<int> v(n);
+  for (size_t i = 0; i < n; ++i) v[i] = static_cast<int>(i);
+  return v;
+}
+
+// The annotated object of each of the document's objects (inverse of objectMap).
+std::vector<int> truthOf(const std::vector<int>& map, size_t objects) {
+  std::vector<int> out(objects, -1);
+  for (size_t i = 0; i < map.size(); ++i)
+    if (map[i] >= 0) out[static_cast<size_t>(map[i])] = static_cast<int>(i);
+  return out;
+}
+
+// Whether the document's image is the ground truth: the same objects (class and box) and the same facts (a
+// dataset that states both directions of a symmetric pair equals one that states one of them).
+bool equalsTruth(const Dataset& truth, const SceneGraph& gt, const AnnotationDocument& doc, QString* why) {
+  const SceneGraph& g = doc.image(0);
+  const std::vector<int> map = objectMap(truth, gt, doc);
+  if (g.objects.size() != gt.objects.size() || std::count(map.begin(), map.end(), -1)) {
+    *why = QStringLiteral("objects differ: %1 annotated, %2 made:").arg(gt.objects.size()).arg(g.objects.size());
+    for (size_t i = 0; i < gt.objects.size(); ++i)
+      if (map[i] < 0) *why += QStringLiteral(" no %1 at [%2, %3, %4, %5];").arg(QString::fromStdString(truth.classes.name(gt.objects[i].cls))).arg(gt.objects[i].box.x).arg(gt.objects[i].box.y).arg(gt.objects[i].box.w).arg(gt.objects[i].box.h);
+    for (const SceneObject& o : g.objects) *why += QStringLiteral(" made %1 [%2, %3, %4, %5]").arg(doc.className(o.cls)).arg(o.box.x).arg(o.box.y).arg(o.box.w).arg(o.box.h);
+    return false;
+  }
+  const std::set<Statement> want = facts(*doc.ontology(), truth.classes, truth.predicates, gt, identity(gt.objects.size()));
+  const std::set<Statement> got = facts(*doc.ontology(), doc.dataset().classes, doc.dataset().predicates, g, truthOf(map, g.objects.size()));
+  if (want != got) {
+    *why = QStringLiteral("triplets differ: %1 annotated (%2 facts), %3 made (%4 facts)").arg(gt.triplets.size()).arg(want.size()).arg(g.triplets.size()).arg(got.size());
+    return false;
+  }
+  return true;
+}
+
+QString oneImageFolder(const QTemporaryDir& tmp, const char* id) {
+  const QString dir = tmp.filePath(QStringLiteral("robot"));
+  QDir().mkpath(dir);
+  QFile::copy(test::repoFile("sample_data/teresa-like/images/") + QLatin1String(id) + QStringLiteral(".png"), dir + QLatin1Char('/') + QLatin1String(id) + QStringLiteral(".png"));
+  return dir;
+}
+
+bool openEmpty(MainWindow& w, const QTemporaryDir& tmp, const char* id) {
+  w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+  w.workspace()->setConfirmRefused([](const QString&) { return true; });
+  w.predictPanel()->runner()->setDefaultModel(test::repoFile("resources/models/embedded.safetensors"), test::repoFile("resources/vectors/wordnet-250.vec"));
+  w.assist()->setSuggestionModel(test::repoFile("resources/models/robot-assist.safetensors"), test::repoFile("resources/vectors/wordnet-250.vec"));
+  if (!w.openOntology(test::repoFile("ontologies/teresa.owl")) || !w.openImageFolder(oneImageFolder(tmp, id))) return false;
+  // The image drawn larger than life (scale > 1), so a drag between two image pixels lands on them exactly.
+  w.findChild<QDockWidget*>(QStringLiteral("predictDock"))->hide();
+  w.resize(1900, 1300);
+  w.show();
+  w.activateWindow();
+  if (!QTest::qWaitForWindowActive(&w)) return false;
+  AnnotationCanvas* canvas = w.workspace()->canvas();
+  canvas->fit();
+  canvas->setFocus();
+  return canvas->transform().m11() > 1.0;
+}
+
+void waitForSuggestions(AssistController* assist) {
+  QTRY_VERIFY_WITH_TIMEOUT(!assist->isSuggesting(), 30000);
+}
+
+}  // namespace
+
+class AssistedAnnotationTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    test::hermeticGuiTest("assisted_annotation");
+    auto ds = readOgsggJson(test::repoFile("sample_data/teresa-like/teresa-like.json").toStdString(),
+                            test::repoFile("sample_data/teresa-like/teresa-like-names.json").toStdString());
+    QVERIFY2(ds, ds ? "" : ds.error().what().c_str());
+    m_truth = std::move(ds).value();
+    if (const char* id = std::getenv("OGSGG_ASSIST_IMAGE")) kImage = id;  // to look at other images
+    for (const SceneGraph& g : m_truth.images)
+      if (g.id == kImage) m_gt = g;
+    QVERIFY(!m_gt.objects.empty());
+  }
+
+  void manualAndAssistedGiveTheTruth() {
+    int manual = 0, assisted = 0;
+    {
+      QTemporaryDir tmp;
+      MainWindow w;
+      QVERIFY(openEmpty(w, tmp, kImage));
+      User user{w};
+      for (const SceneObject& o : m_gt.objects) user.drawBox(o, QString::fromStdString(m_truth.classes.name(o.cls)));
+      const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
+      for (const Triplet& t : m_gt.triplets)
+        user.relate(map[static_cast<size_t>(t.s)], map[static_cast<size_t>(t.o)], QString::fromStdString(m_truth.predicates.name(t.p)));
+      QString why;
+      QVERIFY2(equalsTruth(m_truth, m_gt, *w.document(), &why), qPrintable(why));
+      manual = user.actions;
+    }
+    int accepted = 0, rejected = 0;
+    {
+      QTemporaryDir tmp;
+      MainWindow w;
+      QVERIFY(openEmpty(w, tmp, kImage));
+      AssistController* assist = w.assist();
+      assist->setDetector(std::make_shared<NoisyDetector>(m_truth, m_gt), DetectorLabels::identity(m_truth.classes.names()));
+      User user{w};
+      QSignalSpy detected(assist, &AssistController::detected);
+      user.key(Qt::Key_D);
+      QVERIFY(detected.wait(10000));
+      // Proposals: the right ones accepted, the mislabelled one accepted as its class, the spurious one rejected.
+      while (assist->current() && assist->current()->kind == AssistController::Item::Kind::Proposal) {
+        const Proposal p = assist->review().proposals.at(static_cast<size_t>(assist->current()->index));
+        const SceneObject* truth = nullptr;
+        for (const SceneObject& o : m_gt.objects)
+          if (o.box == p.box) truth = &o;
+        if (!truth) {
+          user.key(Qt::Key_X);
+        } else if (m_truth.classes.name(truth->cls) != p.className) {
+          user.key(Qt::Key_C);
+          user.choose(w.workspace()->classPicker(), QString::fromStdString(m_truth.classes.name(truth->cls)));
+        } else {
+          user.key(Qt::Key_Return);
+        }
+      }
+      for (const SceneObject& o : m_gt.objects)  // what the detector missed
+        if (objectMap(m_truth, {"", 0, 0, {o}, {}, {}}, *w.document())[0] < 0) user.drawBox(o, QString::fromStdString(m_truth.classes.name(o.cls)));
+      // Suggestions: accept the right ones, reject the wrong, until four in a row are wrong or nothing is missing.
+      if (w.workspace()->canvas()->mode() != AnnotationCanvas::Mode::Select) user.key(Qt::Key_Escape);  // select mode again
+      const int beforeSuggesting = user.actions;
+      user.key(Qt::Key_S);
+      waitForSuggestions(assist);
+      // What is still to annotate: the annotated triplets whose fact the document does not hold yet.
+      const std::set<Statement> wanted = facts(*w.document()->ontology(), m_truth.classes, m_truth.predicates, m_gt, identity(m_gt.objects.size()));
+      auto held = [&] {
+        const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
+        return facts(*w.document()->ontology(), w.document()->dataset().classes, w.document()->dataset().predicates, w.document()->image(0),
+                     truthOf(map, w.document()->image(0).objects.size()));
+      };
+      auto missing = [&] {
+        const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
+        const std::set<Statement> have = held();
+        std::vector<Triplet> out;
+        for (const Triplet& t : m_gt.triplets)
+          if (!have.count({t.s, m_truth.predicates.name(t.p), t.o}))
+            out.push_back({map[static_cast<size_t>(t.s)], *w.document()->dataset().predicates.find(m_truth.predicates.name(t.p)), map[static_cast<size_t>(t.o)]});
+        return out;
+      };
+      // A suggestion is right when it states a fact of the annotation not held yet (either direction of a twin pair).
+      auto right = [&](const Triplet& t) {
+        const std::vector<int> of = truthOf(objectMap(m_truth, m_gt, *w.document()), w.document()->image(0).objects.size());
+        const Statement f{of[static_cast<size_t>(t.s)], w.document()->predicateName(t.p).toStdString(), of[static_cast<size_t>(t.o)]};
+        return wanted.count(f) && !held().count(f);
+      };
+      const int patience = std::getenv("OGSGG_ASSIST_PATIENCE") ? std::atoi(std::getenv("OGSGG_ASSIST_PATIENCE")) : 4;
+      for (int wrongInARow = 0; wrongInARow < patience && !missing().empty() && assist->current();) {
+        const auto item = *assist->current();
+        QCOMPARE(item.kind, AssistController::Item::Kind::Suggestion);
+        const Triplet t = assist->suggestions().at(static_cast<size_t>(item.index)).triplet;
+        const bool good = right(t);
+        if (std::getenv("OGSGG_ASSIST_TRACE"))
+          std::printf("  %s %s %s: %s\n", qPrintable(w.document()->objectName(0, t.s)), qPrintable(w.document()->predicateName(t.p)),
+                      qPrintable(w.document()->objectName(0, t.o)), good ? "right" : "wrong");
+        if (good) {
+          user.key(Qt::Key_Return);
+          wrongInARow = 0;
+          ++accepted;
+        } else {
+          user.key(Qt::Key_X);
+          ++wrongInARow;
+          ++rejected;
+        }
+        waitForSuggestions(assist);
+      }
+      const int reviewed = user.actions;
+      for (const Triplet& t : missing()) user.relate(t.s, t.o, w.document()->predicateName(t.p));
+      std::printf("  assisted: %d on boxes, %d reviewing suggestions, %d relating by hand\n", beforeSuggesting, reviewed - beforeSuggesting, user.actions - reviewed);
+      QString why;
+      QVERIFY2(equalsTruth(m_truth, m_gt, *w.document(), &why), qPrintable(why));
+      assisted = user.actions;
+    }
+    std::printf("annotation actions: manual %d, assisted %d (image %s, %zu boxes, %zu triplets)\n", manual, assisted, kImage, m_gt.objects.size(),
+                m_gt.triplets.size());
+    std::printf("  suggestions: %d accepted, %d rejected\n", accepted, rejected);
+    QVERIFY2(assisted * 3 <= manual, qPrintable(QStringLiteral("assisted %1 > manual %2 / 3").arg(assisted).arg(manual)));
+  }
+
+  // The UI thread keeps turning while a detector of ~11 MB proposes boxes for all 25 images and the network
+  // suggests triplets: the longest gap between two ticks of a 5 ms timer is measured.
+  void theUiStaysResponsive() {
+    QTemporaryDir tmp, nets;
+    test::writeDarknetBackbone(nets.path().toStdString(), 80);
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    w.predictPanel()->runner()->setDefaultModel(test::repoFile("resources/models/embedded.safetensors"), test::repoFile("resources/vectors/wordnet-250.vec"));
+    QVERIFY(w.openProject({test::repoFile("ontologies/teresa.owl"), test::sampleDatasetCopy(tmp), {}}));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY2(w.assist()->loadDetector(nets.filePath(QStringLiteral("bench.cfg")), nets.filePath(QStringLiteral("bench.weights")),
+                                      nets.filePath(QStringLiteral("bench.names")), {}, {}, &error),
+             qPrintable(error));
+    QElapsedTimer clock;
+    qint64 last = 0, longest = 0;
+    QTimer tick;
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.nsecsElapsed();
+      longest = std::max(longest, now - last);
+      last = now;
+    });
+    QSignalSpy finished(w.assist(), &AssistController::detectionFinished);
+    QSignalSpy detected(w.assist(), &AssistController::detected);
+    clock.start();
+    tick.start(5);
+    w.assist()->detectAll();
+    w.assist()->suggest();
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1 && !w.assist()->isSuggesting(), 120000);
+    tick.stop();
+    QCOMPARE(detected.count(), 25);
+    QVERIFY(!w.assist()->suggestions().empty());
+    const double ms = static_cast<double>(longest) / 1e6;
+    std::printf("longest UI-thread gap during detection of 25 images and suggestion: %.1f ms (%.1f s in all)\n", ms,
+                static_cast<double>(clock.nsecsElapsed()) / 1e9);
+    QVERIFY2(ms < 50 * test::kTimeScale, qPrintable(QStringLiteral("the UI thread stalled for %1 ms").arg(ms)));
+  }
+
+ private:
+  Dataset m_truth;
+  SceneGraph m_gt;
+};
+
+QTEST_MAIN(AssistedAnnotationTest)
+#include "assisted_annotation_test.moc"
