@@ -1,6 +1,7 @@
-// Object proposals through OpenCV dnn: a Darknet YOLO of ~10 MB (random weights, written here: a
+// Object proposals through OpenCV dnn: a Darknet YOLO of ~11 MB (random weights, written here: a
 // YOLOv3-tiny-like backbone, 416 × 416 input, 80 classes) over the 25 sample robot images (640 × 480),
-// reading, letterboxing, the forward pass, decoding and NMS included. Reports images per second.
+// reading, letterboxing, the forward pass, decoding and NMS included. Every one of the 507 cells proposes
+// a box above the 0.25 threshold, so NMS works hard (an upper bound on decoding). Reports images per second.
 
 #include <benchmark/benchmark.h>
 
@@ -24,7 +25,6 @@ void DetectSampleImages(benchmark::State& state) {
   o.model = dir + "/bench.cfg";
   o.weights = dir + "/bench.weights";
   o.names = dir + "/bench.names";
-  o.decode.confidence = 0.05f;
   auto detector = DnnDetector::load(o);
   if (!detector) {
     state.SkipWithError(detector.error().what().c_str());

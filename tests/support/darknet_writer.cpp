@@ -63,7 +63,11 @@ void writeDarknetBackbone(const std::string& dir, int classes) {
   }
   const int head = 3 * (5 + classes);
   cfg += "[convolutional]\nfilters=" + std::to_string(head) + "\nsize=1\nstride=1\npad=0\nactivation=linear\n\n";
-  params.insert(params.end(), static_cast<size_t>(head), -2.0f);
+  for (int a = 0; a < 3; ++a) {  // per anchor: box offsets 0, objectness σ(2), every class σ(−0.5): each cell proposes (0.33)
+    params.insert(params.end(), 4, 0.0f);
+    params.push_back(2.0f);
+    params.insert(params.end(), static_cast<size_t>(classes), -0.5f);
+  }
   for (int k = 0; k < head * channels; ++k) params.push_back(weight(rng));
   cfg += "[yolo]\nmask=0,1,2\nanchors=81,82, 135,169, 344,319\nclasses=" + std::to_string(classes) + "\nnum=3\n";
   writeFile(dir + "/bench.cfg", cfg);

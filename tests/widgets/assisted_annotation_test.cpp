@@ -368,14 +368,15 @@ class AssistedAnnotationTest : public QObject {
              qPrintable(error));
     QElapsedTimer clock;
     qint64 last = 0, longest = 0;
+    QSignalSpy finished(w.assist(), &AssistController::detectionFinished);
+    QSignalSpy detected(w.assist(), &AssistController::detected);
     QTimer tick;
     QObject::connect(&tick, &QTimer::timeout, [&] {
       const qint64 now = clock.nsecsElapsed();
       longest = std::max(longest, now - last);
       last = now;
     });
-    QSignalSpy finished(w.assist(), &AssistController::detectionFinished);
-    QSignalSpy detected(w.assist(), &AssistController::detected);
+    QTest::qWait(200);  // the window painted once: start-up work is not what this measures
     clock.start();
     tick.start(5);
     w.assist()->detectAll();

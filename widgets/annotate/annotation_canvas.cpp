@@ -20,6 +20,7 @@ namespace ogsgg {
 namespace {
 
 constexpr double kHandle = 7.0;  // corner handle size, in view pixels
+constexpr int kLabelledProposals = 20;  // proposals drawn with their class and confidence (and the current one)
 
 // A label of constant screen size (it ignores the zoom), its top left at an image point.
 QGraphicsRectItem* label(QGraphicsScene* scene, const QString& text, const QColor& color, const QPointF& at) {
@@ -85,6 +86,8 @@ void AnnotationCanvas::setImage(int image) {
   if (!m_photoItem) {
     m_photoItem = scene()->addPixmap(photo);
     m_photoItem->setZValue(0);
+    // Kept scaled at the view's resolution: a repaint (a drag, hundreds of proposals drawn) blits it instead of rescaling the photo.
+    m_photoItem->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
   } else {
     m_photoItem->setPixmap(photo);
   }
@@ -230,11 +233,13 @@ void AnnotationCanvas::drawReview() {
     box->setZValue(7);
     const QString name = p.className.empty() ? QString::fromStdString(p.detectorLabel) + tr(" (no class)") : QString::fromStdString(p.className);
     box->setToolTip(tr("Proposal: %1, confidence %2 (Enter accepts, X rejects, Tab: next)").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2));
-    QGraphicsRectItem* text = label(s, QStringLiteral("%1? %2").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2),
-                                    current ? proposal : proposal.lighter(130), QPointF(p.box.x, p.box.y + p.box.h));
-    text->setZValue(8);
     m_reviewItems.push_back(box);
-    m_reviewItems.push_back(text);
+    if (current || flat <= kLabelledProposals) {  // a detector may propose hundreds: the best ones are labelled
+      QGraphicsRectItem* text = label(s, QStringLiteral("%1? %2").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2),
+                                      current ? proposal : proposal.lighter(130), QPointF(p.box.x, p.box.y + p.box.h));
+      text->setZValue(8);
+      m_reviewItems.push_back(text);
+    }
   }
   const int n = static_cast<int>(m_document->image(m_image).objects.size());
   for (const CanvasReview::Edge& e : m_review.suggestions) {

@@ -87,10 +87,14 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
     const bool any = !r.proposals.empty() || !r.suggestions.empty();
     for (QAction* a : review) a->setEnabled(any);
   };
-  QObject::connect(assist, &AssistController::suggestionsChanged, canvas, refresh);
+  // Only the shown image's review is drawn: a detection of all images edits the others without a redraw.
+  auto refreshIfShown = [refresh, canvas](int image) {
+    if (image == canvas->image()) refresh();
+  };
+  QObject::connect(assist, &AssistController::suggestionsChanged, canvas, refreshIfShown);
   QObject::connect(assist, &AssistController::currentChanged, canvas, refresh);
-  QObject::connect(assist, &AssistController::detected, canvas, refresh);
-  QObject::connect(c.document, &AnnotationDocument::imageEdited, canvas, refresh);
+  QObject::connect(assist, &AssistController::detected, canvas, refreshIfShown);
+  QObject::connect(c.document, &AnnotationDocument::imageEdited, canvas, refreshIfShown);
   QObject::connect(assist, &AssistController::failed, c.window, [c](const QString& m) { c.showError(m); });
   QObject::connect(assist, &AssistController::detectionProgress, c.window,
                    [c](int done, int total) { c.showStatus(QObject::tr("Detecting: %1 of %2 images").arg(done).arg(total)); });
