@@ -2,6 +2,8 @@
 // Usage: ogsgg-studio [ONTOLOGY] [--dataset D [--images DIR]] [--project P] [--image N] [--screenshot FILE]
 // With nothing given it opens the sample robot data: ontologies/teresa.owl and sample_data/teresa-like.
 
+#include <cstdio>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
@@ -32,6 +34,10 @@ int main(int argc, char** argv) {
   parser.addOption(predict);
   const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size, e.g. 1700x1100."), QStringLiteral("WxH"));
   parser.addOption(size);
+  const QCommandLineOption proposals(QStringLiteral("proposals"), QStringLiteral("Import proposals to review (ogsgg detect's dataset)."), QStringLiteral("FILE"));
+  parser.addOption(proposals);
+  const QCommandLineOption suggest(QStringLiteral("suggest"), QStringLiteral("Suggest triplets for the shown image (as S)."));
+  parser.addOption(suggest);
   const QCommandLineOption violation(QStringLiteral("violation"), QStringLiteral("Select this violation of the image (1-based)."), QStringLiteral("N"));
   for (const auto& o : {dataset, images, project, image, shot, tab, violation}) parser.addOption(o);
   parser.process(app);
@@ -60,6 +66,19 @@ int main(int argc, char** argv) {
     if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
   }
   window.show();
+  if (parser.isSet(proposals)) {
+    QString error;
+    if (window.assist()->importProposals(parser.value(proposals), &error) <= 0) std::fprintf(stderr, "ogsgg-studio: %s\n", qPrintable(error));
+  }
+  if (parser.isSet(suggest)) {
+    QEventLoop wait;
+    QObject::connect(window.assist(), &ogsgg::AssistController::suggestionsChanged, &wait, [&] {
+      if (!window.assist()->isSuggesting()) wait.quit();
+    });
+    QObject::connect(window.assist(), &ogsgg::AssistController::failed, &wait, &QEventLoop::quit);
+    window.assist()->suggest();
+    wait.exec();
+  }
   if (parser.isSet(predict)) {
     QEventLoop wait;
     QObject::connect(window.predictPanel(), &ogsgg::PredictPanel::predicted, &wait, &QEventLoop::quit);

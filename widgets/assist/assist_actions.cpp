@@ -44,6 +44,14 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
         if (!c.assist->loadDetector(model, weights, names, map, mapName, &error)) c.showError(error);
         else c.showStatus(QObject::tr("Detector %1 ready: D proposes boxes for this image, Shift+D for all").arg(QFileInfo(model).fileName()));
       });
+  add(file, QObject::tr("Import &Proposals..."), {}, QObject::tr("Boxes to review from a pre-annotated dataset (what ogsgg detect writes), by image id"), [c] {
+    const QString p = QFileDialog::getOpenFileName(c.window, QObject::tr("Import Proposals"), {}, QObject::tr("Datasets (*.json *.json.xz)"));
+    if (p.isEmpty()) return;
+    QString error;
+    const int n = c.assist->importProposals(p, &error);
+    if (n <= 0) c.showError(error);
+    else c.showStatus(QObject::tr("Proposals for %1 images: review with Tab, Enter, C, X").arg(n));
+  });
   add(file, QObject::tr("Open Su&ggestion Model..."), {}, QObject::tr("The network whose triplets S suggests (.safetensors written by ogsgg train)"), [c] {
     const QString p = QFileDialog::getOpenFileName(c.window, QObject::tr("Suggestion model"), {}, QObject::tr("Weights (*.safetensors)"));
     if (p.isEmpty()) return;

@@ -1,9 +1,12 @@
 #include "widgets/assist/assist_controller.h"
 
+#include <QFileInfo>
 #include <QFutureWatcher>
+#include <QUndoStack>
 #include <QtConcurrent>
 
 #include "core/detect/dnn_detector.h"
+#include "core/scene/formats/dataset_format.h"
 #include "core/image/image_codecs.h"
 #include "core/inspect/loaded_model.h"
 #include "widgets/annotate/annotation_document.h"
@@ -92,6 +95,35 @@ void AssistController::setSuggestionModel(const QString& weights, const QString&
 }
 
 QString AssistController::suggestionModel() const { return m_weights.isEmpty() ? m_runner->weightsPath() : m_weights; }
+
+int AssistController::importProposals(const QString& path, QString* error) {
+  auto ds = readDataset(path.toStdString());
+  if (!ds) {
+    if (error) *error = QString::fromStdString(ds.error().what());
+    return -1;
+  }
+  std::map<std::string, int> index;
+  for (int i = 0; i < m_document->imageCount(); ++i) index.emplace(m_document->image(i).id, i);
+  int images = 0;
+  m_document->undoStack()->beginMacro(tr("Import proposals from %1").arg(QFileInfo(path).fileName()));
+  for (const SceneGraph& g : ds->images) {
+    auto it = index.find(g.id);
+    if (it == index.end() || g.objects.empty()) continue;
+    std::vector<Proposal> proposals;
+    for (const SceneObject& o : g.objects) {
+      const std::string& name = ds->classes.name(o.cls);
+      proposals.push_back({name, name, o.score.value_or(1.0f), o.box});
+    }
+    std::stable_sort(proposals.begin(), proposals.end(), [](const Proposal& a, const Proposal& b) { return a.confidence > b.confidence; });
+    m_document->setProposals(it->second, std::move(proposals));
+    ++images;
+  }
+  m_document->undoStack()->endMacro();
+  clampCurrent();
+  emit detected(m_image);
+  if (images == 0 && error) *error = tr("%1: none of its image ids is an image of this dataset").arg(path);
+  return images;
+}
 
 void AssistController::setImage(int image) {
   if (image == m_image) return;

@@ -42,6 +42,9 @@ class AssistController : public QObject {
   void setSuggestionModel(const QString& weights, const QString& vectors);
   QString suggestionModel() const;
 
+  /** Proposals from a pre-annotated dataset (what `ogsgg detect` writes) for the images of the same id; returns how many images got some. */
+  int importProposals(const QString& path, QString* error);
+
   void setImage(int image);
   int image() const { return m_image; }
   /** Proposals for the current image; detected(image) or failed(message) follows. */
@@ -102,7 +105,7 @@ class AssistController : public QObject {
   std::map<int, std::vector<Suggestion>> m_suggestions;  // per image, as last computed
   std::map<int, bool> m_following;                       // images whose suggestions refresh after edits
   bool m_suggesting = false, m_again = false;
-  int m_limit = 30;
+  int m_limit = 12;  // shown at once; more come as these are accepted or rejected
   std::optional<Item> m_current;
   std::shared_ptr<const LoadedModel> m_model;  // loaded by the first suggestion's worker
   QString m_weights, m_vectors;                // empty: the predict view's
