@@ -42,7 +42,7 @@ std::string DarknetYolo::weights() const {
   return out;
 }
 
-void writeDarknetBackbone(const std::string& dir, int classes) {
+void writeDarknetBackbone(const std::string& dir, int classes, float objectnessLogit) {
   struct Conv {
     int filters;
     bool pool;
@@ -63,9 +63,9 @@ void writeDarknetBackbone(const std::string& dir, int classes) {
   }
   const int head = 3 * (5 + classes);
   cfg += "[convolutional]\nfilters=" + std::to_string(head) + "\nsize=1\nstride=1\npad=0\nactivation=linear\n\n";
-  for (int a = 0; a < 3; ++a) {  // per anchor: box offsets 0, objectness σ(2), every class σ(−0.5): each cell proposes (0.33)
+  for (int a = 0; a < 3; ++a) {  // per anchor: box offsets 0, the objectness bias, every class σ(−0.5)
     params.insert(params.end(), 4, 0.0f);
-    params.push_back(2.0f);
+    params.push_back(objectnessLogit);
     params.insert(params.end(), static_cast<size_t>(classes), -0.5f);
   }
   for (int k = 0; k < head * channels; ++k) params.push_back(weight(rng));

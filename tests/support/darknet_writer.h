@@ -22,7 +22,8 @@ void writeFile(const std::string& path, const std::string& bytes);
 
 /** A detector of realistic cost, ~11 MB: a YOLOv3-tiny-like backbone (seven batch-normalised 3 × 3 convolutions,
  *  16 … 512 filters, five max pools), 416 × 416 input, a [yolo] head; seeded random weights. Writes
- *  dir/bench.cfg, bench.weights and bench.names (`classes` names). */
-void writeDarknetBackbone(const std::string& dir, int classes);
+ *  dir/bench.cfg, bench.weights and bench.names (`classes` names). The head's objectness bias decides how many of
+ *  the 507 cells propose a box: 2 (σ = 0.88, with every class at σ(−0.5)) makes nearly all of them pass 0.25. */
+void writeDarknetBackbone(const std::string& dir, int classes, float objectnessLogit = 2.0f);
 
 }  // namespace ogsgg::test

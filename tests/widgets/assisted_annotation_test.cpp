@@ -1,8 +1,8 @@
 // One sample image annotated from empty twice through the real widgets, counting every user action (key
 // press, click, drag): by hand (W, drag, class; R, click, click, predicate), and with assistance (D: a
 // detector's proposals, accepted with Enter, relabelled with C, rejected with X; S: the network's
-// suggestions, accepted with Enter or rejected with X; by hand what is still missing). Both must give the
-// image's ground truth. Also: the UI thread never blocks for long while detection and suggestion run.
+// suggestions, accepted with Enter (or V, the other way round), rejected with X; by hand what is still
+// missing). Both must give the image's ground truth, triplet for triplet. Also: the UI thread never blocks for long while detection and suggestion run.
 
 #include <cstdio>
 #include <map>
@@ -19,8 +19,6 @@
 #include <QTimer>
 
 #include "core/detect/detector_labels.h"
-#include "core/ontology/reasoner.h"
-#include "core/ontology/scene_binding.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "tests/support/darknet_writer.h"
 #include "tests/support/test_files.h"
@@ -39,6 +37,7 @@ using namespace ogsgg;
 namespace {
 
 const char* kImage = "3";  // 12 objects, 26 triplets
+constexpr float kObjectness = 0.0f;  // the UI test's detector: about 29 proposals per image, as a real one gives
 
 // Proposes the image's annotated boxes with a detector's kind of mistakes: one box of the wrong class, one
 // missed, one spurious; confidences falling from 0.95.
@@ -148,41 +147,7 @@ std::vector<int> objectMap(const Dataset& truth, const SceneGraph& gt, const Ann
   return map;
 }
 
-using Statement = std::tuple<int, std::string, int>;  // (annotated object, predicate name, annotated object)
-
-// The triplets as facts about the annotated objects, with the other direction of every symmetric or inverse
-// pair added: "chair 1 next to chair 2" and "chair 2 next to chair 1" are one fact under the ontology.
-std::set<Statement> facts(const Ontology& onto, const Vocabulary& classes, const Vocabulary& predicates, const SceneGraph& g, const std::vector<int>& objectOf) {
-  const Reasoner reasoner(onto, SceneBinding::bind(onto, classes, predicates));
-  std::vector<Implication> implied;
-  reasoner.closure(g, {}, &implied);
-  std::set<Statement> out;
-  auto add = [&](const Triplet& t) {
-    if (objectOf[static_cast<size_t>(t.s)] >= 0 && objectOf[static_cast<size_t>(t.o)] >= 0)
-      out.insert({objectOf[static_cast<size_t>(t.s)], predicates.name(t.p), objectOf[static_cast<size_t>(t.o)]});
-  };
-  for (const Triplet& t : g.triplets) add(t);
-  for (const Implication& i : implied)
-    if (i.rule == "symmetric" || i.rule.rfind("inverse", 0) == 0) add(i.triplet);
-  return out;
-}
-
-std::vector<int> identity(size_t n) {
-  std::vector<int> v(n);
-  for (size_t i = 0; i < n; ++i) v[i] = static_cast<int>(i);
-  return v;
-}
-
-// The annotated object of each of the document's objects (inverse of objectMap).
-std::vector<int> truthOf(const std::vector<int>& map, size_t objects) {
-  std::vector<int> out(objects, -1);
-  for (size_t i = 0; i < map.size(); ++i)
-    if (map[i] >= 0) out[static_cast<size_t>(map[i])] = static_cast<int>(i);
-  return out;
-}
-
-// Whether the document's image is the ground truth: the same objects (class and box) and the same facts (a
-// dataset that states both directions of a symmetric pair equals one that states one of them).
+// Whether the document's image is the ground truth: the same objects (class and box) and the same triplets.
 bool equalsTruth(const Dataset& truth, const SceneGraph& gt, const AnnotationDocument& doc, QString* why) {
   const SceneGraph& g = doc.image(0);
   const std::vector<int> map = objectMap(truth, gt, doc);
@@ -190,13 +155,13 @@ bool equalsTruth(const Dataset& truth, const SceneGraph& gt, const AnnotationDoc
     *why = QStringLiteral("objects differ: %1 annotated, %2 made:").arg(gt.objects.size()).arg(g.objects.size());
     for (size_t i = 0; i < gt.objects.size(); ++i)
       if (map[i] < 0) *why += QStringLiteral(" no %1 at [%2, %3, %4, %5];").arg(QString::fromStdString(truth.classes.name(gt.objects[i].cls))).arg(gt.objects[i].box.x).arg(gt.objects[i].box.y).arg(gt.objects[i].box.w).arg(gt.objects[i].box.h);
-    for (const SceneObject& o : g.objects) *why += QStringLiteral(" made %1 [%2, %3, %4, %5]").arg(doc.className(o.cls)).arg(o.box.x).arg(o.box.y).arg(o.box.w).arg(o.box.h);
     return false;
   }
-  const std::set<Statement> want = facts(*doc.ontology(), truth.classes, truth.predicates, gt, identity(gt.objects.size()));
-  const std::set<Statement> got = facts(*doc.ontology(), doc.dataset().classes, doc.dataset().predicates, g, truthOf(map, g.objects.size()));
+  std::set<std::tuple<int, std::string, int>> want, got;
+  for (const Triplet& t : gt.triplets) want.insert({map[static_cast<size_t>(t.s)], truth.predicates.name(t.p), map[static_cast<size_t>(t.o)]});
+  for (const Triplet& t : g.triplets) got.insert({t.s, doc.predicateName(t.p).toStdString(), t.o});
   if (want != got) {
-    *why = QStringLiteral("triplets differ: %1 annotated (%2 facts), %3 made (%4 facts)").arg(gt.triplets.size()).arg(want.size()).arg(g.triplets.size()).arg(got.size());
+    *why = QStringLiteral("triplets differ: %1 annotated, %2 made").arg(want.size()).arg(got.size());
     return false;
   }
   return true;
@@ -296,39 +261,33 @@ class AssistedAnnotationTest : public QObject {
       const int beforeSuggesting = user.actions;
       user.key(Qt::Key_S);
       waitForSuggestions(assist);
-      // What is still to annotate: the annotated triplets whose fact the document does not hold yet.
-      const std::set<Statement> wanted = facts(*w.document()->ontology(), m_truth.classes, m_truth.predicates, m_gt, identity(m_gt.objects.size()));
-      auto held = [&] {
-        const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
-        return facts(*w.document()->ontology(), w.document()->dataset().classes, w.document()->dataset().predicates, w.document()->image(0),
-                     truthOf(map, w.document()->image(0).objects.size()));
-      };
+      // What is still to annotate: the annotated triplets the document does not have yet, as written.
       auto missing = [&] {
         const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
-        const std::set<Statement> have = held();
         std::vector<Triplet> out;
-        for (const Triplet& t : m_gt.triplets)
-          if (!have.count({t.s, m_truth.predicates.name(t.p), t.o}))
-            out.push_back({map[static_cast<size_t>(t.s)], *w.document()->dataset().predicates.find(m_truth.predicates.name(t.p)), map[static_cast<size_t>(t.o)]});
+        for (const Triplet& t : m_gt.triplets) {
+          const Triplet mine{map[static_cast<size_t>(t.s)], *w.document()->dataset().predicates.find(m_truth.predicates.name(t.p)), map[static_cast<size_t>(t.o)]};
+          if (!w.document()->image(0).hasTriplet(mine)) out.push_back(mine);
+        }
         return out;
       };
-      // A suggestion is right when it states a fact of the annotation not held yet (either direction of a twin pair).
-      auto right = [&](const Triplet& t) {
-        const std::vector<int> of = truthOf(objectMap(m_truth, m_gt, *w.document()), w.document()->image(0).objects.size());
-        const Statement f{of[static_cast<size_t>(t.s)], w.document()->predicateName(t.p).toStdString(), of[static_cast<size_t>(t.o)]};
-        return wanted.count(f) && !held().count(f);
+      auto isMissing = [&](const Triplet& t) {
+        const std::vector<Triplet> m = missing();
+        return std::find(m.begin(), m.end(), t) != m.end();
       };
       const int patience = std::getenv("OGSGG_ASSIST_PATIENCE") ? std::atoi(std::getenv("OGSGG_ASSIST_PATIENCE")) : 4;
       for (int wrongInARow = 0; wrongInARow < patience && !missing().empty() && assist->current();) {
         const auto item = *assist->current();
         QCOMPARE(item.kind, AssistController::Item::Kind::Suggestion);
         const Triplet t = assist->suggestions().at(static_cast<size_t>(item.index)).triplet;
-        const bool good = right(t);
+        // Right as written (Enter), right the other way round as the annotation states it (V), or wrong (X).
+        const std::optional<Triplet> other = assist->reversed(t);
+        const char* verdict = isMissing(t) ? "right" : other && isMissing(*other) ? "right, reversed" : "wrong";
         if (std::getenv("OGSGG_ASSIST_TRACE"))
           std::printf("  %s %s %s: %s\n", qPrintable(w.document()->objectName(0, t.s)), qPrintable(w.document()->predicateName(t.p)),
-                      qPrintable(w.document()->objectName(0, t.o)), good ? "right" : "wrong");
-        if (good) {
-          user.key(Qt::Key_Return);
+                      qPrintable(w.document()->objectName(0, t.o)), verdict);
+        if (isMissing(t) || (other && isMissing(*other))) {
+          user.key(isMissing(t) ? Qt::Key_Return : Qt::Key_V);
           wrongInARow = 0;
           ++accepted;
         } else {
@@ -355,7 +314,7 @@ class AssistedAnnotationTest : public QObject {
   // suggests triplets: the longest gap between two ticks of a 5 ms timer is measured.
   void theUiStaysResponsive() {
     QTemporaryDir tmp, nets;
-    test::writeDarknetBackbone(nets.path().toStdString(), 80);
+    test::writeDarknetBackbone(nets.path().toStdString(), 80, kObjectness);
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
     w.predictPanel()->runner()->setDefaultModel(test::repoFile("resources/models/embedded.safetensors"), test::repoFile("resources/vectors/wordnet-250.vec"));
@@ -384,6 +343,9 @@ class AssistedAnnotationTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1 && !w.assist()->isSuggesting(), 120000);
     tick.stop();
     QCOMPARE(detected.count(), 25);
+    size_t proposals = 0;
+    for (int i = 0; i < w.document()->imageCount(); ++i) proposals += w.document()->assist(i).proposals.size();
+    std::printf("%zu proposals in 25 images\n", proposals);
     QVERIFY(!w.assist()->suggestions().empty());
     const double ms = static_cast<double>(longest) / 1e6;
     std::printf("longest UI-thread gap during detection of 25 images and suggestion: %.1f ms (%.1f s in all)\n", ms,

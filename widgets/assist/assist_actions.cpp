@@ -78,6 +78,11 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
                   const Proposal& p = assist->review().proposals.at(static_cast<size_t>(item->index));
                   workspace->pickClass(canvas->viewportPoint({p.box.x, p.box.y + p.box.h}), [assist](const QString& cls) { assist->acceptCurrentAs(cls); });
                 });
+  review << add(tools, QObject::tr("Accept Reversed"), {QKeySequence(Qt::Key_V)},
+                QObject::tr("Accept the suggestion stated the other way round (symmetric: swapped; inverse: the inverse predicate)"),
+                [assist, c] {
+                  if (!assist->acceptCurrentReversed()) c.showStatus(QObject::tr("The ontology gives this predicate no other direction"));
+                });
   review << add(tools, QObject::tr("Reject"), {QKeySequence(Qt::Key_X)}, QObject::tr("Reject the proposal or suggestion under review"),
                 [assist] { assist->rejectCurrent(); });
   review << add(tools, QObject::tr("Next Proposal or Suggestion"), {QKeySequence(Qt::Key_Tab)}, QObject::tr("Review the next one"), [assist] { assist->next(); });

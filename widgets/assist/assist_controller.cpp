@@ -9,6 +9,8 @@
 #include "core/scene/formats/dataset_format.h"
 #include "core/image/image_codecs.h"
 #include "core/inspect/loaded_model.h"
+#include "core/ontology/reasoner.h"
+#include "core/ontology/scene_binding.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/predict/prediction_runner.h"
 
@@ -326,6 +328,29 @@ bool AssistController::acceptCurrentAs(const QString& className) {
   clampCurrent();
   if (!m_current || m_current->kind != Item::Kind::Proposal) return false;
   m_document->acceptProposal(m_image, m_current->index, className);
+  clampCurrent();
+  return true;
+}
+
+std::optional<Triplet> AssistController::reversed(const Triplet& t) const {
+  if (!m_document->ontology() || m_image < 0 || m_image >= m_document->imageCount()) return std::nullopt;
+  SceneGraph alone = m_document->image(m_image);
+  alone.triplets = {t};
+  const Reasoner reasoner(*m_document->ontology(), SceneBinding::bind(*m_document->ontology(), m_document->dataset().classes, m_document->dataset().predicates));
+  std::vector<Implication> implied;
+  reasoner.closure(alone, {}, &implied);
+  for (const Implication& i : implied)
+    if ((i.rule == "symmetric" || i.rule.rfind("inverse", 0) == 0) && i.triplet.s == t.o && i.triplet.o == t.s) return i.triplet;
+  return std::nullopt;
+}
+
+bool AssistController::acceptCurrentReversed() {
+  clampCurrent();
+  if (!m_current || m_current->kind != Item::Kind::Suggestion) return false;
+  const Triplet t = suggestions().at(static_cast<size_t>(m_current->index)).triplet;
+  const std::optional<Triplet> other = reversed(t);
+  if (!other) return false;
+  m_document->acceptSuggestions(m_image, {*other});
   clampCurrent();
   return true;
 }

@@ -76,6 +76,11 @@ class AssistController : public QObject {
   bool acceptCurrent();
   /** The current proposal, accepted as `className` (the class picker's choice). */
   bool acceptCurrentAs(const QString& className);
+  /** The current suggestion's fact stated the other way round, as the dataset's convention may want it: a symmetric
+   *  predicate with subject and object swapped, or the inverse predicate (on top of → below). False when it has none. */
+  bool acceptCurrentReversed();
+  /** That other statement of a suggestion, if the ontology gives one. */
+  std::optional<Triplet> reversed(const Triplet& triplet) const;
   bool rejectCurrent();
   int acceptProposalsAbove(float threshold);
   int acceptTopSuggestions(int n);
