@@ -225,11 +225,20 @@ void MainWindow::showShortcuts() {
                     "<tr><td><b>F</b>, wheel, middle drag</td><td>fit, zoom about the cursor, pan</td></tr>"
                     "<tr><td><b>Page Down / Page Up</b></td><td>next / previous image</td></tr>"
                     "<tr><td><b>F5</b></td><td>run the model: baseline and OG-SGG graphs, pruned triplets, metrics</td></tr></table>"
+                    "<h3>Model assistance</h3><table cellpadding=3>"
+                    "<tr><td><b>D / Shift+D</b></td><td>detect objects in this image / every image (Tools → Open Detector first)</td></tr>"
+                    "<tr><td><b>S</b></td><td>suggest triplets the ontology allows (refreshed after each edit)</td></tr>"
+                    "<tr><td><b>Enter, A</b></td><td>accept the proposal or suggestion under review</td></tr>"
+                    "<tr><td><b>C</b></td><td>accept the proposal as another class</td></tr>"
+                    "<tr><td><b>V</b></td><td>accept the suggestion stated the other way round</td></tr>"
+                    "<tr><td><b>X</b></td><td>reject it</td></tr>"
+                    "<tr><td><b>Tab</b></td><td>the next proposal or suggestion</td></tr>"
+                    "<tr><td><b>Shift+A / Shift+S</b></td><td>accept the proposals of 0.5 or more / the top 5 suggestions</td></tr></table>"
                     "<h3>Files</h3><table cellpadding=3>"
                     "<tr><td><b>Ctrl+S</b></td><td>save the dataset (atomic; an autosave is kept between saves)</td></tr>"
                     "<tr><td><b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo (View → Undo history)</td></tr>"
                     "<tr><td><b>Ctrl+O</b></td><td>open a project</td></tr></table>"));
-  sheet->resize(560, 460);
+  sheet->resize(600, 680);
   sheet->show();
 }
 
