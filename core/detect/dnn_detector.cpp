@@ -122,6 +122,8 @@ Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o)
     }
   } catch (const cv::Exception& e) {
     return makeFileError(darknet ? o.model + " + " + o.weights : o.model, "OpenCV cannot load the network: " + printable(trim(e.what()), 400));
+  } catch (const std::exception& e) {  // a hostile .cfg (filters=1e9) fails to allocate: std::bad_alloc, not cv::Exception
+    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, std::string("OpenCV cannot load the network: ") + printable(e.what(), 200));
   }
   // One pass on a grey image: a weights file that does not fit its .cfg, or outputs that do not fit the names, fail here.
   auto first = d->detect(cv::Mat(d->m_height, d->m_width, CV_8UC3, cv::Scalar::all(114)));
@@ -139,6 +141,8 @@ Result<std::vector<Detection>> DnnDetector::detect(const cv::Mat& bgr) {
     m_net->net.forward(outs, m_net->outputs);
   } catch (const cv::Exception& e) {
     return makeFileError(m_file, "OpenCV cannot run the network: " + printable(trim(e.what()), 400));
+  } catch (const std::exception& e) {
+    return makeFileError(m_file, std::string("OpenCV cannot run the network: ") + printable(e.what(), 200));
   }
   for (cv::Mat& m : outs)
     if (m.type() != CV_32F) return makeFileError(m_file, "the network's output is not 32-bit float");

@@ -81,6 +81,22 @@ TEST(DetectCli, ClearErrors) {
   r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + d.names + " --size 30" + images);
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("multiples of 32"));
+  // Hostile files: a device as the names, a folder as the network, a .cfg that is not one, a layer too big to allocate.
+  r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names /dev/zero" + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("/dev/zero: is a device, FIFO or socket"));
+  std::filesystem::create_directories(dir + "/folder.cfg");
+  r = test::ogsgg("detect --detector " + dir + "/folder.cfg --weights " + d.weights + " --names " + d.names + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr(dir + "/folder.cfg: "));
+  test::writeFile(dir + "/junk.cfg", "[net]\nwidth=32\nheight=32\n[convolutional]\nfilters=zebra\n");
+  r = test::ogsgg("detect --detector " + dir + "/junk.cfg --weights " + d.weights + " --names " + d.names + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr(dir + "/junk.cfg"));
+  test::writeFile(dir + "/huge.cfg", "[net]\nwidth=32\nheight=32\nchannels=3\n[convolutional]\nfilters=2000000000\nsize=9\nstride=1\n[yolo]\nclasses=1\n");
+  r = test::ogsgg("detect --detector " + dir + "/huge.cfg --weights " + d.weights + " --names " + d.names + images);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr(dir + "/huge.cfg"));
 }
 
 // SGDet beside predicate detection. On the annotated boxes themselves SGDet is predicate detection with every
