@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors project autosave)
+all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector project autosave)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
@@ -57,6 +57,10 @@ printf '{"1": {"location": "indoors"}, "2": {"location": "outdoors"}}' > "$corpu
 printf '\x89HDF\r\n\x1a\n' > "$corpus/vgsgg/magic"
 seed safetensors resources/models/embedded.safetensors
 head -n 20 resources/vectors/wordnet-250.vec > "$corpus/vectors/head"
+mkdir -p "$corpus/detector"
+printf '\x00person\nbicycle\ncar\n' > "$corpus/detector/names"
+printf '\x01person\nchair\ncouch\n\x00[teresa.class_map]\nperson = ["person"]\nfurniture = ["chair", "couch"]\n' > "$corpus/detector/map"
+printf '\x02\x01\x01\x06\x10\x0c' > "$corpus/detector/v5"; head -c 168 /dev/zero >> "$corpus/detector/v5"
 mkdir -p "$corpus/project" "$corpus/autosave"
 printf '{"ontology": "../ontologies/teresa.owl", "dataset": "teresa-like.json", "images": "images"}' > "$corpus/project/project"
 join_parts "$corpus/autosave/teresa-check" tests/data/scenes/teresa-check.json tests/data/scenes/teresa-check-names.json

@@ -94,8 +94,9 @@ Result<std::vector<Detection>> decodeYolo(const std::vector<cv::Mat>& outputs, i
       const float s = row[static_cast<size_t>(firstClass + c) * stride];
       if (s > bestScore) bestScore = s, best = c;
     }
+    if (!(objectness >= 0) || !(bestScore >= 0)) return;  // scores are probabilities: a negative (or NaN) one is no proposal
     const double confidence = objectness * bestScore;
-    if (!(confidence >= options.confidence)) return;  // (NaN too)
+    if (!(confidence >= options.confidence)) return;
     Detection d;
     d.label = best;
     d.confidence = static_cast<float>(std::min(1.0, confidence));
