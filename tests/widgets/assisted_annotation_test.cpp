@@ -310,6 +310,24 @@ class AssistedAnnotationTest : public QObject {
     QVERIFY2(assisted * 3 <= manual, qPrintable(QStringLiteral("assisted %1 > manual %2 / 3").arg(assisted).arg(manual)));
   }
 
+  // C gives the selected box another class through the class picker (with nothing under review), undoably.
+  void cChangesTheSelectedBoxsClass() {
+    QTemporaryDir tmp;
+    MainWindow w;
+    QVERIFY(openEmpty(w, tmp, kImage));
+    User user{w};
+    user.drawBox(m_gt.objects[0], QStringLiteral("chair"));
+    user.key(Qt::Key_Escape);
+    AnnotationCanvas* canvas = w.workspace()->canvas();
+    canvas->selectObject(0);
+    user.key(Qt::Key_C);
+    user.choose(w.workspace()->classPicker(), QStringLiteral("table"));
+    QCOMPARE(w.document()->className(w.document()->image(0).objects[0].cls), QStringLiteral("table"));
+    QCOMPARE(w.document()->image(0).objects[0].box, m_gt.objects[0].box);
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->className(w.document()->image(0).objects[0].cls), QStringLiteral("chair"));
+  }
+
   // The UI thread keeps turning while a detector of ~11 MB proposes boxes for all 25 images and the network
   // suggests triplets: the longest gap between two ticks of a 5 ms timer is measured.
   void theUiStaysResponsive() {

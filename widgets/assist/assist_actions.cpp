@@ -71,13 +71,25 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
   QList<QAction*> review;
   review << add(tools, QObject::tr("Accept"), {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter), QKeySequence(Qt::Key_A)},
                 QObject::tr("Accept the proposal or suggestion under review"), [assist] { assist->acceptCurrent(); });
-  review << add(tools, QObject::tr("Accept As..."), {QKeySequence(Qt::Key_C)}, QObject::tr("Accept the proposal under review with another class (the class picker)"),
-                [assist, canvas, workspace = c.workspace] {
-                  const auto item = assist->current();
-                  if (!item || item->kind != AssistController::Item::Kind::Proposal) return;
-                  const Proposal& p = assist->review().proposals.at(static_cast<size_t>(item->index));
-                  workspace->pickClass(canvas->viewportPoint({p.box.x, p.box.y + p.box.h}), [assist](const QString& cls) { assist->acceptCurrentAs(cls); });
-                });
+  // C: the class picker for the proposal under review (accepted as that class) or else for the selected box.
+  QAction* changeClass = add(tools, QObject::tr("Accept As / Change Class..."), {QKeySequence(Qt::Key_C)},
+                             QObject::tr("Accept the proposal under review as another class, or give the selected box another class (the class picker)"),
+                             [assist, canvas, workspace = c.workspace, document = c.document] {
+                               const auto item = assist->current();
+                               if (item && item->kind == AssistController::Item::Kind::Proposal) {
+                                 const Proposal& p = assist->review().proposals.at(static_cast<size_t>(item->index));
+                                 workspace->pickClass(canvas->viewportPoint({p.box.x, p.box.y + p.box.h}),
+                                                      [assist](const QString& cls) { assist->acceptCurrentAs(cls); });
+                                 return;
+                               }
+                               const int image = canvas->image(), object = canvas->selectedObject();
+                               if (image < 0 || object < 0 || object >= static_cast<int>(document->image(image).objects.size())) return;
+                               const Box& b = document->image(image).objects[static_cast<size_t>(object)].box;
+                               workspace->pickClass(canvas->viewportPoint({b.x, b.y + b.h}),
+                                                    [document, image, object](const QString& cls) { document->setObjectClass(image, object, cls); });
+                             });
+  changeClass->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  canvas->addAction(changeClass);
   review << add(tools, QObject::tr("Accept Reversed"), {QKeySequence(Qt::Key_V)},
                 QObject::tr("Accept the suggestion stated the other way round (symmetric: swapped; inverse: the inverse predicate)"),
                 [assist, c] {

@@ -229,7 +229,7 @@ void MainWindow::showShortcuts() {
                     "<tr><td><b>D / Shift+D</b></td><td>detect objects in this image / every image (Tools → Open Detector first)</td></tr>"
                     "<tr><td><b>S</b></td><td>suggest triplets the ontology allows (refreshed after each edit)</td></tr>"
                     "<tr><td><b>Enter, A</b></td><td>accept the proposal or suggestion under review</td></tr>"
-                    "<tr><td><b>C</b></td><td>accept the proposal as another class</td></tr>"
+                    "<tr><td><b>C</b></td><td>accept the proposal as another class, or change the selected box's class</td></tr>"
                     "<tr><td><b>V</b></td><td>accept the suggestion stated the other way round</td></tr>"
                     "<tr><td><b>X</b></td><td>reject it</td></tr>"
                     "<tr><td><b>Tab</b></td><td>the next proposal or suggestion</td></tr>"
