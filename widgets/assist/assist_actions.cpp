@@ -77,7 +77,7 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
                              [assist, canvas, workspace = c.workspace, document = c.document] {
                                const auto item = assist->current();
                                if (item && item->kind == AssistController::Item::Kind::Proposal) {
-                                 const Proposal& p = assist->review().proposals.at(static_cast<size_t>(item->index));
+                                 const Proposal p = assist->review().proposals.at(static_cast<size_t>(item->index));  // (a copy: review() is a temporary)
                                  workspace->pickClass(canvas->viewportPoint({p.box.x, p.box.y + p.box.h}),
                                                       [assist](const QString& cls) { assist->acceptCurrentAs(cls); });
                                  return;
