@@ -7,6 +7,7 @@
 
 #include "tests/widgets/gui_test_support.h"
 #include "widgets/annotate/annotation_document.h"
+#include "widgets/annotate/annotation_models.h"
 
 using namespace ogsgg;
 
@@ -24,6 +25,8 @@ class AssistDocumentTest : public QObject {
     doc.setProposals(0, {{"person", "person", 0.9f, {10, 10, 50, 100}}, {"", "dog", 0.6f, {100, 100, 30, 30}}, {"chair", "chair", 0.3f, {5, 5, 20, 20}}});
     QCOMPARE(doc.image(0), before);  // not annotations
     QCOMPARE(doc.assist(0).proposals.size(), size_t(3));
+    ImageListModel list(&doc);
+    QVERIFY(list.index(0).data().toString().endsWith(QStringLiteral(", 3 proposals")));  // the image list says what waits
     const int object = doc.acceptProposal(0, 0);
     QCOMPARE(object, static_cast<int>(before.objects.size()));
     QCOMPARE(doc.className(doc.image(0).objects.back().cls), QStringLiteral("person"));

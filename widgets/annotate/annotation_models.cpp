@@ -20,14 +20,16 @@ QVariant ImageListModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= m_document->imageCount()) return {};
   const SceneGraph& g = m_document->image(index.row());
   const size_t problems = m_document->violations(index.row()).size();
+  const size_t proposals = m_document->assist(index.row()).proposals.size();
   const QString state = problems ? tr("has violations") : !g.triplets.empty() ? tr("annotated") : tr("not started");
   switch (role) {
     case Qt::DisplayRole:
-      return tr("%1   %2 objects, %3 triplets%4")
+      return tr("%1   %2 objects, %3 triplets%4%5")
           .arg(QString::fromStdString(g.id))
           .arg(g.objects.size())
           .arg(g.triplets.size())
-          .arg(problems ? tr(", %1 violations").arg(problems) : QString());
+          .arg(problems ? tr(", %1 violations").arg(problems) : QString())
+          .arg(proposals ? tr(", %1 proposals").arg(proposals) : QString());  // (the filter finds "proposals")
     case Qt::DecorationRole: return problems ? QColor(214, 39, 40) : !g.triplets.empty() ? QColor(44, 160, 44) : QColor(170, 170, 170);
     case Qt::ToolTipRole: return tr("Image %1: %2").arg(QString::fromStdString(g.id), state);
     case StateRole: return state;
