@@ -3,8 +3,6 @@
 // no triplets. The studio opens it for review; `ogsgg evaluate --detections` scores scene graphs on it.
 
 #include <chrono>
-#include <cstring>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -52,13 +50,7 @@ int run(Options o) {
   auto ds = detectImages(**detector, labels, *files, o.unmapped == "keep" ? Unmapped::Keep : Unmapped::Drop, {1, progressBar("detect")});
   if (!ds) return fail(ds.error());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::string names = o.names;
-  if (names.empty()) {  // <stem>-names.json beside the dataset, where readers look first
-    std::string stem = std::filesystem::path(o.out).filename().string();
-    for (const char* ext : {".xz", ".json"})
-      if (stem.size() > std::strlen(ext) && stem.ends_with(ext)) stem.resize(stem.size() - std::strlen(ext));
-    names = (std::filesystem::path(o.out).parent_path() / (stem + "-names.json")).string();
-  }
+  const std::string names = o.names.empty() ? namesPathFor(o.out) : o.names;  // <stem>-names.json, where readers look first
   if (auto s = writeOgsggJson(*ds, o.out, names); !s) return fail(s.error());
   size_t boxes = 0;
   for (const SceneGraph& g : ds->images) boxes += g.objects.size();

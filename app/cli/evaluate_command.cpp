@@ -4,8 +4,10 @@
 #include "app/cli/command_module.h"
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -87,17 +89,16 @@ Result<std::vector<std::string>> sourcePredicateNames(const Options& o, const Sc
 }
 
 // SGDet beside predicate detection: the model run on the detector's boxes, matched to the annotation by IoU.
-Result<DetectionRecallReport> detectionRecall(const Options& o, const EvaluationOptions& evaluation, const Ontology& onto, const Dataset& test) {
+using Predict = std::function<Result<ScoreSet>(const Dataset&)>;
+
+Result<DetectionRecallReport> detectionRecall(const Options& o, const EvaluationOptions& evaluation, const Ontology& onto, const Dataset& test,
+                                              const Predict& predict) {
   DatasetReadOptions r;
   r.namesPath = o.detectionNames;
   auto detections = readDataset(o.detections, r);
   if (!detections) return detections.error();
   detections->predicates = test.predicates;
-  auto model = SceneGraphModel::load(o.model);
-  if (!model) return model.error();
-  auto vectors = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
-  if (!vectors) return vectors.error();
-  auto scores = predictDataset(*model, *detections, *vectors, {{o.threads, {}}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
+  auto scores = predict(*detections);
   if (!scores) return scores.error();
   if (auto aligned = alignScores(*scores, test.predicates.names(), o.model); !aligned) return aligned.error();
   DetectionRecallOptions d;
@@ -154,14 +155,21 @@ int run(const Options& o) {
   auto test = readDataset(o.test, readOptions);
   if (!test) return fail(test.error());
   if (o.scores.empty() == o.model.empty()) return fail(makeError("give --scores or --model (one of them)"));
-  auto scores = [&]() -> Result<ScoreSet> {
-    if (o.model.empty()) return readScores(o.scores);
-    auto model = SceneGraphModel::load(o.model);
-    if (!model) return model.error();
-    auto vectors = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
-    if (!vectors) return vectors.error();
-    return predictDataset(*model, *test, *vectors, {{o.threads, {}}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
-  }();
+  // The model and its vectors, loaded once: for the test set's boxes and, with --detections, the detected ones.
+  std::optional<SceneGraphModel> model;
+  std::optional<SemanticVectors> vectors;
+  if (!o.model.empty()) {
+    auto m = SceneGraphModel::load(o.model);
+    if (!m) return fail(m.error());
+    auto v = SemanticVectors::load(o.vectors.empty() ? defaultVectorsPath() : o.vectors);
+    if (!v) return fail(v.error());
+    model.emplace(std::move(m).value());
+    vectors.emplace(std::move(v).value());
+  }
+  const Predict predict = [&](const Dataset& d) {
+    return predictDataset(*model, d, *vectors, {{o.threads, {}}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
+  };
+  auto scores = o.model.empty() ? readScores(o.scores) : predict(*test);
   if (!scores) return fail(scores.error());
   const int P = test->predicates.size();
   for (int& k : options.ks)
@@ -203,7 +211,7 @@ int run(const Options& o) {
   if (auto s = evaluate(*test, *scores, *onto, binding, train ? &*train : nullptr, options, variant, report); !s) return fail(s.error());
   std::string text = formatReport(report, ReportFormat::Text), file = o.output.empty() ? "" : formatReport(report, reportFormatFor(o.output));
   if (!o.detections.empty()) {
-    auto sgdet = detectionRecall(o, options, *onto, *test);
+    auto sgdet = detectionRecall(o, options, *onto, *test, predict);
     if (!sgdet) return fail(sgdet.error());
     text += "\n" + formatDetectionRecall(*sgdet, ReportFormat::Text);
     if (auto s = appendDetectionRecall(file, *sgdet, reportFormatFor(o.output)); !s) return fail(s.error());

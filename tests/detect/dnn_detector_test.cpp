@@ -36,6 +36,14 @@ Files darknetFiles(const std::string& name, const test::DarknetYolo& net, const 
   return f;
 }
 
+DetectorOptions optionsFor(const Files& f) {
+  DetectorOptions o;
+  o.model = f.cfg;
+  o.weights = f.weights;
+  o.names = f.names;
+  return o;
+}
+
 // Anchor 0 (8 × 8) sure, anchor 1 (10 × 10, same centre) less sure and suppressed by NMS, anchor 2 unsure.
 test::DarknetYolo tinyYolo() {
   test::DarknetYolo net;
@@ -45,10 +53,7 @@ test::DarknetYolo tinyYolo() {
 
 TEST(DnnDetector, DarknetYoloThroughOpenCv) {
   const Files f = darknetFiles("dnn-darknet", tinyYolo());
-  DetectorOptions o;
-  o.model = f.cfg;
-  o.weights = f.weights;
-  o.names = f.names;
+  const DetectorOptions o = optionsFor(f);
   auto d = DnnDetector::load(o);
   ASSERT_TRUE(d) << d.error().what();
   EXPECT_EQ((*d)->head(), YoloHead::Darknet);
@@ -85,10 +90,7 @@ TEST(DnnDetector, BatchNormalisedLayersLoadAndTheirLengthIsChecked) {
   test::DarknetYolo net = tinyYolo();
   net.batchNorm = true;
   const Files f = darknetFiles("dnn-batchnorm", net);
-  DetectorOptions o;
-  o.model = f.cfg;
-  o.weights = f.weights;
-  o.names = f.names;
+  const DetectorOptions o = optionsFor(f);
   auto d = DnnDetector::load(o);
   ASSERT_TRUE(d) << d.error().what();
   auto found = (*d)->detect(cv::Mat(32, 64, CV_8UC3, cv::Scalar(30, 60, 90)));
@@ -137,10 +139,7 @@ TEST(DnnDetector, OnnxHeadsOfBothLayouts) {
 
 TEST(DnnDetector, BadFilesAreClearErrors) {
   const Files f = darknetFiles("dnn-bad", tinyYolo());
-  DetectorOptions o;
-  o.model = f.cfg;
-  o.weights = f.weights;
-  o.names = f.names;
+  const DetectorOptions o = optionsFor(f);
   auto expectError = [](const DetectorOptions& opts, const std::string& part) {
     auto d = DnnDetector::load(opts);
     ASSERT_FALSE(d) << part;

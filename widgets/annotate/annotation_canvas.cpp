@@ -45,6 +45,19 @@ QPen cosmetic(const QColor& color, double width, Qt::PenStyle style = Qt::SolidL
   return pen;
 }
 
+// An arrow's head in view pixels (it ignores the zoom), its tip at the line's end, pointing along the line.
+QGraphicsPathItem* arrowHead(QGraphicsScene* scene, const QPen& pen, const QLineF& line) {
+  QPainterPath head;
+  head.moveTo(-10, -5);
+  head.lineTo(0, 0);
+  head.lineTo(-10, 5);
+  QGraphicsPathItem* item = scene->addPath(head, pen);
+  item->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+  item->setPos(line.p2());
+  item->setRotation(-line.angle());
+  return item;
+}
+
 }  // namespace
 
 QColor boxColor(int object) {
@@ -191,14 +204,7 @@ void AnnotationCanvas::rebuild() {
     items.line = s->addLine(line, cosmetic(c, 2.0, dashed ? Qt::DashLine : Qt::SolidLine));
     items.line->setZValue(3);
     items.line->setToolTip(m_document->objectName(m_image, from) + QLatin1Char(' ') + text + QLatin1Char(' ') + m_document->objectName(m_image, to));
-    QPainterPath head;  // in view pixels, pointing along +x, its tip at the object's centre
-    head.moveTo(-10, -5);
-    head.lineTo(0, 0);
-    head.lineTo(-10, 5);
-    items.head = s->addPath(head, cosmetic(c, 2.0));
-    items.head->setFlag(QGraphicsItem::ItemIgnoresTransformations);
-    items.head->setPos(b);
-    items.head->setRotation(-line.angle());
+    items.head = arrowHead(s, cosmetic(c, 2.0), line);
     items.head->setZValue(3);
     items.label = label(s, text, dashed ? QColor(230, 230, 230) : QColor(255, 255, 255), (a + b) / 2);
     if (auto* t = dynamic_cast<QGraphicsSimpleTextItem*>(items.label->childItems().value(0))) t->setBrush(QColor(20, 20, 20));
@@ -254,14 +260,7 @@ void AnnotationCanvas::drawReview() {
     const QString text = QString::fromStdString(e.predicate) + QLatin1Char('?');
     line->setToolTip(tr("Suggested: %1 %2 %3 (Enter accepts, X rejects, Tab: next)")
                          .arg(m_document->objectName(m_image, e.triplet.s), QString::fromStdString(e.predicate), m_document->objectName(m_image, e.triplet.o)));
-    QPainterPath head;
-    head.moveTo(-10, -5);
-    head.lineTo(0, 0);
-    head.lineTo(-10, 5);
-    auto* tip = s->addPath(head, cosmetic(c, current ? 3.5 : 1.5));
-    tip->setFlag(QGraphicsItem::ItemIgnoresTransformations);
-    tip->setPos(b);
-    tip->setRotation(-QLineF(a, b).angle());
+    QGraphicsPathItem* tip = arrowHead(s, cosmetic(c, current ? 3.5 : 1.5), QLineF(a, b));
     tip->setZValue(7);
     m_reviewItems.push_back(line);
     m_reviewItems.push_back(tip);

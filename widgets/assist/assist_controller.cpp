@@ -96,8 +96,6 @@ void AssistController::setSuggestionModel(const QString& weights, const QString&
   m_suggestions.clear();
 }
 
-QString AssistController::suggestionModel() const { return m_weights.isEmpty() ? m_runner->weightsPath() : m_weights; }
-
 int AssistController::importProposals(const QString& path, QString* error) {
   auto ds = readDataset(path.toStdString());
   if (!ds) {
@@ -227,7 +225,7 @@ void AssistController::startSuggesting() {
   const QString vectorsPath = m_weights.isEmpty() || m_vectors.isEmpty() ? m_runner->vectorsPath() : m_vectors;
   watcher->setFuture(QtConcurrent::run([model, weights = weightsPath.toStdString(), vectors = vectorsPath.toStdString(),
                                         onto = m_document->ontologyPtr(), vocabulary = std::move(vocabulary), g = m_document->image(image),
-                                        file = m_document->imageFile(image).toStdString(), rejected = m_document->assist(image).rejected, limit = m_limit] {
+                                        file = m_document->imageFile(image).toStdString(), rejected = m_document->assist(image).rejected, limit = kLimit] {
     SuggestOutcome out;
     out.model = model;
     if (!out.model) {
@@ -263,10 +261,6 @@ std::vector<Suggestion> AssistController::suggestions() const {
   return out;
 }
 
-int AssistController::reviewCount() const {
-  return static_cast<int>(m_document->assist(m_image).proposals.size() + suggestions().size());
-}
-
 void AssistController::clampCurrent() {
   const int proposals = static_cast<int>(m_document->assist(m_image).proposals.size()), suggested = static_cast<int>(suggestions().size());
   std::optional<Item> before = m_current;
@@ -293,12 +287,6 @@ CanvasReview AssistController::review() const {
   for (const Suggestion& s : suggestions()) r.suggestions.push_back({s.triplet, m_document->predicateName(s.triplet.p).toStdString()});
   if (m_current) r.current = m_current->kind == Item::Kind::Proposal ? m_current->index : static_cast<int>(r.proposals.size()) + m_current->index;
   return r;
-}
-
-void AssistController::select(Item item) {
-  m_current = item;
-  clampCurrent();
-  emit currentChanged();
 }
 
 void AssistController::next() {

@@ -33,14 +33,12 @@ class AssistController : public QObject {
 
   /** The detector and how its classes become dataset classes (shared with worker threads). */
   void setDetector(std::shared_ptr<ObjectDetector> detector, DetectorLabels labels);
-  bool hasDetector() const { return m_detector != nullptr; }
   /** A Darknet or ONNX detector through OpenCV dnn, with an optional class map; false with `error` set. */
   bool loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName, QString* error);
 
   /** The network that suggests triplets (default: the predict view's model), loaded off the UI thread on first use;
    *  empty `vectors` keeps the ones set before (or the predict view's). */
   void setSuggestionModel(const QString& weights, const QString& vectors);
-  QString suggestionModel() const;
 
   /** Proposals from a pre-annotated dataset (what `ogsgg detect` writes) for the images of the same id; returns how many images got some. */
   int importProposals(const QString& path, QString* error);
@@ -52,14 +50,11 @@ class AssistController : public QObject {
   /** Proposals for every image, one after another; cancelDetection() stops after the image in hand. */
   void detectAll();
   void cancelDetection() { m_cancel->store(true); }
-  bool isDetecting() const { return m_detection.isRunning(); }
   /** Suggestions for the current image, refreshed after each of its edits from now on. */
   void suggest();
   bool isSuggesting() const { return m_suggesting; }
   /** The current image's suggestions not yet accepted or rejected, best first. */
   std::vector<Suggestion> suggestions() const;
-  int suggestionLimit() const { return m_limit; }
-  void setSuggestionLimit(int limit) { m_limit = limit; }
 
   /** The item under review: a proposal or a suggestion of the current image. */
   struct Item {
@@ -72,7 +67,6 @@ class AssistController : public QObject {
   CanvasReview review() const;
   /** Tab: the next item (proposals first, then suggestions), wrapping. */
   void next();
-  void select(Item item);
   bool acceptCurrent();
   /** The current proposal, accepted as `className` (the class picker's choice). */
   bool acceptCurrentAs(const QString& className);
@@ -96,7 +90,6 @@ class AssistController : public QObject {
  private:
   void runDetection(const std::vector<int>& images);
   void startSuggesting();
-  int reviewCount() const;
   void clampCurrent();
 
   AnnotationDocument* m_document;
@@ -110,7 +103,7 @@ class AssistController : public QObject {
   std::map<int, std::vector<Suggestion>> m_suggestions;  // per image, as last computed
   std::map<int, bool> m_following;                       // images whose suggestions refresh after edits
   bool m_suggesting = false, m_again = false;
-  int m_limit = 12;  // shown at once; more come as these are accepted or rejected
+  static constexpr int kLimit = 12;  // suggestions shown at once; more come as these are accepted or rejected
   std::optional<Item> m_current;
   std::shared_ptr<const LoadedModel> m_model;  // loaded by the first suggestion's worker
   QString m_weights, m_vectors;                // empty: the predict view's
