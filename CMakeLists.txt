@@ -8,6 +8,9 @@ option(OGSGG_TRAINING "Build core/train and `ogsgg train` with LibTorch when it 
 option(OGSGG_NATIVE "Compile for this machine's CPU (-march=native); Eigen is several times faster with it" ON)
 option(OGSGG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (no recovery)" OFF)
 option(OGSGG_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan and UBSan; no GUI)" OFF)
+option(OGSGG_PYTHON "Build the Python module (python/) when Python 3 and pybind11 are found" ON)
+# Packages are built for a fixed x86-64 level instead of -march=native (see scripts/build-packages.sh).
+set(OGSGG_ARCH "" CACHE STRING "With OGSGG_NATIVE=OFF: compile for this -march level (e.g. x86-64-v2); empty: the compiler's default")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -20,6 +23,10 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OgsggHelpers)
+include(GNUInstallDirs)
+# An installed prefix: modules in <libdir>/ogsgg, data in share/ogsgg, both found from bin/ (core/util/module_path.h).
+set(OGSGG_INSTALL_MODULEDIR "${CMAKE_INSTALL_LIBDIR}/ogsgg")
+set(OGSGG_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/ogsgg")
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
@@ -53,6 +60,8 @@ target_compile_definitions(ogsgg_defaults INTERFACE QT_NO_CAST_FROM_ASCII QT_NO_
 target_include_directories(ogsgg_defaults INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 if(OGSGG_NATIVE)
   target_compile_options(ogsgg_defaults INTERFACE -march=native)
+elseif(OGSGG_ARCH)
+  target_compile_options(ogsgg_defaults INTERFACE -march=${OGSGG_ARCH})
 endif()
 # Sanitizers reach every target, third-party code compiled here included.
 if(OGSGG_SANITIZE OR OGSGG_FUZZ)
@@ -90,6 +99,12 @@ else()
   message(STATUS "OGSGG_BUILD_GUI=OFF: building the core, the CLI and their tests only")
 endif()
 add_subdirectory(app)
+if(OGSGG_PYTHON AND NOT OGSGG_SANITIZE AND NOT OGSGG_FUZZ)
+  add_subdirectory(python)
+elseif(OGSGG_PYTHON)
+  message(STATUS "Python module skipped in sanitizer builds (the interpreter is not instrumented)")
+endif()
+include(OgsggInstall)
 
 if(OGSGG_BUILD_TESTS)
   add_subdirectory(tests)

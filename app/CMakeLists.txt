@@ -9,12 +9,12 @@ function(ogsgg_add_command_module group)
   set(target ogsgg_cmd_${group})
   add_library(${target} MODULE ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ogsgg_defaults CLI11::CLI11 nlohmann_json::nlohmann_json ${ARG_LIBS})
-  target_compile_definitions(${target} PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${target} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${OGSGG_MODULE_DIR}" CXX_VISIBILITY_PRESET hidden)
   # The static core libraries' symbols stay inside the module: its one export is ogsgg_command_main, and
   # the loader has thousands fewer symbols to bind at start-up.
   target_link_options(${target} PRIVATE LINKER:--exclude-libs,ALL)
   add_dependencies(ogsgg ${target})  # `ogsgg <command>` in the build tree always finds a current module
+  set_property(GLOBAL APPEND PROPERTY OGSGG_COMMAND_MODULES ${target})  # installed by cmake/OgsggInstall.cmake
 endfunction()
 
 ogsgg_add_command_module(ontology SOURCES cli/ontology_command.cpp LIBS ogsgg_ontology ogsgg_scene)
@@ -34,5 +34,4 @@ endif()
 if(OGSGG_BUILD_GUI)
   add_executable(ogsgg-studio studio/main.cpp)
   target_link_libraries(ogsgg-studio PRIVATE ogsgg_defaults ogsgg_widgets Qt6::Widgets)
-  target_compile_definitions(ogsgg-studio PRIVATE OGSGG_DATA_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -8,6 +8,7 @@
 #include <QCommandLineParser>
 #include <QEventLoop>
 #include <QFileInfo>
+#include <QIcon>
 #include <QTimer>
 
 #include "widgets/annotate/annotate_workspace.h"
@@ -15,6 +16,7 @@
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/shell/main_window.h"
+#include "core/util/module_path.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -43,14 +45,17 @@ int main(int argc, char** argv) {
   parser.process(app);
 
   ogsgg::MainWindow window;
-  window.predictPanel()->runner()->setDefaultModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/embedded.safetensors"),
-                                                   QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
-  window.assist()->setSuggestionModel(QStringLiteral(OGSGG_DATA_DIR "/resources/models/robot-assist.safetensors"),
-                                      QStringLiteral(OGSGG_DATA_DIR "/resources/vectors/wordnet-250.vec"));
+  // The source tree in a build, <prefix>/share/ogsgg when installed.
+  const QString data = QString::fromStdString(ogsgg::dataDir());
+  const QString vectors = data + QStringLiteral("/resources/vectors/wordnet-250.vec");
+  QApplication::setWindowIcon(QIcon(data + QStringLiteral("/resources/icons/ogsgg-studio.svg")));
+  window.predictPanel()->runner()->setDefaultModel(data + QStringLiteral("/resources/models/embedded.safetensors"), vectors);
+  window.assist()->setSuggestionModel(data + QStringLiteral("/resources/models/robot-assist.safetensors"), vectors);
   const QStringList args = parser.positionalArguments();
-  const QString data = QStringLiteral(OGSGG_DATA_DIR);
-  if (parser.isSet(project)) {
-    window.openProjectFile(parser.value(project));
+  // A project file given alone (how a file manager opens it through the .desktop entry) is opened as --project.
+  const bool projectArg = args.size() == 1 && args.front().endsWith(QStringLiteral(".ogsgg-project"));
+  if (parser.isSet(project) || projectArg) {
+    window.openProjectFile(projectArg ? args.front() : parser.value(project));
   } else {
     const QString onto = args.isEmpty() ? data + QStringLiteral("/ontologies/teresa.owl") : args.front();
     QString ds = parser.value(dataset);

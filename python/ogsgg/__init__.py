@@ -1,0 +1,36 @@
+"""OG-SGG: ontology-guided scene graph generation (Python interface of OG-SGG Studio's core).
+
+The native part (ogsgg._core) is the same C++ the ``ogsgg`` CLI runs: ontologies and their
+constraint tensor, scene reasoning, post-processing, R@K / mR@K / zR@K, dataset and score files.
+Arrays are numpy; scenes are og-sgg JSON dicts ({"objs": [{"v", "bb"}], "rels": [{"si", "di", "v"}]})
+with a names dict ({"objs": [...], "rels": [...]}). Errors raise ogsgg.Error with the CLI's message.
+"""
+
+from ogsgg._core import (  # noqa: F401
+    Error,
+    Evaluator,
+    Ontology,
+    PostProcessor,
+    closure,
+    dataset_formats,
+    post_process,
+    read_dataset,
+    read_scores,
+    violations,
+    write_dataset,
+    write_scores,
+)
+
+__version__ = "0.1.0"
+
+
+def training_triplets(images, names):
+    """The (subject class, predicate, object class) names of a training set, for Evaluator(train=...)."""
+    objs, rels = names["objs"], names["rels"]
+    seen = set()
+    for image in images:
+        classes = [objs[o["v"]] for o in image["objs"]]
+        for r in image.get("rels", []):
+            for p in r["v"]:
+                seen.add((classes[r["si"]], rels[p], classes[r["di"]]))
+    return sorted(seen)

@@ -1,0 +1,51 @@
+#include "python/src/py_common.h"
+
+#include <pybind11/stl.h>
+
+#include "core/scene/formats/ogsgg_json.h"
+
+namespace ogsgg::python {
+
+namespace {
+
+std::string dumps(const py::handle& value) {
+  // Never destroyed: a py::object released after the interpreter has finalised would crash at exit.
+  static const py::object* json = new py::object(py::module_::import("json").attr("dumps"));
+  return (*json)(value).cast<std::string>();
+}
+
+py::object loads(const std::string& text) {
+  static const py::object* json = new py::object(py::module_::import("json").attr("loads"));
+  return (*json)(py::bytes(text));
+}
+
+}  // namespace
+
+Dataset datasetFromPython(const py::handle& images, const py::handle& names, const std::string& what) {
+  std::string imageText, namesText;
+  try {
+    imageText = dumps(images);
+    namesText = dumps(names);
+  } catch (const py::error_already_set& e) {
+    raise(what + ": not JSON-serialisable: " + e.what());
+  }
+  return unwrap(parseOgsggJson(imageText, namesText, what, what + " names"));
+}
+
+Dataset sceneFromPython(const py::handle& scene, const py::handle& names) {
+  py::list one;
+  one.append(scene);
+  return datasetFromPython(one, names, "scene");
+}
+
+py::list imagesToPython(const Dataset& dataset) { return loads(writeOgsggJsonImages(dataset)); }
+
+py::dict namesToPython(const Dataset& dataset) {
+  py::dict names;
+  names["objs"] = py::cast(dataset.classes.names());
+  names["attrs"] = py::list();
+  names["rels"] = py::cast(dataset.predicates.names());
+  return names;
+}
+
+}  // namespace ogsgg::python

@@ -1,0 +1,196 @@
+// ogsgg.Ontology (classes, predicates, axioms, report, the constraint tensor as numpy), closure()
+// and violations() over og-sgg JSON scene dicts.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "core/ontology/constraint_tensor.h"
+#include "core/ontology/ontology.h"
+#include "core/ontology/reasoner.h"
+#include "python/src/py_common.h"
+
+namespace ogsgg::python {
+
+namespace {
+
+std::shared_ptr<Ontology> loadOntology(const std::string& path, const std::string& imports, const std::vector<std::string>& importPath,
+                                       bool strictImports) {
+  OntologyLoadOptions options;
+  if (imports == "none") options.imports = ImportMode::None;
+  else if (imports != "follow") raise("imports must be \"follow\" or \"none\", got \"" + imports + "\"");
+  options.importPaths = importPath;
+  options.strictImports = strictImports;
+  Result<Ontology> loaded = [&] {
+    py::gil_scoped_release unlocked;
+    return Ontology::load(path, options);
+  }();
+  return std::make_shared<Ontology>(unwrap(std::move(loaded)));
+}
+
+ClassSelection selectionOf(const py::object& classes) {
+  if (py::isinstance<py::str>(classes)) {
+    const auto name = classes.cast<std::string>();
+    if (name == "all") return ClassSelection::all();
+    if (name == "all-loaded") return ClassSelection::allLoaded();
+    if (name == "leaves") return ClassSelection::leaves();
+    raise("classes must be \"all\", \"all-loaded\", \"leaves\" or a list of class names, got \"" + name + "\"");
+  }
+  try {
+    return ClassSelection::byNames(classes.cast<std::vector<std::string>>());
+  } catch (const py::cast_error&) {
+    raise("classes must be \"all\", \"all-loaded\", \"leaves\" or a list of class names");
+  }
+}
+
+ConstraintTensor tensorOf(const Ontology& onto, const py::object& classes) {
+  const ClassSelection selection = selectionOf(classes);
+  py::gil_scoped_release unlocked;
+  return unwrap(ConstraintTensor::build(onto, selection));
+}
+
+/** The paper's boolean array [S, O, P], owning the tensor's bytes (no copy). */
+py::array constraintsArray(const Ontology& onto, const py::object& classes) {
+  const ConstraintTensor tensor = tensorOf(onto, classes);
+  auto* bytes = new std::vector<uint8_t>(tensor.toBytes());
+  py::capsule owner(bytes, [](void* p) { delete static_cast<std::vector<uint8_t>*>(p); });
+  const auto n = static_cast<py::ssize_t>(tensor.classCount()), P = static_cast<py::ssize_t>(tensor.predicateCount());
+  return py::array(py::dtype("bool"), {n, n, P}, {n * P, P, py::ssize_t{1}}, bytes->data(), owner);
+}
+
+std::vector<std::string> labelsOf(const Ontology& onto, const std::vector<int>& classes) {
+  std::vector<std::string> out;
+  for (int c : classes) out.push_back(onto.cls(c).label);
+  return out;
+}
+
+py::list axiomsOf(const Ontology& onto) {
+  py::list out;
+  for (const ObjectProperty& p : onto.properties()) {
+    std::vector<std::string> characteristics, inverses, supers;
+    for (Characteristic c : kAllCharacteristics)
+      if (p.has(c)) characteristics.emplace_back(characteristicName(c));
+    for (int i : p.inverses) inverses.push_back(onto.property(i).label);
+    for (int i : p.superProperties) supers.push_back(onto.property(i).label);
+    py::dict d;
+    d["predicate"] = p.label;
+    d["iri"] = p.iri;
+    d["characteristics"] = characteristics;
+    d["inverses"] = inverses;
+    d["super_properties"] = supers;
+    d["domain"] = onto.describe(p.domains);
+    d["range"] = onto.describe(p.ranges);
+    out.append(d);
+  }
+  return out;
+}
+
+py::list reportOf(const Ontology& onto) {
+  py::list out;
+  for (const OntologyNote& n : onto.report()) {
+    py::dict d;
+    d["kind"] = n.kind == OntologyNote::Kind::Unsupported ? "unsupported" : "warning";
+    d["entity"] = n.entity;
+    d["message"] = n.message;
+    d["file"] = n.file;
+    d["line"] = n.line;
+    d["text"] = n.text();
+    out.append(d);
+  }
+  return out;
+}
+
+py::object closureOf(const Ontology& onto, const py::handle& scene, const py::handle& names, bool reflexiveLoops, bool explain) {
+  const Dataset d = sceneFromPython(scene, names);
+  const Reasoner reasoner(onto, SceneBinding::bind(onto, d.classes, d.predicates));
+  std::vector<Implication> implied;
+  Dataset closed{d.classes, d.predicates, {}};
+  {
+    py::gil_scoped_release unlocked;
+    closed.images.push_back(reasoner.closure(d.images.front(), {reflexiveLoops}, explain ? &implied : nullptr));
+  }
+  py::object image = imagesToPython(closed)[0];
+  if (!explain) return image;
+  py::list rules;
+  for (const Implication& i : implied) {
+    py::dict r;
+    r["s"] = i.triplet.s;
+    r["p"] = d.predicates.name(i.triplet.p);
+    r["o"] = i.triplet.o;
+    r["rule"] = i.rule;
+    rules.append(r);
+  }
+  return py::make_tuple(image, rules);
+}
+
+py::list violationsOf(const Ontology& onto, const py::handle& scene, const py::handle& names) {
+  const Dataset d = sceneFromPython(scene, names);
+  const Reasoner reasoner(onto, SceneBinding::bind(onto, d.classes, d.predicates));
+  std::vector<Violation> found;
+  {
+    py::gil_scoped_release unlocked;
+    found = reasoner.violations(d.images.front());
+  }
+  py::list out;
+  for (const Violation& v : found) {
+    py::list facts;
+    for (const Fact& f : v.facts)
+      facts.append(py::make_tuple(f.s, f.property >= 0 ? onto.property(f.property).label : std::string(), f.o, f.asserted));
+    py::dict e;
+    e["kind"] = violationKindName(v.kind);
+    e["axiom"] = v.axiom;
+    e["explanation"] = v.explanation;
+    e["objects"] = v.objects;
+    e["predicate"] = v.property >= 0 ? py::object(py::str(onto.property(v.property).label)) : py::object(py::none());
+    e["facts"] = facts;
+    out.append(e);
+  }
+  return out;
+}
+
+}  // namespace
+
+void bindOntology(py::module_& m) {
+  py::class_<Ontology, std::shared_ptr<Ontology>>(m, "Ontology", "An OWL 2 ontology as OG-SGG reads it (RDF/XML, Turtle, N-Triples)")
+      .def(py::init(&loadOntology), py::arg("path"), py::arg("imports") = "follow", py::arg("import_path") = std::vector<std::string>{},
+           py::arg("strict_imports") = false,
+           "Loads the file; owl:imports are followed offline (the file's folder, import_path, $OGSGG_IMPORT_PATH) unless imports=\"none\"")
+      .def_property_readonly("iri", &Ontology::iri)
+      .def_property_readonly("files", &Ontology::files)
+      .def_property_readonly("classes", [](const Ontology& o) {
+        std::vector<std::string> out;
+        for (const OntologyClass& c : o.classes()) out.push_back(c.label);
+        return out;
+      }, "labels of every named class (imported ones included), in the ontology's order")
+      .def_property_readonly("leaves", [](const Ontology& o) { return labelsOf(o, o.leafClasses()); })
+      .def_property_readonly("predicates", [](const Ontology& o) {
+        std::vector<std::string> out;
+        for (const ObjectProperty& p : o.properties()) out.push_back(p.label);
+        return out;
+      }, "labels of the object properties, in the order of the constraint tensor's last axis")
+      .def_property_readonly("axioms", &axiomsOf, "per predicate: characteristics, inverses, super-properties, domain and range")
+      .def_property_readonly("report", &reportOf, "constructs the engine could not use as written, and likely mistakes")
+      .def("constraints", &constraintsArray, py::arg("classes") = "all",
+           "The domain/range tensor C (OG-SGG §3.3) as a numpy bool array [S, O, P]: classes \"all\" (the main file's), \"all-loaded\", "
+           "\"leaves\" or a list of names; the same array as `ogsgg ontology constraints -o C.npy`")
+      .def("constraint_classes", [](const Ontology& o, const py::object& classes) { return labelsOf(o, tensorOf(o, classes).ontologyClasses()); },
+           py::arg("classes") = "all", "the class labels along the first two axes of constraints(classes)")
+      .def("is_subclass", [](const Ontology& o, const std::string& sub, const std::string& super) {
+        const NameMatch a = o.matchClass(sub), b = o.matchClass(super);
+        if (!a.ok()) raise("no single class is named \"" + sub + "\"");
+        if (!b.ok()) raise("no single class is named \"" + super + "\"");
+        return o.isSubClassOf(a.index, b.index);
+      }, py::arg("sub"), py::arg("super"));
+
+  m.def("closure", &closureOf, py::arg("ontology"), py::arg("scene"), py::arg("names"), py::arg("reflexive_loops") = false,
+        py::arg("explain") = false,
+        "The scene (an og-sgg JSON image dict) with every implied triplet added (OG-SGG §3.2); explain=True also returns the "
+        "implications with their rules");
+  m.def("violations", &violationsOf, py::arg("ontology"), py::arg("scene"), py::arg("names"),
+        "Every axiom violation of the scene: kind, axiom, explanation, objects, predicate, facts (s, predicate, o, asserted)");
+}
+
+}  // namespace ogsgg::python

@@ -1,0 +1,110 @@
+"""ogsgg.Ontology, its constraint tensor against the CLI's .npy, closure() and violations()."""
+
+import numpy as np
+import pytest
+
+import ogsgg
+from conftest import ONTOLOGY, run_cli
+
+
+def test_classes_predicates_and_axioms(ontology):
+    assert "chair" in ontology.classes and "furniture" in ontology.classes
+    assert {"on top of", "below", "next to", "sitting on"} <= set(ontology.predicates) and len(ontology.predicates) == 8
+    assert "furniture" not in ontology.leaves and "chair" in ontology.leaves
+    assert ontology.is_subclass("chair", "furniture") and not ontology.is_subclass("person", "furniture")
+    axioms = {a["predicate"]: a for a in ontology.axioms}
+    assert set(axioms["sitting on"]["characteristics"]) == {"functional", "inverse functional"}
+    assert axioms["sitting on"]["domain"] == "person" and axioms["sitting on"]["range"] == "chair"
+    assert axioms["next to"]["characteristics"] == ["symmetric"]
+    assert axioms["on top of"]["inverses"] == ["below"]
+    assert isinstance(ontology.report, list)
+
+
+@pytest.mark.parametrize("classes", ["all", "leaves"])
+def test_constraints_equal_the_cli_npy_bit_for_bit(ontology, tmp_path, classes):
+    out = tmp_path / "C.npy"
+    run_cli("ontology", "constraints", ONTOLOGY, "--classes", classes, "-o", out)
+    expected = np.load(out)
+    got = ontology.constraints(classes)
+    assert got.dtype == np.bool_ and expected.dtype == np.bool_
+    assert got.shape == expected.shape == (len(ontology.constraint_classes(classes)),) * 2 + (len(ontology.predicates),)
+    assert got.tobytes() == expected.tobytes()
+    # Written by numpy the same way, the file is the CLI's byte for byte.
+    mine = tmp_path / "mine.npy"
+    np.save(mine, got)
+    assert mine.read_bytes() == out.read_bytes()
+    packed = tmp_path / "P.npy"
+    run_cli("ontology", "constraints", ONTOLOGY, "--classes", classes, "--packbits", "-o", packed)
+    assert np.array_equal(np.packbits(got, axis=-1), np.load(packed))
+
+
+def test_constraints_are_the_paper_rule(ontology):
+    C = ontology.constraints("all")
+    cls, pred = ontology.constraint_classes("all"), ontology.predicates
+    sitting_on = pred.index("sitting on")
+    assert C[cls.index("person"), cls.index("chair"), sitting_on]
+    assert not C[cls.index("chair"), cls.index("person"), sitting_on]
+    assert not C[cls.index("person"), cls.index("table"), sitting_on]
+    assert C.base is not None and not C.flags.owndata  # the tensor's own buffer, not a copy
+
+
+def test_constraints_by_names_and_bad_names(ontology):
+    C = ontology.constraints(["person", "chair"])
+    assert C.shape == (2, 2, len(ontology.predicates))
+    with pytest.raises(ogsgg.Error, match="no such"):
+        ontology.constraints(["person", "no such class"])
+    with pytest.raises(ogsgg.Error, match="leaves"):
+        ontology.constraints("some")
+
+
+def test_load_errors_are_the_cli_messages(tmp_path):
+    bad = tmp_path / "broken.owl"
+    bad.write_text("<rdf:RDF xmlns:rdf='http://www.w3.org/1999/02/22-rdf-syntax-ns#'>\n<owl:Class\n")
+    cli = run_cli("ontology", "info", bad, check=False)
+    assert cli.returncode == 1
+    with pytest.raises(ogsgg.Error) as e:
+        ogsgg.Ontology(str(bad))
+    assert "ogsgg: " + str(e.value) == cli.stderr.strip().splitlines()[-1]
+    with pytest.raises(ogsgg.Error, match="missing.owl"):
+        ogsgg.Ontology(str(tmp_path / "missing.owl"))
+    with pytest.raises(ogsgg.Error, match="follow"):
+        ogsgg.Ontology(str(ONTOLOGY), imports="maybe")
+
+
+NAMES = {"objs": ["person", "chair", "table", "cup"], "rels": ["next to", "sitting on", "on top of", "below"]}
+
+
+def scene(*rels):
+    objs = [{"v": 0, "bb": [0, 0, 10, 30]}, {"v": 1, "bb": [0, 10, 10, 20]}, {"v": 2, "bb": [20, 10, 20, 10]}, {"v": 3, "bb": [25, 5, 4, 5]}]
+    return {"id": 7, "w": 64, "h": 48, "objs": objs, "rels": [{"si": s, "sv": objs[s]["v"], "di": o, "dv": objs[o]["v"], "v": [p]} for s, p, o in rels]}
+
+
+def triplets(image):
+    return sorted((r["si"], p, r["di"]) for r in image["rels"] for p in r["v"])
+
+
+def test_closure_adds_symmetric_and_inverse_triplets(ontology):
+    closed, implied = ogsgg.closure(ontology, scene((0, 0, 2), (3, 2, 2)), NAMES, explain=True)
+    assert triplets(closed) == [(0, 0, 2), (2, 0, 0), (2, 3, 3), (3, 2, 2)]
+    rules = {(i["s"], i["p"], i["o"]): i["rule"] for i in implied}
+    assert rules[(2, "next to", 0)] == "symmetric"
+    assert "inverse" in rules[(2, "below", 3)]
+    assert triplets(ogsgg.closure(ontology, scene((0, 0, 2)), NAMES)) == [(0, 0, 2), (2, 0, 0)]
+
+
+def test_violations_name_the_axiom(ontology):
+    found = ogsgg.violations(ontology, scene((1, 1, 0)), NAMES)  # the chair sitting on the person
+    kinds = {v["kind"] for v in found}
+    assert {"domain", "range"} <= kinds
+    assert all(v["predicate"] == "sitting on" for v in found)
+    assert any("domain of sitting on" == v["axiom"] for v in found)
+    assert ogsgg.violations(ontology, scene((0, 1, 1)), NAMES) == []
+
+
+def test_bad_scene_is_an_error_naming_the_field(ontology):
+    broken = scene((0, 0, 2))
+    broken["rels"][0]["di"] = 9
+    with pytest.raises(ogsgg.Error, match=r"scene \(\[0\]\.rels\[0\]\): object index out of range"):
+        ogsgg.violations(ontology, broken, NAMES)
+    with pytest.raises(ogsgg.Error, match="JSON"):
+        ogsgg.closure(ontology, {"objs": [object()]}, NAMES)
