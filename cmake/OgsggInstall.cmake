@@ -34,6 +34,7 @@ set(OGSGG_PC_LIBS "")
 foreach(lib synth detect inspect model eval scores pipeline ontology scene image util)
   string(APPEND OGSGG_PC_LIBS " -logsgg_${lib}")
 endforeach()
+file(RELATIVE_PATH OGSGG_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/ogsgg.pc.in ${CMAKE_BINARY_DIR}/ogsgg.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/ogsgg.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 

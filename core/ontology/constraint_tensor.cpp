@@ -1,6 +1,9 @@
 #include "core/ontology/constraint_tensor.h"
 
+#include <algorithm>
+#include <array>
 #include <bit>
+#include <cstring>
 
 #include "core/util/text.h"
 
@@ -161,13 +164,36 @@ uint64_t ConstraintTensor::countAllowed() const {
   return total;
 }
 
+void ConstraintTensor::writeBytes(uint8_t* out) const {
+  // Cell i of the C-order array is bit i of the packed storage: expand a byte of bits into eight
+  // bytes at once (a 2,000 x 2,000 x 50 tensor is 200 M cells). All-zero words are skipped, so a
+  // sparse tensor touches few pages of a freshly zeroed (calloc'd, lazily mapped) buffer.
+  static const auto spread = [] {
+    std::array<uint64_t, 256> table{};
+    for (unsigned b = 0; b < 256; ++b)
+      for (unsigned bit = 0; bit < 8; ++bit)
+        if (b & (1u << bit)) table[b] |= uint64_t{1} << (8 * bit);  // little-endian: byte `bit` holds 1
+    return table;
+  }();
+  static_assert(std::endian::native == std::endian::little, "the byte spreading assumes a little-endian machine");
+  const uint64_t cells = cellCount();
+  for (uint64_t w = 0; w * 64 < cells; ++w) {
+    const uint64_t bits = m_bits[w];
+    if (!bits) continue;
+    for (unsigned byte = 0; byte < 8; ++byte) {
+      const uint64_t at = w * 64 + byte * 8;
+      if (at >= cells) break;
+      const uint8_t chunk = static_cast<uint8_t>(bits >> (8 * byte));
+      if (!chunk) continue;
+      const uint64_t v = spread[chunk];
+      std::memcpy(out + at, &v, static_cast<size_t>(std::min<uint64_t>(8, cells - at)));  // little-endian: low bytes first
+    }
+  }
+}
+
 std::vector<uint8_t> ConstraintTensor::toBytes() const {
   std::vector<uint8_t> out(cellCount(), 0);
-  const int n = classCount();
-  size_t i = 0;
-  for (int s = 0; s < n; ++s)
-    for (int o = 0; o < n; ++o)
-      for (int p = 0; p < m_predicates; ++p) out[i++] = allowed(s, o, p) ? 1 : 0;
+  writeBytes(out.data());
   return out;
 }
 

@@ -54,6 +54,8 @@ class ConstraintTensor {
 
   /** The tensor as a C-order byte array [classes][classes][predicates], for .npy export. */
   std::vector<uint8_t> toBytes() const;
+  /** The same bytes into `out`, which must hold cellCount() bytes, all zero (only the true cells are written). */
+  void writeBytes(uint8_t* out) const;
 
  private:
   uint64_t cellIndex(int s, int o) const {

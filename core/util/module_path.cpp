@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include <dlfcn.h>
 
@@ -16,6 +18,24 @@ fs::path executableDir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return ec ? fs::path() : exe.parent_path();
+}
+
+// The folders dlopen would search for a bare name from the executable (LD_LIBRARY_PATH, its RUNPATH,
+// the system's), as glibc reports them.
+std::vector<std::string> librarySearchPath() {
+  std::vector<std::string> dirs;
+  void* self = ::dlopen(nullptr, RTLD_LAZY | RTLD_NOLOAD);
+  if (!self) return dirs;
+  Dl_serinfo size{};
+  if (::dlinfo(self, RTLD_DI_SERINFOSIZE, &size) == 0 && size.dls_size >= sizeof(Dl_serinfo)) {
+    std::unique_ptr<void, decltype(&std::free)> buffer(std::malloc(size.dls_size), &std::free);
+    auto* info = static_cast<Dl_serinfo*>(buffer.get());
+    *info = size;
+    if (info && ::dlinfo(self, RTLD_DI_SERINFO, info) == 0)
+      for (unsigned i = 0; i < info->dls_cnt; ++i) dirs.emplace_back(info->dls_serpath[i].dls_name);
+  }
+  ::dlclose(self);
+  return dirs;
 }
 
 }  // namespace
@@ -36,6 +56,9 @@ std::string modulePath(const std::string& file) {
   if (const fs::path exe = executableDir(); !exe.empty())
     if (std::string p = in(exe / ".." / OGSGG_INSTALL_MODULE_SUBDIR); !p.empty()) return p;
 #endif
+  // An installed consumer's run path (find_package(OgSgg) adds <libdir>/ogsgg), or the build tree's.
+  for (const std::string& dir : librarySearchPath())
+    if (std::string p = in(dir); !p.empty()) return p;
 #ifdef OGSGG_BUILD_MODULE_DIR
   if (std::string p = in(OGSGG_BUILD_MODULE_DIR); !p.empty()) return p;
 #endif

@@ -11,8 +11,8 @@ namespace ogsgg {
 
 /** The path to dlopen for a module file name: $OGSGG_MODULE_DIR/file, else the folder of the object
  *  that holds this code (a module finds its siblings), else <executable>/../<libdir>/ogsgg (an
- *  installed prefix), else the build tree's lib/ (where CMake puts them), else the bare name (the run
- *  path and LD_LIBRARY_PATH decide). */
+ *  installed prefix), else the folders dlopen searches (LD_LIBRARY_PATH, the executable's run path:
+ *  an installed consumer's), else the build tree's lib/ (where CMake puts them), else the bare name. */
 std::string modulePath(const std::string& file);
 
 /** The folder that holds resources/, ontologies/ and sample_data/: $OGSGG_DATA_DIR, else

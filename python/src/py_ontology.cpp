@@ -52,13 +52,18 @@ ConstraintTensor tensorOf(const Ontology& onto, const py::object& classes) {
   return unwrap(ConstraintTensor::build(onto, selection));
 }
 
-/** The paper's boolean array [S, O, P], owning the tensor's bytes (no copy). */
+/** The paper's boolean array [S, O, P], written straight into numpy's own zeroed buffer (calloc'd and, for
+ *  big arrays, on huge pages: a 200 M-cell tensor costs no 200 MB of page faults). */
 py::array constraintsArray(const Ontology& onto, const py::object& classes) {
   const ConstraintTensor tensor = tensorOf(onto, classes);
-  auto* bytes = new std::vector<uint8_t>(tensor.toBytes());
-  py::capsule owner(bytes, [](void* p) { delete static_cast<std::vector<uint8_t>*>(p); });
   const auto n = static_cast<py::ssize_t>(tensor.classCount()), P = static_cast<py::ssize_t>(tensor.predicateCount());
-  return py::array(py::dtype("bool"), {n, n, P}, {n * P, P, py::ssize_t{1}}, bytes->data(), owner);
+  py::array out = py::module_::import("numpy").attr("zeros")(py::make_tuple(n, n, P), py::dtype("bool"));
+  auto* data = static_cast<uint8_t*>(out.mutable_data());
+  {
+    py::gil_scoped_release unlocked;
+    tensor.writeBytes(data);
+  }
+  return out;
 }
 
 std::vector<std::string> labelsOf(const Ontology& onto, const std::vector<int>& classes) {

@@ -146,6 +146,26 @@ std::string readAll(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+TEST(ConstraintTensor, BytesAreEveryCellInCOrder) {
+  // 7 classes x 70 predicates: rows straddle words, and the last word is partly used.
+  for (const auto& [classes, predicates] : {std::pair{7, 70}, std::pair{5, 3}, std::pair{9, 64}}) {
+    auto onto = test::turtleOntology(generated(classes, predicates));
+    ASSERT_TRUE(onto) << onto.error().what();
+    const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+    ASSERT_GT(c.countAllowed(), 0u);
+    const std::vector<uint8_t> bytes = c.toBytes();
+    ASSERT_EQ(bytes.size(), c.cellCount());
+    size_t i = 0, ones = 0;
+    for (int s = 0; s < c.classCount(); ++s)
+      for (int o = 0; o < c.classCount(); ++o)
+        for (int p = 0; p < c.predicateCount(); ++p, ++i) {
+          ASSERT_EQ(bytes[i], c.allowed(s, o, p) ? 1 : 0) << classes << "x" << predicates << " cell " << s << "," << o << "," << p;
+          ones += bytes[i];
+        }
+    EXPECT_EQ(ones, c.countAllowed());
+  }
+}
+
 TEST(ConstraintTensor, StreamedFilesMatchTheTensor) {
   // 70 predicates, so packed rows straddle bytes and words.
   auto onto = test::turtleOntology(generated(6, 70));
