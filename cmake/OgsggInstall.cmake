@@ -50,7 +50,9 @@ install(FILES scripts/completion/ogsgg.bash RENAME ogsgg DESTINATION ${CMAKE_INS
 
 # The man page, from the CLI's own --help (help2man), when help2man is there.
 find_program(OGSGG_HELP2MAN help2man)
-if(OGSGG_HELP2MAN)
+if(OGSGG_SANITIZE OR OGSGG_FUZZ)
+  # Sanitizer builds are for tests: no man page (and nothing of theirs is installed).
+elseif(OGSGG_HELP2MAN)
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/ogsgg.1
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
     COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${OGSGG_HELP2MAN} -DOGSGG=$<TARGET_FILE:ogsgg> -DOUT=${CMAKE_BINARY_DIR}/man/ogsgg.1

@@ -20,5 +20,7 @@ rule "core/train includes nothing from core/synth or core/experiment" grep -rnE 
 rule "core/model includes nothing from core/eval" grep -rn '#include "core/eval/' core/model
 rule "core/scores includes nothing above it" grep -rnE '#include "core/(eval|model|inspect|ontology|train)/' core/scores
 rule "core/ never includes Qt" grep -rnE '#include <Q[A-Za-z]+>|#include <Qt' core
+rule "the Python module (python/) binds the core only: no widgets, no app, no Qt" \
+  grep -rnE '#include "(widgets|app)/|#include <Q[A-Za-z]+>|#include <Qt' python
 [ $status -eq 0 ] && echo "layers: every rule holds"
 exit $status

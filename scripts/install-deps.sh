@@ -11,6 +11,8 @@ packages=(
   liblzma-dev libzip-dev libhdf5-dev libopencv-dev libgraphviz-dev
   # training engine, and the BLAS that keeps it fast (see NOTES.md)
   libtorch-dev libopenblas0-pthread
+  # the Python module and its tests; the man page; the Debian packages (dpkg-shlibdeps)
+  python3-dev pybind11-dev python3-numpy python3-pytest help2man dpkg-dev
   # GUI
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev libgl-dev
   # tests, benchmarks, screenshots; clang with its runtime (libFuzzer) for the fuzz targets

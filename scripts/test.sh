@@ -14,10 +14,13 @@ cmake --build build/gui -j"$jobs"
 offline=()
 if unshare -n true 2>/dev/null; then offline=(unshare -n); else echo "test.sh: unshare -n unavailable; tests run with the network present"; fi
 QT_QPA_PLATFORM=offscreen "${offline[@]}" ctest --test-dir build/gui --output-on-failure -j"$jobs"
+# As others use it: installed into a temporary prefix; the CLI, `import ogsgg` and a consumer project from there.
+bash scripts/test-install.sh build/gui
 
 # The core alone, as a robot links it: no Qt anywhere, and no LibTorch (as on a machine without
 # libtorch-dev): everything else builds, and `ogsgg train` says what is missing (a CLI test checks).
-cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF
+# (The Python module is built and tested once, in the GUI build above.)
+cmake -S . -B build/headless -G Ninja -DCMAKE_BUILD_TYPE=Release -DOGSGG_BUILD_GUI=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF -DOGSGG_PYTHON=OFF
 cmake --build build/headless -j"$jobs"
 "${offline[@]}" ctest --test-dir build/headless --output-on-failure -j"$jobs"
 
