@@ -2,6 +2,7 @@
 # (libogsgg_cmd_<group>.so in lib/), loaded for that command alone; see app/cli/command_module.h.
 add_executable(ogsgg cli/main.cpp)
 target_link_libraries(ogsgg PRIVATE ogsgg_defaults ogsgg_util ${CMAKE_DL_LIBS})
+target_compile_definitions(ogsgg PRIVATE OGSGG_VERSION="${PROJECT_VERSION}")
 
 # ogsgg_add_command_module(<group> SOURCES ... LIBS ...)
 function(ogsgg_add_command_module group)

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   }
   const std::string first = argv[1];
   if (first == "--version") {
-    std::cout << "ogsgg 0.1.0\n";
+    std::cout << "ogsgg " OGSGG_VERSION "\n";
     return 0;
   }
   if (first == "-h" || first == "--help") {

@@ -6,6 +6,7 @@ Arrays are numpy; scenes are og-sgg JSON dicts ({"objs": [{"v", "bb"}], "rels": 
 with a names dict ({"objs": [...], "rels": [...]}). Errors raise ogsgg.Error with the CLI's message.
 """
 
+from ogsgg._core import __version__  # noqa: F401  (the project's version, as `ogsgg --version`)
 from ogsgg._core import (  # noqa: F401
     Error,
     Evaluator,
@@ -20,8 +21,6 @@ from ogsgg._core import (  # noqa: F401
     write_dataset,
     write_scores,
 )
-
-__version__ = "0.1.0"
 
 
 def training_triplets(images, names):

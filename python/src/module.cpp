@@ -14,6 +14,7 @@ PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
   using namespace ogsgg::python;
   m.doc() = "OG-SGG: ontology-guided scene graph generation (native core)";
+  m.attr("__version__") = OGSGG_VERSION;
   py::register_exception<PyError>(m, "Error");
   bindOntology(m);
   bindDatasets(m);

@@ -48,3 +48,9 @@ def test_scores_round_trip_without_copies(tmp_path):
         assert not back[k].flags.owndata
     with pytest.raises(ogsgg.Error, match="n\\(n-1\\)"):
         ogsgg.write_scores(str(tmp_path / "t.zip"), {"1": np.zeros((5, 2), np.float32)})
+
+
+def test_version_is_the_cli_s():
+    from conftest import run_cli
+
+    assert run_cli("--version").stdout.strip() == "ogsgg " + ogsgg.__version__
