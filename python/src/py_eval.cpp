@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -250,6 +251,8 @@ class Evaluator {
     std::vector<const PostProcessor*> posts;
     for (PostLevel l : m_levels) posts.push_back(m_post ? &m_post->at(l) : nullptr);
     py::gil_scoped_release unlocked;
+    // Without the GIL two Python threads may feed one evaluator: their images are added one at a time.
+    const std::lock_guard lock(m_mutex);
     PostResult ranked;
     for (size_t l = 0; l < m_levels.size(); ++l)
       for (int k : m_ks) {
@@ -262,6 +265,7 @@ class Evaluator {
 
   /** The same document as `ogsgg evaluate -o report.json`, without the variant names. */
   py::dict result() const {
+    const std::lock_guard lock(m_mutex);  // an add() in another thread may be running without the GIL
     py::dict out;
     out["predicates"] = m_predicates.names();
     out["K"] = m_Ks;
@@ -292,7 +296,10 @@ class Evaluator {
     out["rows"] = rows;
     return out;
   }
-  size_t images() const { return m_images; }
+  size_t images() const {
+    const std::lock_guard lock(m_mutex);
+    return m_images;
+  }
   size_t skipped() const { return m_skipped; }
 
  private:
@@ -324,6 +331,7 @@ class Evaluator {
   std::optional<TrainingTriplets> m_train;
   std::map<std::pair<size_t, int>, MetricsAccumulator> m_acc;
   size_t m_images = 0, m_skipped = 0;
+  mutable std::mutex m_mutex;  // guards the accumulators while add() runs without the GIL
 };
 
 }  // namespace

@@ -163,6 +163,10 @@ void bindOntology(py::module_& m) {
       .def(py::init(&loadOntology), py::arg("path"), py::arg("imports") = "follow", py::arg("import_path") = std::vector<std::string>{},
            py::arg("strict_imports") = false,
            "Loads the file; owl:imports are followed offline (the file's folder, import_path, $OGSGG_IMPORT_PATH) unless imports=\"none\"")
+      .def("__repr__", [](const Ontology& o) {
+        return "<ogsgg.Ontology " + (o.files().empty() ? o.iri() : o.files().front()) + ": " + std::to_string(o.classCount()) + " classes, " +
+               std::to_string(o.propertyCount()) + " predicates>";
+      })
       .def_property_readonly("iri", &Ontology::iri)
       .def_property_readonly("files", &Ontology::files)
       .def_property_readonly("classes", [](const Ontology& o) {

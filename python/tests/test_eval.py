@@ -121,3 +121,28 @@ def test_the_example_script_prints_the_cli_table(cli_report):
                          check=True).stdout
     r20 = next(m["R"] for m in report["rows"][2]["metrics"] if m["K"] == 20 and m["k"] == 1)
     assert "axioms" in out and f"{100 * r20:.1f}" in out
+
+
+def test_threads_feeding_one_evaluator_give_the_serial_result():
+    import threading
+
+    rng = np.random.default_rng(3)
+    images = []
+    for _ in range(200):
+        n = int(rng.integers(2, 9))
+        s = rng.integers(0, n, size=4)
+        o = (s + rng.integers(1, n, size=4)) % n
+        images.append((rng.random((n * (n - 1), 5), dtype=np.float32), np.stack([s, rng.integers(0, 5, size=4), o], axis=1)))
+    serial = ogsgg.Evaluator(5, K=(5,), k=(1,), divisor="gt")
+    for scores, gt in images:
+        serial.add(scores, gt)
+    shared = ogsgg.Evaluator(5, K=(5,), k=(1,), divisor="gt")
+    threads = [threading.Thread(target=lambda part: [shared.add(sc, gt) for sc, gt in part], args=(images[i::4],)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    a, b = serial.result(), shared.result()
+    assert b["images_evaluated"] == 200
+    # Per-image recalls summed in another order may differ in the last bits only.
+    assert b["rows"][0]["metrics"][0]["R"] == pytest.approx(a["rows"][0]["metrics"][0]["R"], abs=1e-12)

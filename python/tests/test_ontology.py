@@ -18,6 +18,7 @@ def test_classes_predicates_and_axioms(ontology):
     assert axioms["next to"]["characteristics"] == ["symmetric"]
     assert axioms["on top of"]["inverses"] == ["below"]
     assert isinstance(ontology.report, list)
+    assert repr(ontology).endswith(f"teresa.owl: {len(ontology.classes)} classes, 8 predicates>")
 
 
 @pytest.mark.parametrize("classes", ["all", "leaves"])
