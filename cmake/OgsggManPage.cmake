@@ -16,7 +16,7 @@ string(APPEND text "\n[ENVIRONMENT]\n.TP\nOGSGG_IMPORT_PATH\nfolders searched fo
 string(APPEND text "\n[SEE ALSO]\nogsgg-studio --help, the desktop app; /usr/share/doc/ogsgg and the project README.\n")
 file(WRITE "${include_file}" "${text}")
 # help2man writes ASCII: the help's section signs (OG-SGG §3.2) become "Sec." through a wrapper.
-set(wrapper "${OUT}.ogsgg")
+set(wrapper "${OUT}.d/ogsgg")  # named ogsgg: help2man takes the page's name from it
 file(WRITE "${wrapper}" "#!/bin/sh\n\"${OGSGG}\" \"$@\" | sed 's/\\xc2\\xa7/Sec. /g'\n")
 file(CHMOD "${wrapper}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 execute_process(COMMAND "${HELP2MAN}" --no-info --no-discard-stderr --version-string=${VERSION} --name "ontology-guided scene graph generation"
@@ -25,4 +25,4 @@ execute_process(COMMAND "${HELP2MAN}" --no-info --no-discard-stderr --version-st
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "help2man failed (${rc})")
 endif()
-file(REMOVE "${wrapper}")
+file(REMOVE_RECURSE "${OUT}.d")

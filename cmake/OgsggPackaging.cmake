@@ -20,12 +20,14 @@ set(CPACK_COMPONENT_CLI_DESCRIPTION "OG-SGG command-line tools
  prunes their output with the ontology's axioms and reports R@K, mR@K and zR@K. Ships the
  embedded model, the WordNet vectors, the TERESA ontology and sample data.")
 set(CPACK_DEBIAN_CLI_PACKAGE_SECTION science)
+# Without OpenBLAS, Debian's LibTorch (ogsgg train) falls back to the reference BLAS, ~10x slower (NOTES.md).
+set(CPACK_DEBIAN_CLI_PACKAGE_RECOMMENDS "libopenblas0-pthread, wordnet-base")
 
 set(CPACK_DEBIAN_STUDIO_PACKAGE_NAME ogsgg-studio)
 set(CPACK_COMPONENT_STUDIO_DESCRIPTION "OG-SGG Studio, the desktop app
  Draw boxes and triplets on robot images, validated live against an OWL ontology; run the embedded
  scene graph network and compare its graph with the ontology-pruned one; review detector proposals.")
-set(CPACK_DEBIAN_STUDIO_PACKAGE_DEPENDS "ogsgg (= ${PROJECT_VERSION}), qt6-svg-plugins")
+set(CPACK_DEBIAN_STUDIO_PACKAGE_DEPENDS "ogsgg (= ${PROJECT_VERSION}), libqt6svg6")  # the SVG image plugin (the icon)
 set(CPACK_DEBIAN_STUDIO_PACKAGE_SECTION graphics)
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libogsgg-dev)
