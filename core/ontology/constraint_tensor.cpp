@@ -83,8 +83,10 @@ Result<ConstraintTensor> ConstraintTensor::build(const Ontology& ontology, const
   }
   std::vector<int> classes;
   std::vector<std::string> missing, ambiguous;
-  for (const std::string& name : selection.names) {
-    const NameMatch m = ontology.matchClass(name);
+  const std::vector<NameMatch> matches = ontology.matchClasses(selection.names);
+  for (size_t i = 0; i < selection.names.size(); ++i) {
+    const std::string& name = selection.names[i];
+    const NameMatch& m = matches[i];
     if (m.ok()) {
       classes.push_back(m.index);
     } else if (m.candidates.empty()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <set>
+#include <unordered_map>
 
 #include "core/ontology/ontology_builder.h"
 #include "core/util/text.h"
@@ -32,6 +33,37 @@ NameMatch matchByLabel(const std::vector<Entity>& entities, const std::string& n
   }
   if (m.candidates.size() == 1) m.index = m.candidates.front();
   return m;
+}
+
+// matchByLabel for many names at once: every entity's keys computed once (a 2,000-class selection by
+// name would otherwise compute 4 M keys). Same rule, same candidate order.
+template <typename Entity>
+std::vector<NameMatch> matchAllByLabel(const std::vector<Entity>& entities, const std::vector<std::string>& names,
+                                       bool (*usable)(const Entity&)) {
+  std::unordered_map<std::string, std::vector<int>> byLabel, byFragment;
+  auto add = [](std::vector<int>& v, int i) {
+    if (v.empty() || v.back() != i) v.push_back(i);
+  };
+  for (size_t i = 0; i < entities.size(); ++i) {
+    if (!usable(entities[i])) continue;
+    const int id = static_cast<int>(i);
+    if (entities[i].labels.empty()) add(byLabel[matchKey(entities[i].label)], id);
+    for (const std::string& l : entities[i].labels) add(byLabel[matchKey(l)], id);
+    add(byFragment[matchKey(iriFragment(entities[i].iri))], id);
+  }
+  std::vector<NameMatch> out;
+  out.reserve(names.size());
+  for (const std::string& name : names) {
+    NameMatch m;
+    const std::string key = matchKey(name);
+    if (!key.empty()) {
+      if (auto it = byLabel.find(key); it != byLabel.end()) m.candidates = it->second;
+      else if (auto f = byFragment.find(key); f != byFragment.end()) m.candidates = f->second;
+    }
+    if (m.candidates.size() == 1) m.index = m.candidates.front();
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 }  // namespace
@@ -143,6 +175,14 @@ std::optional<int> Ontology::propertyByIri(const std::string& iri) const {
 
 NameMatch Ontology::matchClass(const std::string& name) const {
   return matchByLabel<OntologyClass>(m_classes, name, [](const OntologyClass& c) { return c.declared; });
+}
+
+std::vector<NameMatch> Ontology::matchClasses(const std::vector<std::string>& names) const {
+  return matchAllByLabel<OntologyClass>(m_classes, names, [](const OntologyClass& c) { return c.declared; });
+}
+
+std::vector<NameMatch> Ontology::matchProperties(const std::vector<std::string>& names) const {
+  return matchAllByLabel<ObjectProperty>(m_properties, names, [](const ObjectProperty&) { return true; });
 }
 
 NameMatch Ontology::matchProperty(const std::string& name) const {

@@ -132,6 +132,9 @@ class Ontology {
   /** Label matching rule of DESIGN.md: any rdfs:label (else the IRI fragment), by matchKey(). */
   NameMatch matchClass(const std::string& name) const;
   NameMatch matchProperty(const std::string& name) const;
+  /** The same matches for many names, each entity's label keys computed once. */
+  std::vector<NameMatch> matchClasses(const std::vector<std::string>& names) const;
+  std::vector<NameMatch> matchProperties(const std::vector<std::string>& names) const;
 
   /** Reflexive, transitive subclass test (equivalent classes count both ways). */
   bool isSubClassOf(int sub, int super) const;

@@ -19,15 +19,18 @@ SceneBinding SceneBinding::bind(const Ontology& ontology, const Vocabulary& clas
   b.classNames = classes.names();
   b.predicateNames = predicates.names();
   b.predicateOf.assign(static_cast<size_t>(ontology.propertyCount()), -1);
-  for (const std::string& name : classes.names()) {
-    const NameMatch m = ontology.matchClass(name);
+  const std::vector<NameMatch> classMatches = ontology.matchClasses(classes.names());
+  const std::vector<NameMatch> predicateMatches = ontology.matchProperties(predicates.names());
+  for (size_t c = 0; c < classMatches.size(); ++c) {
+    const std::string& name = classes.names()[c];
+    const NameMatch& m = classMatches[c];
     b.classes.push_back(m.index);
     if (m.candidates.empty()) b.problems.push_back("class \"" + name + "\" matches no ontology class");
     else if (!m.ok()) b.problems.push_back("class \"" + name + "\" is ambiguous: " + ambiguity(ontology.classes(), m));
   }
   for (int i = 0; i < predicates.size(); ++i) {
     const std::string& name = predicates.name(i);
-    const NameMatch m = ontology.matchProperty(name);
+    const NameMatch& m = predicateMatches[static_cast<size_t>(i)];
     b.predicates.push_back(m.index);
     if (m.candidates.empty()) {
       b.problems.push_back("predicate \"" + name + "\" matches no ontology object property");
