@@ -167,9 +167,8 @@ uint64_t ConstraintTensor::countAllowed() const {
 }
 
 void ConstraintTensor::writeBytes(uint8_t* out) const {
-  // Cell i of the C-order array is bit i of the packed storage: expand a byte of bits into eight
-  // bytes at once (a 2,000 x 2,000 x 50 tensor is 200 M cells). All-zero words are skipped, so a
-  // sparse tensor touches few pages of a freshly zeroed (calloc'd, lazily mapped) buffer.
+  // Cell i of the C-order array is bit i of the packed storage: zero everything in one pass, then
+  // expand each non-zero byte of bits into eight bytes (a 2,000 x 2,000 x 50 tensor is 200 M cells).
   static const auto spread = [] {
     std::array<uint64_t, 256> table{};
     for (unsigned b = 0; b < 256; ++b)
@@ -179,6 +178,7 @@ void ConstraintTensor::writeBytes(uint8_t* out) const {
   }();
   static_assert(std::endian::native == std::endian::little, "the byte spreading assumes a little-endian machine");
   const uint64_t cells = cellCount();
+  std::memset(out, 0, static_cast<size_t>(cells));
   for (uint64_t w = 0; w * 64 < cells; ++w) {
     const uint64_t bits = m_bits[w];
     if (!bits) continue;
@@ -194,7 +194,7 @@ void ConstraintTensor::writeBytes(uint8_t* out) const {
 }
 
 std::vector<uint8_t> ConstraintTensor::toBytes() const {
-  std::vector<uint8_t> out(cellCount(), 0);
+  std::vector<uint8_t> out(cellCount());
   writeBytes(out.data());
   return out;
 }

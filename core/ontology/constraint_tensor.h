@@ -54,7 +54,7 @@ class ConstraintTensor {
 
   /** The tensor as a C-order byte array [classes][classes][predicates], for .npy export. */
   std::vector<uint8_t> toBytes() const;
-  /** The same bytes into `out`, which must hold cellCount() bytes, all zero (only the true cells are written). */
+  /** The same bytes into `out`, which must hold cellCount() bytes (every one is written). */
   void writeBytes(uint8_t* out) const;
 
  private:

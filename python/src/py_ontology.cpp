@@ -52,12 +52,13 @@ ConstraintTensor tensorOf(const Ontology& onto, const py::object& classes) {
   return unwrap(ConstraintTensor::build(onto, selection));
 }
 
-/** The paper's boolean array [S, O, P], written straight into numpy's own zeroed buffer (calloc'd and, for
- *  big arrays, on huge pages: a 200 M-cell tensor costs no 200 MB of page faults). */
+/** The paper's boolean array [S, O, P], written straight into a numpy.empty buffer: numpy puts big arrays
+ *  on huge pages, so filling 200 M cells costs ~20 ms where a calloc'd (numpy.zeros) buffer written
+ *  sparsely faults 4 KiB pages for ~0.7 s on this machine. */
 py::array constraintsArray(const Ontology& onto, const py::object& classes) {
   const ConstraintTensor tensor = tensorOf(onto, classes);
   const auto n = static_cast<py::ssize_t>(tensor.classCount()), P = static_cast<py::ssize_t>(tensor.predicateCount());
-  py::array out = py::module_::import("numpy").attr("zeros")(py::make_tuple(n, n, P), py::dtype("bool"));
+  py::array out = py::module_::import("numpy").attr("empty")(py::make_tuple(n, n, P), py::dtype("bool"));
   auto* data = static_cast<uint8_t*>(out.mutable_data());
   {
     py::gil_scoped_release unlocked;
