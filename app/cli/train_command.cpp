@@ -20,9 +20,38 @@ struct Options {
   double lr = 1e-5, wd = 1e-5;
   unsigned seed = 3135134162u;
   bool half = false, resume = false;
+  int gradAccum = 1;
+  std::string device = "cpu";
+  // Distributed: from the launcher's environment unless given here.
+  int worldSize = 0, rank = -1, masterPort = 0;
+  std::string masterAddr;
+  double distTimeout = 60;
 };
 
+// torchrun / SLURM's variables, then the flags over them; joins the group when there is more than one rank.
+Result<std::unique_ptr<ProcessGroup>> joinGroup(const Options& o, DistributedOptions& d) {
+  auto env = distributedFromEnvironment();
+  if (!env) return env.error();
+  d = *env;
+  if (o.worldSize > 0) d.worldSize = o.worldSize, d.source = "--world-size / --rank";
+  if (o.rank >= 0) d.rank = o.rank;
+  if (!o.masterAddr.empty()) d.masterAddr = o.masterAddr;
+  if (o.masterPort > 0) d.masterPort = o.masterPort;
+  if (!(o.distTimeout > 0)) return makeError("--dist-timeout must be positive");
+  d.timeout = std::chrono::milliseconds(static_cast<long long>(o.distTimeout * 1000));
+  if (auto s = d.check(); !s) return s.error();
+  if (!d.distributed()) return std::unique_ptr<ProcessGroup>();
+  return ProcessGroup::join(d);
+}
+
 int run(const Options& o) {
+  DistributedOptions dist;
+  auto group = joinGroup(o, dist);
+  if (!group) return fail(group.error());
+  const bool writer = dist.rank == 0;
+  const std::string who = dist.distributed() ? "rank " + std::to_string(dist.rank) + "/" + std::to_string(dist.worldSize) + ": " : "";
+  if (dist.distributed())
+    std::cerr << who << "joined the group at " << dist.masterAddr << ":" << dist.masterPort << " (" << dist.source << ", Gloo)\n";
   auto vectors = SemanticVectors::load(o.vectors);
   if (!vectors) return fail(vectors.error());
   DatasetReadOptions tr, vr;
@@ -64,15 +93,24 @@ int run(const Options& o) {
   t.lossPng = o.lossPng;
   t.checkpointDir = o.checkpoint;
   t.resume = o.resume;
+  t.gradAccum = o.gradAccum;
+  t.device = o.device;
+  t.group = group->get();
   const auto start = std::chrono::steady_clock::now();
   auto weights = trainModel(*train, *val, *vectors, t, [&](const EpochReport& r) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "epoch " << r.epoch << "/" << o.epochs << "  train loss " << r.trainLoss << "  val loss " << r.valLoss << "  "
-              << static_cast<int>(r.imagesPerSecond) << " images/s  ETA " << static_cast<int>(elapsed / r.epoch * (o.epochs - r.epoch)) << " s\n";
+    std::cerr << who << "epoch " << r.epoch << "/" << o.epochs << "  train loss " << r.trainLoss << "  val loss " << r.valLoss << "  "
+              << static_cast<int>(r.imagesPerSecond) << " images/s";
+    if (dist.distributed())
+      std::cerr << "  all-reduce " << (r.steps ? 1e3 * r.allreduceSeconds / static_cast<double>(r.steps) : 0.0) << " ms/step ("
+                << r.allreduceFloats << " floats)";
+    std::cerr << "  ETA " << static_cast<int>(elapsed / r.epoch * (o.epochs - r.epoch)) << " s\n";
   });
   if (!weights) return fail(weights.error());
+  if (dist.distributed()) std::cerr << who << "weights identical on all " << dist.worldSize << " ranks (compared element by element)\n";
+  if (!writer) return 0;  // rank 0 writes
   if (auto s = weights->write(o.output, o.half); !s) return fail(s.error());
-  std::cerr << "wrote " << o.output << " (the epoch with the best validation loss)\n";
+  std::cerr << who << "wrote " << o.output << " (the epoch with the best validation loss)\n";
   return 0;
 }
 
@@ -113,6 +151,13 @@ void addTrainCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--checkpoint", o->checkpoint, "keep the state after each epoch in this folder (weights, best weights, optimizer)");
   cmd->add_flag("--resume", o->resume, "continue from --checkpoint");
   cmd->add_flag("--half", o->half, "store the weights as float16");
+  cmd->add_option("--grad-accum", o->gradAccum, "average the gradients of this many images per optimizer step (= that many data-parallel ranks)");
+  cmd->add_option("--device", o->device, "cpu (default) or cuda[:index] (needs a CUDA build of LibTorch; Debian's is CPU-only)");
+  cmd->add_option("--world-size", o->worldSize, "data-parallel ranks (default: $WORLD_SIZE as torchrun sets it, or $SLURM_NTASKS)");
+  cmd->add_option("--rank", o->rank, "this process's rank (default: $RANK or $SLURM_PROCID)");
+  cmd->add_option("--master-addr", o->masterAddr, "rendezvous host, rank 0's (default: $MASTER_ADDR or 127.0.0.1)");
+  cmd->add_option("--master-port", o->masterPort, "rendezvous port (default: $MASTER_PORT or 29500)");
+  cmd->add_option("--dist-timeout", o->distTimeout, "seconds before a lost or stalled rank stops the others (default 60)");
   cmd->add_option("-o,--output", o->output, "weights (.safetensors)")->required();
   cmd->callback([o, &exitCode] { exitCode = run(*o); });
 }

@@ -119,7 +119,7 @@ SafeTensors toSafeTensors(Net& net) {
   SafeTensors st;
   st.metadata["ogsgg"] = net->spec.toJson();
   auto put = [&](const std::string& name, const torch::Tensor& t) {
-    const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+    const torch::Tensor c = t.detach().to(torch::kCPU, torch::kFloat32).contiguous();
     Tensor out;
     for (int64_t d : c.sizes()) out.shape.push_back(static_cast<size_t>(d));
     out.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
@@ -236,6 +236,9 @@ Status TrainOptions::check() const {
   if (!(learningRate > 0)) return makeError("learningRate must be positive");
   if (patience < 1) return makeError("patience must be at least 1");
   if (resume && checkpointDir.empty()) return makeError("resume needs a checkpoint folder");
+  if (gradAccum < 1) return makeError("grad-accum must be at least 1, got " + std::to_string(gradAccum));
+  if (device != "cpu" && !device.starts_with("cuda"))
+    return makeError("device must be cpu or cuda[:index], got \"" + device + "\"");
   return okStatus();
 }
 
@@ -360,28 +363,82 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   // (their matrices are too small to split); only the full-size mask branch gains from more.
   const int autoThreads = spec.hasMask() && spec.maskSize >= 64 ? std::max(1, static_cast<int>(std::thread::hardware_concurrency())) : 1;
   torch::set_num_threads(options.threads > 0 ? options.threads : autoThreads);
+  // CUDA: written for a CUDA build of LibTorch; Debian's libtorch-dev is CPU-only, and these machines have no GPU.
+  if (options.device != "cpu" && !torch::cuda::is_available())
+    return makeError("--device " + options.device + ": this LibTorch has no CUDA (Debian's libtorch-dev is built for the CPU only)");
+  const torch::Device device(options.device);
   Net net(spec);
+  net->to(device);
   torch::optim::AdamW optimizer(net->parameters(), torch::optim::AdamWOptions(options.learningRate).weight_decay(options.weightDecay));
   const int P = static_cast<int>(spec.predicates.size());
+  ProcessGroup* const group = options.group;
+  const int world = group ? group->size() : 1, me = group ? group->rank() : 0;
+  const bool writer = me == 0;  // rank 0 alone writes loss files and checkpoints
+  auto forward = [&](const Batch& b) {
+    if (device.is_cpu()) return net->forward(b.s1, b.s2, b.masks, b.features);
+    return net->forward(b.s1.to(device), b.s2.to(device), b.masks.to(device), b.features.to(device));
+  };
+  auto lossOf = [&](const Batch& b) { return torchRankingLoss(forward(b), device.is_cpu() ? b.targets : b.targets.to(device)); };
+  // Sums every rank's values in place (a no-op in one process).
+  auto sumOverRanks = [&](std::vector<double>& v) -> Status { return group ? group->allreduceSum(v.data(), v.size()) : okStatus(); };
+  // Batch-norm running statistics (not num_batches_tracked, which nothing reads: momentum is set).
+  std::vector<torch::Tensor> stats;
+  for (auto& b : net->named_buffers())
+    if (b.key().find("num_batches_tracked") == std::string::npos) stats.push_back(b.value());
+  // One step's sums: every parameter's gradient, then every running statistic, as one buffer, summed over
+  // the ranks by one all-reduce (a no-op in one process) and written back.
+  std::vector<float> flat;
+  auto reduceStep = [&](const std::vector<torch::Tensor>& statSums, double images) -> Status {
+    size_t total = 0;
+    for (const auto& p : net->parameters()) total += static_cast<size_t>(p.numel());
+    for (const auto& t : stats) total += static_cast<size_t>(t.numel());
+    flat.assign(total, 0.f);
+    size_t at = 0;
+    auto put = [&](const torch::Tensor& t) {
+      if (t.defined()) {
+        const torch::Tensor c = t.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+        std::copy(c.data_ptr<float>(), c.data_ptr<float>() + c.numel(), flat.begin() + static_cast<std::ptrdiff_t>(at));
+      }
+    };
+    for (const auto& p : net->parameters()) put(p.grad()), at += static_cast<size_t>(p.numel());
+    for (size_t k = 0; k < stats.size(); ++k) put(statSums[k]), at += static_cast<size_t>(stats[k].numel());
+    if (group)
+      if (auto s = group->allreduceSum(flat.data(), flat.size()); !s) return s;
+    at = 0;
+    torch::NoGradGuard guard;
+    auto view = [&](const torch::Tensor& like) { return torch::from_blob(flat.data() + at, like.sizes(), torch::kFloat32).to(like.device()); };
+    for (auto& p : net->parameters()) {
+      const torch::Tensor summed = view(p);
+      if (p.grad().defined()) p.mutable_grad().copy_(summed);
+      else p.mutable_grad() = summed.clone();
+      at += static_cast<size_t>(p.numel());
+    }
+    for (auto& t : stats) t.copy_(view(t) / images), at += static_cast<size_t>(t.numel());
+    return okStatus();
+  };
   std::vector<size_t> order;
   for (size_t i = 0; i < train.images.size(); ++i)
     if (train.images[i].objects.size() >= 2 && !train.images[i].triplets.empty()) order.push_back(i);
   if (order.empty()) return makeError("the training set has no image with two objects and a triplet");
-  auto validationLoss = [&]() {
+  // Mean over the validation images; in a distributed run each rank takes every W-th one and the sums
+  // are added up, so every rank sees the same number.
+  auto validationLoss = [&]() -> Result<double> {
     net->eval();
     torch::NoGradGuard guard;
-    double sum = 0;
-    int count = 0;
+    std::vector<double> sumCount{0, 0};
+    int eligible = 0;
     for (size_t i = 0; i < val.images.size(); ++i) {
       const SceneGraph& g = val.images[i];
       if (g.objects.size() < 2 || g.triplets.empty()) continue;
+      if (eligible++ % world != me) continue;
       const auto rows = sampleMinibatch(g, options.seed ^ static_cast<unsigned>(i * 7919));
       const Batch b = makeBatch(spec, valIn->vectors[i], valIn->masks[i], valIn->features[i], g, rows, P);
-      sum += torchRankingLoss(net->forward(b.s1, b.s2, b.masks, b.features), b.targets).item<double>();
-      ++count;
+      sumCount[0] += lossOf(b).item<double>();
+      sumCount[1] += 1;
     }
     net->train();
-    return count ? sum / count : 0.0;
+    if (auto s = sumOverRanks(sumCount); !s) return s.error();
+    return sumCount[1] > 0 ? sumCount[0] / sumCount[1] : 0.0;
   };
   std::optional<SafeTensors> best;
   double bestLoss = std::numeric_limits<double>::infinity();
@@ -410,7 +467,7 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     best = std::move(bestSaved).value();
   }
   std::ofstream csv;
-  if (!options.lossCsv.empty()) {
+  if (!options.lossCsv.empty() && writer) {
     csv.open(options.lossCsv);
     csv << "epoch,train_loss,val_loss\n";
     for (const EpochReport& r : history) csv << r.epoch << "," << r.trainLoss << "," << r.valLoss << "\n";
@@ -421,23 +478,62 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     std::mt19937 rng(options.seed + static_cast<unsigned>(epoch));  // per epoch, so a resumed run shuffles the same
     std::sort(order.begin(), order.end());
     std::shuffle(order.begin(), order.end(), rng);
-    double sum = 0;
-    for (size_t i : order) {
+    // Each position's minibatch seed, drawn in order on every rank (one process draws the same ones).
+    std::vector<unsigned> seeds(order.size());
+    for (unsigned& seed : seeds) seed = static_cast<unsigned>(rng());
+    // A step takes the next W x gradAccum images; position j of the step goes to rank j % W. Each image's
+    // loss is divided by the step's image count, so the summed gradient is the step's mean.
+    const size_t perStep = static_cast<size_t>(world) * static_cast<size_t>(options.gradAccum);
+    std::vector<double> lossSum{0, 0};  // this rank's loss sum and image count
+    double allreduceTime = 0;
+    size_t steps = 0;
+    for (size_t first = 0; first < order.size(); first += perStep, ++steps) {
       if (options.cancelled && options.cancelled()) return cancelledError("training");
-      const SceneGraph& g = train.images[i];
-      const auto rows = sampleMinibatch(g, static_cast<unsigned>(rng()));
-      const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], trainIn->features[i], g, rows, P);
+      const size_t inStep = std::min(perStep, order.size() - first);
       optimizer.zero_grad();
-      torch::Tensor loss = torchRankingLoss(net->forward(b.s1, b.s2, b.masks, b.features), b.targets);
-      loss.backward();
+      // With several images in a step, each one's forward starts from the step's running statistics, and
+      // the statistics become the mean of their updates (on every rank the same, as the gradients).
+      const bool shared = perStep > 1;
+      std::vector<torch::Tensor> start, statSums;
+      if (shared)
+        for (const auto& t : stats) start.push_back(t.detach().clone()), statSums.push_back(torch::zeros_like(t));
+      for (size_t j = static_cast<size_t>(me); j < inStep; j += static_cast<size_t>(world)) {
+        const size_t i = order[first + j];
+        const SceneGraph& g = train.images[i];
+        const auto rows = sampleMinibatch(g, seeds[first + j]);
+        const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], trainIn->features[i], g, rows, P);
+        if (shared) {
+          torch::NoGradGuard guard;
+          for (size_t k = 0; k < stats.size(); ++k) stats[k].copy_(start[k]);
+        }
+        torch::Tensor loss = lossOf(b);
+        (inStep == 1 ? loss : loss / static_cast<double>(inStep)).backward();
+        if (shared) {
+          torch::NoGradGuard guard;
+          for (size_t k = 0; k < stats.size(); ++k) statSums[k] += stats[k];
+        }
+        lossSum[0] += loss.item<double>();
+        lossSum[1] += 1;
+      }
+      if (shared) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (auto s = reduceStep(statSums, static_cast<double>(inStep)); !s) return s.error();
+        allreduceTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
       optimizer.step();
-      sum += loss.item<double>();
     }
+    const double mine = lossSum[1];
+    if (auto s = sumOverRanks(lossSum); !s) return s.error();
     EpochReport r;
     r.epoch = epoch;
-    r.trainLoss = sum / static_cast<double>(order.size());
-    r.valLoss = validationLoss();
-    r.imagesPerSecond = static_cast<double>(order.size()) / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.trainLoss = lossSum[0] / static_cast<double>(order.size());
+    auto v = validationLoss();
+    if (!v) return v.error();
+    r.valLoss = *v;
+    r.imagesPerSecond = mine / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.allreduceSeconds = allreduceTime;
+    r.steps = steps;
+    r.allreduceFloats = group ? flat.size() : 0;
     history.push_back(r);
     if (csv) csv << epoch << "," << r.trainLoss << "," << r.valLoss << std::endl;
     if (progress) progress(r);
@@ -448,7 +544,7 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     } else {
       ++sinceBest;  // early stopping once this reaches the patience: the best weights are returned
     }
-    if (!options.checkpointDir.empty()) {
+    if (!options.checkpointDir.empty() && writer) {
       std::error_code ec;
       fs::create_directories(ckpt, ec);
       SafeTensors last = toSafeTensors(net);
@@ -462,9 +558,26 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
       if (auto s = best->write((ckpt / "best.safetensors").string()); !s) return s.error();
       torch::save(optimizer, (ckpt / "optimizer.pt").string());
     }
+    if (group && !options.checkpointDir.empty())
+      if (auto s = group->barrier(); !s) return s.error();  // no rank runs ahead of a checkpoint being written
   }
-  if (!options.lossPng.empty())
+  if (!options.lossPng.empty() && writer)
     if (auto s = writeLossCurvePng(history, options.lossPng); !s) return s.error();
+  if (group) {
+    // Every rank must hold the same weights (same updates from the same summed gradients): element-wise
+    // largest and smallest over the ranks must agree before rank 0 writes them.
+    std::vector<double> hi, lo;
+    for (const auto& [name, t] : best->tensors)
+      for (float x : t.data) hi.push_back(x);
+    lo = hi;
+    if (auto s = group->allreduceMax(hi.data(), hi.size()); !s) return s.error();
+    if (auto s = group->allreduceMin(lo.data(), lo.size()); !s) return s.error();
+    double spread = 0;
+    for (size_t i = 0; i < hi.size(); ++i) spread = std::max(spread, hi[i] - lo[i]);
+    if (!(spread == 0))
+      return makeError("distributed training: the ranks' weights differ by up to " + std::to_string(spread) +
+                       " after training (they must be identical; is every rank given the same data and options?)");
+  }
   return std::move(*best);
 }
 

@@ -12,6 +12,7 @@
 #include "core/model/safetensors.h"
 #include "core/model/scene_graph_model.h"
 #include "core/scene/dataset.h"
+#include "core/train/distributed.h"
 
 namespace ogsgg {
 
@@ -30,12 +31,25 @@ struct TrainOptions {
   std::string trainImages;   // VRD-RANS: folders of the images (<image id>.png, .jpg, …)
   std::string valImages;
   std::function<bool()> cancelled;  // polled between minibatches: true stops training ("training cancelled")
+  /** Images whose gradients are averaged into one optimizer step (the minibatch is still one image's
+   *  32 pairs): the same update as that many data-parallel ranks, each taking one of the images. */
+  int gradAccum = 1;
+  /** Data-parallel training: this rank's group (not owned; null: one process). Every rank gets the same
+   *  shuffled order; step j's W x gradAccum images are dealt round-robin to the W ranks, their gradients
+   *  summed by one all-reduce and divided by the step's image count; validation loss is summed over the
+   *  ranks' shards, so early stopping decides the same everywhere. Only rank 0 writes the loss files and
+   *  checkpoints (all ranks read them on resume). The weights are compared across ranks at the end. */
+  ProcessGroup* group = nullptr;
+  std::string device = "cpu";  // "cpu", or "cuda[:i]" with a CUDA build of LibTorch
   Status check() const;
 };
 
 struct EpochReport {
   int epoch = 0;
-  double trainLoss = 0, valLoss = 0, imagesPerSecond = 0;
+  double trainLoss = 0, valLoss = 0, imagesPerSecond = 0;  // images/s: this rank's images
+  double allreduceSeconds = 0;  // this epoch's time in gradient all-reduces (distributed runs)
+  size_t steps = 0;             // optimizer steps this epoch
+  size_t allreduceFloats = 0;   // values in each step's all-reduce (gradients and batch-norm statistics)
 };
 
 /** Which pairs of an image go into its minibatch (DESIGN.md): indices into the image's n(n−1) pair rows. */
