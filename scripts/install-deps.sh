@@ -11,6 +11,9 @@ packages=(
   liblzma-dev libzip-dev libhdf5-dev libopencv-dev libgraphviz-dev
   # training engine, and the BLAS that keeps it fast (see NOTES.md)
   libtorch-dev libopenblas0-pthread
+  # its distributed training: Gloo's headers (c10d's ProcessGroupGloo includes them); iproute2 brings up
+  # the loopback of the tests' network namespace (scripts/offline.sh)
+  libgloo-dev iproute2
   # the Python module and its tests; the man page; the Debian packages (dpkg-shlibdeps)
   python3-dev pybind11-dev python3-numpy python3-pytest help2man dpkg-dev
   # GUI

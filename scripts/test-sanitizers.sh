@@ -9,8 +9,7 @@ bash scripts/install-deps.sh
 jobs=$(nproc)
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_SANITIZE=ON -DOGSGG_TRAINING=OFF -DOGSGG_BUILD_BENCH=OFF
 cmake --build build/asan -j"$jobs"
-offline=()
-if unshare -n true 2>/dev/null; then offline=(unshare -n); fi
+offline=(bash scripts/offline.sh)
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/sanitizer/lsan.supp" QT_QPA_PLATFORM=offscreen \
   "${offline[@]}" ctest --test-dir build/asan --output-on-failure -j"$jobs" --timeout 600

@@ -10,9 +10,8 @@ jobs=$(nproc)
 
 cmake -S . -B build/gui -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build/gui -j"$jobs"
-# Without a network: nothing the project does may reach for one (owl:imports included).
-offline=()
-if unshare -n true 2>/dev/null; then offline=(unshare -n); else echo "test.sh: unshare -n unavailable; tests run with the network present"; fi
+# Without a network (only the loopback): nothing the project does may reach for one (owl:imports included).
+offline=(bash scripts/offline.sh)
 QT_QPA_PLATFORM=offscreen "${offline[@]}" ctest --test-dir build/gui --output-on-failure -j"$jobs"
 # As others use it: installed into a temporary prefix; the CLI, `import ogsgg` and a consumer project from there.
 bash scripts/test-install.sh build/gui

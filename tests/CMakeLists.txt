@@ -82,6 +82,10 @@ if(OGSGG_WITH_TORCH)
   add_dependencies(test_cli_experiment ogsgg)
   target_compile_definitions(test_cli_model PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
   add_dependencies(test_cli_model ogsgg)
+  # Starts ranks that listen on 127.0.0.1 and trains on both cores: alone.
+  ogsgg_add_test(cli distributed_train SOURCES cli/distributed_train_test.cpp LIBS ogsgg_model PROPERTIES RUN_SERIAL TRUE)
+  target_compile_definitions(test_cli_distributed_train PRIVATE OGSGG_CLI="$<TARGET_FILE:ogsgg>")
+  add_dependencies(test_cli_distributed_train ogsgg)
 endif()
 
 if(OGSGG_BUILD_GUI)
