@@ -27,7 +27,7 @@ ogsgg_add_command_module(detect SOURCES cli/detect_command.cpp LIBS ogsgg_detect
 ogsgg_add_command_module(vectors SOURCES cli/vectors_command.cpp LIBS ogsgg_model ogsgg_scene)
 ogsgg_add_command_module(synth SOURCES cli/synth_command.cpp LIBS ogsgg_synth ogsgg_pipeline ogsgg_scene)
 if(OGSGG_WITH_TORCH)
-  ogsgg_add_command_module(train SOURCES cli/train_command.cpp cli/experiment_command.cpp cli/model_paths.cpp LIBS ogsgg_train ogsgg_experiment ogsgg_model ogsgg_eval ogsgg_scene)
+  ogsgg_add_command_module(train SOURCES cli/train_command.cpp cli/experiment_command.cpp cli/distributed_flags.cpp cli/model_paths.cpp LIBS ogsgg_train ogsgg_experiment ogsgg_model ogsgg_eval ogsgg_scene)
 else()
   message(STATUS "No LibTorch: the train module is not built; `ogsgg train` and `ogsgg experiment` say so (every other command works)")
 endif()

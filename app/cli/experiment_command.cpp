@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/distributed_flags.h"
 #include "app/cli/model_commands.h"
 #include "core/experiment/experiment.h"
 
@@ -26,15 +27,27 @@ void addExperimentCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--lr", o->learningRate, "AdamW learning rate (default 1e-3)");
   cmd->add_option("--threads", o->threads, "threads (default: automatic)");
   cmd->add_option("--out", o->outDir, "report folder")->required();
-  cmd->callback([o, seeds, &exitCode] {
+  auto dist = std::make_shared<DistributedFlags>();
+  addDistributedFlags(cmd, *dist);
+  cmd->callback([o, seeds, dist, &exitCode] {
     o->seeds = *seeds;
-    auto r = runExperiment(*o, [](const std::string& m) { std::cerr << m << "\n"; });
+    // Data-parallel: every rank prepares the same sets and trains its shard; rank 0 writes the report.
+    DistributedOptions settings;
+    auto group = joinGroup(*dist, settings);
+    if (!group) {
+      std::cerr << "ogsgg: " << group.error().what() << "\n";
+      exitCode = 1;
+      return;
+    }
+    o->group = group->get();
+    const std::string who = rankPrefix(settings);
+    auto r = runExperiment(*o, [&](const std::string& m) { std::cerr << who << m << "\n"; });
     if (!r) {
       std::cerr << "ogsgg: " << r.error().what() << "\n";
       exitCode = 1;
       return;
     }
-    std::cerr << "wrote " << o->outDir << "/results.md (" << static_cast<int>(r->seconds) << " s)\n";
+    if (settings.rank == 0) std::cerr << who << "wrote " << o->outDir << "/results.md (" << static_cast<int>(r->seconds) << " s)\n";
     exitCode = 0;
   });
 }

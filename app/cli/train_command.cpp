@@ -5,6 +5,7 @@
 
 #include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
+#include "app/cli/distributed_flags.h"
 #include "app/cli/model_commands.h"
 #include "core/scene/image_files.h"
 #include "core/scene/formats/dataset_format.h"
@@ -22,34 +23,15 @@ struct Options {
   bool half = false, resume = false;
   int gradAccum = 1;
   std::string device = "cpu";
-  // Distributed: from the launcher's environment unless given here.
-  int worldSize = 0, rank = -1, masterPort = 0;
-  std::string masterAddr;
-  double distTimeout = 60;
+  DistributedFlags dist;
 };
-
-// torchrun / SLURM's variables, then the flags over them; joins the group when there is more than one rank.
-Result<std::unique_ptr<ProcessGroup>> joinGroup(const Options& o, DistributedOptions& d) {
-  auto env = distributedFromEnvironment();
-  if (!env) return env.error();
-  d = *env;
-  if (o.worldSize > 0) d.worldSize = o.worldSize, d.source = "--world-size / --rank";
-  if (o.rank >= 0) d.rank = o.rank;
-  if (!o.masterAddr.empty()) d.masterAddr = o.masterAddr;
-  if (o.masterPort > 0) d.masterPort = o.masterPort;
-  if (!(o.distTimeout > 0)) return makeError("--dist-timeout must be positive");
-  d.timeout = std::chrono::milliseconds(static_cast<long long>(o.distTimeout * 1000));
-  if (auto s = d.check(); !s) return s.error();
-  if (!d.distributed()) return std::unique_ptr<ProcessGroup>();
-  return ProcessGroup::join(d);
-}
 
 int run(const Options& o) {
   DistributedOptions dist;
-  auto group = joinGroup(o, dist);
+  auto group = joinGroup(o.dist, dist);
   if (!group) return fail(group.error());
   const bool writer = dist.rank == 0;
-  const std::string who = dist.distributed() ? "rank " + std::to_string(dist.rank) + "/" + std::to_string(dist.worldSize) + ": " : "";
+  const std::string who = rankPrefix(dist);
   if (dist.distributed())
     std::cerr << who << "joined the group at " << dist.masterAddr << ":" << dist.masterPort << " (" << dist.source << ", Gloo)\n";
   auto vectors = SemanticVectors::load(o.vectors);
@@ -153,11 +135,7 @@ void addTrainCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--half", o->half, "store the weights as float16");
   cmd->add_option("--grad-accum", o->gradAccum, "average the gradients of this many images per optimizer step (= that many data-parallel ranks)");
   cmd->add_option("--device", o->device, "cpu (default) or cuda[:index] (needs a CUDA build of LibTorch; Debian's is CPU-only)");
-  cmd->add_option("--world-size", o->worldSize, "data-parallel ranks (default: $WORLD_SIZE as torchrun sets it, or $SLURM_NTASKS)");
-  cmd->add_option("--rank", o->rank, "this process's rank (default: $RANK or $SLURM_PROCID)");
-  cmd->add_option("--master-addr", o->masterAddr, "rendezvous host, rank 0's (default: $MASTER_ADDR or 127.0.0.1)");
-  cmd->add_option("--master-port", o->masterPort, "rendezvous port (default: $MASTER_PORT or 29500)");
-  cmd->add_option("--dist-timeout", o->distTimeout, "seconds before a lost or stalled rank stops the others (default 60)");
+  addDistributedFlags(cmd, o->dist);
   cmd->add_option("-o,--output", o->output, "weights (.safetensors)")->required();
   cmd->callback([o, &exitCode] { exitCode = run(*o); });
 }

@@ -81,8 +81,9 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
   auto say = [&](const std::string& m) {
     if (log) log(m);
   };
+  const bool writer = !o.group || o.group->rank() == 0;  // a distributed run's files are rank 0's
   std::error_code ec;
-  fs::create_directories(fs::path(o.outDir) / "graphs", ec);
+  if (writer) fs::create_directories(fs::path(o.outDir) / "graphs", ec);
   if (ec) return makeFileError(o.outDir, "cannot be created: " + ec.message());
   auto onto = Ontology::load(o.ontologyPath);
   if (!onto) return onto.error();
@@ -134,6 +135,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         t.learningRate = o.learningRate;
         t.seed = seed;
         t.threads = o.threads;
+        t.group = o.group;
         t.lossCsv = (fs::path(o.outDir) / ("loss-" + tag + ".csv")).string();
         t.lossPng = (fs::path(o.outDir) / ("loss-" + tag + ".png")).string();
         if (!o.sourcePath.empty())  // VRD-RANS: the source's images (every split keeps the source's image ids)
@@ -153,7 +155,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         const TrainingTriplets seen = trainingTriplets(*v.train);
         if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, eval, arch + " / " + v.name, report); !s) return s.error();
         // The qualitative page: the first seed's filtered + augmented models, a few test images.
-        if (si == 0 && v.name == "filtered+augmented") {
+        if (si == 0 && v.name == "filtered+augmented" && writer) {
           qualitative += "## " + arch + " (filtered + augmented)\n\n| image | baseline (top 16, k = 1) | OG-SGG, axioms (top 16, k = 1) |\n|---|---|---|\n";
           for (int i = 0; i < o.qualitativeImages && i < static_cast<int>(test->images.size()); ++i) {
             const SceneGraph& g = test->images[static_cast<size_t>(i)];
@@ -246,6 +248,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         "that state both directions of some relations this raises R@K beyond what the constraints alone give.\n";
   md += "\nEvery number: `results.csv`, `results.json`; loss curves: `loss-*.png`; graphs of a few test images: [qualitative.md](qualitative.md).\n";
   const fs::path out(o.outDir);
+  if (!writer) return result;
   if (auto s = writeFileAtomic((out / "results.md").string(), md); !s) return s.error();
   if (auto s = writeFileAtomic((out / "results.csv").string(), csv); !s) return s.error();
   if (auto s = writeFileAtomic((out / "results.json").string(), json.dump(1)); !s) return s.error();

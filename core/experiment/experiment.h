@@ -13,6 +13,7 @@
 #include "core/ontology/ontology.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/dataset.h"
+#include "core/train/distributed.h"
 
 namespace ogsgg {
 
@@ -25,6 +26,9 @@ struct ExperimentOptions {
   int epochs = 6, patience = 2, threads = 0;
   double learningRate = 1e-3;  // the paper's 1e-5 needs far more epochs than this CPU allows
   int qualitativeImages = 3;
+  /** Data-parallel training (not owned; null: one process): every rank runs the whole experiment on the
+   *  same data and trains its shard of each model (TrainOptions::group); only rank 0 writes files. */
+  ProcessGroup* group = nullptr;
   Status check() const;
 };
 

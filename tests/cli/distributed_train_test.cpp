@@ -148,6 +148,23 @@ TEST_F(DistributedTrain, ALostRankStopsTheOtherWithItsName) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/k.safetensors"));
 }
 
+TEST_F(DistributedTrain, TheExperimentTrainsOnTwoRanksAndRankZeroWritesTheReport) {
+  const int port = freePort();
+  if (port == 0) GTEST_SKIP() << "no loopback network here (127.0.0.1 cannot be bound; scripts/offline.sh brings lo up)";
+  const std::string common = "experiment --synth 150 --ontology " + test::repoPath("ontologies/teresa.owl") + " --predicate-map " +
+                             test::repoPath("resources/maps/synth-teresa.toml") + " --test " +
+                             test::repoPath("sample_data/teresa-like/teresa-like.json") +
+                             " --arch simple-semantic --epochs 1 --world-size 2 --master-port " + std::to_string(port) + " --out ";
+  const pid_t r1 = start(common + dir + "/ex1 --rank 1", dir + "/ex1.log");
+  const pid_t r0 = start(common + dir + "/ex0 --rank 0", dir + "/ex0.log");
+  EXPECT_EQ(waitFor(r0, 180s), 0) << readAll(dir + "/ex0.log");
+  EXPECT_EQ(waitFor(r1, 30s), 0) << readAll(dir + "/ex1.log");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/ex0/results.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/ex0/loss-simple-semantic-filtered-seed1.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/ex1"));  // rank 1 trained its shards and wrote nothing
+  EXPECT_THAT(readAll(dir + "/ex1.log"), HasSubstr("rank 1/2: seed 1: training simple-semantic on the filtered+augmented set"));
+}
+
 TEST_F(DistributedTrain, RendezvousErrors) {
   // A port in use.
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
