@@ -3,7 +3,7 @@
 # "'NoneType' object has no attribute 'get'" (its Std.from_str compares an Enum with an int). This runs
 # torchrun's own main with that one function fixed (no redirects, no tee); everything else is torchrun's.
 #   scripts/torchrun.sh --nproc_per_node=2 --no_python ogsgg train --train T.json --val V.json -o m.safetensors
-exec python3 -c '
+exec /usr/bin/python3 -c '
 import sys
 import torch.distributed.elastic.multiprocessing.api as api
 api.Std.from_str = classmethod(lambda cls, value: api.Std.NONE)
