@@ -15,7 +15,9 @@ void addDistributedFlags(CLI::App* cmd, DistributedFlags& f) {
 Result<std::unique_ptr<ProcessGroup>> joinGroup(const DistributedFlags& f, DistributedOptions& d) {
   auto env = distributedFromEnvironment();
   if (!env) return env.error();
+  const std::string device = d.device;  // the caller's --device
   d = *env;
+  d.device = device;
   if (f.worldSize > 0) d.worldSize = f.worldSize, d.source = "--world-size / --rank";
   if (f.rank >= 0) d.rank = f.rank;
   if (!f.masterAddr.empty()) d.masterAddr = f.masterAddr;

@@ -28,6 +28,7 @@ struct Options {
 
 int run(const Options& o) {
   DistributedOptions dist;
+  dist.device = o.device;
   auto group = joinGroup(o.dist, dist);
   if (!group) return fail(group.error());
   const bool writer = dist.rank == 0;

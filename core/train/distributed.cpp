@@ -12,6 +12,11 @@
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 #include <torch/torch.h>
+#ifdef OGSGG_WITH_NCCL
+// Only in a CUDA build of LibTorch (core/train/CMakeLists.txt defines it): written and reviewed, never run
+// here, since Debian's libtorch-dev is CPU-only and these machines have no GPU.
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
+#endif
 
 #include "core/util/text.h"
 
@@ -46,10 +51,10 @@ std::string joinRanks(const std::vector<int>& ranks) {
   return join(s, ", ");
 }
 
-class GlooGroup : public ProcessGroup {
+class C10dGroup : public ProcessGroup {
  public:
-  GlooGroup(const DistributedOptions& o, c10::intrusive_ptr<c10d::TCPStore> store, c10::intrusive_ptr<c10d::ProcessGroupGloo> pg)
-      : m_options(o), m_store(std::move(store)), m_pg(std::move(pg)) {
+  C10dGroup(const DistributedOptions& o, c10::intrusive_ptr<c10d::TCPStore> store, c10::intrusive_ptr<c10d::ProcessGroup> pg)
+      : m_options(o), m_device(o.device), m_store(std::move(store)), m_pg(std::move(pg)) {
     // The heartbeat has its own connection to the store (a client is not shared between threads).
     m_beatStore = connect(m_options, false);
     m_beat = std::thread([this] {
@@ -64,7 +69,7 @@ class GlooGroup : public ProcessGroup {
       }
     });
   }
-  ~GlooGroup() override {
+  ~C10dGroup() override {
     {
       std::lock_guard lock(m_mutex);
       m_stop = true;
@@ -103,11 +108,14 @@ class GlooGroup : public ProcessGroup {
  private:
   Status reduce(void* data, size_t count, torch::Dtype type, c10d::ReduceOp op) {
     try {
-      std::vector<at::Tensor> tensors{torch::from_blob(data, {static_cast<int64_t>(count)}, torch::TensorOptions().dtype(type))};
+      const torch::Tensor host = torch::from_blob(data, {static_cast<int64_t>(count)}, torch::TensorOptions().dtype(type));
+      // NCCL reduces device memory: the buffer goes to the GPU and back (Gloo works on it in place).
+      std::vector<at::Tensor> tensors{m_device.is_cpu() ? host : host.to(m_device)};
       c10d::AllreduceOptions ro;
       ro.reduceOp = op;
       ro.timeout = m_options.timeout;
       m_pg->allreduce(tensors, ro)->wait(m_options.timeout);
+      if (!m_device.is_cpu()) host.copy_(tensors.front().to(torch::kCPU));
       return okStatus();
     } catch (const std::exception& e) {
       return lost("all-reduce", e.what());
@@ -140,8 +148,9 @@ class GlooGroup : public ProcessGroup {
   }
 
   DistributedOptions m_options;
+  torch::Device m_device;
   c10::intrusive_ptr<c10d::TCPStore> m_store, m_beatStore;
-  c10::intrusive_ptr<c10d::ProcessGroupGloo> m_pg;
+  c10::intrusive_ptr<c10d::ProcessGroup> m_pg;
   std::thread m_beat;
   std::mutex m_mutex;
   std::condition_variable m_wake;
@@ -201,7 +210,7 @@ Result<std::unique_ptr<ProcessGroup>> ProcessGroup::join(const DistributedOption
   c10::intrusive_ptr<c10d::TCPStore> store;
   const bool server = o.rank == 0 && !o.agentStore;
   try {
-    store = GlooGroup::connect(o, server);
+    store = C10dGroup::connect(o, server);
   } catch (const std::exception& e) {
     const std::string why = std::string(e.what()).substr(0, std::string(e.what()).find('\n'));
     if (server && (why.find("in use") != std::string::npos || why.find("EADDRINUSE") != std::string::npos))
@@ -210,6 +219,21 @@ Result<std::unique_ptr<ProcessGroup>> ProcessGroup::join(const DistributedOption
     return makeError("distributed training (" + me + "): cannot reach the rendezvous store at " + where + " within " + seconds(o.timeout) +
                      " (is rank 0 running, and MASTER_ADDR / MASTER_PORT the same on every rank?): " + why);
   }
+  if (o.device != "cpu") {
+#ifdef OGSGG_WITH_NCCL
+    try {
+      auto options = c10d::ProcessGroupNCCL::Options::create();
+      options->timeout = o.timeout;
+      auto prefixed = c10::make_intrusive<c10d::PrefixStore>("ogsgg/nccl", store);
+      auto pg = c10::make_intrusive<c10d::ProcessGroupNCCL>(prefixed, o.rank, o.worldSize, options);
+      return std::unique_ptr<ProcessGroup>(std::make_unique<C10dGroup>(o, store, pg));
+    } catch (const std::exception& e) {
+      return makeError("distributed training (" + me + "): NCCL on " + o.device + ": " + std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
+    }
+#else
+    return makeError("distributed training on " + o.device + " needs NCCL, which only a CUDA build of LibTorch has (Debian's libtorch-dev is CPU-only)");
+#endif
+  }
   try {
     auto options = c10d::ProcessGroupGloo::Options::create(o.timeout);
     const bool loopback = o.masterAddr == "127.0.0.1" || o.masterAddr == "localhost";
@@ -217,7 +241,7 @@ Result<std::unique_ptr<ProcessGroup>> ProcessGroup::join(const DistributedOption
                                         : c10d::ProcessGroupGloo::createDefaultDevice());
     auto prefixed = c10::make_intrusive<c10d::PrefixStore>("ogsgg/gloo", store);
     auto pg = c10::make_intrusive<c10d::ProcessGroupGloo>(prefixed, o.rank, o.worldSize, options);
-    return std::unique_ptr<ProcessGroup>(std::make_unique<GlooGroup>(o, store, pg));
+    return std::unique_ptr<ProcessGroup>(std::make_unique<C10dGroup>(o, store, pg));
   } catch (const std::exception& e) {
     const std::string why = std::string(e.what()).substr(0, std::string(e.what()).find('\n'));
     return makeError("distributed training (" + me + "): the ranks did not all join at " + where + " within " + seconds(o.timeout) + ": " + why);

@@ -21,6 +21,7 @@ struct DistributedOptions {
   std::chrono::milliseconds timeout{60'000};  // a collective or the rendezvous that takes longer fails
   bool agentStore = false;  // torchrun's agent already serves the store: every rank connects as a client
   std::string source;       // where the settings came from ("torchrun", "SLURM", "flags"), for messages
+  std::string device = "cpu";  // "cuda[:i]": NCCL on that GPU (a CUDA build of LibTorch); else Gloo
 
   bool distributed() const { return worldSize > 1; }
   Status check() const;
@@ -32,7 +33,7 @@ struct DistributedOptions {
  *  A malformed value is an error naming the variable. */
 Result<DistributedOptions> distributedFromEnvironment();
 
-/** One rank's membership of the job's process group. Every collective is one call over all ranks;
+/** One rank's membership of the job's process group (Gloo, or NCCL for a CUDA device). Every collective is one call over all ranks;
  *  a rank that dies or stalls makes the others' calls fail within the timeout, with the lost ranks
  *  named (each rank keeps a heartbeat in the store). */
 class ProcessGroup {
