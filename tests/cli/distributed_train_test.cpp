@@ -127,6 +127,29 @@ TEST_F(DistributedTrain, TwoRanksEqualOneProcessWithGradAccum) {
   EXPECT_GT(maxDifference(*a, *c), 1e-4);
 }
 
+// Rank 0 writes the checkpoint, every rank resumes from it: 2 epochs + resume to 3 = 3 epochs straight.
+TEST_F(DistributedTrain, CheckpointAndResumeAcrossRanks) {
+  if (freePort() == 0) GTEST_SKIP() << "no loopback network here (127.0.0.1 cannot be bound; scripts/offline.sh brings lo up)";
+  auto twoRanks = [&](int epochs, const std::string& extra, const std::string& out) {
+    const std::string common = trainArgs(epochs) + " --world-size 2 --master-port " + std::to_string(freePort()) + " " + extra;
+    const pid_t r1 = start(common + " --rank 1 -o " + dir + "/ck-r1.st", dir + "/ck1.log");
+    const pid_t r0 = start(common + " --rank 0 -o " + dir + "/" + out, dir + "/ck0.log");
+    EXPECT_EQ(waitFor(r0, 120s), 0) << readAll(dir + "/ck0.log");
+    EXPECT_EQ(waitFor(r1, 30s), 0) << readAll(dir + "/ck1.log");
+  };
+  twoRanks(3, "", "straight.safetensors");
+  twoRanks(2, "--checkpoint " + dir + "/ck", "part.safetensors");
+  twoRanks(3, "--checkpoint " + dir + "/ck --resume", "resumed.safetensors");
+  // It did resume: both ranks ran the third epoch only.
+  for (const char* log : {"/ck0.log", "/ck1.log"}) {
+    EXPECT_THAT(readAll(dir + log), HasSubstr("epoch 3/3"));
+    EXPECT_THAT(readAll(dir + log), ::testing::Not(HasSubstr("epoch 1/3")));
+  }
+  auto a = SafeTensors::read(dir + "/straight.safetensors"), b = SafeTensors::read(dir + "/resumed.safetensors");
+  ASSERT_TRUE(a && b);
+  EXPECT_LE(maxDifference(*a, *b), 1e-6);
+}
+
 TEST_F(DistributedTrain, ALostRankStopsTheOtherWithItsName) {
   const int port = freePort();
   if (port == 0) GTEST_SKIP() << "no loopback network here (127.0.0.1 cannot be bound; scripts/offline.sh brings lo up)";
