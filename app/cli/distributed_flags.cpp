@@ -12,10 +12,9 @@ void addDistributedFlags(CLI::App* cmd, DistributedFlags& f) {
   cmd->add_option("--dist-timeout", f.timeoutSeconds, "seconds before a lost or stalled rank stops the others (default 60)");
 }
 
-Result<std::unique_ptr<ProcessGroup>> joinGroup(const DistributedFlags& f, DistributedOptions& d) {
+Result<std::unique_ptr<ProcessGroup>> joinGroup(const DistributedFlags& f, const std::string& device, DistributedOptions& d) {
   auto env = distributedFromEnvironment();
   if (!env) return env.error();
-  const std::string device = d.device;  // the caller's --device
   d = *env;
   d.device = device;
   if (f.worldSize > 0) d.worldSize = f.worldSize, d.source = "--world-size / --rank";

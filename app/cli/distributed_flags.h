@@ -19,9 +19,9 @@ struct DistributedFlags {
 
 void addDistributedFlags(CLI::App* cmd, DistributedFlags& flags);
 
-/** The settings (environment, then flags) in `settings` (whose device the caller has set); the joined
- *  group when there is more than one rank, else null. */
-Result<std::unique_ptr<ProcessGroup>> joinGroup(const DistributedFlags& flags, DistributedOptions& settings);
+/** The settings (environment, then flags, and the training device) in `settings`; the joined group
+ *  when there is more than one rank, else null. */
+Result<std::unique_ptr<ProcessGroup>> joinGroup(const DistributedFlags& flags, const std::string& device, DistributedOptions& settings);
 
 /** "rank 1/2: " in a distributed run, "" in one process: the prefix of every line a rank prints. */
 std::string rankPrefix(const DistributedOptions& settings);

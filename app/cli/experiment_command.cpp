@@ -33,7 +33,7 @@ void addExperimentCommand(CLI::App& app, int& exitCode) {
     o->seeds = *seeds;
     // Data-parallel: every rank prepares the same sets and trains its shard; rank 0 writes the report.
     DistributedOptions settings;
-    auto group = joinGroup(*dist, settings);
+    auto group = joinGroup(*dist, "cpu", settings);
     if (!group) {
       std::cerr << "ogsgg: " << group.error().what() << "\n";
       exitCode = 1;

@@ -28,8 +28,7 @@ struct Options {
 
 int run(const Options& o) {
   DistributedOptions dist;
-  dist.device = o.device;
-  auto group = joinGroup(o.dist, dist);
+  auto group = joinGroup(o.dist, o.device, dist);
   if (!group) return fail(group.error());
   const bool writer = dist.rank == 0;
   const std::string who = rankPrefix(dist);

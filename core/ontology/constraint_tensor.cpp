@@ -166,9 +166,9 @@ uint64_t ConstraintTensor::countAllowed() const {
   return total;
 }
 
-void ConstraintTensor::writeBytes(uint8_t* out) const {
-  // Cell i of the C-order array is bit i of the packed storage: zero everything in one pass, then
-  // expand each non-zero byte of bits into eight bytes (a 2,000 x 2,000 x 50 tensor is 200 M cells).
+void ConstraintTensor::spreadBits(uint8_t* out) const {
+  // Cell i of the C-order array is bit i of the packed storage: each non-zero byte of bits becomes
+  // eight bytes at once (a 2,000 x 2,000 x 50 tensor is 200 M cells).
   static const auto spread = [] {
     std::array<uint64_t, 256> table{};
     for (unsigned b = 0; b < 256; ++b)
@@ -178,7 +178,6 @@ void ConstraintTensor::writeBytes(uint8_t* out) const {
   }();
   static_assert(std::endian::native == std::endian::little, "the byte spreading assumes a little-endian machine");
   const uint64_t cells = cellCount();
-  std::memset(out, 0, static_cast<size_t>(cells));
   for (uint64_t w = 0; w * 64 < cells; ++w) {
     const uint64_t bits = m_bits[w];
     if (!bits) continue;
@@ -193,9 +192,14 @@ void ConstraintTensor::writeBytes(uint8_t* out) const {
   }
 }
 
+void ConstraintTensor::writeBytes(uint8_t* out) const {
+  std::memset(out, 0, static_cast<size_t>(cellCount()));
+  spreadBits(out);
+}
+
 std::vector<uint8_t> ConstraintTensor::toBytes() const {
-  std::vector<uint8_t> out(cellCount());
-  writeBytes(out.data());
+  std::vector<uint8_t> out(cellCount());  // already zero
+  spreadBits(out.data());
   return out;
 }
 

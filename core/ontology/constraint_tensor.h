@@ -58,6 +58,8 @@ class ConstraintTensor {
   void writeBytes(uint8_t* out) const;
 
  private:
+  /** Writes the true cells' bytes (1) into `out`, which holds cellCount() zero bytes. */
+  void spreadBits(uint8_t* out) const;
   uint64_t cellIndex(int s, int o) const {
     return (static_cast<uint64_t>(s) * m_classes.size() + static_cast<uint64_t>(o)) * static_cast<uint64_t>(m_predicates);
   }

@@ -21,12 +21,6 @@ constexpr zip_uint64_t kMaxScoreEntryBytes = zip_uint64_t{2} << 30;
 
 namespace fs = std::filesystem;
 
-// Object count from a row count r = n(n−1); -1 when r is not of that form.
-int objectsForRows(size_t rows) {
-  if (rows == 0) return -1;
-  const int n = static_cast<int>((1 + std::sqrt(1.0 + 4.0 * static_cast<double>(rows))) / 2 + 0.5);
-  return static_cast<size_t>(n) * static_cast<size_t>(n - 1) == rows ? n : -1;
-}
 
 // A zip entry of ours is "<image id>.npy" in the zip's root: an id that is a path, or could be read as
 // one by an unzip tool, is refused rather than rewritten (two ids must never meet in one entry).
@@ -113,7 +107,7 @@ Result<ScoreSet> readZip(const std::string& path) {
       zip_close(z);
       return makeFileError(path, "holds two entries for image " + printable(id, 80));
     }
-    const int n = objectsForRows(array->shape[0]);
+    const int n = ScoreTable::objectsForRows(array->shape[0]);
     if (n < 0) {
       set.unshapedRows[id] = array->shape[0];
       continue;
@@ -181,6 +175,12 @@ Result<ScoreSet> readJson(const std::string& path) {
 }
 
 }  // namespace
+
+int ScoreTable::objectsForRows(size_t rows) {
+  if (rows == 0) return -1;
+  const int n = static_cast<int>((1 + std::sqrt(1.0 + 4.0 * static_cast<double>(rows))) / 2 + 0.5);
+  return static_cast<size_t>(n) * static_cast<size_t>(n - 1) == rows ? n : -1;
+}
 
 ScoreTable::ScoreTable(int objects, int predicates, float fill)
     : m_objects(objects),

@@ -30,6 +30,8 @@ class ScoreTable {
 
   /** Row of the ordered pair (s, o), s != o, among n objects. */
   static int rowOf(int s, int o, int n) { return s * (n - 1) + (o < s ? o : o - 1); }
+  /** The object count n of a row count n(n−1); -1 when the count is 0 or of no such form. */
+  static int objectsForRows(size_t rows);
   static std::pair<int, int> pairOf(int row, int n) {
     const int s = row / (n - 1), r = row % (n - 1);
     return {s, r < s ? r : r + 1};

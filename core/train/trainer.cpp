@@ -385,14 +385,20 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   std::vector<torch::Tensor> stats;
   for (auto& b : net->named_buffers())
     if (b.key().find("num_batches_tracked") == std::string::npos) stats.push_back(b.value());
-  // One step's sums: every parameter's gradient, then every running statistic, as one buffer, summed over
-  // the ranks by one all-reduce (a no-op in one process) and written back.
+  // One step's sums over the ranks: every parameter's gradient, then every running statistic, as one
+  // buffer and one all-reduce, written back; the statistics become their mean over the step's images.
+  // In one process (--grad-accum) the gradients are already the step's, and only the statistics are averaged.
+  size_t flatSize = 0;
+  for (const auto& p : net->parameters()) flatSize += static_cast<size_t>(p.numel());
+  for (const auto& t : stats) flatSize += static_cast<size_t>(t.numel());
   std::vector<float> flat;
   auto reduceStep = [&](const std::vector<torch::Tensor>& statSums, double images) -> Status {
-    size_t total = 0;
-    for (const auto& p : net->parameters()) total += static_cast<size_t>(p.numel());
-    for (const auto& t : stats) total += static_cast<size_t>(t.numel());
-    flat.assign(total, 0.f);
+    torch::NoGradGuard guard;
+    if (!group) {
+      for (size_t k = 0; k < stats.size(); ++k) stats[k].copy_(statSums[k] / images);
+      return okStatus();
+    }
+    flat.assign(flatSize, 0.f);
     size_t at = 0;
     auto put = [&](const torch::Tensor& t) {
       if (t.defined()) {
@@ -402,10 +408,8 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     };
     for (const auto& p : net->parameters()) put(p.grad()), at += static_cast<size_t>(p.numel());
     for (size_t k = 0; k < stats.size(); ++k) put(statSums[k]), at += static_cast<size_t>(stats[k].numel());
-    if (group)
-      if (auto s = group->allreduceSum(flat.data(), flat.size()); !s) return s;
+    if (auto s = group->allreduceSum(flat.data(), flat.size()); !s) return s;
     at = 0;
-    torch::NoGradGuard guard;
     auto view = [&](const torch::Tensor& like) { return torch::from_blob(flat.data() + at, like.sizes(), torch::kFloat32).to(like.device()); };
     for (auto& p : net->parameters()) {
       const torch::Tensor summed = view(p);
@@ -533,7 +537,7 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     r.imagesPerSecond = mine / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.allreduceSeconds = allreduceTime;
     r.steps = steps;
-    r.allreduceFloats = group ? flat.size() : 0;
+    r.allreduceFloats = group ? flatSize : 0;
     history.push_back(r);
     if (csv) csv << epoch << "," << r.trainLoss << "," << r.valLoss << std::endl;
     if (progress) progress(r);

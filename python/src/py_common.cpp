@@ -21,6 +21,12 @@ py::object loads(const std::string& text) {
 
 }  // namespace
 
+std::vector<std::string> predicateLabels(const Ontology& onto) {
+  std::vector<std::string> out;
+  for (const ObjectProperty& p : onto.properties()) out.push_back(p.label);
+  return out;
+}
+
 Dataset datasetFromPython(const py::handle& images, const py::handle& names, const std::string& what) {
   std::string imageText, namesText;
   try {

@@ -4,10 +4,12 @@
 
 #include <exception>
 #include <string>
+#include <vector>
 #include <utility>
 
 #include <pybind11/pybind11.h>
 
+#include "core/ontology/ontology.h"
 #include "core/scene/dataset.h"
 #include "core/util/result.h"
 
@@ -36,6 +38,9 @@ T unwrap(Result<T>&& r) {
 inline void check(const Status& s) {
   if (!s) raise(s.error());
 }
+
+/** The labels of the ontology's object properties, in its order (the constraint tensor's last axis). */
+std::vector<std::string> predicateLabels(const Ontology& onto);
 
 /** A list of og-sgg JSON image dicts and a names dict ({"objs", "rels"[, "attrs"]}) as a Dataset, read
  *  by the same parser as the files (so the errors are the same, with `what` as the file name). */

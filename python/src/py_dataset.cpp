@@ -71,9 +71,8 @@ void writeScoresPy(const std::string& path, const py::dict& tables, const std::v
     auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(value);
     if (!a || a.ndim() != 2) raise(path + ": image " + id + ": scores must be a 2-D array [n(n-1), P]");
     const auto rows = static_cast<int>(a.shape(0)), P = static_cast<int>(a.shape(1));
-    int n = 1;
-    while (n * (n - 1) < rows) ++n;
-    if (n * (n - 1) != rows) raise(path + ": image " + id + ": " + std::to_string(rows) + " rows is no n(n-1)");
+    const int n = rows == 0 ? 1 : ScoreTable::objectsForRows(static_cast<size_t>(rows));  // no rows: a one-object image
+    if (n < 0) raise(path + ": image " + id + ": " + std::to_string(rows) + " rows is no n(n-1)");
     ScoreTable t(n, P);
     std::copy(a.data(), a.data() + a.size(), t.data().begin());
     set.images.emplace(id, std::move(t));

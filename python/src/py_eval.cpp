@@ -27,12 +27,6 @@ using IntArray = py::array_t<int, py::array::c_style | py::array::forcecast>;
 
 PostLevel levelOf(const std::string& name) { return unwrap(parsePostLevel(name)); }
 
-std::vector<std::string> ontologyPredicates(const Ontology& onto) {
-  std::vector<std::string> out;
-  for (const ObjectProperty& p : onto.properties()) out.push_back(p.label);
-  return out;
-}
-
 /** A score array [n(n-1), P] copied into a table (NaN: not allowed). */
 ScoreTable tableOf(const FloatArray& scores, int objects, int predicates, const std::string& what) {
   const int rows = objects * (objects - 1);
@@ -46,9 +40,8 @@ ScoreTable tableOf(const FloatArray& scores, int objects, int predicates, const 
 }
 
 int objectsForRows(py::ssize_t rows, const std::string& what) {
-  int n = 2;
-  while (static_cast<py::ssize_t>(n) * (n - 1) < rows) ++n;
-  if (static_cast<py::ssize_t>(n) * (n - 1) != rows) raise(what + ": " + std::to_string(rows) + " score rows is no n(n-1)");
+  const int n = ScoreTable::objectsForRows(static_cast<size_t>(rows));
+  if (n < 0) raise(what + ": " + std::to_string(rows) + " score rows is no n(n-1)");
   return n;
 }
 
@@ -112,7 +105,7 @@ class PyPostProcessor {
   PyPostProcessor(std::shared_ptr<const Ontology> onto, std::vector<std::string> classes, std::optional<std::vector<std::string>> predicates,
                   const std::string& level)
       : m_classes(std::move(classes)),
-        m_predicates(predicates ? std::move(*predicates) : ontologyPredicates(*onto)),
+        m_predicates(predicates ? std::move(*predicates) : predicateLabels(*onto)),
         m_level(levelOf(level)),
         m_post(std::move(onto), m_classes, m_predicates) {}
 

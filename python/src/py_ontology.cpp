@@ -176,11 +176,7 @@ void bindOntology(py::module_& m) {
         return out;
       }, "labels of every named class (imported ones included), in the ontology's order")
       .def_property_readonly("leaves", [](const Ontology& o) { return labelsOf(o, o.leafClasses()); })
-      .def_property_readonly("predicates", [](const Ontology& o) {
-        std::vector<std::string> out;
-        for (const ObjectProperty& p : o.properties()) out.push_back(p.label);
-        return out;
-      }, "labels of the object properties, in the order of the constraint tensor's last axis")
+      .def_property_readonly("predicates", &predicateLabels, "labels of the object properties, in the order of the constraint tensor's last axis")
       .def_property_readonly("axioms", &axiomsOf, "per predicate: characteristics, inverses, super-properties, domain and range")
       .def_property_readonly("report", &reportOf, "constructs the engine could not use as written, and likely mistakes")
       .def("constraints", &constraintsArray, py::arg("classes") = "all",
