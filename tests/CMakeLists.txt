@@ -31,6 +31,8 @@ ogsgg_add_test(pipeline stratifier SOURCES pipeline/stratifier_test.cpp LIBS ogs
 ogsgg_add_test(eval metrics SOURCES eval/metrics_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval metric_properties SOURCES eval/metrics_property_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogsgg_eval)
+ogsgg_add_test(eval implied SOURCES eval/implied_test.cpp LIBS ogsgg_eval)
+ogsgg_add_test(eval bootstrap SOURCES eval/bootstrap_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(scores score_io SOURCES scores/score_io_test.cpp LIBS ogsgg_scores PkgConfig::LIBZIP)
 ogsgg_add_test(eval detection_recall SOURCES eval/detection_recall_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval evaluation SOURCES eval/evaluation_test.cpp LIBS ogsgg_eval nlohmann_json::nlohmann_json)

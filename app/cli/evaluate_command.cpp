@@ -33,6 +33,7 @@ struct Options {
   std::string post = "none,constraints,axioms";
   std::string Ks = "20,50,100", ks = "1,P";
   std::string divisor = "min";
+  std::string implied = "free";
   std::string variant;
   std::string output;
   std::string detections, detectionNames;
@@ -106,6 +107,7 @@ Result<DetectionRecallReport> detectionRecall(const Options& o, const Evaluation
   d.Ks = evaluation.Ks;
   d.k = evaluation.ks.front();
   d.iou = o.iou;
+  d.implied = evaluation.implied;
   return evaluateDetections(test, *detections, *scores, onto, d);
 }
 
@@ -145,6 +147,9 @@ int run(const Options& o) {
   options.Ks = *Ks;
   options.ks = *ks;
   options.divisor = o.divisor == "gt" ? RecallDivisor::Gt : RecallDivisor::MinKGt;
+  auto implied = parseImplied(o.implied);
+  if (!implied) return fail(implied.error());
+  options.implied = *implied;
   options.run = {o.threads, progressBar("evaluate")};
 
   auto onto = Ontology::load(o.ontology);
@@ -240,6 +245,10 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--map-name", o->mapName, "which [<name>.predicate_map] (default: teresa)");
   cmd->add_option("--source-names", o->sourceNames, "names file whose \"rels\" name the score columns (with --predicate-map)");
   cmd->add_option("--post", o->post, "post-processing levels, comma-separated: none, constraints, axioms (one row each)");
+  cmd->add_option("--implied", o->implied,
+                  "axioms level: the implied inverse / symmetric triplets are matched without taking a place in the top K "
+                  "(free, the default, as the paper's figures), take a place like any triplet (count), or are not added (none)")
+      ->check(CLI::IsMember({"free", "count", "none"}));
   cmd->add_option("--train", o->train, "training set, for zR@K (triplet class combinations never seen in training)");
   cmd->add_option("--train-names", o->trainNames, "names file of the training set (default: beside it)");
   cmd->add_option("--K", o->Ks, "top-K values (default 20,50,100)");

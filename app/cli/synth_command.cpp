@@ -30,7 +30,7 @@ struct Options {
 int run(const Options& o) {
   namespace fs = std::filesystem;
   const auto start = std::chrono::steady_clock::now();
-  const synth::Profile profile = o.profile == "vg-like" ? synth::Profile::VgLike : synth::Profile::TeresaLike;
+  const synth::Profile profile = synth::parseProfile(o.profile).value_or(synth::Profile::TeresaLike);  // CLI11 checked the name
   const synth::SceneGenerator gen(profile, o.seed);
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -71,7 +71,10 @@ int run(const Options& o) {
 void addSynthCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("synth", "Generate a synthetic dataset: vg-like (source) or teresa-like (robot test set)");
-  cmd->add_option("--profile", o->profile, "vg-like or teresa-like")->check(CLI::IsMember({"vg-like", "teresa-like"}));
+  cmd->add_option("--profile", o->profile,
+                  "vg-like (a source shaped like VG-SGG: 150 classes, its 50 predicates and long tail), vg-like-clean (the earlier "
+                  "source: every predicate an alias of a robot relation) or teresa-like (robot test set)")
+      ->check(CLI::IsMember({"vg-like", "vg-like-clean", "teresa-like"}));
   cmd->add_option("--images", o->images, "number of images");
   cmd->add_option("--seed", o->seed, "seed: the same seed gives the same files");
   cmd->add_option("--out", o->out, "output folder: <profile>.json + names (and teresa/ for the robot profile)")->required();

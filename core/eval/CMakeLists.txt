@@ -1,4 +1,5 @@
 add_library(ogsgg_eval
+  bootstrap.cpp
   detection_recall.cpp
   evaluation.cpp
   metrics.cpp

@@ -70,7 +70,7 @@ Result<DetectionRecallReport> evaluateDetections(const Dataset& test, const Data
   const PostBinding pb{binding.predicates, binding.classes, binding.predicateOf};
   const int maxK = report.Ks.back();
   for (PostLevel level : options.levels) {
-    const PostProcessor post(ontology, pb, level);
+    const PostProcessor post(ontology, pb, level, options.implied);
     DetectionRecallRow row;
     row.level = level;
     std::map<int, double> recallSum;
@@ -88,7 +88,7 @@ Result<DetectionRecallReport> evaluateDetections(const Dataset& test, const Data
         post.run(*pair.det, *pair.table, options.k, maxK, ranked);
         int counted = 0;
         for (const RankedTriplet& r : ranked.ranked) {
-          if (!r.implied) ++counted;
+          if (ranked.counts(r)) ++counted;
           const int position = std::max(counted, 1);
           const SceneObject& ds = pair.det->objects[static_cast<size_t>(r.s)];
           const SceneObject& dobj = pair.det->objects[static_cast<size_t>(r.o)];

@@ -22,6 +22,7 @@ struct DetectionRecallOptions {
   std::vector<int> Ks{20, 50, 100};
   int k = 1;          // graph constraint
   double iou = 0.5;
+  ImpliedTriplets implied = ImpliedTriplets::Free;
   Status check() const;
 };
 

@@ -21,6 +21,11 @@ Status EvaluationOptions::check() const {
   return okStatus();
 }
 
+std::string postName(const EvaluationRow& row) {
+  if (row.level != PostLevel::Axioms || row.implied == ImpliedTriplets::Free) return postLevelName(row.level);
+  return row.implied == ImpliedTriplets::Count ? "axioms (implied counted)" : "axioms (no implied)";
+}
+
 TrainingTriplets trainingTriplets(const Dataset& train) {
   TrainingTriplets out;
   for (const SceneGraph& g : train.images)
@@ -73,8 +78,8 @@ Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ont
   }
   const int maxK = Ks.back();
   for (PostLevel level : options.levels) {
-    const PostProcessor post(ontology, pb, level);
-    EvaluationRow row{variant, level, {}};
+    const PostProcessor post(ontology, pb, level, options.implied);
+    EvaluationRow row{variant, level, {}, options.implied};
     for (int k : ks) {
       // Fixed chunks merged in order: the numbers do not depend on the thread count.
       const size_t chunk = 256, chunks = (test.images.size() + chunk - 1) / chunk;
@@ -157,6 +162,7 @@ std::string formatReport(const EvaluationReport& r, ReportFormat format) {
     j["rows"] = nlohmann::json::array();
     for (const EvaluationRow& row : r.rows) {
       nlohmann::json jr{{"variant", row.variant}, {"post", postLevelName(row.level)}, {"metrics", nlohmann::json::array()}};
+      if (row.level == PostLevel::Axioms) jr["implied"] = impliedName(row.implied);
       for (const auto& [k, byK] : row.values)
         for (const auto& [K, v] : byK) {
           nlohmann::json per = nlohmann::json::object();
@@ -180,7 +186,7 @@ std::string formatReport(const EvaluationReport& r, ReportFormat format) {
     for (const EvaluationRow& row : r.rows)
       for (const auto& cols : tables(r))
         for (const Column& c : cols)
-          out << '"' << row.variant << "\"," << postLevelName(row.level) << ',' << c.group.substr(0, c.group.find(" (")) << ',' << c.k << ','
+          out << '"' << row.variant << "\"," << postName(row) << ',' << c.group.substr(0, c.group.find(" (")) << ',' << c.k << ','
               << c.K << ',' << 100 * c.get(row.values.at(c.k).at(c.K)) << '\n';
     return out.str();
   }
@@ -193,7 +199,7 @@ std::string formatReport(const EvaluationReport& r, ReportFormat format) {
     for (const Column& c : cols) header.push_back(c.group + " @" + std::to_string(c.K));
     std::vector<std::vector<std::string>> lines;
     for (const EvaluationRow& row : r.rows) {
-      std::vector<std::string> line{row.variant, postLevelName(row.level)};
+      std::vector<std::string> line{row.variant, postName(row)};
       for (const Column& c : cols) line.push_back(pct(c.get(row.values.at(c.k).at(c.K))));
       lines.push_back(std::move(line));
     }

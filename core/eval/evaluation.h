@@ -18,6 +18,7 @@ struct EvaluationOptions {
   std::vector<int> Ks{20, 50, 100};
   std::vector<int> ks;  // graph constraints; empty: {1, P}
   RecallDivisor divisor = RecallDivisor::MinKGt;
+  ImpliedTriplets implied = ImpliedTriplets::Free;  // the axioms level's implied triplets
   RunOptions run;
   Status check() const;
 };
@@ -26,7 +27,12 @@ struct EvaluationRow {
   std::string variant;  // e.g. the training set or model
   PostLevel level = PostLevel::None;
   std::map<int, std::map<int, MetricValues>> values;  // k -> K -> metrics
+  ImpliedTriplets implied = ImpliedTriplets::Free;     // axioms rows: how implied triplets were counted
 };
+
+/** The row's post-processing as reports print it: "none", "constraints", "axioms" (implied free, the
+ *  default), "axioms (implied counted)", "axioms (no implied)". */
+std::string postName(const EvaluationRow& row);
 
 struct EvaluationReport {
   std::vector<std::string> predicates;

@@ -62,6 +62,7 @@ void MetricsAccumulator::add(int objects, const std::vector<Triplet>& gt, const 
     PerK& acc = m_perK[idx];
     const double div = m_divisor == RecallDivisor::MinKGt ? std::min(K, gtSize) : gtSize;
     acc.recallSum += div > 0 ? matched / div : 0;
+    acc.imageRecall.push_back(div > 0 ? matched / div : 0);
     acc.matchedTotal += matched;
     acc.divisorTotal += div;
     if (hasZero) {
@@ -72,14 +73,18 @@ void MetricsAccumulator::add(int objects, const std::vector<Triplet>& gt, const 
     }
     for (size_t p = 0; p < P; ++p) {
       const int count = predicateGt[p];
-      if (count == 0) continue;
+      if (count == 0) {
+        acc.imagePredicateRecall.push_back(std::nanf(""));
+        continue;
+      }
       const double pdiv = m_divisor == RecallDivisor::MinKGt ? std::min(K, static_cast<double>(count)) : count;
       acc.predicateSum[p] += predicateMatched[p] / pdiv;
+      acc.imagePredicateRecall.push_back(static_cast<float>(predicateMatched[p] / pdiv));
       ++acc.predicateImages[p];
     }
   };
   for (const RankedTriplet& t : ranked.ranked) {
-    if (!t.implied) {
+    if (ranked.counts(t)) {
       while (kIndex < m_Ks.size() && counted == static_cast<size_t>(m_Ks[kIndex])) close(kIndex++);
       if (kIndex == m_Ks.size()) break;
       ++counted;
@@ -121,6 +126,8 @@ void MetricsAccumulator::merge(const MetricsAccumulator& other) {
       a.predicateSum[p] += b.predicateSum[p];
       a.predicateImages[p] += b.predicateImages[p];
     }
+    a.imageRecall.insert(a.imageRecall.end(), b.imageRecall.begin(), b.imageRecall.end());
+    a.imagePredicateRecall.insert(a.imagePredicateRecall.end(), b.imagePredicateRecall.begin(), b.imagePredicateRecall.end());
   }
 }
 
@@ -143,6 +150,8 @@ MetricValues MetricsAccumulator::values(int K) const {
     sum += v.perPredicate[static_cast<size_t>(p)];
   }
   v.meanRecall = m_predicates ? sum / m_predicates : 0;
+  v.imageRecall = acc.imageRecall;
+  v.imagePredicateRecall = acc.imagePredicateRecall;
   return v;
 }
 

@@ -8,7 +8,7 @@
 //   zR@K = R@K over GT triplets whose (subject class, predicate, object class) never occurs in training.
 // Images with fewer than two objects or an empty GT set (zero-shot GT for zR@K) are skipped. Every
 // metric also has its dataset-global variant: Σ matches / Σ divisors. Implied triplets accepted by
-// the axioms level are matched but do not count towards K.
+// the axioms level are matched; they count towards K only under ImpliedTriplets::Count.
 
 #include <map>
 #include <set>
@@ -26,6 +26,9 @@ struct MetricValues {
   double recallGlobal = 0, zeroShotGlobal = 0;
   size_t images = 0, zeroShotImages = 0;            // images counted
   std::vector<double> perPredicate;                 // R@K of each predicate (NaN where no image has it)
+  // Per counted image, in the order the images were added (for paired bootstrap, core/eval/bootstrap.h):
+  std::vector<double> imageRecall;                  // the image's R@K
+  std::vector<float> imagePredicateRecall;          // images x predicates: the image's R@K of p (NaN: p not in its GT)
 };
 
 /** Accumulates one (post level, k) evaluation over images, for every K at once. */
@@ -49,6 +52,8 @@ class MetricsAccumulator {
     double matchedTotal = 0, divisorTotal = 0, zeroMatchedTotal = 0, zeroDivisorTotal = 0;
     std::vector<double> predicateSum;
     std::vector<size_t> predicateImages;
+    std::vector<double> imageRecall;
+    std::vector<float> imagePredicateRecall;
   };
   int m_predicates, m_k;
   std::vector<int> m_Ks;

@@ -23,12 +23,28 @@ Result<PostLevel> parsePostLevel(const std::string& name) {
   return makeError("unknown post-processing level \"" + name + "\" (none, constraints, axioms)");
 }
 
-int PostResult::counted() const {
-  return static_cast<int>(std::count_if(ranked.begin(), ranked.end(), [](const RankedTriplet& t) { return !t.implied; }));
+const char* impliedName(ImpliedTriplets mode) {
+  switch (mode) {
+    case ImpliedTriplets::Free: return "free";
+    case ImpliedTriplets::Count: return "count";
+    case ImpliedTriplets::None: return "none";
+  }
+  return "?";
 }
 
-PostProcessor::PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level)
-    : m_onto(ontology), m_binding(std::move(binding)), m_level(level) {
+Result<ImpliedTriplets> parseImplied(const std::string& name) {
+  if (name == "free") return ImpliedTriplets::Free;
+  if (name == "count") return ImpliedTriplets::Count;
+  if (name == "none") return ImpliedTriplets::None;
+  return makeError("unknown implied-triplet mode \"" + name + "\" (free, count, none)");
+}
+
+int PostResult::counted() const {
+  return static_cast<int>(std::count_if(ranked.begin(), ranked.end(), [this](const RankedTriplet& t) { return counts(t); }));
+}
+
+PostProcessor::PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level, ImpliedTriplets implied)
+    : m_onto(ontology), m_binding(std::move(binding)), m_level(level), m_implied(implied) {
   std::vector<int> all(static_cast<size_t>(ontology.classCount()));
   std::iota(all.begin(), all.end(), 0);
   m_tensor = ConstraintTensor::build(ontology, all);
@@ -71,6 +87,7 @@ std::string PostProcessor::constraintReason(int sClass, int oClass, int column) 
 void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k, int limit, PostResult& out, bool explain) const {
   out.ranked.clear();
   out.pruned.clear();
+  out.impliedCount = m_level == PostLevel::Axioms && m_implied == ImpliedTriplets::Count;
   const int n = static_cast<int>(image.objects.size());
   if (n < 2 || scores.objects() != n) return;
   const int P = scores.predicates();
@@ -205,7 +222,12 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
     accept(s, p, o, c.score, false);
     ++counted;
     const int implied = m_impliedColumn[col];
-    if (implied >= 0 && acceptedAt[key(o, implied, s)] < 0) accept(o, implied, s, c.score, true);
+    if (implied < 0 || m_implied == ImpliedTriplets::None || acceptedAt[key(o, implied, s)] >= 0) continue;
+    if (m_implied == ImpliedTriplets::Count) {
+      if (counted >= want) continue;  // it would take a place beyond the limit
+      ++counted;
+    }
+    accept(o, implied, s, c.score, true);
   }
 }
 

@@ -5,7 +5,8 @@
 //   axioms       constraints, then a walk of the triplets best first that culls a functional p whose
 //                subject already has an accepted p, an inverse-functional p whose object has one, an
 //                asymmetric p whose reverse was accepted; an accepted triplet also accepts its implied
-//                inverse / symmetric triplet, which does not count towards K (the paper's figures).
+//                inverse / symmetric triplet; by default (ImpliedTriplets::Free) it does not count towards
+//                K (the paper's figures), with Count it does, with None it is not added.
 // Every removed triplet can carry its reason and the accepted triplet it conflicts with.
 
 #include <optional>
@@ -23,6 +24,15 @@ enum class PostLevel { None, Constraints, Axioms };
 const char* postLevelName(PostLevel level);
 Result<PostLevel> parsePostLevel(const std::string& name);
 
+/** What the axioms level does with the inverse / symmetric triplet an accepted one implies. */
+enum class ImpliedTriplets {
+  Free,   // added, matched, not counted towards K (the paper's figures)
+  Count,  // added and counted towards K like any ranked triplet
+  None    // not added
+};
+const char* impliedName(ImpliedTriplets mode);
+Result<ImpliedTriplets> parseImplied(const std::string& name);
+
 struct RankedTriplet {
   int s = -1, p = -1, o = -1;  // p: score column
   float score = 0;
@@ -39,6 +49,9 @@ struct PrunedTriplet {
 struct PostResult {
   std::vector<RankedTriplet> ranked;  // best first; implied ones right after the triplet that implied them
   std::vector<PrunedTriplet> pruned;  // only when explaining
+  bool impliedCount = false;          // implied triplets count towards K (ImpliedTriplets::Count)
+  /** Whether a triplet of `ranked` takes one of the K places. */
+  bool counts(const RankedTriplet& t) const { return !t.implied || impliedCount; }
   int counted() const;
 };
 
@@ -51,9 +64,10 @@ struct PostBinding {
 
 class PostProcessor {
  public:
-  PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level);
+  PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level, ImpliedTriplets implied = ImpliedTriplets::Free);
 
   PostLevel level() const { return m_level; }
+  ImpliedTriplets implied() const { return m_implied; }
   /**
    * Ranks the image's triplets under graph constraint k (each pair's k best finite scores), keeping
    * at most `limit` counted triplets (0: all). Ties break by pair row, then column (deterministic).
@@ -68,6 +82,7 @@ class PostProcessor {
   const Ontology& m_onto;
   PostBinding m_binding;
   PostLevel m_level;
+  ImpliedTriplets m_implied;
   ConstraintTensor m_tensor;           // over every ontology class
   std::vector<uint8_t> m_functional, m_inverseFunctional, m_asymmetric;  // per column
   std::vector<int> m_impliedColumn;    // per column: the column of its inverse (or itself when symmetric), -1

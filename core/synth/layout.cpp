@@ -120,8 +120,8 @@ World teresaLayout(std::mt19937& rng) {
   return w;
 }
 
-World vgLayout(std::mt19937& rng) {
-  const Profile P = Profile::VgLike;
+World vgLayout(std::mt19937& rng, Profile profile) {
+  const Profile P = profile;  // vg-like's class list starts with vg-like-clean's: the same indices
   World w;
   const double r = uniform(rng, 0, 1);
   const std::vector<std::string> people{"man", "woman", "person", "boy", "girl", "child", "man", "woman"};
@@ -230,6 +230,7 @@ World vgLayout(std::mt19937& rng) {
     if (chance(rng, 0.3)) place(w, P, "fence", uniform(rng, -6, 6), 0, uniform(rng, 10, 16), rng);
     if (chance(rng, 0.2)) place(w, P, "bench", w.objects[static_cast<size_t>(sidewalk)].x, 0, uniform(rng, 5, 9), rng);
   }
+  if (profile == Profile::VgLike) addVgDetails(w, rng);
   project(w);
   return w;
 }

@@ -183,6 +183,23 @@ void drawObject(cv::Mat& img, const Object3& o, const ClassInfo& info, cv::RNG& 
       if (n == "street") cv::line(img, pt(x + w / 2, y), pt(x + w / 2, y + h), bgr(0xf0f0f0), lw + 1);
       break;
     }
+    case Kind::Part:
+      if (n == "head" || n == "face" || n == "tire" || n == "eye" || n == "hand")
+        cv::ellipse(img, cv::RotatedRect(cv::Point2f(static_cast<float>(x + w / 2), static_cast<float>(y + h / 2)), cv::Size2f(static_cast<float>(w), static_cast<float>(h)), 0),
+                    base, cv::FILLED);
+      else rect(x, y, x + w, y + h, base);
+      break;
+    case Kind::Backdrop:
+      if (n == "cloud") {
+        cv::ellipse(img, cv::RotatedRect(cv::Point2f(static_cast<float>(x + w / 2), static_cast<float>(y + h / 2)), cv::Size2f(static_cast<float>(w), static_cast<float>(h)), 0),
+                    pale, cv::FILLED);
+      } else if (n == "mountain" || n == "hill") {
+        std::vector<cv::Point> poly{pt(x, y + h), pt(x + w * 0.5, y), pt(x + w, y + h)};
+        cv::fillConvexPoly(img, poly, base);
+      } else if (n != "sky") {
+        rect(x, y, x + w, y + h, base);
+      }
+      break;
     case Kind::Clothing:
       if (n == "hat") cv::ellipse(img, cv::RotatedRect(cv::Point2f(static_cast<float>(x + w / 2), static_cast<float>(y + h / 2)),
                                                        cv::Size2f(static_cast<float>(w), static_cast<float>(h)), 0), base, cv::FILLED);

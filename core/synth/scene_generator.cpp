@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "core/synth/vg_annotation.h"
+
 namespace ogsgg::synth {
 namespace {
 
@@ -22,6 +24,7 @@ std::vector<TrueRelation> trueRelations(const World& world, Profile profile) {
   const auto& classes = classesOf(profile);
   auto kind = [&](int i) { return classes[static_cast<size_t>(world.objects[static_cast<size_t>(i)].cls)].kind; };
   const int n = static_cast<int>(world.objects.size());
+  const bool rich = profile == Profile::VgLike;  // parts, backdrops and the relations only vg-like has
   std::set<std::pair<int, int>> linked;  // pairs already related by support, seat, hand or clothing
   auto link = [&](int a, int b, Rel r) {
     out.push_back({a, b, r});
@@ -33,6 +36,7 @@ std::vector<TrueRelation> trueRelations(const World& world, Profile profile) {
       const Kind sk = kind(o.support), ok = kind(i);
       if (ok == Kind::Person) link(i, o.support, Rel::StandingOn);
       else if (ok == Kind::Vehicle) link(i, o.support, Rel::ParkedOn);
+      else if (rich && ok == Kind::Animal) link(i, o.support, Rel::StandingOn);
       else if (sk == Kind::Tall) link(i, o.support, Rel::HangingOn);
       else if (sk == Kind::Vehicle) link(i, o.support, Rel::AttachedTo);
       else if (classes[static_cast<size_t>(world.objects[static_cast<size_t>(o.support)].cls)].name == "bowl") link(i, o.support, Rel::In);
@@ -43,12 +47,32 @@ std::vector<TrueRelation> trueRelations(const World& world, Profile profile) {
     if (o.heldBy >= 0) link(o.heldBy, i, Rel::Holding);
     if (o.wornBy >= 0) link(o.wornBy, i, Rel::Wearing);
     if (o.ridden >= 0) link(i, o.ridden, Rel::Riding);
+    if (o.partOf >= 0) link(i, o.partOf, Rel::PartOf);
+    if (o.inside >= 0) link(i, o.inside, Rel::In);
+    if (o.above >= 0) link(i, o.above, Rel::Above);
+  }
+  if (rich) {
+    auto named = [&](int i, std::initializer_list<const char*> names) {
+      const std::string& name = classes[static_cast<size_t>(world.objects[static_cast<size_t>(i)].cls)].name;
+      return std::any_of(names.begin(), names.end(), [&](const char* x) { return name == x; });
+    };
+    for (int i = 0; i < n; ++i) {
+      const Object3& o = world.objects[static_cast<size_t>(i)];
+      if (o.heldBy >= 0 && named(i, {"food", "pizza", "apple", "banana", "orange", "sandwich", "vegetable", "cake", "donut", "carrot"})) out.push_back({o.heldBy, i, Rel::Eating});
+      if (kind(i) != Kind::Person) continue;
+      for (int j = 0; j < n; ++j) {
+        const Object3& t = world.objects[static_cast<size_t>(j)];
+        if (named(j, {"tv", "monitor", "laptop", "board", "picture"}) && std::hypot(o.x - t.x, o.z - t.z) < 3.5 && t.z > o.z - 0.5)
+          out.push_back({i, j, Rel::LookingAt});
+      }
+    }
   }
   // Geometry between free-standing things: next to / near, and in front of / behind where boxes overlap.
   auto freeStanding = [&](int i) {
     const Object3& o = world.objects[static_cast<size_t>(i)];
     const Kind k = kind(i);
-    return o.heldBy < 0 && o.wornBy < 0 && (o.support < 0 || k == Kind::Person || k == Kind::Vehicle) && k != Kind::Ground && k != Kind::Wall;
+    return o.heldBy < 0 && o.wornBy < 0 && o.partOf < 0 && (o.support < 0 || k == Kind::Person || k == Kind::Vehicle) && k != Kind::Ground &&
+           k != Kind::Wall && k != Kind::Backdrop && k != Kind::Part;
   };
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
@@ -56,9 +80,10 @@ std::vector<TrueRelation> trueRelations(const World& world, Profile profile) {
       const Object3 &A = world.objects[static_cast<size_t>(a)], &B = world.objects[static_cast<size_t>(b)];
       if (!shownEnough(A) || !shownEnough(B)) continue;
       if (freeStanding(a) && freeStanding(b) && std::hypot(A.x - B.x, A.z - B.z) < 1.6 + (A.w + B.w) / 4)
-        out.push_back({a, b, profile == Profile::VgLike && std::hypot(A.x - B.x, A.z - B.z) > 1.0 ? Rel::Near : Rel::NextTo});
+        out.push_back({a, b, isVgLike(profile) && std::hypot(A.x - B.x, A.z - B.z) > 1.0 ? Rel::Near : Rel::NextTo});
       const double depthGap = A.depth - B.depth;
-      if (std::abs(depthGap) > 0.4 && overlap(A.box, B.box) > 0.1 && kind(a) != Kind::Ground && kind(b) != Kind::Ground) {
+      if (std::abs(depthGap) > 0.4 && overlap(A.box, B.box) > 0.1 && kind(a) != Kind::Ground && kind(b) != Kind::Ground && kind(a) != Kind::Backdrop &&
+          kind(b) != Kind::Backdrop) {
         const int nearer = depthGap < 0 ? a : b, farther = depthGap < 0 ? b : a;
         out.push_back({nearer, farther, Rel::InFrontOf});
       }
@@ -77,10 +102,12 @@ Dataset SceneGenerator::emptyDataset() const {
 
 SynthScene SceneGenerator::scene(size_t index) const {
   // One generator per image, seeded by (seed, index): images can be made in any order, in parallel.
-  std::seed_seq seq{m_seed, static_cast<unsigned>(index), static_cast<unsigned>(index >> 32), m_profile == Profile::VgLike ? 1u : 2u};
+  // (vg-like-clean keeps the tag the vg-like profile had before issue 20: its images are unchanged.)
+  const unsigned tag = m_profile == Profile::VgLikeClean ? 1u : m_profile == Profile::TeresaLike ? 2u : 3u;
+  std::seed_seq seq{m_seed, static_cast<unsigned>(index), static_cast<unsigned>(index >> 32), tag};
   std::mt19937 rng(seq);
   SynthScene sc;
-  sc.world = m_profile == Profile::VgLike ? vgLayout(rng) : teresaLayout(rng);
+  sc.world = isVgLike(m_profile) ? vgLayout(rng, m_profile) : teresaLayout(rng);
   sc.relations = trueRelations(sc.world, m_profile);
   const Vocabulary predicates(predicatesOf(m_profile));
 
@@ -125,7 +152,11 @@ SynthScene SceneGenerator::scene(size_t index) const {
     }
     return sc;
   }
-  // VG-like: a few of the true relations, spread over many objects, in any alias; some noise.
+  if (m_profile == Profile::VgLike) {
+    annotateVgLike(std::move(seen), worldToScene, rng, g);
+    return sc;
+  }
+  // vg-like-clean: a few of the true relations, spread over many objects, in any alias; some noise.
   std::shuffle(seen.begin(), seen.end(), rng);
   std::stable_sort(seen.begin(), seen.end(), [](const TrueRelation& a, const TrueRelation& b) {
     auto rank = [](Rel r) { return r == Rel::InFrontOf || r == Rel::NextTo || r == Rel::Near ? 1 : 0; };

@@ -25,7 +25,7 @@ void project(World& world) {
   }
   // Things resting on or held by another are drawn after it (nearer), whatever their centres say.
   for (Object3& o : world.objects) {
-    const int parent = o.support >= 0 ? o.support : o.heldBy >= 0 ? o.heldBy : o.wornBy;
+    const int parent = o.support >= 0 ? o.support : o.heldBy >= 0 ? o.heldBy : o.wornBy >= 0 ? o.wornBy : o.partOf;
     if (parent >= 0) o.depth = std::min(o.depth, world.objects[static_cast<size_t>(parent)].depth - 0.05);
   }
   // Visibility on a quarter-resolution owner buffer, painted far to near.

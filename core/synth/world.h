@@ -14,7 +14,11 @@ namespace ogsgg::synth {
 inline constexpr int kWidth = 640, kHeight = 480;
 
 /** How an object sits in the world; decides its relations and how it is drawn. */
-enum class Kind { Person, Seat, Surface, Small, Wall, Floor, Clothing, Vehicle, Animal, Ground, Tall };
+enum class Kind {
+  Person, Seat, Surface, Small, Wall, Floor, Clothing, Vehicle, Animal, Ground, Tall,
+  Part,     // a part of another object (a head, a tire, a roof): drawn on it, never free-standing
+  Backdrop  // sky, wall, ceiling: behind everything, in no depth relation
+};
 
 struct ClassInfo {
   std::string name;
@@ -29,6 +33,7 @@ struct Object3 {
   double w = 0, h = 0, d = 0;
   int support = -1;      // object it rests on, -1: floor / wall
   int heldBy = -1, seatedOn = -1, seatedAt = -1, wornBy = -1, ridden = -1;
+  int partOf = -1, inside = -1, above = -1;  // vg-like only: a part of, within (a cloud in the sky), above
   unsigned colour = 0;   // drawn colour (class colour with variation)
   Box box;               // projected, clipped 2D box
   double depth = 0;      // distance to the camera, for drawing order and in front of / behind
