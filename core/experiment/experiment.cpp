@@ -1,5 +1,9 @@
 #include "core/experiment/experiment.h"
 
+#include "core/experiment/experiment_report.h"
+
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -14,7 +18,9 @@
 #include "core/ontology/scene_binding.h"
 #include "core/pipeline/prepare.h"
 #include "core/scene/formats/dataset_format.h"
+#include "core/scene/formats/ogsgg_json.h"
 #include "core/scene/image_files.h"
+#include "core/synth/renderer.h"
 #include "core/synth/scene_generator.h"
 #include "core/train/trainer.h"
 #include "core/util/atomic_file.h"
@@ -43,32 +49,33 @@ ModelSpec specFor(const std::string& arch) {
   return s;
 }
 
-struct Stat {
-  double mean = 0, sd = 0;
-};
-Stat stat(const std::vector<double>& v) {
-  Stat s;
-  for (double x : v) s.mean += x;
-  s.mean /= static_cast<double>(v.size());
-  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
-  s.sd = v.size() > 1 ? std::sqrt(s.sd / static_cast<double>(v.size() - 1)) : 0;
-  return s;
-}
-
-std::string fmt(double v, int digits = 1) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << v;
-  return out.str();
+// Draws images 0..n-1 of a synthetic world to dir/<id>.png (rank 0 draws, the others wait for it).
+Status renderScenes(const synth::SceneGenerator& gen, size_t n, const std::string& dir, bool writer, const ExperimentOptions& o) {
+  if (writer) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return makeFileError(dir, "cannot be created: " + ec.message());
+    std::atomic<bool> failed{false};
+    parallelFor(n, {o.threads, {}}, [&](size_t i) {
+      const synth::SynthScene sc = gen.scene(i);
+      if (!synth::writePng(sc, gen.profile(), (fs::path(dir) / (sc.graph.id + ".png")).string())) failed = true;
+    });
+    if (failed) return makeFileError(dir, "could not write every image");
+  }
+  if (o.group) return o.group->barrier();
+  return okStatus();
 }
 
 }  // namespace
 
 Status ExperimentOptions::check() const {
   if (sourcePath.empty() == (synthImages == 0)) return makeError("give a source dataset or a number of synthetic images (one of them)");
-  if (ontologyPath.empty() || predicateMapPath.empty() || testPath.empty() || outDir.empty())
-    return makeError("the ontology, the predicate map, the test set and the output folder are all needed");
+  if (testPath.empty() == (testSynthImages == 0)) return makeError("give a test set or a number of synthetic test images (one of them)");
+  if (ontologyPath.empty() || predicateMapPath.empty() || outDir.empty())
+    return makeError("the ontology, the predicate map and the output folder are all needed");
+  if (auto p = synth::parseProfile(synthProfile); !p || *p == synth::Profile::TeresaLike)
+    return makeError("unknown source profile " + synthProfile + " (vg-like, vg-like-clean)");
+  if (bootstrapResamples < 1) return makeError("the bootstrap needs at least one resample");
   if (architectures.empty() || seeds.empty()) return makeError("at least one architecture and one seed");
   for (const std::string& a : architectures)
     if (a != "simple-semantic" && a != "simple-semantic-positional" && a != "vrd-rans") return makeError("unknown architecture " + a);
@@ -89,9 +96,31 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
   if (!onto) return onto.error();
   auto vectors = SemanticVectors::load(o.vectorsPath);
   if (!vectors) return vectors.error();
-  DatasetReadOptions testRead;
-  testRead.split = DatasetSplit::Test;
-  auto test = readDataset(o.testPath, testRead);
+  const bool images = std::find(o.architectures.begin(), o.architectures.end(), "vrd-rans") != o.architectures.end();
+  const synth::Profile sourceProfile = *synth::parseProfile(o.synthProfile);
+  // The robot test set: a file, or teresa-like images made for this run (the same for every seed: the seeds' rows pair up).
+  Result<Dataset> test = makeError("no test set");
+  std::string testImages, testName = o.testPath;
+  if (o.testSynthImages > 0) {
+    const synth::SceneGenerator gen(synth::Profile::TeresaLike, o.testSeed);
+    test = gen.dataset(o.testSynthImages, {o.threads, {}});
+    const fs::path dir = fs::path(o.outDir) / "test";
+    testName = "teresa-like, " + std::to_string(o.testSynthImages) + " images of seed " + std::to_string(o.testSeed) + " (test/teresa-like.json)";
+    if (writer) {
+      fs::create_directories(dir, ec);
+      if (auto s = writeOgsggJson(*test, (dir / "teresa-like.json").string(), (dir / "teresa-like-names.json").string()); !s) return s.error();
+    }
+    if (images) {
+      testImages = (dir / "images").string();
+      say("rendering the " + std::to_string(o.testSynthImages) + " test images");
+      if (auto s = renderScenes(gen, o.testSynthImages, testImages, writer, o); !s) return s.error();
+    }
+  } else {
+    DatasetReadOptions testRead;
+    testRead.split = DatasetSplit::Test;
+    test = readDataset(o.testPath, testRead);
+    testImages = imagesDirBeside(o.testPath);
+  }
   if (!test) return test.error();
   auto table = readNameMap(o.predicateMapPath, o.mapName, "predicate_map");
   if (!table) return table.error();
@@ -101,9 +130,16 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
   std::string statsText, qualitative;
   for (size_t si = 0; si < o.seeds.size(); ++si) {
     const unsigned seed = o.seeds[si];
-    Result<Dataset> source = o.sourcePath.empty() ? Result<Dataset>(synth::SceneGenerator(synth::Profile::VgLike, seed).dataset(o.synthImages))
-                                                  : readDataset(o.sourcePath);
+    const bool imagesThisSeed = images && (o.imageSeeds == 0 || si < o.imageSeeds);
+    const synth::SceneGenerator world(sourceProfile, seed);
+    Result<Dataset> source = o.sourcePath.empty() ? Result<Dataset>(world.dataset(o.synthImages, {o.threads, {}})) : readDataset(o.sourcePath);
     if (!source) return source.error();
+    std::string sourceImages = o.sourcePath.empty() ? "" : imagesDirBeside(o.sourcePath);  // every split keeps the source's image ids
+    if (imagesThisSeed && o.sourcePath.empty()) {
+      sourceImages = (fs::path(o.outDir) / ("source-seed" + std::to_string(seed)) / "images").string();
+      say("seed " + std::to_string(seed) + ": rendering the " + std::to_string(o.synthImages) + " source images");
+      if (auto s = renderScenes(world, o.synthImages, sourceImages, writer, o); !s) return s.error();
+    }
     auto map = PredicateMap::bind(*table, *onto, source->predicates);
     if (!map) return map.error();
     const ClassBinding classes = ClassBinding::byLabel(*onto, source->classes);
@@ -123,8 +159,13 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
     EvaluationReport report;
     EvaluationOptions eval;
     eval.ks = {1, test->predicates.size()};
+    eval.implied = o.implied;
+    EvaluationOptions freeImplied = eval;  // the paper's figures' way, beside it
+    freeImplied.levels = {PostLevel::Axioms};
+    freeImplied.implied = ImpliedTriplets::Free;
     for (const std::string& arch : o.architectures)
       for (const Variant& v : variants) {
+        if (arch == "vrd-rans" && !imagesThisSeed) continue;
         const std::string tag = arch + "-" + v.name + "-seed" + std::to_string(seed);
         say("seed " + std::to_string(seed) + ": training " + arch + " on the " + v.name + " set (" + std::to_string(v.train->images.size()) + " images)");
         TrainOptions t;
@@ -138,13 +179,12 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         t.group = o.group;
         t.lossCsv = (fs::path(o.outDir) / ("loss-" + tag + ".csv")).string();
         t.lossPng = (fs::path(o.outDir) / ("loss-" + tag + ".png")).string();
-        if (!o.sourcePath.empty())  // VRD-RANS: the source's images (every split keeps the source's image ids)
-          t.trainImages = t.valImages = imagesDirBeside(o.sourcePath);
+        if (arch == "vrd-rans") t.trainImages = t.valImages = sourceImages;
         auto weights = trainModel(*v.train, *v.val, *vectors, t);
         if (!weights) return weights.error();
         auto model = SceneGraphModel::fromTensors(*weights, tag);
         if (!model) return model.error();
-        auto scores = predictDataset(*model, *test, *vectors, {{o.threads, {}}, {}, nullptr});
+        auto scores = predictDataset(*model, *test, *vectors, {{o.threads, {}}, arch == "vrd-rans" ? testImages : "", nullptr});
         if (!scores) return scores.error();
         if (v.adapt) {
           for (auto& [id, scoreTable] : scores->images) scoreTable = adaptScores(scoreTable, map->sourcesOf(test->predicates));
@@ -154,6 +194,8 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         }
         const TrainingTriplets seen = trainingTriplets(*v.train);
         if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, eval, arch + " / " + v.name, report); !s) return s.error();
+        if (o.implied != ImpliedTriplets::Free)
+          if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, freeImplied, arch + " / " + v.name, report); !s) return s.error();
         // The qualitative page: the first seed's filtered + augmented models, a few test images.
         if (si == 0 && v.name == "filtered+augmented" && writer) {
           qualitative += "## " + arch + " (filtered + augmented)\n\n| image | baseline (top 16, k = 1) | OG-SGG, axioms (top 16, k = 1) |\n|---|---|---|\n";
@@ -177,81 +219,22 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // Every number, per seed (CSV, JSON), then mean ± sd per row (Markdown).
-  const EvaluationReport& first = result.reports.front();
-  const int P = test->predicates.size();
-  std::string csv = "seed,variant,post,k,K,R,mR,zR\n";
-  nlohmann::json json = nlohmann::json::array();
-  for (size_t si = 0; si < result.reports.size(); ++si)
-    for (const EvaluationRow& row : result.reports[si].rows)
-      for (const auto& [k, byK] : row.values)
-        for (const auto& [K, v] : byK) {
-          csv += std::to_string(o.seeds[si]) + "," + row.variant + "," + postLevelName(row.level) + "," + std::to_string(k) + "," + std::to_string(K) + "," +
-                 fmt(100 * v.recall, 3) + "," + fmt(100 * v.meanRecall, 3) + "," + fmt(100 * v.zeroShot, 3) + "\n";
-          json.push_back({{"seed", o.seeds[si]}, {"variant", row.variant}, {"post", postLevelName(row.level)}, {"k", k}, {"K", K},
-                          {"R", 100 * v.recall}, {"mR", 100 * v.meanRecall}, {"zR", 100 * v.zeroShot}});
-        }
-  auto values = [&](size_t row, int k, int K, double MetricValues::*field) {
-    std::vector<double> v;
-    for (const EvaluationReport& r : result.reports) v.push_back(100 * (r.rows.at(row).values.at(k).at(K).*field));
-    return stat(v);
-  };
-  auto cell = [&](size_t row, int k, int K, double MetricValues::*field) {
-    const Stat s = values(row, k, K, field);
-    return result.reports.size() > 1 ? fmt(s.mean) + " ± " + fmt(s.sd) : fmt(s.mean);
-  };
-  std::string md = "# OG-SGG experiment: results\n\n";
-  std::ostringstream setup;
-  setup << "Source: " << (o.sourcePath.empty() ? "synthetic VG-like world, " + std::to_string(o.synthImages) + " images per seed" : o.sourcePath)
-        << "; test: " << o.testPath << " (" << test->images.size() << " images); ontology: " << o.ontologyPath << "; predicate map: "
-        << o.predicateMapPath << " [" << o.mapName << "].\n\nSeeds: ";
-  for (size_t i = 0; i < o.seeds.size(); ++i) setup << (i ? ", " : "") << o.seeds[i];
-  setup << ". Training: at most " << o.epochs << " epochs, AdamW lr " << o.learningRate << ", early stopping patience " << o.patience
-        << ". Simple Semantic-Positional (and VRD-RANS) use the CPU-sized mask branch (32×32 masks, convolutions 32-64-32): the paper's "
-           "64×64 96-128-64 branch would not fit this machine's time. Run time: "
-        << fmt(result.seconds / 60.0) << " min. Values in %, mean ± standard deviation over the seeds where there are several.\n\n";
-  md += setup.str() + "## Datasets (as the paper's Table 2; first seed)\n\n```\n" + statsText + "```\n\n## Predicate detection (as the paper's Table 3)\n\n";
-  md += "| Model / training set | Post | R@20 k=1 | R@50 k=1 | R@100 k=1 | mR@20 k=1 | mR@50 k=1 | mR@100 k=1 | zR@20 k=1 | R@20 k=P | mR@20 k=P |\n";
-  md += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (size_t r = 0; r < first.rows.size(); ++r) {
-    const EvaluationRow& row = first.rows[r];
-    md += "| " + row.variant + " | " + postLevelName(row.level) + " | " + cell(r, 1, 20, &MetricValues::recall) + " | " + cell(r, 1, 50, &MetricValues::recall) +
-          " | " + cell(r, 1, 100, &MetricValues::recall) + " | " + cell(r, 1, 20, &MetricValues::meanRecall) + " | " +
-          cell(r, 1, 50, &MetricValues::meanRecall) + " | " + cell(r, 1, 100, &MetricValues::meanRecall) + " | " + cell(r, 1, 20, &MetricValues::zeroShot) +
-          " | " + cell(r, P, 20, &MetricValues::recall) + " | " + cell(r, P, 20, &MetricValues::meanRecall) + " |\n";
-  }
-  // What the numbers show: the paper's comparisons, measured.
-  md += "\n## What the numbers show\n\n";
-  auto rowOf = [&](const std::string& variant, PostLevel level) -> size_t {
-    for (size_t r = 0; r < first.rows.size(); ++r)
-      if (first.rows[r].variant == variant && first.rows[r].level == level) return r;
-    return first.rows.size();
-  };
-  for (const std::string& arch : o.architectures) {
-    auto r20 = [&](const std::string& v, PostLevel l) { return values(rowOf(arch + " / " + v, l), 1, 20, &MetricValues::recall).mean; };
-    auto mr20 = [&](const std::string& v, PostLevel l) { return values(rowOf(arch + " / " + v, l), 1, 20, &MetricValues::meanRecall).mean; };
-    const double base = r20("unmodified", PostLevel::None), ogsgg = r20("filtered+augmented", PostLevel::Constraints);
-    const double baseM = mr20("unmodified", PostLevel::None), ogsggM = mr20("filtered+augmented", PostLevel::Constraints);
-    md += "- **" + arch + "**: the unmodified source set without post-processing (the baseline) reaches R@20 " + fmt(base) + " / mR@20 " + fmt(baseM) +
-          "; filtered + augmented with the constraints post-processing (the paper's OG-SGG) reaches " + fmt(ogsgg) + " / " + fmt(ogsggM) + " (" +
-          (ogsgg >= base ? "+" : "") + fmt(ogsgg - base) + " / " + (ogsggM >= baseM ? "+" : "") + fmt(ogsggM - baseM) + " points). ";
-    md += "Post-processing alone on the unmodified set: " + std::string(r20("unmodified", PostLevel::Constraints) >= base ? "+" : "") +
-          fmt(r20("unmodified", PostLevel::Constraints) - base) + " (constraints), " +
-          (r20("unmodified", PostLevel::Axioms) >= base ? "+" : "") + fmt(r20("unmodified", PostLevel::Axioms) - base) + " (axioms). ";
-    md += "Filtering alone (no post-processing): " + std::string(r20("filtered", PostLevel::None) >= base ? "+" : "") + fmt(r20("filtered", PostLevel::None) - base) +
-          "; augmentation on top: " + (r20("filtered+augmented", PostLevel::None) >= r20("filtered", PostLevel::None) ? "+" : "") +
-          fmt(r20("filtered+augmented", PostLevel::None) - r20("filtered", PostLevel::None)) + ". ";
-    md += ogsgg > base ? "This is the direction of the paper's finding (ontology-guided training and pruning beat the baseline on the robot set).\n"
-                       : "This is not the direction of the paper's finding on this run.\n";
-  }
-  md += "\nThe axioms level also accepts the implied inverse / symmetric triplets without counting them towards K; on robot annotations "
-        "that state both directions of some relations this raises R@K beyond what the constraints alone give.\n";
-  md += "\nEvery number: `results.csv`, `results.json`; loss curves: `loss-*.png`; graphs of a few test images: [qualitative.md](qualitative.md).\n";
+  ExperimentReportInput in;
+  in.options = &o;
+  in.reports = &result.reports;
+  in.statsTable = statsText;
+  in.testName = testName;
+  in.testImages = test->images.size();
+  in.seconds = result.seconds;
+  auto built = buildExperimentReport(in);
+  if (!built) return built.error();
+  const std::string md = built->markdown, csv = built->csv;
+  const std::string jsonText = built->json;
   const fs::path out(o.outDir);
   if (!writer) return result;
   if (auto s = writeFileAtomic((out / "results.md").string(), md); !s) return s.error();
   if (auto s = writeFileAtomic((out / "results.csv").string(), csv); !s) return s.error();
-  if (auto s = writeFileAtomic((out / "results.json").string(), json.dump(1)); !s) return s.error();
+  if (auto s = writeFileAtomic((out / "results.json").string(), jsonText); !s) return s.error();
   if (auto s = writeFileAtomic((out / "stats.md").string(), statsText); !s) return s.error();
   if (auto s = writeFileAtomic((out / "qualitative.md").string(), "# Baseline and OG-SGG graphs of test images\n\n" + qualitative); !s) return s.error();
   return result;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/eval/evaluation.h"
+#include "core/eval/post_processor.h"
 #include "core/ontology/ontology.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/dataset.h"
@@ -20,7 +21,17 @@ namespace ogsgg {
 struct ExperimentOptions {
   std::string sourcePath;      // a dataset; or, when empty:
   size_t synthImages = 0;      // images of the synthetic VG-like source (one world per seed)
-  std::string ontologyPath, predicateMapPath, mapName = "teresa", testPath, vectorsPath, outDir;
+  std::string synthProfile = "vg-like";  // or vg-like-clean
+  std::string ontologyPath, predicateMapPath, mapName = "teresa", vectorsPath, outDir;
+  std::string testPath;        // the robot test set; or, when empty:
+  size_t testSynthImages = 0;  // this many teresa-like images, the same for every seed (rendered when VRD-RANS runs)
+  unsigned testSeed = 1000;
+  /** The axioms level of the main table: implied triplets counted towards K (honest); a second axioms row
+   *  per model gives them free, as the paper's figures do. */
+  ImpliedTriplets implied = ImpliedTriplets::Count;
+  int bootstrapResamples = 2000;  // paired bootstrap over test images, per contrast
+  unsigned bootstrapSeed = 1;
+  size_t imageSeeds = 0;       // VRD-RANS runs on the first this many seeds only (0: all): it trains ~10x slower
   std::vector<std::string> architectures{"simple-semantic", "simple-semantic-positional"};
   std::vector<unsigned> seeds{1};
   int epochs = 6, patience = 2, threads = 0;
@@ -33,7 +44,7 @@ struct ExperimentOptions {
 };
 
 struct ExperimentResult {
-  std::vector<EvaluationReport> reports;  // one per seed
+  std::vector<EvaluationReport> reports;  // one per seed (a seed's report lacks the rows of models it did not train)
   double seconds = 0;
 };
 
