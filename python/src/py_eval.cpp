@@ -26,6 +26,7 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 using IntArray = py::array_t<int, py::array::c_style | py::array::forcecast>;
 
 PostLevel levelOf(const std::string& name) { return unwrap(parsePostLevel(name)); }
+ImpliedTriplets impliedOf(const std::string& name) { return unwrap(parseImplied(name)); }
 
 /** A score array [n(n-1), P] copied into a table (NaN: not allowed). */
 ScoreTable tableOf(const FloatArray& scores, int objects, int predicates, const std::string& what) {
@@ -48,21 +49,22 @@ int objectsForRows(py::ssize_t rows, const std::string& what) {
 /** The ontology bound to a class and a predicate vocabulary, and one PostProcessor per level. */
 class BoundPost {
  public:
-  BoundPost(std::shared_ptr<const Ontology> onto, const Vocabulary& classes, const Vocabulary& predicates)
-      : m_onto(std::move(onto)) {
+  BoundPost(std::shared_ptr<const Ontology> onto, const Vocabulary& classes, const Vocabulary& predicates, ImpliedTriplets implied = ImpliedTriplets::Free)
+      : m_onto(std::move(onto)), m_implied(implied) {
     const SceneBinding b = SceneBinding::bind(*m_onto, classes, predicates);
     m_binding = {b.predicates, b.classes, b.predicateOf};
     m_problems = b.problems;
   }
   const PostProcessor& at(PostLevel level) {
     auto it = m_post.find(level);
-    if (it == m_post.end()) it = m_post.emplace(level, std::make_unique<PostProcessor>(*m_onto, m_binding, level)).first;
+    if (it == m_post.end()) it = m_post.emplace(level, std::make_unique<PostProcessor>(*m_onto, m_binding, level, m_implied)).first;
     return *it->second;
   }
   const std::vector<std::string>& problems() const { return m_problems; }
 
  private:
   std::shared_ptr<const Ontology> m_onto;
+  ImpliedTriplets m_implied;
   PostBinding m_binding;
   std::vector<std::string> m_problems;
   std::map<PostLevel, std::unique_ptr<PostProcessor>> m_post;
@@ -103,11 +105,11 @@ py::dict resultDict(const PostResult& r, const std::vector<std::string>& predica
 class PyPostProcessor {
  public:
   PyPostProcessor(std::shared_ptr<const Ontology> onto, std::vector<std::string> classes, std::optional<std::vector<std::string>> predicates,
-                  const std::string& level)
+                  const std::string& level, const std::string& implied)
       : m_classes(std::move(classes)),
         m_predicates(predicates ? std::move(*predicates) : predicateLabels(*onto)),
         m_level(levelOf(level)),
-        m_post(std::move(onto), m_classes, m_predicates) {}
+        m_post(std::move(onto), m_classes, m_predicates, impliedOf(implied)) {}
 
   py::dict run(const FloatArray& scores, const IntArray& objectClasses, std::optional<int> k, int limit, bool explain) {
     SceneGraph image;
@@ -152,11 +154,12 @@ class PyPostProcessor {
 };
 
 py::dict postProcess(std::shared_ptr<const Ontology> onto, const FloatArray& scores, const std::vector<std::string>& classes,
-                     const std::string& level, std::optional<std::vector<std::string>> predicates, std::optional<int> k, int limit, bool explain) {
+                     const std::string& level, std::optional<std::vector<std::string>> predicates, std::optional<int> k, int limit, bool explain,
+                     const std::string& implied) {
   std::vector<std::string> unique;
   for (const std::string& c : classes)
     if (std::find(unique.begin(), unique.end(), c) == unique.end()) unique.push_back(c);
-  PyPostProcessor post(std::move(onto), unique, std::move(predicates), level);
+  PyPostProcessor post(std::move(onto), unique, std::move(predicates), level, implied);
   const std::vector<int> ids = post.idsOf(classes);
   return post.run(scores, IntArray(static_cast<py::ssize_t>(ids.size()), ids.data()), k, limit, explain);
 }
@@ -166,7 +169,9 @@ class Evaluator {
  public:
   Evaluator(const py::object& predicates, std::vector<int> Ks, const std::vector<py::object>& ks, const std::string& divisor,
             std::shared_ptr<const Ontology> onto, std::optional<std::vector<std::string>> classes,
-            std::optional<std::vector<std::string>> levels, const std::optional<std::vector<std::vector<std::string>>>& train) {
+            std::optional<std::vector<std::string>> levels, const std::optional<std::vector<std::vector<std::string>>>& train,
+            const std::string& implied)
+      : m_implied(impliedOf(implied)) {
     if (py::isinstance<py::int_>(predicates)) {
       for (int p = 0, P = predicates.cast<int>(); p < P; ++p) m_predicates.add(std::to_string(p));
     } else {
@@ -197,7 +202,7 @@ class Evaluator {
     if (needsOntology && !classes) raise("Evaluator: the constraints and axioms levels need classes= (the class names the images' ids index)");
     if (onto) {
       if (!classes) m_classes = Vocabulary(std::vector<std::string>{});
-      m_post.emplace(std::move(onto), m_classes, m_predicates);
+      m_post.emplace(std::move(onto), m_classes, m_predicates, m_implied);
     }
     if (train) {
       if (!classes) raise("Evaluator: zR@K (train=) needs classes=");
@@ -283,6 +288,7 @@ class Evaluator {
         }
       py::dict row;
       row["post"] = postLevelName(m_levels[l]);
+      if (m_levels[l] == PostLevel::Axioms) row["implied"] = impliedName(m_implied);
       row["metrics"] = metrics;
       rows.append(row);
     }
@@ -319,6 +325,7 @@ class Evaluator {
   Vocabulary m_predicates, m_classes;
   std::vector<int> m_Ks, m_ks;
   RecallDivisor m_divisor = RecallDivisor::MinKGt;
+  ImpliedTriplets m_implied;
   std::vector<PostLevel> m_levels;
   std::optional<BoundPost> m_post;
   std::optional<TrainingTriplets> m_train;
@@ -331,25 +338,26 @@ class Evaluator {
 
 void bindEvaluation(py::module_& m) {
   py::class_<PyPostProcessor>(m, "PostProcessor", "The ontology bound to a class vocabulary and score columns at one level, for a loop over images")
-      .def(py::init<std::shared_ptr<const Ontology>, std::vector<std::string>, std::optional<std::vector<std::string>>, const std::string&>(),
-           py::arg("ontology"), py::arg("classes"), py::arg("predicates") = py::none(), py::arg("level") = "axioms")
+      .def(py::init<std::shared_ptr<const Ontology>, std::vector<std::string>, std::optional<std::vector<std::string>>, const std::string&,
+                    const std::string&>(),
+           py::arg("ontology"), py::arg("classes"), py::arg("predicates") = py::none(), py::arg("level") = "axioms", py::arg("implied") = "free")
       .def("__call__", &PyPostProcessor::run, py::arg("scores"), py::arg("classes"), py::arg("k") = py::none(), py::arg("limit") = 0,
            py::arg("explain") = true, "scores float [n(n-1), P]; classes: the objects' class ids into the processor's classes")
       .def_property_readonly("problems", &PyPostProcessor::problems, "names that matched no ontology entity, or several")
       .def_property_readonly("classes", &PyPostProcessor::classes)
       .def_property_readonly("predicates", &PyPostProcessor::predicates);
   m.def("post_process", &postProcess, py::arg("ontology"), py::arg("scores"), py::arg("classes"), py::arg("level") = "axioms",
-        py::arg("predicates") = py::none(), py::arg("k") = py::none(), py::arg("limit") = 0, py::arg("explain") = true,
+        py::arg("predicates") = py::none(), py::arg("k") = py::none(), py::arg("limit") = 0, py::arg("explain") = true, py::arg("implied") = "free",
         "OG-SGG §3.3 on one image: scores float [n(n-1), P] (pairs (0,1), (0,2), ..., (1,0), ...), classes: the n objects' class names, "
         "predicates: the column names (default: the ontology's). Returns {triplets [m, 3] (s, p, o) best first, scores [m], implied [m], "
         "pruned [{s, p, o, predicate, score, axiom, conflict}]}");
   py::class_<Evaluator>(m, "Evaluator", "R@K, mR@K and zR@K (OG-SGG §4.4), both per-image means and dataset-global, as ogsgg evaluate")
       .def(py::init<const py::object&, std::vector<int>, const std::vector<py::object>&, const std::string&, std::shared_ptr<const Ontology>,
                     std::optional<std::vector<std::string>>, std::optional<std::vector<std::string>>,
-                    const std::optional<std::vector<std::vector<std::string>>>&>(),
+                    const std::optional<std::vector<std::vector<std::string>>>&, const std::string&>(),
            py::arg("predicates"), py::arg("K") = std::vector<int>{20, 50, 100},
            py::arg("k") = std::vector<py::object>{py::int_(1), py::str("P")}, py::arg("divisor") = "min", py::arg("ontology") = nullptr,
-           py::arg("classes") = py::none(), py::arg("levels") = py::none(), py::arg("train") = py::none())
+           py::arg("classes") = py::none(), py::arg("levels") = py::none(), py::arg("train") = py::none(), py::arg("implied") = "free")
       .def("add", &Evaluator::add, py::arg("scores"), py::arg("gt"), py::arg("classes") = py::none(),
            "One image: scores float [n(n-1), P]; gt an og-sgg image dict, or an int array [m, 3] of (s, p, o) with classes (the n class ids)")
       .def("result", &Evaluator::result, "{predicates, K, k, divisor, images_evaluated, images_skipped, rows: [{post, metrics: [...]}]}")

@@ -110,6 +110,31 @@ def test_metrics_equal_ogsgg_evaluate(cli_report):
     assert any(m["zR"] > 0 for m in mine["rows"][0]["metrics"]) and any(not math.isnan(m["R"]) for m in mine["rows"][2]["metrics"])
 
 
+@pytest.mark.parametrize("implied", ["count", "none"])
+def test_implied_triplets_as_ogsgg_evaluate_implied(cli_report, implied):
+    d, _ = cli_report
+    run_cli("evaluate", "--ontology", ONTOLOGY, "--test", SAMPLE, "--scores", d / "scores.zip", "--post", "axioms", "--implied", implied,
+            "-o", d / f"report-{implied}.json")
+    report = json.loads((d / f"report-{implied}.json").read_text())
+    onto = ogsgg.Ontology(str(ONTOLOGY))
+    images, names = ogsgg.read_dataset(str(SAMPLE))
+    tables, _ = ogsgg.read_scores(str(d / "scores.zip"))
+    ev = ogsgg.Evaluator(names["rels"], ontology=onto, classes=names["objs"], levels=["axioms"], implied=implied)
+    free = ogsgg.Evaluator(names["rels"], ontology=onto, classes=names["objs"], levels=["axioms"])
+    for image in images:
+        ev.add(tables[str(image["id"])], image)
+        free.add(tables[str(image["id"])], image)
+    for row in report["rows"]:
+        del row["variant"]
+    assert ev.result() == report and report["rows"][0]["implied"] == implied
+    # Free implied triplets never lower R@K below counting them (the counted ranking is a prefix of the free one).
+    if implied == "count":
+        for a, b in zip(free.result()["rows"][0]["metrics"], report["rows"][0]["metrics"]):
+            assert a["R"] >= b["R"]
+    with pytest.raises(ogsgg.Error, match="free, count, none"):
+        ogsgg.Evaluator(names["rels"], ontology=onto, classes=names["objs"], implied="counted")
+
+
 def test_the_example_script_prints_the_cli_table(cli_report):
     import subprocess
     import sys

@@ -175,7 +175,7 @@ TEST_F(DistributedTrain, TheExperimentTrainsOnTwoRanksAndRankZeroWritesTheReport
   const int port = freePort();
   if (port == 0) GTEST_SKIP() << "no loopback network here (127.0.0.1 cannot be bound; scripts/offline.sh brings lo up)";
   const std::string common = "experiment --synth 150 --ontology " + test::repoPath("ontologies/teresa.owl") + " --predicate-map " +
-                             test::repoPath("resources/maps/synth-teresa.toml") + " --test " +
+                             test::repoPath("resources/maps/vg-teresa.toml") + " --test " +
                              test::repoPath("sample_data/teresa-like/teresa-like.json") +
                              " --arch simple-semantic --epochs 1 --world-size 2 --master-port " + std::to_string(port) + " --out ";
   const pid_t r1 = start(common + dir + "/ex1 --rank 1", dir + "/ex1.log");
