@@ -49,7 +49,7 @@ mkdir -p "$corpus/ogsgg_json" "$corpus/teresa" "$corpus/npy" "$corpus/scores" "$
 join_parts "$corpus/ogsgg_json/teresa-like" sample_data/teresa-like/teresa-like.json sample_data/teresa-like/teresa-like-names.json
 for f in tests/data/scenes/*.json; do case "$f" in *-names.json) ;; *) seed ogsgg_json "$f" ;; esac; done
 join_parts "$corpus/teresa/sample" sample_data/teresa-like/teresa/labels.txt sample_data/teresa-like/teresa/1.txt sample_data/teresa-like/teresa/relations.txt
-seed name_map resources/maps/synth-teresa.toml tests/data/scenes/teresa-map.toml ../shared/reference/og-sgg-config.toml
+seed name_map resources/maps/synth-teresa.toml resources/maps/vg-teresa.toml tests/data/scenes/teresa-map.toml ../shared/reference/og-sgg-config.toml
 printf '\x93NUMPY\x01\x00\x76\x00{'"'"'descr'"'"': '"'"'<f4'"'"', '"'"'fortran_order'"'"': False, '"'"'shape'"'"': (2, 2), }%*s\n' 58 '' > "$corpus/npy/2x2"
 head -c 16 /dev/zero >> "$corpus/npy/2x2"
 printf '{"predicates": ["on", "near"], "images": [{"id": 1, "objects": 2, "scores": [[0.5, null], [1, 2]]}]}' > "$corpus/scores/json"
