@@ -49,6 +49,17 @@ ModelSpec specFor(const std::string& arch) {
   return s;
 }
 
+// zR@K's "seen in training" for the unmodified set: its triplets with each source predicate turned into the ontology
+// predicates the map gives it (as its scores are adapted); by source names, nearly every test triplet would look unseen.
+TrainingTriplets mappedTrainingTriplets(const Dataset& train, const PredicateMap& map) {
+  TrainingTriplets out;
+  for (const SceneGraph& g : train.images)
+    for (const Triplet& t : g.triplets)
+      for (int target : map.targetsOf[static_cast<size_t>(t.p)])
+        out.add(train.classes.name(g.objects[static_cast<size_t>(t.s)].cls), map.targets.name(target), train.classes.name(g.objects[static_cast<size_t>(t.o)].cls));
+  return out;
+}
+
 // Draws images 0..n-1 of a synthetic world to dir/<id>.png (rank 0 draws, the others wait for it).
 Status renderScenes(const synth::SceneGenerator& gen, size_t n, const std::string& dir, bool writer, const ExperimentOptions& o) {
   if (writer) {
@@ -192,7 +203,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         } else if (auto s = alignScores(*scores, test->predicates.names(), tag, MissingColumn::NaN); !s) {
           return s.error();
         }
-        const TrainingTriplets seen = trainingTriplets(*v.train);
+        const TrainingTriplets seen = v.adapt ? mappedTrainingTriplets(*v.train, *map) : trainingTriplets(*v.train);
         if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, eval, arch + " / " + v.name, report); !s) return s.error();
         if (o.implied != ImpliedTriplets::Free)
           if (auto s = evaluate(*test, *scores, *onto, testBinding, &seen, freeImplied, arch + " / " + v.name, report); !s) return s.error();

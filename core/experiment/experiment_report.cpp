@@ -153,7 +153,8 @@ Result<ExperimentReport> buildExperimentReport(const ExperimentReportInput& in) 
   md += "\n## Which differences are real (paired bootstrap over the " + std::to_string(in.testImages) + " test images)\n\n";
   md += "Each contrast resamples the test images " + std::to_string(o.bootstrapResamples) + " times (seed " + std::to_string(o.bootstrapSeed) +
         ") with replacement, the same images for both sides; per image the metric is the mean over the seeds. Δ is treatment − baseline in "
-        "points, with its 95% percentile interval; **bold**: the interval excludes zero.\n\n";
+        "points, with its 95% percentile interval; **bold**: the interval excludes zero. The interval says how much the choice of test "
+        "images moves a difference, not how much retraining does: set it beside the ± over seeds above.\n\n";
   md += "| Model | Contrast | ΔR@20 k=1 [95% CI] | ΔmR@20 k=1 [95% CI] |\n|---|---|---|---|\n";
   const ImpliedTriplets axiomsImplied = o.implied;
   struct Contrast {
