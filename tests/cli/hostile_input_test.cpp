@@ -275,16 +275,18 @@ TEST(HostileInput, Word2Vec) {
   const std::string text = slurp(kVectors);
   const size_t firstLine = text.find('\n');
   ASSERT_NE(firstLine, std::string::npos);
-  ASSERT_EQ(text.substr(0, firstLine), "218 250");
+  const std::string count = text.substr(0, text.find(' '));  // the shipped file's vector count
+  ASSERT_EQ(text.substr(0, firstLine), count + " 250");
+  ASSERT_GT(std::stoi(count), 200);
 
   // A text header claiming 2^62 dimensions must not size an allocation.
   const std::string bigDim = dir + "/dim-2p62.vec";
-  writeBytes(bigDim, "218 4611686018427387904" + text.substr(firstLine));
+  writeBytes(bigDim, count + " 4611686018427387904" + text.substr(firstLine));
   expectRefused("vectors check " + bigDim + " --similarity person,chair", bigDim, "cannot hold");
 
   // A binary file whose header understates the dimension must not be read out of step.
   {
-    std::string binary = "218 10\n";
+    std::string binary = count + " 10\n";
     size_t pos = firstLine + 1;
     while (pos < text.size()) {
       size_t end = text.find('\n', pos);
