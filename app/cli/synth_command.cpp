@@ -3,7 +3,6 @@
 #include "app/cli/command_error.h"
 #include "app/cli/command_module.h"
 
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -47,19 +46,9 @@ int run(const Options& o) {
       std::cerr << "ogsgg: " << s.error().what() << "\n";
       return 1;
     }
-  if (o.render) {
-    fs::create_directories(fs::path(o.out) / "images");
-    std::atomic<bool> failed{false};
-    parallelFor(o.images, {o.threads, progressBar("render")}, [&](size_t i) {
-      const synth::SynthScene sc = gen.scene(i);
-      const std::string path = (fs::path(o.out) / "images" / (sc.graph.id + ".png")).string();
-      if (!synth::writePng(sc, profile, path, o.boxes)) failed = true;
-    });
-    if (failed) {
-      std::cerr << "ogsgg: could not write every image under " << o.out << "/images\n";
-      return 1;
-    }
-  }
+  if (o.render)
+    if (auto s = synth::writePngs(gen, o.images, (fs::path(o.out) / "images").string(), {o.threads, progressBar("render")}, o.boxes); !s)
+      return fail(s.error());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "wrote " << o.images << " " << synth::profileName(profile) << " images to " << o.out << " in " << secs << " s\n";
   std::cout << statsTable({{synth::profileName(profile), computeStats(ds)}});

@@ -1,18 +1,11 @@
 #include "core/experiment/experiment.h"
 
-#include "core/experiment/experiment_report.h"
-
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
-#include <map>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "core/eval/post_processor.h"
+#include "core/experiment/experiment_report.h"
 #include "core/inspect/image_comparison.h"
 #include "core/model/model_scores.h"
 #include "core/ontology/scene_binding.h"
@@ -62,17 +55,8 @@ TrainingTriplets mappedTrainingTriplets(const Dataset& train, const PredicateMap
 
 // Draws images 0..n-1 of a synthetic world to dir/<id>.png (rank 0 draws, the others wait for it).
 Status renderScenes(const synth::SceneGenerator& gen, size_t n, const std::string& dir, bool writer, const ExperimentOptions& o) {
-  if (writer) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) return makeFileError(dir, "cannot be created: " + ec.message());
-    std::atomic<bool> failed{false};
-    parallelFor(n, {o.threads, {}}, [&](size_t i) {
-      const synth::SynthScene sc = gen.scene(i);
-      if (!synth::writePng(sc, gen.profile(), (fs::path(dir) / (sc.graph.id + ".png")).string())) failed = true;
-    });
-    if (failed) return makeFileError(dir, "could not write every image");
-  }
+  if (writer)
+    if (auto s = synth::writePngs(gen, n, dir, {o.threads, {}}); !s) return s;
   if (o.group) return o.group->barrier();
   return okStatus();
 }

@@ -1,6 +1,8 @@
 #include "core/synth/renderer.h"
 
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
 #include <numeric>
 
 #include <opencv2/imgproc.hpp>
@@ -266,6 +268,19 @@ cv::Mat draw(const SynthScene& scene, Profile profile, bool withBoxes) {
 
 Result<std::vector<unsigned char>> renderPng(const SynthScene& scene, Profile profile, bool withBoxes) {
   return encodePng(draw(scene, profile, withBoxes), 6);
+}
+
+Status writePngs(const SceneGenerator& gen, size_t n, const std::string& dir, const RunOptions& run, bool withBoxes) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return makeFileError(dir, "cannot be created: " + ec.message());
+  std::atomic<bool> failed{false};
+  parallelFor(n, run, [&](size_t i) {
+    const SynthScene sc = gen.scene(i);
+    if (!writePng(sc, gen.profile(), (std::filesystem::path(dir) / (sc.graph.id + ".png")).string(), withBoxes)) failed = true;
+  });
+  if (failed) return makeFileError(dir, "could not write every image");
+  return okStatus();
 }
 
 Status writePng(const SynthScene& scene, Profile profile, const std::string& path, bool withBoxes) {
