@@ -26,6 +26,7 @@ add_library(ogsgg_widgets
   ontology/ontology_panel.cpp
   ontology/predicate_table_model.cpp
   ontology/rotated_header_view.cpp
+  shell/key_sheet.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model ogsgg_inspect ogsgg_detect ogsgg_image Qt6::Widgets Qt6::Concurrent Qt6::Charts)

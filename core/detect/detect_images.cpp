@@ -5,6 +5,7 @@
 
 #include "core/image/image_codecs.h"
 #include "core/scene/image_files.h"
+#include "core/util/text.h"
 
 namespace ogsgg {
 
@@ -24,7 +25,7 @@ Result<std::vector<std::string>> imageFilesIn(const std::string& dir) {
     if (it->is_regular_file(ec) && isImageFileName(it->path().filename().string())) files.push_back(it->path().string());
   if (ec) return makeFileError(dir, "cannot be listed (" + ec.message() + ")");
   if (files.empty()) return makeFileError(dir, "holds no images (" + std::to_string(imageExtensions().size()) + " extensions tried: .png, .jpg, ...)");
-  std::sort(files.begin(), files.end());
+  std::sort(files.begin(), files.end(), [](const std::string& x, const std::string& y) { return naturalLess(x, y); });
   return files;
 }
 

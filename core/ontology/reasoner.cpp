@@ -115,9 +115,7 @@ Reasoner::Reasoner(const Ontology& ontology, SceneBinding binding) : m_onto(onto
 
 std::string Reasoner::objectName(const SceneGraph& scene, int object) const {
   const int cls = scene.objects.at(static_cast<size_t>(object)).cls;
-  int number = 0;
-  for (int i = 0; i <= object; ++i)
-    if (scene.objects[static_cast<size_t>(i)].cls == cls) ++number;
+  const int number = objectNumber(scene, object);
   const int onto = m_binding.ontologyClass(cls);
   const std::string name = cls >= 0 && cls < static_cast<int>(m_binding.classNames.size()) ? m_binding.classNames[static_cast<size_t>(cls)]
                            : onto >= 0                                                     ? m_onto.cls(onto).label

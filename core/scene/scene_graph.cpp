@@ -26,13 +26,18 @@ bool SceneGraph::addTriplet(const Triplet& t) {
   return true;
 }
 
-std::string objectLabel(const Vocabulary& classes, const SceneGraph& image, int object) {
+int objectNumber(const SceneGraph& image, int object) {
   const int cls = image.objects.at(static_cast<size_t>(object)).cls;
   int number = 0;
   for (int i = 0; i <= object; ++i)
     if (image.objects[static_cast<size_t>(i)].cls == cls) ++number;
+  return number;
+}
+
+std::string objectLabel(const Vocabulary& classes, const SceneGraph& image, int object) {
+  const int cls = image.objects.at(static_cast<size_t>(object)).cls;
   const std::string name = cls >= 0 && cls < classes.size() ? classes.name(cls) : "object";
-  return name + " " + std::to_string(number);
+  return name + " " + std::to_string(objectNumber(image, object));
 }
 
 }  // namespace ogsgg

@@ -55,4 +55,8 @@ struct SceneGraph {
   bool addTriplet(const Triplet& t);
 };
 
+/** The object's number among the image's objects of its class, 1-based (the "2" of "chair 2"): the one
+ *  numbering that every message, table and picker uses (objectLabel, Reasoner::objectName). */
+int objectNumber(const SceneGraph& image, int object);
+
 }  // namespace ogsgg

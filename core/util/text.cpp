@@ -8,6 +8,31 @@
 
 namespace ogsgg {
 
+bool naturalLess(std::string_view a, std::string_view b) {
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  size_t i = 0, j = 0;
+  int zeros = 0;  // the first difference in leading zeros: a tie-breaker only
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      const size_t si = i, sj = j;
+      while (i < a.size() && a[i] == '0') ++i;
+      while (j < b.size() && b[j] == '0') ++j;
+      const size_t ni = i, nj = j;
+      while (i < a.size() && digit(a[i])) ++i;
+      while (j < b.size() && digit(b[j])) ++j;
+      if (i - ni != j - nj) return i - ni < j - nj;  // fewer significant digits: smaller
+      if (const int c = a.substr(ni, i - ni).compare(b.substr(nj, j - nj)); c != 0) return c < 0;
+      if (!zeros && ni - si != nj - sj) zeros = ni - si < nj - sj ? -1 : 1;
+      continue;
+    }
+    if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+    ++i;
+    ++j;
+  }
+  if (a.size() - i != b.size() - j) return a.size() - i < b.size() - j;
+  return zeros < 0;
+}
+
 std::string matchKey(std::string_view name) {
   std::string key;
   key.reserve(name.size());

@@ -24,6 +24,9 @@ std::string trim(std::string_view s);
 /** The trimmed, non-empty lines of a names file, '#' comment lines left out. */
 std::vector<std::string> nameLines(std::string_view text);
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
+/** Natural order of names: digit runs compare as numbers ("2" < "10" < "100", "img9" < "img10"), the rest
+ *  byte by byte; equal numbers with more leading zeros after, so the order is total. */
+bool naturalLess(std::string_view a, std::string_view b);
 
 /** Reads a whole regular file into out; false when it is missing, unreadable, or not a regular file
  *  (a device such as /dev/zero, a FIFO, a socket, a folder: reading one could take forever). */

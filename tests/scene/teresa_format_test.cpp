@@ -41,6 +41,18 @@ TEST(TeresaFormat, ReadsBoxesAndRelations) {
   EXPECT_TRUE(ds->images[1].triplets.empty());
 }
 
+// Ids that are not all numbers still come in natural order (the folder stores no order).
+TEST(TeresaFormat, NaturalOrderOfIds) {
+  Folder f("teresa-natural");
+  f.file("labels.txt", "chair\n");
+  for (const char* id : {"room10", "room9", "room100", "room1"}) f.file(std::string(id) + ".txt", "0 0.5 0.5 0.5 0.5\n");
+  auto ds = f.read();
+  ASSERT_TRUE(ds) << ds.error().what();
+  std::vector<std::string> ids;
+  for (const SceneGraph& g : ds->images) ids.push_back(g.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"room1", "room9", "room10", "room100"}));
+}
+
 struct BadTeresa {
   const char* name;
   const char* labels;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 
 #include <gmock/gmock.h>
@@ -23,6 +24,18 @@ TEST(Text, MatchKeyAndWords) {
   EXPECT_EQ(iriFragment("http://x.org/onto#Cup"), "Cup");
   EXPECT_EQ(iriFragment("http://x.org/onto/Cup"), "Cup");
   EXPECT_EQ(iriFragment("http://x.org/onto/"), "onto");
+}
+
+// Image ids sort as a person counts (issue 27): 1, 2, 10, 11, 100, not 1, 10, 100, 11, 2.
+TEST(Text, NaturalOrder) {
+  std::vector<std::string> ids{"100", "10", "2", "1", "11", "1000", "101", "img10", "img9", "img09", "b", "a10b2", "a10b10", ""};
+  std::sort(ids.begin(), ids.end(), [](const std::string& a, const std::string& b) { return naturalLess(a, b); });
+  EXPECT_THAT(ids, ::testing::ElementsAre("", "1", "2", "10", "11", "100", "101", "1000", "a10b2", "a10b10", "b", "img9", "img09", "img10"));
+  // A strict weak order: irreflexive, and equal numbers spelled with more zeros come after.
+  EXPECT_FALSE(naturalLess("7", "7"));
+  EXPECT_TRUE(naturalLess("7", "07"));
+  EXPECT_FALSE(naturalLess("07", "7"));
+  EXPECT_TRUE(naturalLess("99999999999999999999", "100000000000000000000"));  // longer than any integer type
 }
 
 TEST(Xz, RoundTripAndDamage) {

@@ -1,8 +1,12 @@
-// One sample image annotated from empty twice through the real widgets, counting every user action (key
-// press, click, drag): by hand (W, drag, class; R, click, click, predicate), and with assistance (D: a
+// Two sample images, each annotated from empty twice through the real widgets, counting every user action
+// (key press, click, drag): by hand (W, drag, class; R, click, click, predicate), and with assistance (D: a
 // detector's proposals, accepted with Enter, relabelled with C, rejected with X; S: the network's
 // suggestions, accepted with Enter (or V, the other way round), rejected with X; by hand what is still
-// missing). Both must give the image's ground truth, triplet for triplet. Also: the UI thread never blocks for long while detection and suggestion run.
+// missing). The user acts on what the window shows: which proposal or suggestion is under review is read
+// from the review line over the canvas, never from the controller, and a box covered by smaller ones is
+// reached by clicking again on the same spot (or, when no spot of it is free, in the object list), each
+// click counted. Both ways must give the image's ground truth, triplet for triplet. Also: the UI thread never
+// blocks for long while models load, detection runs and the network suggests.
 
 #include <cstdio>
 #include <map>
@@ -10,6 +14,7 @@
 
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListView>
 #include <QMessageBox>
@@ -36,7 +41,7 @@ using namespace ogsgg;
 
 namespace {
 
-const char* kImage = "3";  // 12 objects, 26 triplets
+const char* kImages[] = {"3", "7"};  // 12 objects and 26 triplets; 10 and 15
 constexpr float kObjectness = 0.0f;  // the UI test's detector: about 29 proposals per image, as a real one gives
 
 // Proposes the image's annotated boxes with a detector's kind of mistakes: one box of the wrong class, one
@@ -60,11 +65,6 @@ class NoisyDetector : public ObjectDetector {
   std::vector<Detection> m_found;
 };
 
-void mouse(QWidget* w, QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons) {
-  QMouseEvent e(type, QPointF(at), w->mapToGlobal(QPointF(at)), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
-  QApplication::sendEvent(w, &e);
-}
-
 // The user: every key press, click and drag goes through here and is counted.
 struct User {
   MainWindow& w;
@@ -77,18 +77,11 @@ struct User {
     ++actions;
   }
   void drag(QPointF from, QPointF to) {
-    QWidget* vp = canvas()->viewport();
-    const QPoint a = canvas()->viewportPoint(from), b = canvas()->viewportPoint(to);
-    mouse(vp, QEvent::MouseButtonPress, a, Qt::LeftButton);
-    mouse(vp, QEvent::MouseMove, (a + b) / 2, Qt::LeftButton);
-    mouse(vp, QEvent::MouseMove, b, Qt::LeftButton);
-    mouse(vp, QEvent::MouseButtonRelease, b, Qt::NoButton);
+    test::mouseDrag(canvas()->viewport(), canvas()->viewportPoint(from), canvas()->viewportPoint(to));
     ++actions;
   }
   void click(QPointF at) {
-    const QPoint p = canvas()->viewportPoint(at);
-    mouse(canvas()->viewport(), QEvent::MouseButtonPress, p, Qt::LeftButton);
-    mouse(canvas()->viewport(), QEvent::MouseButtonRelease, p, Qt::NoButton);
+    test::mouseClickAt(canvas()->viewport(), canvas()->viewportPoint(at));
     ++actions;
   }
   // Types as few letters as it takes for `text` to be the choice Enter takes, then Enter.
@@ -112,27 +105,66 @@ struct User {
     drag({o.box.x, o.box.y}, {o.box.x + o.box.w, o.box.y + o.box.h});
     choose(w.workspace()->classPicker(), cls);
   }
-  // A point that hits `object` (the canvas takes the smallest box under the point).
-  QPointF inside(int object) const {
+  // Picks `object` with clicks on the canvas, as the canvas cycles: the spot where the fewest boxes come before
+  // it (smallest first; the subject skipped for a relation's object), clicked once per box in the way. The
+  // second click of a relation opens the picker, so there only a spot where nothing is in the way will do;
+  // failing that, the object list. Returns false if neither can (never, with the list).
+  void pick(int object, int skip) {
     const SceneGraph& g = doc()->image(0);
     const Box& b = g.objects[static_cast<size_t>(object)].box;
+    int bestClicks = 1 << 30;
+    QPointF best;
     for (int gy = 1; gy < 8; ++gy)
       for (int gx = 1; gx < 8; ++gx) {
         const QPointF p(b.x + b.w * gx / 8, b.y + b.h * gy / 8);
-        bool smaller = false;
-        for (size_t j = 0; j < g.objects.size(); ++j) {
-          const Box& c = g.objects[j].box;
-          if (static_cast<int>(j) != object && c.w * c.h <= b.w * b.h && p.x() >= c.x && p.x() < c.x + c.w && p.y() >= c.y && p.y() < c.y + c.h) smaller = true;
+        std::vector<int> hits = canvas()->objectsAt(p);
+        hits.erase(std::remove(hits.begin(), hits.end(), skip), hits.end());
+        const int at = static_cast<int>(std::find(hits.begin(), hits.end(), object) - hits.begin());
+        if (at < static_cast<int>(hits.size()) && at + 1 < bestClicks) {
+          bestClicks = at + 1;
+          best = p;
         }
-        if (!smaller) return p;
       }
-    return {b.x + b.w / 2, b.y + b.h / 2};
+    if (skip >= 0 && bestClicks > 1) bestClicks = 1 << 30;  // the object's click cannot cycle
+    if (bestClicks < (1 << 30)) {
+      for (int k = 0; k < bestClicks; ++k) click(best);
+      return;
+    }
+    QListView* list = w.workspace()->objectList();
+    const QPoint row = list->visualRect(list->model()->index(object, 0)).center();
+    test::mouseClickAt(list->viewport(), row);
+    ++actions;
   }
   void relate(int s, int o, const QString& predicate) {
     if (canvas()->mode() != AnnotationCanvas::Mode::Relation) key(Qt::Key_R);
-    click(inside(s));
-    click(inside(o));
+    pick(s, -1);
+    QCOMPARE(canvas()->pendingSubject(), s);
+    pick(o, s);
     choose(w.workspace()->predicatePicker(), predicate);
+  }
+  // What the review line over the canvas says is under review: a proposal's position, or a suggestion's triplet.
+  QString reviewLine() const { return w.workspace()->reviewLine()->isVisible() ? w.workspace()->reviewLine()->text() : QString(); }
+  int shownProposal() const {
+    const QString line = reviewLine();
+    if (!line.startsWith(QStringLiteral("Proposal "))) return -1;
+    return line.section(QLatin1Char(' '), 1, 1).toInt() - 1;
+  }
+  std::optional<Triplet> shownSuggestion() const {
+    const QString line = reviewLine();
+    if (!line.startsWith(QStringLiteral("Suggestion "))) return std::nullopt;
+    const QString said = line.section(QStringLiteral(": "), 1).section(QStringLiteral(", score"), 0, 0);  // "person 1 sitting on chair 2"
+    const int n = static_cast<int>(doc()->image(0).objects.size());
+    for (int s = 0; s < n; ++s) {
+      const QString subject = doc()->objectName(0, s) + QLatin1Char(' ');
+      if (!said.startsWith(subject)) continue;
+      for (int o = 0; o < n; ++o) {
+        const QString object = QLatin1Char(' ') + doc()->objectName(0, o);
+        if (o == s || !said.endsWith(object) || said.size() <= subject.size() + object.size()) continue;
+        const QString predicate = said.mid(subject.size(), said.size() - subject.size() - object.size());
+        if (auto p = doc()->dataset().predicates.find(predicate.toStdString())) return Triplet{s, *p, o};
+      }
+    }
+    return std::nullopt;
   }
 };
 
@@ -176,7 +208,7 @@ QString oneImageFolder(const QTemporaryDir& tmp, const char* id) {
 
 bool openEmpty(MainWindow& w, const QTemporaryDir& tmp, const char* id) {
   w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-  w.workspace()->setConfirmRefused([](const QString&) { return true; });
+  w.workspace()->setConfirmRefused([](const QString&, const QString&) { return AnnotateWorkspace::RefusedAnswer::Create; });
   w.predictPanel()->runner()->setDefaultModel(test::repoFile("resources/models/embedded.safetensors"), test::repoFile("resources/vectors/wordnet-250.vec"));
   w.assist()->setSuggestionModel(test::repoFile("resources/models/robot-assist.safetensors"), test::repoFile("resources/vectors/wordnet-250.vec"));
   if (!w.openOntology(test::repoFile("ontologies/teresa.owl")) || !w.openImageFolder(oneImageFolder(tmp, id))) return false;
@@ -207,25 +239,42 @@ class AssistedAnnotationTest : public QObject {
                             test::repoFile("sample_data/teresa-like/teresa-like-names.json").toStdString());
     QVERIFY2(ds, ds ? "" : ds.error().what().c_str());
     m_truth = std::move(ds).value();
-    if (const char* id = std::getenv("OGSGG_ASSIST_IMAGE")) kImage = id;  // to look at other images
-    for (const SceneGraph& g : m_truth.images)
-      if (g.id == kImage) m_gt = g;
+    m_gt = truthOf(kImages[0]);
     QVERIFY(!m_gt.objects.empty());
   }
 
+  // Image 3 is among the best for assistance (the README's measurement: 3× fewer actions or better); image 7,
+  // a middling one, must take at least 2× fewer. OGSGG_ASSIST_IMAGE=N runs another image alone (no bar).
+  void manualAndAssistedGiveTheTruth_data() {
+    QTest::addColumn<QString>("image");
+    QTest::addColumn<int>("gain");
+    if (const char* id = std::getenv("OGSGG_ASSIST_IMAGE")) {
+      QTest::newRow(id) << QString::fromUtf8(id) << 1;
+      return;
+    }
+    QTest::newRow("image 3") << QStringLiteral("3") << 3;
+    QTest::newRow("image 7") << QStringLiteral("7") << 2;
+  }
+
   void manualAndAssistedGiveTheTruth() {
+    QFETCH(QString, image);
+    QFETCH(int, gain);
+    const QByteArray id = image.toUtf8();
+    const char* kImage = id.constData();
+    const SceneGraph gt = truthOf(kImage);
+    QVERIFY(!gt.objects.empty());
     int manual = 0, assisted = 0;
     {
       QTemporaryDir tmp;
       MainWindow w;
       QVERIFY(openEmpty(w, tmp, kImage));
       User user{w};
-      for (const SceneObject& o : m_gt.objects) user.drawBox(o, QString::fromStdString(m_truth.classes.name(o.cls)));
-      const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
-      for (const Triplet& t : m_gt.triplets)
+      for (const SceneObject& o : gt.objects) user.drawBox(o, QString::fromStdString(m_truth.classes.name(o.cls)));
+      const std::vector<int> map = objectMap(m_truth, gt, *w.document());
+      for (const Triplet& t : gt.triplets)
         user.relate(map[static_cast<size_t>(t.s)], map[static_cast<size_t>(t.o)], QString::fromStdString(m_truth.predicates.name(t.p)));
       QString why;
-      QVERIFY2(equalsTruth(m_truth, m_gt, *w.document(), &why), qPrintable(why));
+      QVERIFY2(equalsTruth(m_truth, gt, *w.document(), &why), qPrintable(why));
       manual = user.actions;
     }
     int accepted = 0, rejected = 0;
@@ -234,16 +283,17 @@ class AssistedAnnotationTest : public QObject {
       MainWindow w;
       QVERIFY(openEmpty(w, tmp, kImage));
       AssistController* assist = w.assist();
-      assist->setDetector(std::make_shared<NoisyDetector>(m_truth, m_gt), DetectorLabels::identity(m_truth.classes.names()));
+      assist->setDetector(std::make_shared<NoisyDetector>(m_truth, gt), DetectorLabels::identity(m_truth.classes.names()));
       User user{w};
       QSignalSpy detected(assist, &AssistController::detected);
       user.key(Qt::Key_D);
       QVERIFY(detected.wait(10000));
-      // Proposals: the right ones accepted, the mislabelled one accepted as its class, the spurious one rejected.
-      while (assist->current() && assist->current()->kind == AssistController::Item::Kind::Proposal) {
-        const Proposal p = assist->review().proposals.at(static_cast<size_t>(assist->current()->index));
+      // Proposals: the right ones accepted, the mislabelled one accepted as its class, the spurious one rejected. The one under
+      // review is the one the review line names (and the canvas draws bold).
+      for (int shown; (shown = user.shownProposal()) >= 0;) {
+        const Proposal p = w.workspace()->canvas()->review().proposals.at(static_cast<size_t>(shown));
         const SceneObject* truth = nullptr;
-        for (const SceneObject& o : m_gt.objects)
+        for (const SceneObject& o : gt.objects)
           if (o.box == p.box) truth = &o;
         if (!truth) {
           user.key(Qt::Key_X);
@@ -254,7 +304,7 @@ class AssistedAnnotationTest : public QObject {
           user.key(Qt::Key_Return);
         }
       }
-      for (const SceneObject& o : m_gt.objects)  // what the detector missed
+      for (const SceneObject& o : gt.objects)  // what the detector missed
         if (objectMap(m_truth, {"", 0, 0, {o}, {}, {}}, *w.document())[0] < 0) user.drawBox(o, QString::fromStdString(m_truth.classes.name(o.cls)));
       // Suggestions: accept the right ones, reject the wrong, until four in a row are wrong or nothing is missing.
       if (w.workspace()->canvas()->mode() != AnnotationCanvas::Mode::Select) user.key(Qt::Key_Escape);  // select mode again
@@ -263,9 +313,9 @@ class AssistedAnnotationTest : public QObject {
       waitForSuggestions(assist);
       // What is still to annotate: the annotated triplets the document does not have yet, as written.
       auto missing = [&] {
-        const std::vector<int> map = objectMap(m_truth, m_gt, *w.document());
+        const std::vector<int> map = objectMap(m_truth, gt, *w.document());
         std::vector<Triplet> out;
-        for (const Triplet& t : m_gt.triplets) {
+        for (const Triplet& t : gt.triplets) {
           const Triplet mine{map[static_cast<size_t>(t.s)], *w.document()->dataset().predicates.find(m_truth.predicates.name(t.p)), map[static_cast<size_t>(t.o)]};
           if (!w.document()->image(0).hasTriplet(mine)) out.push_back(mine);
         }
@@ -276,10 +326,9 @@ class AssistedAnnotationTest : public QObject {
         return std::find(m.begin(), m.end(), t) != m.end();
       };
       const int patience = std::getenv("OGSGG_ASSIST_PATIENCE") ? std::atoi(std::getenv("OGSGG_ASSIST_PATIENCE")) : 4;
-      for (int wrongInARow = 0; wrongInARow < patience && !missing().empty() && assist->current();) {
-        const auto item = *assist->current();
-        QCOMPARE(item.kind, AssistController::Item::Kind::Suggestion);
-        const Triplet t = assist->suggestions().at(static_cast<size_t>(item.index)).triplet;
+      for (int wrongInARow = 0; wrongInARow < patience && !missing().empty() && user.shownSuggestion();) {
+        const Triplet t = *user.shownSuggestion();  // as the review line says it
+        QCOMPARE(t, assist->suggestions().at(static_cast<size_t>(assist->current()->index)).triplet);  // (and it is what Enter accepts)
         // Right as written (Enter), right the other way round as the annotation states it (V), or wrong (X).
         const std::optional<Triplet> other = assist->reversed(t);
         const char* verdict = isMissing(t) ? "right" : other && isMissing(*other) ? "right, reversed" : "wrong";
@@ -301,20 +350,20 @@ class AssistedAnnotationTest : public QObject {
       for (const Triplet& t : missing()) user.relate(t.s, t.o, w.document()->predicateName(t.p));
       std::printf("  assisted: %d on boxes, %d reviewing suggestions, %d relating by hand\n", beforeSuggesting, reviewed - beforeSuggesting, user.actions - reviewed);
       QString why;
-      QVERIFY2(equalsTruth(m_truth, m_gt, *w.document(), &why), qPrintable(why));
+      QVERIFY2(equalsTruth(m_truth, gt, *w.document(), &why), qPrintable(why));
       assisted = user.actions;
     }
-    std::printf("annotation actions: manual %d, assisted %d (image %s, %zu boxes, %zu triplets)\n", manual, assisted, kImage, m_gt.objects.size(),
-                m_gt.triplets.size());
+    std::printf("annotation actions: manual %d, assisted %d (image %s, %zu boxes, %zu triplets)\n", manual, assisted, kImage, gt.objects.size(),
+                gt.triplets.size());
     std::printf("  suggestions: %d accepted, %d rejected\n", accepted, rejected);
-    QVERIFY2(assisted * 3 <= manual, qPrintable(QStringLiteral("assisted %1 > manual %2 / 3").arg(assisted).arg(manual)));
+    QVERIFY2(assisted * gain <= manual, qPrintable(QStringLiteral("assisted %1 > manual %2 / %3").arg(assisted).arg(manual).arg(gain)));
   }
 
   // C gives the selected box another class through the class picker (with nothing under review), undoably.
   void cChangesTheSelectedBoxsClass() {
     QTemporaryDir tmp;
     MainWindow w;
-    QVERIFY(openEmpty(w, tmp, kImage));
+    QVERIFY(openEmpty(w, tmp, kImages[0]));
     User user{w};
     user.drawBox(m_gt.objects[0], QStringLiteral("chair"));
     user.key(Qt::Key_Escape);
@@ -339,14 +388,12 @@ class AssistedAnnotationTest : public QObject {
     QVERIFY(w.openProject({test::repoFile("ontologies/teresa.owl"), test::sampleDatasetCopy(tmp), {}}));
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QString error;
-    QVERIFY2(w.assist()->loadDetector(nets.filePath(QStringLiteral("bench.cfg")), nets.filePath(QStringLiteral("bench.weights")),
-                                      nets.filePath(QStringLiteral("bench.names")), {}, {}, &error),
-             qPrintable(error));
     QElapsedTimer clock;
     qint64 last = 0, longest = 0;
     QSignalSpy finished(w.assist(), &AssistController::detectionFinished);
     QSignalSpy detected(w.assist(), &AssistController::detected);
+    QSignalSpy detectorReady(w.assist(), &AssistController::detectorLoaded);
+    QSignalSpy predicted(w.predictPanel(), &PredictPanel::predicted);
     QTimer tick;
     QObject::connect(&tick, &QTimer::timeout, [&] {
       const qint64 now = clock.nsecsElapsed();
@@ -356,9 +403,15 @@ class AssistedAnnotationTest : public QObject {
     QTest::qWait(200);  // the window painted once: start-up work is not what this measures
     clock.start();
     tick.start(5);
+    // Every model loads while the clock runs: the detector (Open Detector), then the suggestion network (S,
+    // first use) and the predict view's network (F5, first use), all three through the one background loader.
+    w.assist()->loadDetector(nets.filePath(QStringLiteral("bench.cfg")), nets.filePath(QStringLiteral("bench.weights")),
+                             nets.filePath(QStringLiteral("bench.names")), {}, {});
+    QTRY_VERIFY_WITH_TIMEOUT(detectorReady.count() == 1, 60000);
     w.assist()->detectAll();
     w.assist()->suggest();
-    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1 && !w.assist()->isSuggesting(), 120000);
+    w.predictPanel()->predict();
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1 && !w.assist()->isSuggesting() && predicted.count() == 1, 120000);
     tick.stop();
     QCOMPARE(detected.count(), 25);
     size_t proposals = 0;
@@ -366,7 +419,7 @@ class AssistedAnnotationTest : public QObject {
     std::printf("%zu proposals in 25 images\n", proposals);
     QVERIFY(!w.assist()->suggestions().empty());
     const double ms = static_cast<double>(longest) / 1e6;
-    std::printf("longest UI-thread gap during detection of 25 images and suggestion: %.1f ms (%.1f s in all)\n", ms,
+    std::printf("longest UI-thread gap while 3 models load, a detector proposes for 25 images, the network suggests and F5 predicts: %.1f ms (%.1f s in all)\n", ms,
                 static_cast<double>(clock.nsecsElapsed()) / 1e9);
     // Under the sanitizers every UI-thread step is several times slower: the run is checked, the pause only reported.
     if (test::kTimeScale == 1.0) QVERIFY2(ms < 50, qPrintable(QStringLiteral("the UI thread stalled for %1 ms").arg(ms)));
@@ -374,7 +427,12 @@ class AssistedAnnotationTest : public QObject {
 
  private:
   Dataset m_truth;
-  SceneGraph m_gt;
+  SceneGraph m_gt;  // image 3's annotation
+  SceneGraph truthOf(const char* id) const {
+    for (const SceneGraph& g : m_truth.images)
+      if (g.id == id) return g;
+    return {};
+  }
 };
 
 QTEST_MAIN(AssistedAnnotationTest)

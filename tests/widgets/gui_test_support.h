@@ -5,6 +5,7 @@
 // a modal dialog it did not expect opens (instead of waiting for ctest's timeout).
 
 #include <QApplication>
+#include <QMouseEvent>
 #include <QDir>
 #include <QFile>
 #include <QMessageBox>
@@ -41,6 +42,25 @@ inline QString sampleDatasetCopy(const QTemporaryDir& tmp) {
   for (const QString& image : QDir(from + QStringLiteral("/images")).entryList(QDir::Files))
     QFile::copy(from + QStringLiteral("/images/") + image, to + QStringLiteral("/images/") + image);
   return to + QStringLiteral("/teresa-like.json");
+}
+
+/** A mouse event on a widget, as the window system delivers it (left button unless a move). */
+inline void mouseEvent(QWidget* w, QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, QPointF(at), w->mapToGlobal(QPointF(at)), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+inline void mouseClickAt(QWidget* w, const QPoint& at) {
+  mouseEvent(w, QEvent::MouseButtonPress, at, Qt::LeftButton);
+  mouseEvent(w, QEvent::MouseButtonRelease, at, Qt::NoButton);
+}
+
+/** A press, two moves and a release between two points of a widget. */
+inline void mouseDrag(QWidget* w, const QPoint& a, const QPoint& b) {
+  mouseEvent(w, QEvent::MouseButtonPress, a, Qt::LeftButton);
+  mouseEvent(w, QEvent::MouseMove, (a + b) / 2, Qt::LeftButton);
+  mouseEvent(w, QEvent::MouseMove, b, Qt::LeftButton);
+  mouseEvent(w, QEvent::MouseButtonRelease, b, Qt::NoButton);
 }
 
 }  // namespace ogsgg::test

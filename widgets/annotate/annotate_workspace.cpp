@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
@@ -40,25 +41,43 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
       m_imageProxy(new QSortFilterProxyModel(this)), m_progress(new QLabel), m_triplets(new QTableView), m_violations(new QListView),
       m_datasetCount(new QLabel), m_hint(new QLabel), m_classPicker(new ChoicePopup(tr("Class of the new box"), this)),
       m_predicatePicker(new ChoicePopup(tr("Predicate"), this)), m_imageModel(new ImageListModel(document, this)),
-      m_tripletModel(new TripletTableModel(document, this)), m_violationModel(new ViolationListModel(document, this)) {
+      m_tripletModel(new TripletTableModel(document, this)), m_violationModel(new ViolationListModel(document, this)), m_objects(new QListView),
+      m_objectModel(new ObjectListModel(document, this)), m_reviewLine(new QLabel) {
   m_canvas->setDocument(document);
+  m_classPicker->setDetailSearchable(true);  // "furniture" finds chair, table, ...
   m_imageProxy->setSourceModel(m_imageModel);
   m_imageProxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
   m_imageList->setModel(m_imageProxy);
   m_imageList->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_filter->setPlaceholderText(tr("Filter images (id, \"violations\", \"not started\")"));
-  m_filter->setToolTip(tr("Show only the images whose id or state contains this text"));
-  m_imageProxy->setFilterRole(Qt::DisplayRole);
-  connect(m_filter, &QLineEdit::textChanged, this, [this](const QString& text) {
-    m_imageProxy->setFilterRole(text.contains(QStringLiteral("violation")) || text.contains(QStringLiteral("not started")) ||
-                                        text.contains(QStringLiteral("annotated"))
-                                    ? int(ImageListModel::StateRole)
-                                    : int(Qt::DisplayRole));
-    m_imageProxy->setFilterFixedString(text);
-  });
+  m_filter->setToolTip(tr("Show only the images whose id or state (\"has violations\", \"annotated\", \"not started\", \"has proposals\") "
+                          "contains this text. The image shown stays until you pick another."));
+  m_imageProxy->setFilterRole(ImageListModel::FilterRole);
+  connect(m_filter, &QLineEdit::textChanged, this, &AnnotateWorkspace::applyImageFilter);
   connect(m_imageList->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {
-    if (current.isValid()) setImage(m_imageProxy->mapToSource(current).row());
+    if (current.isValid() && !m_filtering) setImage(m_imageProxy->mapToSource(current).row());
   });
+
+  m_objects->setModel(m_objectModel);
+  m_objects->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_objects->setObjectName(QStringLiteral("objectList"));
+  m_objects->setToolTip(tr("The image's objects: select one to select its box (in relation mode: to pick it as subject or object), "
+                           "even one covered by others"));
+  connect(m_objects, &QListView::clicked, this, [this](const QModelIndex& index) {
+    if (!index.isValid()) return;
+    if (m_canvas->mode() == AnnotationCanvas::Mode::Relation) m_canvas->pickForRelation(index.row());
+    else m_canvas->selectObject(index.row());
+  });
+  connect(m_canvas, &AnnotationCanvas::objectSelected, this, [this](int object) {
+    const QSignalBlocker quiet(m_objects->selectionModel());
+    if (object < 0) m_objects->selectionModel()->clear();
+    else m_objects->setCurrentIndex(m_objectModel->index(object));
+    m_objects->viewport()->update();
+  });
+  m_reviewLine->setObjectName(QStringLiteral("reviewLine"));
+  m_reviewLine->setStyleSheet(QStringLiteral("background:#efe3ff; color:#3c1a6e; padding:3px; font-weight:bold;"));
+  m_reviewLine->setWordWrap(true);
+  m_reviewLine->hide();
 
   m_triplets->setModel(m_tripletModel);
   m_triplets->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -97,6 +116,7 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
   auto* centreLayout = new QVBoxLayout(centre);
   centreLayout->setContentsMargins(0, 0, 0, 0);
   centreLayout->addWidget(m_hint);
+  centreLayout->addWidget(m_reviewLine);
   centreLayout->addWidget(m_canvas, 1);
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(titled(tr("Triplets"), m_triplets));
@@ -129,29 +149,22 @@ AnnotateWorkspace::AnnotateWorkspace(AnnotationDocument* document, QWidget* pare
       m_canvas->setFocus();
       return;
     }
-    const QRectF& r = m_pendingBox;
+    const QRectF r = m_pendingBox;
+    m_canvas->setPendingBox({});
     const int object = m_document->addObject(m_image, cls, {r.x(), r.y(), r.width(), r.height()});
     m_canvas->selectObject(object);
     m_canvas->setFocus();
   });
   connect(m_classPicker, &ChoicePopup::cancelled, m_canvas, [this] {
     m_classThen = {};
+    m_canvas->setPendingBox({});
     m_canvas->setFocus();
   });
   connect(m_predicatePicker, &ChoicePopup::chosen, this, [this](const QString& predicate, bool allowed) {
-    if (!allowed) {
-      QString reason;
-      for (const PredicateOption& o : m_document->predicateOptions(m_image, m_pendingSubject, m_pendingObject))
-        if (o.name == predicate) reason = o.reason;
-      if (!m_refusedConfirmed) {
-        const bool yes = m_confirmRefused ? m_confirmRefused(reason)
-                                          : QMessageBox::question(this, tr("The ontology refuses this triplet"),
-                                                                  tr("%1\n\nCreate it anyway? It will be flagged in the validation panel "
-                                                                     "(the ontology may be what is wrong). You will not be asked again.")
-                                                                      .arg(reason)) == QMessageBox::Yes;
-        if (!yes) return;
-        m_refusedConfirmed = true;
-      }
+    if (!allowed && !confirmRefused(predicate)) {
+      m_editedTriplet = -1;
+      m_canvas->setFocus();
+      return;
     }
     if (m_editedTriplet >= 0) m_document->setTripletPredicate(m_image, m_editedTriplet, predicate);
     else m_document->addTriplet(m_image, m_pendingSubject, predicate, m_pendingObject);
@@ -177,6 +190,7 @@ void AnnotateWorkspace::setImage(int image) {
   m_canvas->setImage(image);
   m_tripletModel->setImage(image);
   m_violationModel->setImage(image);
+  m_objectModel->setImage(image);
   const QModelIndex want = m_imageProxy->mapFromSource(m_imageModel->index(image));
   if (want.isValid() && m_imageList->currentIndex() != want) m_imageList->setCurrentIndex(want);
   updateCounts();
@@ -209,7 +223,9 @@ void AnnotateWorkspace::deleteSelection() {
 void AnnotateWorkspace::updateCounts() {
   m_progress->setText(tr("%1 of %2 annotated").arg(m_document->annotatedImages()).arg(m_document->imageCount()));
   const int total = m_document->totalViolations();
-  QString text = total ? tr("Dataset: %1 violations in %2 images").arg(total).arg(m_document->imagesWithViolations()) : tr("Dataset: no violations");
+  QString text = total ? tr("Dataset: %1 in %2").arg(counted(total, tr("violation"), tr("violations")),
+                                                    counted(m_document->imagesWithViolations(), tr("image"), tr("images")))
+                       : tr("Dataset: no violations");
   const QString autosave = m_document->autosaveError();
   if (!autosave.isEmpty()) text += QLatin1Char('\n') + autosave;  // the one thing crash recovery relies on
   m_datasetCount->setText(text);
@@ -224,6 +240,7 @@ void AnnotateWorkspace::pickClass(const QPoint& viewportAt, std::function<void(c
 void AnnotateWorkspace::showClassPicker(const QRectF& box, const QPoint& at) {
   m_classThen = {};
   m_pendingBox = box;
+  m_canvas->setPendingBox(box);  // the box stays drawn while its class is picked
   std::vector<Choice> recent, rest;
   for (const auto& [label, path] : m_document->classOptions())
     (m_recentClasses.contains(label) ? recent : rest).push_back({label, path, true});
@@ -246,9 +263,47 @@ void AnnotateWorkspace::showPredicatePicker(int subject, int object, const QPoin
   m_pendingSubject = subject;
   m_pendingObject = object;
   std::vector<Choice> choices;
-  for (const PredicateOption& o : m_document->predicateOptions(m_image, subject, object)) choices.push_back({o.name, o.reason, o.allowed});
+  for (const PredicateOption& o : m_document->predicateOptions(m_image, subject, object)) choices.push_back({o.name, o.reason, o.allowed, o.warning});
   m_predicatePicker->setChoices(choices);
   m_predicatePicker->showAt(m_canvas->mapTo(this, at));
+}
+
+void AnnotateWorkspace::applyImageFilter(const QString& text) {
+  // Filtering shows and hides rows; it never changes the image shown (its row may be hidden meanwhile).
+  m_filtering = true;
+  m_imageProxy->setFilterFixedString(text.trimmed());
+  const QModelIndex shown = m_imageProxy->mapFromSource(m_imageModel->index(m_image));
+  if (shown.isValid()) m_imageList->setCurrentIndex(shown);
+  else m_imageList->selectionModel()->clear();
+  m_filtering = false;
+}
+
+void AnnotateWorkspace::setReviewLine(const QString& text) {
+  m_reviewLine->setText(text);
+  m_reviewLine->setVisible(!text.isEmpty());
+}
+
+bool AnnotateWorkspace::confirmRefused(const QString& predicate) {
+  if (m_unasked.contains(predicate)) return true;
+  QString reason;
+  for (const PredicateOption& o : m_document->predicateOptions(m_image, m_pendingSubject, m_pendingObject))
+    if (o.name == predicate) reason = o.reason;
+  RefusedAnswer answer = RefusedAnswer::Cancel;
+  if (m_confirmRefused) {
+    answer = m_confirmRefused(predicate, reason);
+  } else {
+    QMessageBox box(QMessageBox::Question, tr("The ontology refuses this triplet"),
+                    tr("%1\n\nCreate it anyway? It will be flagged in the validation panel (the ontology may be what is wrong).").arg(reason),
+                    QMessageBox::NoButton, this);
+    QPushButton* create = box.addButton(tr("Create"), QMessageBox::AcceptRole);
+    QPushButton* always = box.addButton(tr("Create, and don't ask again for \"%1\"").arg(predicate), QMessageBox::YesRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(create);
+    box.exec();
+    answer = box.clickedButton() == create ? RefusedAnswer::Create : box.clickedButton() == always ? RefusedAnswer::CreateAndStopAsking : RefusedAnswer::Cancel;
+  }
+  if (answer == RefusedAnswer::CreateAndStopAsking) m_unasked.insert(predicate);
+  return answer != RefusedAnswer::Cancel;
 }
 
 }  // namespace ogsgg

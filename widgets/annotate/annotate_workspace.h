@@ -1,9 +1,10 @@
 #pragma once
-// The annotation feature: image list, canvas, triplet table and validation panel around one
+// The annotation feature: image list, canvas, triplet table, validation panel and object list around one
 // AnnotationDocument, with the class and predicate pickers.
 
 #include <functional>
 
+#include <QSet>
 #include <QWidget>
 
 class QLabel;
@@ -18,12 +19,15 @@ class AnnotationCanvas;
 class AnnotationDocument;
 class ChoicePopup;
 class ImageListModel;
+class ObjectListModel;
 class TripletTableModel;
 class ViolationListModel;
 
 class AnnotateWorkspace : public QWidget {
   Q_OBJECT
  public:
+  /** The answers to "the ontology refuses this triplet: create it anyway?". */
+  enum class RefusedAnswer { Cancel, Create, CreateAndStopAsking };
   explicit AnnotateWorkspace(AnnotationDocument* document, QWidget* parent = nullptr);
 
   void setImage(int image);
@@ -43,6 +47,11 @@ class AnnotateWorkspace : public QWidget {
   QLineEdit* imageFilter() const { return m_filter; }
   QTableView* tripletTable() const { return m_triplets; }
   QListView* violationList() const { return m_violations; }
+  /** The current image's objects: selecting one selects it on the canvas (in relation mode: picks it). The main window docks it. */
+  QListView* objectList() const { return m_objects; }
+  /** The line over the canvas that says what is under review ("Suggestion 2 of 9: person 1 sitting on chair 2, score 0.83"). */
+  QLabel* reviewLine() const { return m_reviewLine; }
+  void setReviewLine(const QString& text);
   QLabel* progressLabel() const { return m_progress; }
   QLabel* datasetViolationsLabel() const { return m_datasetCount; }
   ChoicePopup* classPicker() const { return m_classPicker; }
@@ -50,8 +59,11 @@ class AnnotateWorkspace : public QWidget {
   ImageListModel* imageModel() const { return m_imageModel; }
   TripletTableModel* tripletModel() const { return m_tripletModel; }
   ViolationListModel* violationModel() const { return m_violationModel; }
-  /** Asked before a triplet the ontology refuses is created (once per session by default). */
-  void setConfirmRefused(std::function<bool(const QString& reason)> ask) { m_confirmRefused = std::move(ask); }
+  /** Asked before a triplet the ontology refuses is created, unless the user said "don't ask again" for its
+   *  predicate (until the studio closes). Tests answer without a dialog. */
+  void setConfirmRefused(std::function<RefusedAnswer(const QString& predicate, const QString& reason)> ask) { m_confirmRefused = std::move(ask); }
+  /** The predicates whose refusals are no longer asked about. */
+  const QSet<QString>& unaskedPredicates() const { return m_unasked; }
 
  signals:
   void imageChanged(int image);
@@ -61,6 +73,8 @@ class AnnotateWorkspace : public QWidget {
   void showClassPicker(const QRectF& box, const QPoint& at);
   void showPredicatePicker(int subject, int object, const QPoint& at);
   void editTriplet(int row);
+  bool confirmRefused(const QString& predicate);
+  void applyImageFilter(const QString& text);
 
   AnnotationDocument* m_document;
   int m_image = -1;
@@ -78,13 +92,17 @@ class AnnotateWorkspace : public QWidget {
   ImageListModel* m_imageModel;
   TripletTableModel* m_tripletModel;
   ViolationListModel* m_violationModel;
+  QListView* m_objects;
+  ObjectListModel* m_objectModel;
+  QLabel* m_reviewLine;
   QStringList m_recentClasses;
   QRectF m_pendingBox;
   std::function<void(const QString&)> m_classThen;  // set while the class picker serves pickClass()
   int m_pendingSubject = -1, m_pendingObject = -1;
   int m_editedTriplet = -1;  // the triplet row whose predicate the picker changes, or −1 for a new triplet
-  bool m_refusedConfirmed = false;
-  std::function<bool(const QString&)> m_confirmRefused;
+  bool m_filtering = false;  // the image filter is re-filtering: the list's current row moves, the image does not
+  QSet<QString> m_unasked;  // "don't ask again for this predicate"
+  std::function<RefusedAnswer(const QString&, const QString&)> m_confirmRefused;
 };
 
 }  // namespace ogsgg

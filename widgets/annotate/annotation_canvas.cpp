@@ -1,5 +1,6 @@
 #include "widgets/annotate/annotation_canvas.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QGraphicsLineItem>
@@ -58,6 +59,25 @@ QGraphicsPathItem* arrowHead(QGraphicsScene* scene, const QPen& pen, const QLine
   return item;
 }
 
+// Where an arrow from box s to box o runs: centre to centre, except between nested boxes (a cup on a
+// table), where that line would stay inside the outer box: then from the inner box's centre to the outer
+// box's nearest edge, so the arrow and its label stand out of the inner box.
+QLineF arrowLine(const QRectF& s, const QRectF& o) {
+  QPointF a = s.center(), b = o.center();
+  auto nearestEdge = [](const QRectF& r, const QPointF& p) {
+    const double left = p.x() - r.left(), right = r.right() - p.x(), top = p.y() - r.top(), bottom = r.bottom() - p.y();
+    const double m = std::min({left, right, top, bottom});
+    if (m == top) return QPointF(p.x(), r.top());
+    if (m == bottom) return QPointF(p.x(), r.bottom());
+    if (m == left) return QPointF(r.left(), p.y());
+    return QPointF(r.right(), p.y());
+  };
+  const double as = s.width() * s.height(), ao = o.width() * o.height();
+  if (o.contains(a) && ao > as) b = nearestEdge(o, a);
+  else if (s.contains(b) && as > ao) a = nearestEdge(s, b);
+  return {a, b};
+}
+
 }  // namespace
 
 QColor boxColor(int object) {
@@ -68,10 +88,13 @@ QColor boxColor(int object) {
 AnnotationCanvas::AnnotationCanvas(QWidget* parent) : QGraphicsView(parent) {
   setScene(new QGraphicsScene(this));
   setRenderHints(QPainter::Antialiasing | QPainter::SmoothPixmapTransform);
-  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setTransformationAnchor(QGraphicsView::NoAnchor);  // wheelEvent keeps the point under the cursor itself
+  setResizeAnchor(QGraphicsView::AnchorViewCenter);
   setBackgroundBrush(QColor(60, 60, 64));
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
+  setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // the middle button pans, F fits
+  setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   setObjectName(QStringLiteral("annotationCanvas"));
 }
 
@@ -89,12 +112,30 @@ void AnnotationCanvas::setImage(int image) {
   // selection and zoom change no item but the ones that show them.
   QPixmap photo;
   if (m_document && image >= 0 && image < m_document->imageCount()) {
-    photo = QPixmap(m_document->imageFile(image));
+    const QString file = m_document->imageFile(image);
+    photo = QPixmap(file);
     if (photo.isNull()) {
       const SceneGraph& g = m_document->image(image);
       photo = QPixmap(std::max(1, g.width), std::max(1, g.height));
       photo.fill(QColor(90, 90, 96));
+      const QString id = QString::fromStdString(g.id);
+      m_missingText = file.isEmpty() ? tr("No image file for \"%1\" in %2\n(looked for %1.png, .jpg, .jpeg, .bmp, .tif)").arg(id, m_document->imagesDir())
+                                     : tr("%1 cannot be read as an image").arg(file);
+    } else {
+      m_missingText.clear();
     }
+  }
+  delete m_missing;
+  m_missing = nullptr;
+  if (!m_missingText.isEmpty()) {
+    m_missing = scene()->addSimpleText(m_missingText);
+    QFont f = m_missing->font();
+    f.setPointSizeF(11);
+    m_missing->setFont(f);
+    m_missing->setBrush(QColor(255, 225, 140));
+    m_missing->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    m_missing->setPos(8, 8);
+    m_missing->setZValue(20);
   }
   if (!m_photoItem) {
     m_photoItem = scene()->addPixmap(photo);
@@ -105,10 +146,14 @@ void AnnotationCanvas::setImage(int image) {
     m_photoItem->setPixmap(photo);
   }
   m_imageSize = photo.size();
-  scene()->setSceneRect(QRectF(QPointF(0, 0), m_imageSize).adjusted(-40, -40, 40, 40));
+  // Room around the image to scroll into, so a zoom about a point near its edge can keep that point under the cursor.
+  const double margin = std::max(m_imageSize.width(), m_imageSize.height());
+  scene()->setSceneRect(QRectF(QPointF(0, 0), m_imageSize).adjusted(-margin, -margin, margin, margin));
   m_selected = -1;
   m_subject = -1;
+  m_lastClick = {-1000, -1000};
   m_highlighted.clear();
+  setPendingBox({});
   rebuild();
   fit();
 }
@@ -141,6 +186,7 @@ void AnnotationCanvas::fit() {
   m_userZoom = false;
   if (m_imageSize.isEmpty()) return;
   fitInView(QRectF(QPointF(0, 0), m_imageSize), Qt::KeepAspectRatio);
+  layoutLabels();
 }
 
 QPoint AnnotationCanvas::viewportPoint(const QPointF& imagePoint) const { return mapFromScene(imagePoint); }
@@ -163,6 +209,7 @@ void AnnotationCanvas::clearDrawing() {
     delete a.label;
   }
   m_arrows.clear();
+  m_labels.clear();
   delete m_rubber;
   delete m_dragged;
   m_rubber = nullptr;
@@ -184,6 +231,7 @@ void AnnotationCanvas::rebuild() {
     items.box->setData(0, obj);
     items.box->setToolTip(m_document->objectName(m_image, obj));
     items.label = label(s, m_document->objectName(m_image, obj), c, boxRect(obj).topLeft());
+    addLabel(items.label, boxRect(obj).topLeft(), 1);
     const QRectF r = boxRect(obj);
     const QPointF corners[] = {r.topLeft(), r.topRight(), r.bottomRight(), r.bottomLeft()};
     for (int k = 0; k < 4; ++k) {
@@ -196,8 +244,8 @@ void AnnotationCanvas::rebuild() {
     m_objects.push_back(items);
   }
   auto arrow = [&](int from, int to, const QString& text, bool dashed) {
-    const QPointF a = boxRect(from).center(), b = boxRect(to).center();
-    const QLineF line(a, b);
+    const QLineF line = arrowLine(boxRect(from), boxRect(to));
+    const QPointF a = line.p1(), b = line.p2();
     if (line.length() < 1) return;
     const QColor c = boxColor(from);
     ArrowItems items{from, to, dashed, nullptr, nullptr, nullptr};
@@ -208,6 +256,7 @@ void AnnotationCanvas::rebuild() {
     items.head->setZValue(3);
     items.label = label(s, text, dashed ? QColor(230, 230, 230) : QColor(255, 255, 255), (a + b) / 2);
     if (auto* t = dynamic_cast<QGraphicsSimpleTextItem*>(items.label->childItems().value(0))) t->setBrush(QColor(20, 20, 20));
+    addLabel(items.label, (a + b) / 2, 2);
     m_arrows.push_back(items);
   };
   for (const Triplet& t : g.triplets)
@@ -228,7 +277,8 @@ void AnnotationCanvas::setReview(const CanvasReview& review) {
 void AnnotationCanvas::drawReview() {
   for (QGraphicsItem* item : m_reviewItems) delete item;
   m_reviewItems.clear();
-  if (!m_document || m_image < 0 || m_image >= m_document->imageCount()) return;
+  m_reviewLabels.clear();
+  if (!m_document || m_image < 0 || m_image >= m_document->imageCount()) return layoutLabels();
   QGraphicsScene* s = scene();
   const QColor proposal(255, 170, 0), suggestion(170, 80, 255);
   int flat = 0;
@@ -236,40 +286,100 @@ void AnnotationCanvas::drawReview() {
     const bool current = flat++ == m_review.current;
     auto* box = s->addRect(QRectF(p.box.x, p.box.y, p.box.w, p.box.h), cosmetic(proposal, current ? 3.5 : 1.5, Qt::DashLine),
                            current ? QBrush(QColor(255, 170, 0, 45)) : QBrush(Qt::NoBrush));
-    box->setZValue(7);
+    box->setZValue(current ? 7.5 : 7);
     const QString name = p.className.empty() ? QString::fromStdString(p.detectorLabel) + tr(" (no class)") : QString::fromStdString(p.className);
     box->setToolTip(tr("Proposal: %1, confidence %2 (Enter accepts, X rejects, Tab: next)").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2));
     m_reviewItems.push_back(box);
     if (current || flat <= kLabelledProposals) {  // a detector may propose hundreds: the best ones are labelled
       QGraphicsRectItem* text = label(s, QStringLiteral("%1? %2").arg(name).arg(static_cast<double>(p.confidence), 0, 'f', 2),
                                       current ? proposal : proposal.lighter(130), QPointF(p.box.x, p.box.y + p.box.h));
-      text->setZValue(8);
+      text->setZValue(current ? 9 : 8);
       m_reviewItems.push_back(text);
+      m_reviewLabels.push_back({text, QPointF(p.box.x, p.box.y + p.box.h), current ? 0 : 3});
     }
   }
   const int n = static_cast<int>(m_document->image(m_image).objects.size());
   for (const CanvasReview::Edge& e : m_review.suggestions) {
     const bool current = flat++ == m_review.current;
     if (e.triplet.s < 0 || e.triplet.o < 0 || e.triplet.s >= n || e.triplet.o >= n) continue;
-    const QPointF a = boxRect(e.triplet.s).center(), b = boxRect(e.triplet.o).center();
-    if (QLineF(a, b).length() < 1) continue;
+    const QLineF line = arrowLine(boxRect(e.triplet.s), boxRect(e.triplet.o));
+    if (line.length() < 1) continue;
     QColor c = suggestion;
-    c.setAlpha(current ? 255 : 150);
-    auto* line = s->addLine(QLineF(a, b), cosmetic(c, current ? 3.5 : 1.5, Qt::DashDotLine));
-    line->setZValue(7);
+    c.setAlpha(current ? 255 : 110);
+    auto* item = s->addLine(line, cosmetic(c, current ? 3.5 : 1.5, current ? Qt::SolidLine : Qt::DashDotLine));
+    item->setZValue(current ? 7.5 : 7);
     const QString text = QString::fromStdString(e.predicate) + QLatin1Char('?');
-    line->setToolTip(tr("Suggested: %1 %2 %3 (Enter accepts, X rejects, Tab: next)")
+    item->setToolTip(tr("Suggested: %1 %2 %3 (Enter accepts, X rejects, Tab: next)")
                          .arg(m_document->objectName(m_image, e.triplet.s), QString::fromStdString(e.predicate), m_document->objectName(m_image, e.triplet.o)));
-    QGraphicsPathItem* tip = arrowHead(s, cosmetic(c, current ? 3.5 : 1.5), QLineF(a, b));
-    tip->setZValue(7);
-    m_reviewItems.push_back(line);
+    QGraphicsPathItem* tip = arrowHead(s, cosmetic(c, current ? 3.5 : 1.5), line);
+    tip->setZValue(current ? 7.5 : 7);
+    m_reviewItems.push_back(item);
     m_reviewItems.push_back(tip);
+    if (current) {
+      // The suggestion under review: its two boxes outlined in its colour, subject solid, object dashed.
+      for (int k : {0, 1}) {
+        auto* frame = s->addRect(boxRect(k == 0 ? e.triplet.s : e.triplet.o).adjusted(-2, -2, 2, 2), cosmetic(suggestion, 4.0, k == 0 ? Qt::SolidLine : Qt::DashLine));
+        frame->setZValue(7.4);
+        m_reviewItems.push_back(frame);
+      }
+    }
     if (current || m_review.suggestions.size() <= 12) {
-      QGraphicsRectItem* l = label(s, text, c, (a + b) / 2 + QPointF(0, 8));
-      l->setZValue(8);
+      QGraphicsRectItem* l = label(s, text, c, line.center() + QPointF(0, 8));
+      l->setZValue(current ? 9 : 8);
       m_reviewItems.push_back(l);
+      m_reviewLabels.push_back({l, line.center() + QPointF(0, 8), current ? 0 : 3});
     }
   }
+  layoutLabels();
+}
+
+void AnnotationCanvas::addLabel(QGraphicsRectItem* item, const QPointF& anchor, int priority) { m_labels.push_back({item, anchor, priority}); }
+
+void AnnotationCanvas::layoutLabels() {
+  std::vector<const PlacedLabel*> order;
+  for (const auto* list : {&m_labels, &m_reviewLabels})
+    for (const PlacedLabel& l : *list)
+      if (l.item->isVisible()) order.push_back(&l);
+  std::stable_sort(order.begin(), order.end(), [](const PlacedLabel* a, const PlacedLabel* b) { return a->priority < b->priority; });
+  const QTransform toView = viewportTransform(), toScene = toView.inverted();
+  std::vector<QRectF> placed;
+  placed.reserve(order.size());
+  for (const PlacedLabel* l : order) {
+    const QRectF local = l->item->rect();  // view pixels: the label ignores the zoom
+    const QPointF at = toView.map(l->anchor);
+    // Down, then up, one label height at a time, then to the right: the first place that covers no label placed before.
+    QPointF best = at;
+    bool found = false;
+    for (int step = 0; step < 12 && !found; ++step) {
+      const double dy = (step % 2 ? 1 : -1) * ((step + 1) / 2) * (local.height() + 1);
+      const double dx = step >= 8 ? (step - 7) * 40.0 : 0.0;
+      const QPointF p = at + QPointF(dx, step == 0 ? 0 : dy);
+      const QRectF r = local.translated(p);
+      if (std::none_of(placed.begin(), placed.end(), [&](const QRectF& q) { return q.intersects(r); })) {
+        best = p;
+        found = true;
+      }
+    }
+    placed.push_back(local.translated(best));
+    l->item->setPos(toScene.map(best));
+  }
+}
+
+std::vector<QRectF> AnnotationCanvas::labelRects() const {
+  std::vector<QRectF> out;
+  const QTransform toView = viewportTransform();
+  for (const auto* list : {&m_labels, &m_reviewLabels})
+    for (const PlacedLabel& l : *list)
+      if (l.item->isVisible()) out.push_back(l.item->rect().translated(toView.map(l.item->pos())));
+  return out;
+}
+
+void AnnotationCanvas::setPendingBox(const QRectF& box) {
+  delete m_pending;
+  m_pending = nullptr;
+  if (box.isEmpty()) return;
+  m_pending = scene()->addRect(box, cosmetic(Qt::yellow, 2.0, Qt::DashLine), QColor(255, 255, 0, 35));
+  m_pending->setZValue(10);
 }
 
 void AnnotationCanvas::restyle() {
@@ -289,23 +399,24 @@ void AnnotationCanvas::restyle() {
                                   : false;
     a.label->setVisible(labelled);
   }
+  layoutLabels();
+}
+
+std::vector<int> AnnotationCanvas::objectsAt(const QPointF& p) const {
+  std::vector<int> out;
+  if (!m_document || m_image < 0) return out;
+  const SceneGraph& g = m_document->image(m_image);
+  for (size_t i = 0; i < g.objects.size(); ++i)
+    if (boxRect(static_cast<int>(i)).contains(p)) out.push_back(static_cast<int>(i));
+  auto area = [this](int o) { return boxRect(o).width() * boxRect(o).height(); };
+  std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return area(a) < area(b); });
+  return out;
 }
 
 int AnnotationCanvas::objectAt(const QPointF& p) const {
-  if (!m_document || m_image < 0) return -1;
   // The smallest box under the point, so nested objects stay reachable.
-  int best = -1;
-  double bestArea = 0;
-  const SceneGraph& g = m_document->image(m_image);
-  for (size_t i = 0; i < g.objects.size(); ++i) {
-    const QRectF r = boxRect(static_cast<int>(i));
-    if (!r.contains(p)) continue;
-    if (best < 0 || r.width() * r.height() < bestArea) {
-      best = static_cast<int>(i);
-      bestArea = r.width() * r.height();
-    }
-  }
-  return best;
+  const std::vector<int> hits = objectsAt(p);
+  return hits.empty() ? -1 : hits.front();
 }
 
 int AnnotationCanvas::cornerAt(const QPointF& p) const {
@@ -337,26 +448,39 @@ void AnnotationCanvas::mousePressEvent(QMouseEvent* event) {
     m_rubber->setZValue(10);
     return;
   }
-  const int hit = objectAt(m_pressScene);
+  // A click on the spot of the last click (no drag between) takes the next box under the cursor.
+  const std::vector<int> hits = objectsAt(m_pressScene);
+  const bool again = (m_pressView - m_lastClick).manhattanLength() <= 3;
+  m_pressMoved = false;
+  auto after = [&hits](int current) {
+    const auto it = std::find(hits.begin(), hits.end(), current);
+    return it == hits.end() ? hits.front() : *(it + 1 == hits.end() ? hits.begin() : it + 1);
+  };
   if (m_mode == Mode::Relation) {
-    if (hit < 0) return;
-    if (m_subject < 0) {
-      m_subject = hit;
+    if (hits.empty()) return;
+    if (m_subject < 0 || (again && std::count(hits.begin(), hits.end(), m_subject))) {
+      m_subject = m_subject < 0 ? hits.front() : after(m_subject);
+      m_lastClick = m_pressView;
       restyle();
-    } else if (hit != m_subject) {
-      const int subject = m_subject;
-      m_subject = -1;
-      restyle();
-      emit relationRequested(subject, hit, m_pressView);
+      return;
     }
+    // The object: the smallest box here that is not the subject (clicking inside the subject's box reaches the box under it).
+    const auto object = std::find_if(hits.begin(), hits.end(), [this](int o) { return o != m_subject; });
+    if (object == hits.end()) return;
+    m_lastClick = {-1000, -1000};
+    const int subject = m_subject;
+    m_subject = -1;
+    restyle();
+    emit relationRequested(subject, *object, m_pressView);
     return;
   }
-  m_corner = cornerAt(m_pressScene);
+  m_corner = again ? -1 : cornerAt(m_pressScene);
   if (m_corner >= 0) {
     m_drag = Drag::Resize;
     m_startRect = boxRect(m_selected);
     return;
   }
+  const int hit = hits.empty() ? -1 : again ? after(m_selected) : hits.front();
   if (hit != m_selected) selectObject(hit);
   if (hit >= 0) {
     m_drag = Drag::Move;
@@ -364,8 +488,23 @@ void AnnotationCanvas::mousePressEvent(QMouseEvent* event) {
   }
 }
 
+void AnnotationCanvas::pickForRelation(int object) {
+  if (!m_document || m_image < 0 || object < 0 || object >= static_cast<int>(m_document->image(m_image).objects.size())) return;
+  if (m_subject < 0) {
+    m_subject = object;
+    restyle();
+    return;
+  }
+  if (object == m_subject) return;
+  const int subject = m_subject;
+  m_subject = -1;
+  restyle();
+  emit relationRequested(subject, object, viewportPoint(boxRect(object).topLeft()));
+}
+
 void AnnotationCanvas::mouseMoveEvent(QMouseEvent* event) {
   const QPointF p = mapToScene(event->position().toPoint());
+  if (m_drag != Drag::None && (event->position().toPoint() - m_pressView).manhattanLength() > 3) m_pressMoved = true;
   switch (m_drag) {
     case Drag::Pan: {
       const QPoint d = event->position().toPoint() - m_pressView;
@@ -406,6 +545,7 @@ void AnnotationCanvas::mouseMoveEvent(QMouseEvent* event) {
 void AnnotationCanvas::mouseReleaseEvent(QMouseEvent* event) {
   const Drag drag = m_drag;
   m_drag = Drag::None;
+  if (m_mode == Mode::Select && event->button() == Qt::LeftButton) m_lastClick = m_pressMoved ? QPoint(-1000, -1000) : m_pressView;
   const QPointF p = mapToScene(event->position().toPoint());
   if (drag == Drag::NewBox) {
     const QRectF r = QRectF(m_pressScene, p).normalized();
@@ -424,14 +564,23 @@ void AnnotationCanvas::mouseReleaseEvent(QMouseEvent* event) {
     const ogsgg::Box b = clampedBox(m_dragged->rect());
     delete m_dragged;
     m_dragged = nullptr;
-    if (b.w >= 2 && b.h >= 2) m_document->setBox(m_image, m_selected, b);
+    if (b.w >= 2 && b.h >= 2 && m_pressMoved) m_document->setBox(m_image, m_selected, b);
   }
 }
 
 void AnnotationCanvas::wheelEvent(QWheelEvent* event) {
+  // The image point under the cursor stays under it. (QGraphicsView's AnchorUnderMouse reads the last mouse
+  // move the view saw, which our own mouseMoveEvent keeps from it: the zoom drifted to the top left.)
+  const QPointF cursor = event->position();
+  const QPointF fixed = viewportTransform().inverted().map(cursor);
   const double factor = std::pow(1.0015, event->angleDelta().y());
   scale(factor, factor);  // pens are cosmetic and labels and handles ignore the zoom: nothing to redraw
+  const QPointF now = viewportTransform().map(fixed);
+  horizontalScrollBar()->setValue(horizontalScrollBar()->value() + static_cast<int>(std::lround(now.x() - cursor.x())));
+  verticalScrollBar()->setValue(verticalScrollBar()->value() + static_cast<int>(std::lround(now.y() - cursor.y())));
   m_userZoom = true;
+  layoutLabels();
+  event->accept();
 }
 
 void AnnotationCanvas::keyPressEvent(QKeyEvent* event) {
@@ -458,6 +607,7 @@ void AnnotationCanvas::keyPressEvent(QKeyEvent* event) {
 void AnnotationCanvas::resizeEvent(QResizeEvent* event) {
   QGraphicsView::resizeEvent(event);
   if (!m_userZoom) fit();  // a zoom the user chose survives a resize (F fits again)
+  else layoutLabels();
 }
 
 }  // namespace ogsgg

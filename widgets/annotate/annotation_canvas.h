@@ -2,7 +2,9 @@
 // The image canvas: the photo, one coloured box per object ("chair 2"), one labelled arrow per
 // triplet (implied ones dashed when shown). Modes: select (move, resize by the corner handles, nudge
 // with the arrow keys, delete), box (drag a new box; W) and relation (click subject then object; R).
-// Wheel zooms about the cursor, the middle button pans, F fits.
+// Clicking again on the same spot picks the next box under the cursor (smallest first), so a box covered
+// by smaller ones, or one of two identical boxes, is reachable. Labels are laid out so they do not cover
+// each other. Wheel zooms about the cursor (the point under it stays put), the middle button pans, F fits.
 
 #include <array>
 #include <set>
@@ -17,6 +19,7 @@ class QGraphicsLineItem;
 class QGraphicsPathItem;
 class QGraphicsPixmapItem;
 class QGraphicsRectItem;
+class QGraphicsSimpleTextItem;
 
 namespace ogsgg {
 
@@ -53,6 +56,18 @@ class AnnotationCanvas : public QGraphicsView {
   /** How many times the drawing was rebuilt (tests: zoom and selection must not rebuild). */
   int rebuildCount() const { return m_rebuilds; }
   bool userZoomed() const { return m_userZoom; }
+  /** A box drawn, not yet an object: shown while its class picker is open. An empty rect clears it. */
+  void setPendingBox(const QRectF& box);
+  /** The objects under an image point, smallest first (ties: the earlier object), as clicks cycle through them. */
+  std::vector<int> objectsAt(const QPointF& imagePoint) const;
+  /** Relation mode: the subject picked by the first click, or −1. */
+  int pendingSubject() const { return m_subject; }
+  /** Relation mode: the same as clicking `object` (the object list does this). */
+  void pickForRelation(int object);
+  /** The text shown over the canvas when the image's file is missing (empty when it is there). */
+  QString missingImageText() const { return m_missingText; }
+  /** Every label's rectangle in viewport pixels, as drawn (tests: none covers another). */
+  std::vector<QRectF> labelRects() const;
 
  signals:
   void boxDrawn(const QRectF& box, const QPoint& viewportAt);
@@ -78,6 +93,10 @@ class AnnotationCanvas : public QGraphicsView {
   void restyle();
   void clearDrawing();
   void drawReview();
+  /** Moves the labels (constant screen size) so that none covers another: the current review item's first,
+   *  then the objects', then the arrows'. Called after each drawing and zoom; it creates no item. */
+  void layoutLabels();
+  void addLabel(QGraphicsRectItem* item, const QPointF& anchor, int priority);
 
   struct ObjectItems {
     QGraphicsRectItem* box = nullptr;
@@ -116,6 +135,17 @@ class AnnotationCanvas : public QGraphicsView {
   int m_rebuilds = 0;
   CanvasReview m_review;
   std::vector<QGraphicsItem*> m_reviewItems;
+  struct PlacedLabel {
+    QGraphicsRectItem* item;
+    QPointF anchor;  // image point of its top left when nothing is in the way
+    int priority;    // lower: placed first
+  };
+  std::vector<PlacedLabel> m_labels, m_reviewLabels;
+  QGraphicsRectItem* m_pending = nullptr;
+  QGraphicsSimpleTextItem* m_missing = nullptr;
+  QString m_missingText;
+  QPoint m_lastClick{-1000, -1000};  // where the last click without a drag was, for cycling
+  bool m_pressMoved = false;
 };
 
 }  // namespace ogsgg

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <set>
 
-#include <QCollator>
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QImageReader>
 
 #include "core/scene/image_files.h"
+#include "core/util/text.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "widgets/annotate/edit_command.h"
@@ -58,11 +58,13 @@ bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesD
   rebind();
   revalidateAll();
   if (recover) m_undo.resetClean();  // the recovered edits are not in the dataset file yet
+  ++m_generation;
+  m_revisions.assign(m_dataset.images.size(), 0);
   emit reset();
   return true;
 }
 
-bool AnnotationDocument::openImageFolder(const QString& dir, QString* error) {
+bool AnnotationDocument::openImageFolder(const QString& dir, QString* error, QStringList* skipped) {
   QStringList files = QDir(dir).entryList(QDir::Files);
   files.erase(std::remove_if(files.begin(), files.end(), [](const QString& f) { return !isImageFileName(f.toStdString()); }),
               files.end());
@@ -70,22 +72,26 @@ bool AnnotationDocument::openImageFolder(const QString& dir, QString* error) {
     if (error) *error = tr("%1: no PNG, JPEG, BMP or TIFF images in this folder").arg(dir);
     return false;
   }
-  QCollator natural;
-  natural.setNumericMode(true);
-  std::sort(files.begin(), files.end(), [&](const QString& a, const QString& b) { return natural.compare(a, b) < 0; });
+  std::sort(files.begin(), files.end(), [](const QString& a, const QString& b) { return naturalLess(ss(a), ss(b)); });
   Dataset ds;
+  QStringList unreadable;
   for (const QString& f : files) {
     QImageReader reader(QDir(dir).filePath(f));
     const QSize size = reader.size();
-    if (!size.isValid()) {
-      if (error) *error = tr("%1: cannot be read as an image (%2)").arg(QDir(dir).filePath(f), reader.errorString());
-      return false;
+    if (!size.isValid()) {  // one bad file never blocks the folder: it is listed, the rest opens
+      unreadable << tr("%1: cannot be read as an image (%2)").arg(f, reader.errorString());
+      continue;
     }
     SceneGraph g;
     g.id = ss(QFileInfo(f).completeBaseName());
     g.width = size.width();
     g.height = size.height();
     ds.images.push_back(std::move(g));
+  }
+  if (skipped) *skipped = unreadable;
+  if (ds.images.empty()) {
+    if (error) *error = tr("%1: none of its %2 image files can be read: %3").arg(dir).arg(files.size()).arg(unreadable.join(QStringLiteral("; ")));
+    return false;
   }
   if (m_ontology) {
     for (const ObjectProperty& p : m_ontology->properties()) ds.predicates.add(p.label);  // the evaluation needs every predicate
@@ -98,6 +104,8 @@ bool AnnotationDocument::openImageFolder(const QString& dir, QString* error) {
   m_imagesDir = dir;
   rebind();
   revalidateAll();
+  ++m_generation;
+  m_revisions.assign(m_dataset.images.size(), 0);
   emit reset();
   return true;
 }
@@ -106,7 +114,16 @@ void AnnotationDocument::setOntology(std::shared_ptr<const Ontology> ontology) {
   m_ontology = std::move(ontology);
   rebind();
   revalidateAll();
+  ++m_generation;
+  m_revisions.assign(m_dataset.images.size(), 0);
   emit reset();
+}
+
+int AnnotationDocument::missingImageFiles() const {
+  int missing = 0;
+  for (int i = 0; i < imageCount(); ++i)
+    if (imageFile(i).isEmpty()) ++missing;
+  return missing;
 }
 
 QString AnnotationDocument::imageFile(int i) const {
@@ -142,6 +159,8 @@ void AnnotationDocument::pushEdit(int i, Draft after, const QString& text, int m
 void AnnotationDocument::apply(int i, const ImageEditCommand::State& state) {
   const bool vocabulary = !(state.classes == m_dataset.classes) || !(state.predicates == m_dataset.predicates);
   m_dataset.images.at(static_cast<size_t>(i)) = state.image;
+  m_revisions.resize(m_dataset.images.size());
+  ++m_revisions[static_cast<size_t>(i)];
   m_assist.resize(m_dataset.images.size());
   m_assist[static_cast<size_t>(i)] = state.assist;
   if (vocabulary) {
@@ -324,26 +343,52 @@ std::vector<Implication> AnnotationDocument::implied(int i) const {
 }
 
 std::vector<PredicateOption> AnnotationDocument::predicateOptions(int i, int subject, int object) const {
-  std::vector<PredicateOption> allowed, refused;
+  std::vector<PredicateOption> allowed, warned, refused;
   if (!m_ontology) {
-    for (const std::string& p : m_dataset.predicates.names()) allowed.push_back({qs(p), true, {}});
+    for (const std::string& p : m_dataset.predicates.names()) allowed.push_back({qs(p), true, {}, {}});
     return allowed;
   }
-  // Every ontology predicate, each tried on the pair alone (domain and range are properties of the pair).
-  std::vector<std::string> names;
-  for (const ObjectProperty& p : m_ontology->properties()) names.push_back(p.label);
-  const Vocabulary predicates(names);
+  // Every ontology predicate, each tried as one more triplet of the whole image: objects are named as
+  // everywhere else ("chair 2", not the pair's own "chair 1"), and a functional, inverse-functional or
+  // asymmetric conflict with the image's other triplets is known before the triplet exists.
+  Vocabulary predicates = m_dataset.predicates;  // the image's triplets keep their ids; ontology names are added
+  std::vector<int> offered;
+  for (const ObjectProperty& p : m_ontology->properties()) offered.push_back(predicates.add(p.label));
   const Reasoner check(*m_ontology, SceneBinding::bind(*m_ontology, m_dataset.classes, predicates));
-  SceneGraph pair;
-  pair.objects = {image(i).objects.at(static_cast<size_t>(subject)), image(i).objects.at(static_cast<size_t>(object))};
-  for (int p = 0; p < predicates.size(); ++p) {
-    pair.triplets = {{0, p, 1}};
-    QStringList reasons;
-    for (const Violation& v : check.violations(pair))
-      if (v.kind == Violation::Kind::Domain || v.kind == Violation::Kind::Range) reasons << qs(v.explanation);
-    if (reasons.isEmpty()) allowed.push_back({qs(names[static_cast<size_t>(p)]), true, {}});
-    else refused.push_back({qs(names[static_cast<size_t>(p)]), false, reasons.join(QStringLiteral("; "))});
+  SceneGraph g = image(i);
+  std::multiset<std::string> before;
+  for (const Violation& v : check.violations(g)) before.insert(v.explanation);
+  const size_t asserted = g.triplets.size();
+  for (size_t k = 0; k < offered.size(); ++k) {
+    const int p = offered[k];
+    const QString name = qs(predicates.name(p));
+    if (g.hasTriplet({subject, p, object})) {
+      allowed.push_back({name, true, {}, tr("already annotated")});
+      continue;
+    }
+    g.triplets.resize(asserted);
+    g.triplets.push_back({subject, p, object});
+    QStringList reasons, warnings;
+    std::multiset<std::string> old = before;
+    for (const Violation& v : check.violations(g)) {
+      if (auto it = old.find(v.explanation); it != old.end()) {  // there before this triplet
+        old.erase(it);
+        continue;
+      }
+      switch (v.kind) {
+        case Violation::Kind::Domain:
+        case Violation::Kind::Range: reasons << qs(v.explanation); break;
+        case Violation::Kind::Functional:
+        case Violation::Kind::InverseFunctional:
+        case Violation::Kind::Asymmetric: warnings << qs(v.explanation); break;
+        default: break;
+      }
+    }
+    if (!reasons.isEmpty()) refused.push_back({name, false, reasons.join(QStringLiteral("; ")), {}});
+    else if (!warnings.isEmpty()) warned.push_back({name, true, {}, warnings.join(QStringLiteral("; "))});
+    else allowed.push_back({name, true, {}, {}});
   }
+  allowed.insert(allowed.end(), warned.begin(), warned.end());
   allowed.insert(allowed.end(), refused.begin(), refused.end());
   return allowed;
 }

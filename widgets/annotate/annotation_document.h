@@ -20,11 +20,13 @@
 
 namespace ogsgg {
 
-/** A predicate offered for a (subject, object) pair: allowed by the ontology, or why not. */
+/** A predicate offered for a (subject, object) pair: allowed by the ontology, or why not; and, when allowed,
+ *  the conflict it would make with the image's other triplets (functional, inverse-functional, asymmetric). */
 struct PredicateOption {
   QString name;
   bool allowed = true;
-  QString reason;  // "the domain of sitting on is person; cup 1 is a grabbable object > cup"
+  QString reason;   // "the domain of sitting on is person; cup 1 is a grabbable object > cup"
+  QString warning;  // "sitting on is functional: person 1 sitting on 2 objects (chair 1, chair 2)"
 };
 
 class AnnotationDocument : public QObject {
@@ -35,14 +37,23 @@ class AnnotationDocument : public QObject {
 
   /** An og-sgg JSON (or any readable) dataset; images are looked up in imagesDir by id. */
   bool open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave = false);
-  /** A new dataset of every image in a folder (no annotations yet); it saves to <folder>/annotations.json. */
-  bool openImageFolder(const QString& dir, QString* error);
+  /** A new dataset of every readable image in a folder, in natural order (no annotations yet); it saves to
+   *  <folder>/annotations.json. Files that cannot be read as images are left out, each listed in `skipped`
+   *  with the reason; false only when no image is left. */
+  bool openImageFolder(const QString& dir, QString* error, QStringList* skipped = nullptr);
   void setOntology(std::shared_ptr<const Ontology> ontology);
 
   const Dataset& dataset() const { return m_dataset; }
   int imageCount() const { return static_cast<int>(m_dataset.images.size()); }
   const SceneGraph& image(int i) const { return m_dataset.images.at(static_cast<size_t>(i)); }
   QString imageFile(int i) const;
+  /** How many images have no file in the images folder (the canvas shows a stand-in for them). */
+  int missingImageFiles() const;
+  /** Counts every change of image i (edits, undo, redo); with generation() it tells a result computed from
+   *  an older state of the image (a prediction that comes back late) from a current one. */
+  int revision(int i) const { return i >= 0 && static_cast<size_t>(i) < m_revisions.size() ? m_revisions[static_cast<size_t>(i)] : 0; }
+  /** Counts new datasets and ontologies (reset()). */
+  int generation() const { return m_generation; }
   QString datasetPath() const { return m_path; }
   QString imagesDir() const { return m_imagesDir; }
   const Ontology* ontology() const { return m_ontology.get(); }
@@ -131,6 +142,8 @@ class AnnotationDocument : public QObject {
   std::unique_ptr<Reasoner> m_reasoner;
   std::vector<std::vector<Violation>> m_violations;
   std::vector<ImageAssist> m_assist;  // per image
+  std::vector<int> m_revisions;       // per image, see revision()
+  int m_generation = 0;
   QString m_path, m_namesPath, m_imagesDir;
   QUndoStack m_undo;
   QTimer m_autosaveTimer;

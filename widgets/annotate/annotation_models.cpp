@@ -2,9 +2,12 @@
 
 #include <QColor>
 
+#include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
 
 namespace ogsgg {
+
+QString counted(qsizetype n, const QString& one, const QString& many) { return QStringLiteral("%1 %2").arg(n).arg(n == 1 ? one : many); }
 
 ImageListModel::ImageListModel(AnnotationDocument* document, QObject* parent) : QAbstractListModel(parent), m_document(document) {
   connect(document, &AnnotationDocument::reset, this, [this] {
@@ -24,15 +27,15 @@ QVariant ImageListModel::data(const QModelIndex& index, int role) const {
   const QString state = problems ? tr("has violations") : !g.triplets.empty() ? tr("annotated") : tr("not started");
   switch (role) {
     case Qt::DisplayRole:
-      return tr("%1   %2 objects, %3 triplets%4%5")
-          .arg(QString::fromStdString(g.id))
-          .arg(g.objects.size())
-          .arg(g.triplets.size())
-          .arg(problems ? tr(", %1 violations").arg(problems) : QString())
-          .arg(proposals ? tr(", %1 proposals").arg(proposals) : QString());  // (the filter finds "proposals")
+      return tr("%1   %2, %3%4%5")
+          .arg(QString::fromStdString(g.id), counted(static_cast<qsizetype>(g.objects.size()), tr("object"), tr("objects")),
+               counted(static_cast<qsizetype>(g.triplets.size()), tr("triplet"), tr("triplets")),
+               problems ? QStringLiteral(", ") + counted(static_cast<qsizetype>(problems), tr("violation"), tr("violations")) : QString(),
+               proposals ? QStringLiteral(", ") + counted(static_cast<qsizetype>(proposals), tr("proposal"), tr("proposals")) : QString());
     case Qt::DecorationRole: return problems ? QColor(214, 39, 40) : !g.triplets.empty() ? QColor(44, 160, 44) : QColor(170, 170, 170);
     case Qt::ToolTipRole: return tr("Image %1: %2").arg(QString::fromStdString(g.id), state);
     case StateRole: return state;
+    case FilterRole: return QString::fromStdString(g.id) + QLatin1Char('\n') + state + (proposals ? tr("\nhas proposals") : QString());
     default: return {};
   }
 }
@@ -138,6 +141,39 @@ QVariant ViolationListModel::data(const QModelIndex& index, int role) const {
       return objects;
     }
     case KindRole: return QString::fromLatin1(violationKindName(v.kind));
+    default: return {};
+  }
+}
+
+ObjectListModel::ObjectListModel(AnnotationDocument* document, QObject* parent) : QAbstractListModel(parent), m_document(document) {
+  auto refresh = [this] {
+    beginResetModel();
+    if (m_image >= m_document->imageCount()) m_image = -1;
+    endResetModel();
+  };
+  connect(document, &AnnotationDocument::reset, this, refresh);
+  connect(document, &AnnotationDocument::imageEdited, this, [this, refresh](int i) {
+    if (i == m_image) refresh();
+  });
+}
+
+void ObjectListModel::setImage(int image) {
+  beginResetModel();
+  m_image = image;
+  endResetModel();
+}
+
+int ObjectListModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() || m_image < 0 ? 0 : static_cast<int>(m_document->image(m_image).objects.size());
+}
+
+QVariant ObjectListModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || m_image < 0 || index.row() >= rowCount()) return {};
+  const Box& b = m_document->image(m_image).objects.at(static_cast<size_t>(index.row())).box;
+  switch (role) {
+    case Qt::DisplayRole: return m_document->objectName(m_image, index.row());
+    case Qt::DecorationRole: return boxColor(index.row());
+    case Qt::ToolTipRole: return tr("%1 at [%2, %3, %4 × %5]").arg(m_document->objectName(m_image, index.row())).arg(b.x).arg(b.y).arg(b.w).arg(b.h);
     default: return {};
   }
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Item models over the annotation document: the image list (with each image's state), the current
-// image's triplets (with their validation status) and its violations.
+// image's triplets (with their validation status), its violations and its objects.
 
 #include <QAbstractListModel>
 #include <QAbstractTableModel>
@@ -9,10 +9,16 @@ namespace ogsgg {
 
 class AnnotationDocument;
 
+/** "1 violation", "3 violations": a count with its noun in the right number. */
+QString counted(qsizetype n, const QString& one, const QString& many);
+
 class ImageListModel : public QAbstractListModel {
   Q_OBJECT
  public:
-  enum Role { StateRole = Qt::UserRole + 1 };  // "not started", "annotated", "has violations"
+  enum Role {
+    StateRole = Qt::UserRole + 1,  // "not started", "annotated", "has violations"
+    FilterRole,                    // what the image filter matches: the id and the state words, never the counts
+  };
   explicit ImageListModel(AnnotationDocument* document, QObject* parent = nullptr);
   int rowCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
@@ -45,6 +51,20 @@ class ViolationListModel : public QAbstractListModel {
  public:
   enum Role { ObjectsRole = Qt::UserRole + 1, KindRole };
   explicit ViolationListModel(AnnotationDocument* document, QObject* parent = nullptr);
+  void setImage(int image);
+  int rowCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+
+ private:
+  AnnotationDocument* m_document;
+  int m_image = -1;
+};
+
+/** The current image's objects ("chair 2"), for the object list: every box reachable, covered or not. */
+class ObjectListModel : public QAbstractListModel {
+  Q_OBJECT
+ public:
+  explicit ObjectListModel(AnnotationDocument* document, QObject* parent = nullptr);
   void setImage(int image);
   int rowCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;

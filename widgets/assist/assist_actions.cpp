@@ -40,9 +40,8 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
                                                          QObject::tr("TOML (*.toml)"));
         QString mapName = QStringLiteral("teresa");
         if (!map.isEmpty()) mapName = QInputDialog::getText(c.window, QObject::tr("Class map"), QObject::tr("Table [<name>.class_map]:"), QLineEdit::Normal, mapName);
-        QString error;
-        if (!c.assist->loadDetector(model, weights, names, map, mapName, &error)) c.showError(error);
-        else c.showStatus(QObject::tr("Detector %1 ready: D proposes boxes for this image, Shift+D for all").arg(QFileInfo(model).fileName()));
+        c.assist->loadDetector(model, weights, names, map, mapName);  // in a worker: detectorLoaded or failed follows
+        c.showStatus(QObject::tr("Loading the detector %1…").arg(QFileInfo(model).fileName()));
       });
   add(file, QObject::tr("Import &Proposals..."), {}, QObject::tr("Boxes to review from a pre-annotated dataset (what ogsgg detect writes), by image id"), [c] {
     const QString p = QFileDialog::getOpenFileName(c.window, QObject::tr("Import Proposals"), {}, QObject::tr("Datasets (*.json *.json.xz)"));
@@ -106,9 +105,10 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
     a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     canvas->addAction(a);
   }
-  auto refresh = [assist, canvas, review] {
+  auto refresh = [assist, canvas, review, workspace = c.workspace] {
     const CanvasReview r = assist->review();
     canvas->setReview(r);
+    workspace->setReviewLine(assist->describeCurrent());
     const bool any = !r.proposals.empty() || !r.suggestions.empty();
     for (QAction* a : review) a->setEnabled(any);
   };
@@ -121,6 +121,9 @@ void addAssistActions(QMenu* file, QMenu* tools, const AssistActionsContext& c) 
   QObject::connect(assist, &AssistController::detected, canvas, refreshIfShown);
   QObject::connect(c.document, &AnnotationDocument::imageEdited, canvas, refreshIfShown);
   QObject::connect(assist, &AssistController::failed, c.window, [c](const QString& m) { c.showError(m); });
+  QObject::connect(assist, &AssistController::detectorLoaded, c.window, [c](const QString& name) {
+    c.showStatus(QObject::tr("Detector %1 ready: D proposes boxes for this image, Shift+D for all").arg(name));
+  });
   QObject::connect(assist, &AssistController::detectionProgress, c.window,
                    [c](int done, int total) { c.showStatus(QObject::tr("Detecting: %1 of %2 images").arg(done).arg(total)); });
   QObject::connect(assist, &AssistController::detectionFinished, c.window,

@@ -12,6 +12,7 @@
 #include "core/ontology/reasoner.h"
 #include "core/ontology/scene_binding.h"
 #include "widgets/annotate/annotation_document.h"
+#include "widgets/predict/background_loader.h"
 #include "widgets/predict/prediction_runner.h"
 
 namespace ogsgg {
@@ -36,7 +37,7 @@ struct SuggestOutcome {
 }  // namespace
 
 AssistController::AssistController(AnnotationDocument* document, PredictionRunner* runner, QObject* parent)
-    : QObject(parent), m_document(document), m_runner(runner) {
+    : QObject(parent), m_document(document), m_runner(runner), m_detectorLoader(new BackgroundLoader(this)), m_modelLoader(new BackgroundLoader(this)) {
   connect(document, &AnnotationDocument::reset, this, [this] {
     m_cancel->store(true);
     m_suggestions.clear();
@@ -54,44 +55,64 @@ AssistController::AssistController(AnnotationDocument* document, PredictionRunne
 }
 
 AssistController::~AssistController() {
-  // Workers read only their own copies and post to us; stop the detection loop and wait for it.
+  // Workers read only their own copies and post to us; stop the detection loops and wait for them.
   m_cancel->store(true);
   m_detection.waitForFinished();
+  for (QFuture<void>& f : m_cancelled) f.waitForFinished();
 }
 
+bool AssistController::isLoading() const { return m_detectorLoader->isLoading() || m_modelLoader->isLoading(); }
+
 void AssistController::setDetector(std::shared_ptr<ObjectDetector> detector, DetectorLabels labels) {
-  m_detection.waitForFinished();
+  // The running loop holds its own detector and stops after the image in hand; nothing waits for it here.
+  m_cancel->store(true);
+  if (m_detection.isRunning()) m_cancelled.push_back(m_detection);
+  m_detection = {};
+  std::erase_if(m_cancelled, [](const QFuture<void>& f) { return f.isFinished(); });
+  ++m_detectorGeneration;
   m_detector = std::move(detector);
   m_labels = std::move(labels);
 }
 
-bool AssistController::loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName,
-                                    QString* error) {
-  auto fail = [error](const Error& e) {
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
+void AssistController::loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName) {
+  struct Loaded {
+    std::shared_ptr<ObjectDetector> detector;
+    DetectorLabels labels;
   };
-  DetectorOptions o;
-  o.model = model.toStdString();
-  o.weights = weights.toStdString();
-  o.names = names.toStdString();
-  auto d = DnnDetector::load(o);
-  if (!d) return fail(d.error());
-  DetectorLabels labels = DetectorLabels::identity((*d)->classNames());
-  if (!classMap.isEmpty()) {
-    auto map = readNameMap(classMap.toStdString(), mapName.toStdString(), "class_map");
-    if (!map) return fail(map.error());
-    auto mapped = DetectorLabels::fromMap(*map, (*d)->classNames());
-    if (!mapped) return fail(mapped.error());
-    labels = std::move(mapped).value();
-  }
-  setDetector(std::shared_ptr<ObjectDetector>(std::move(d).value()), std::move(labels));
-  return true;
+  m_detectorLoader->load<Loaded>(
+      [model = model.toStdString(), weights = weights.toStdString(), names = names.toStdString(), classMap = classMap.toStdString(),
+       mapName = mapName.toStdString()]() -> Result<Loaded> {
+        DetectorOptions o;
+        o.model = model;
+        o.weights = weights;
+        o.names = names;
+        auto d = DnnDetector::load(o);
+        if (!d) return d.error();
+        DetectorLabels labels = DetectorLabels::identity((*d)->classNames());
+        if (!classMap.empty()) {
+          auto map = readNameMap(classMap, mapName, "class_map");
+          if (!map) return map.error();
+          auto mapped = DetectorLabels::fromMap(*map, (*d)->classNames());
+          if (!mapped) return mapped.error();
+          labels = std::move(mapped).value();
+        }
+        return Loaded{std::shared_ptr<ObjectDetector>(std::move(d).value()), std::move(labels)};
+      },
+      [this, name = QFileInfo(model).fileName()](Result<Loaded> loaded) {
+        if (!loaded) {
+          emit failed(QString::fromStdString(loaded.error().what()));
+          return;
+        }
+        setDetector(std::move(loaded->detector), std::move(loaded->labels));
+        emit detectorLoaded(name);
+      });
 }
 
 void AssistController::setSuggestionModel(const QString& weights, const QString& vectors) {
   m_weights = weights;
   if (!vectors.isEmpty()) m_vectors = vectors;
+  m_modelLoader->cancel();  // the model being loaded is not the one asked for now
+  if (m_modelLoader->isLoading()) m_suggesting = false;
   m_model.reset();
   m_suggestions.clear();
 }
@@ -146,15 +167,16 @@ void AssistController::detectAll() {
 
 void AssistController::runDetection(const std::vector<int>& images) {
   if (!m_detector) {
-    emit failed(tr("No detector: Tools → Open Detector… (a Darknet .cfg + .weights or an ONNX export, and its class names)"));
+    emit failed(tr("No detector: File → Open Detector… (a Darknet .cfg + .weights or an ONNX export, and its class names)"));
     return;
   }
   if (m_detection.isRunning() || images.empty()) return;
   m_cancel = std::make_shared<std::atomic<bool>>(false);
   std::vector<std::pair<int, std::string>> files;
   for (int i : images) files.emplace_back(i, m_document->imageFile(i).toStdString());
-  const int generation = m_generation;
-  m_detection = QtConcurrent::run([this, detector = m_detector, mutex = m_detectorMutex, labels = m_labels, files, cancel = m_cancel, generation] {
+  const int generation = m_generation, detectorGeneration = m_detectorGeneration;
+  m_detection = QtConcurrent::run([this, detector = m_detector, mutex = m_detectorMutex, labels = m_labels, files, cancel = m_cancel, generation,
+                                   detectorGeneration] {
     int done = 0;
     for (const auto& [image, file] : files) {
       if (cancel->load()) break;
@@ -169,8 +191,9 @@ void AssistController::runDetection(const std::vector<int>& images) {
       }
       ++done;
       // Delivered on the UI thread; our destructor waits for this loop, so `this` outlives every post.
-      QMetaObject::invokeMethod(this, [this, image = image, found = std::move(found), labels, generation, done, total = static_cast<int>(files.size())] {
-        if (generation != m_generation) return;  // another dataset since
+      QMetaObject::invokeMethod(this, [this, image = image, found = std::move(found), labels, generation, detectorGeneration, done,
+                                       total = static_cast<int>(files.size())] {
+        if (generation != m_generation || detectorGeneration != m_detectorGeneration) return;  // another dataset or detector since
         if (!found) {
           emit failed(QString::fromStdString(found.error().what()));
         } else {
@@ -181,7 +204,9 @@ void AssistController::runDetection(const std::vector<int>& images) {
         emit detectionProgress(done, total);
       }, Qt::QueuedConnection);
     }
-    QMetaObject::invokeMethod(this, [this, cancelled = cancel->load()] { emit detectionFinished(cancelled); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, [this, cancelled = cancel->load(), detectorGeneration] {
+      if (detectorGeneration == m_detectorGeneration) emit detectionFinished(cancelled);
+    }, Qt::QueuedConnection);
   });
 }
 
@@ -196,6 +221,29 @@ void AssistController::startSuggesting() {
     m_again = true;  // after the one in hand: the image changed meanwhile
     return;
   }
+  std::shared_ptr<const LoadedModel> model = m_model ? m_model : m_weights.isEmpty() ? m_runner->loadedModel() : nullptr;
+  if (!model) {
+    // Loaded first, as every model is (BackgroundLoader); the suggestions follow.
+    m_suggesting = true;
+    m_again = false;
+    const QString weights = m_weights.isEmpty() ? m_runner->weightsPath() : m_weights;
+    const QString vectors = m_weights.isEmpty() || m_vectors.isEmpty() ? m_runner->vectorsPath() : m_vectors;
+    m_modelLoader->load<std::shared_ptr<const LoadedModel>>(
+        [weights = weights.toStdString(), vectors = vectors.toStdString()] { return LoadedModel::load(weights, vectors); },
+        [this, generation = m_generation](Result<std::shared_ptr<const LoadedModel>> loaded) {
+          m_suggesting = false;
+          if (!loaded) {
+            m_following.erase(m_image);
+            emit failed(QString::fromStdString(loaded.error().what()));
+            emit suggestionsChanged(m_image);
+            return;
+          }
+          m_model = *loaded;
+          if (generation == m_generation && m_following.count(m_image)) startSuggesting();
+          else emit suggestionsChanged(m_image);
+        });
+    return;
+  }
   m_suggesting = true;
   m_again = false;
   const int image = m_image;
@@ -203,40 +251,29 @@ void AssistController::startSuggesting() {
   vocabulary.classes = m_document->dataset().classes;
   vocabulary.predicates = m_document->dataset().predicates;
   auto* watcher = new QFutureWatcher<SuggestOutcome>(this);
-  connect(watcher, &QFutureWatcher<SuggestOutcome>::finished, this, [this, watcher, image, generation = m_generation] {
-    const SuggestOutcome out = watcher->result();
-    watcher->deleteLater();
-    m_suggesting = false;
-    if (generation != m_generation) return;
-    if (out.model) m_model = out.model;
-    if (!out.error.isEmpty()) {
-      m_following.erase(image);
-      emit failed(out.error);
-    } else {
-      m_suggestions[image] = out.suggestions;
-      if (image == m_image) clampCurrent();
-      emit suggestionsChanged(image);
-    }
-    if (m_again && m_following.count(m_image)) startSuggesting();
-  });
-  // The model is loaded in the worker the first time (a second or so), never on the UI thread.
-  std::shared_ptr<const LoadedModel> model = m_model ? m_model : m_weights.isEmpty() ? m_runner->loadedModel() : nullptr;
-  const QString weightsPath = m_weights.isEmpty() ? m_runner->weightsPath() : m_weights;
-  const QString vectorsPath = m_weights.isEmpty() || m_vectors.isEmpty() ? m_runner->vectorsPath() : m_vectors;
-  watcher->setFuture(QtConcurrent::run([model, weights = weightsPath.toStdString(), vectors = vectorsPath.toStdString(),
-                                        onto = m_document->ontologyPtr(), vocabulary = std::move(vocabulary), g = m_document->image(image),
+  connect(watcher, &QFutureWatcher<SuggestOutcome>::finished, this,
+          [this, watcher, image, generation = m_generation, revision = m_document->revision(image)] {
+            const SuggestOutcome out = watcher->result();
+            watcher->deleteLater();
+            m_suggesting = false;
+            if (generation != m_generation) return;
+            if (!out.error.isEmpty()) {
+              m_following.erase(image);
+              emit failed(out.error);
+            } else if (revision == m_document->revision(image)) {  // else stale: the refresh below replaces it
+              m_suggestions[image] = out.suggestions;
+              if (image == m_image) clampCurrent();
+              emit suggestionsChanged(image);
+            } else {
+              m_again = true;
+            }
+            if (m_again && m_following.count(m_image)) startSuggesting();
+          });
+  watcher->setFuture(QtConcurrent::run([model, vocabulary = std::move(vocabulary), onto = m_document->ontologyPtr(), g = m_document->image(image),
                                         file = m_document->imageFile(image).toStdString(), rejected = m_document->assist(image).rejected, limit = kLimit] {
     SuggestOutcome out;
     out.model = model;
-    if (!out.model) {
-      auto loaded = LoadedModel::load(weights, vectors);
-      if (!loaded) {
-        out.error = QString::fromStdString(loaded.error().what());
-        return out;
-      }
-      out.model = *loaded;
-    }
-    auto scores = predictImage(*out.model, vocabulary, g, file);
+    auto scores = predictImage(*model, vocabulary, g, file);
     if (!scores) {
       out.error = QString::fromStdString(scores.error().what());
       return out;
@@ -279,6 +316,30 @@ void AssistController::clampCurrent() {
 }
 
 std::optional<AssistController::Item> AssistController::current() const { return m_current; }
+
+QString AssistController::describeCurrent() const {
+  if (!m_current || m_image < 0 || m_image >= m_document->imageCount()) return {};
+  const auto& proposals = m_document->assist(m_image).proposals;
+  const std::vector<Suggestion> suggested = suggestions();
+  const int index = m_current->index;
+  if (m_current->kind == Item::Kind::Proposal) {
+    if (index < 0 || index >= static_cast<int>(proposals.size())) return {};
+    const Proposal& p = proposals[static_cast<size_t>(index)];
+    const QString name = p.className.empty() ? QString::fromStdString(p.detectorLabel) + tr(" (no class)") : QString::fromStdString(p.className);
+    return tr("Proposal %1 of %2: %3? %4  ·  Enter accepts, C as another class, X rejects, Tab: next")
+        .arg(index + 1)
+        .arg(proposals.size())
+        .arg(name)
+        .arg(static_cast<double>(p.confidence), 0, 'f', 2);
+  }
+  if (index < 0 || index >= static_cast<int>(suggested.size())) return {};
+  const Suggestion& s = suggested[static_cast<size_t>(index)];
+  return tr("Suggestion %1 of %2: %3 %4 %5, score %6  ·  Enter accepts, V the other way round, X rejects, Tab: next")
+      .arg(index + 1)
+      .arg(suggested.size())
+      .arg(m_document->objectName(m_image, s.triplet.s), m_document->predicateName(s.triplet.p), m_document->objectName(m_image, s.triplet.o))
+      .arg(static_cast<double>(s.score), 0, 'f', 2);
+}
 
 CanvasReview AssistController::review() const {
   CanvasReview r;

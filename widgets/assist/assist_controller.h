@@ -22,6 +22,7 @@
 namespace ogsgg {
 
 class AnnotationDocument;
+class BackgroundLoader;
 class PredictionRunner;
 struct LoadedModel;
 
@@ -31,10 +32,13 @@ class AssistController : public QObject {
   AssistController(AnnotationDocument* document, PredictionRunner* runner, QObject* parent = nullptr);
   ~AssistController() override;
 
-  /** The detector and how its classes become dataset classes (shared with worker threads). */
+  /** The detector and how its classes become dataset classes (shared with worker threads). A detection
+   *  running with the old one is cancelled, not waited for: what it still finds is dropped. */
   void setDetector(std::shared_ptr<ObjectDetector> detector, DetectorLabels labels);
-  /** A Darknet or ONNX detector through OpenCV dnn, with an optional class map; false with `error` set. */
-  bool loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName, QString* error);
+  /** A Darknet or ONNX detector through OpenCV dnn, with an optional class map, read in a worker (the
+   *  studio's one policy for models, BackgroundLoader): detectorLoaded(name) or failed(message) follows. */
+  void loadDetector(const QString& model, const QString& weights, const QString& names, const QString& classMap, const QString& mapName);
+  bool isLoading() const;
 
   /** The network that suggests triplets (default: the predict view's model), loaded off the UI thread on first use;
    *  empty `vectors` keeps the ones set before (or the predict view's). */
@@ -63,6 +67,9 @@ class AssistController : public QObject {
     bool operator==(const Item&) const = default;
   };
   std::optional<Item> current() const;
+  /** What is under review, as the line over the canvas says it: "Suggestion 2 of 9: person 1 sitting on chair 2,
+   *  score 0.83" or "Proposal 3 of 11: chair? 0.87"; empty with nothing to review. */
+  QString describeCurrent() const;
   /** What the canvas shows for the current image's review. */
   CanvasReview review() const;
   /** Tab: the next item (proposals first, then suggestions), wrapping. */
@@ -83,6 +90,7 @@ class AssistController : public QObject {
   void detected(int image);
   void detectionFinished(bool cancelled);
   void detectionProgress(int done, int total);
+  void detectorLoaded(const QString& name);
   void suggestionsChanged(int image);
   void currentChanged();
   void failed(const QString& message);
@@ -99,7 +107,11 @@ class AssistController : public QObject {
   DetectorLabels m_labels;
   int m_image = -1;
   std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
-  QFuture<void> m_detection;
+  QFuture<void> m_detection;               // the detection in hand
+  std::vector<QFuture<void>> m_cancelled;  // older ones still finishing their image: waited for at the end only
+  int m_detectorGeneration = 0;            // a new detector: results of the old one are dropped
+  BackgroundLoader* m_detectorLoader;
+  BackgroundLoader* m_modelLoader;
   std::map<int, std::vector<Suggestion>> m_suggestions;  // per image, as last computed
   std::map<int, bool> m_following;                       // images whose suggestions refresh after edits
   bool m_suggesting = false, m_again = false;

@@ -35,11 +35,19 @@ DatasetEvaluationView::DatasetEvaluationView(AnnotationDocument* document, Predi
   bar->addWidget(m_progress, 1);
   bar->addWidget(m_cancelButton);
   bar->addStretch();
+  // The report's tables take the room they need; the chart beside them is wide enough for its level names.
   auto* results = new QSplitter(Qt::Horizontal);
   results->addWidget(m_reportView);
   results->addWidget(m_chart);
+  results->setStretchFactor(0, 3);
+  results->setStretchFactor(1, 1);
+  results->setChildrenCollapsible(false);
+  m_reportView->setMinimumWidth(520);
+  m_reportView->setLineWrapMode(QTextEdit::NoWrap);  // a wide table scrolls instead of being squeezed
   m_chart->setRenderHint(QPainter::Antialiasing);
-  m_chart->setMinimumWidth(260);
+  m_chart->setMinimumWidth(340);
+  m_reportView->setObjectName(QStringLiteral("evaluationReport"));
+  m_chart->setObjectName(QStringLiteral("evaluationChart"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(bar);
@@ -54,14 +62,8 @@ DatasetEvaluationView::~DatasetEvaluationView() {
 
 void DatasetEvaluationView::evaluate() {
   if (!m_document->ontology() || m_document->imageCount() == 0 || m_evaluation.isRunning()) return;
-  std::shared_ptr<const LoadedModel> model;
-  if (!m_runner->imported()) {
-    QString error;
-    if (!(model = m_runner->model(&error))) {
-      emit failed(error);
-      return;
-    }
-  }
+  // The model is loaded in the worker if the runner has none yet: never on the UI thread.
+  const std::shared_ptr<const LoadedModel> model = m_runner->imported() ? nullptr : m_runner->loadedModel();
   m_cancel = std::make_shared<std::atomic<bool>>(false);  // a cancel before this run does not stop it
   m_variant = m_runner->modelName();
   m_progress->setRange(0, m_document->imageCount());
@@ -87,11 +89,21 @@ void DatasetEvaluationView::evaluate() {
     finish(outcome);
   });
   m_evaluation = QtConcurrent::run([dataset = m_document->dataset(), onto = m_document->ontologyPtr(), images = m_document->imagesDir().toStdString(),
-                                    model, imported = m_runner->imported(), importedFile = m_runner->importedFile().toStdString(),
+                                    model, weights = m_runner->weightsPath().toStdString(), vectors = m_runner->vectorsPath().toStdString(),
+                                    imported = m_runner->imported(), importedFile = m_runner->importedFile().toStdString(),
                                     variant = m_variant.toStdString(), run] {
     Outcome out;
+    std::shared_ptr<const LoadedModel> net = model;
+    if (!imported && !net) {
+      auto loaded = LoadedModel::load(weights, vectors);
+      if (!loaded) {
+        out.error = QString::fromStdString(loaded.error().what());
+        return out;
+      }
+      net = *loaded;
+    }
     auto report = imported ? evaluateScoresOn(dataset, *onto, *imported, importedFile, variant, run)
-                           : evaluateModelOn(dataset, *onto, *model, images, variant, run);
+                           : evaluateModelOn(dataset, *onto, *net, images, variant, run);
     if (!report) {
       out.cancelled = report.error().cancelled;
       out.error = QString::fromStdString(report.error().what());
@@ -109,7 +121,11 @@ void DatasetEvaluationView::finish(const Outcome& outcome) {
   m_cancelButton->hide();
   m_start->setEnabled(true);
   if (outcome.cancelled) {
-    emit cancelled();  // the last report stays
+    // A cancelled run leaves no result: the last report is of another state of the dataset, so it goes.
+    m_report.clear();
+    m_reportView->setMarkdown(tr("**Evaluation cancelled.** Press *Evaluate dataset* to run it again."));
+    m_chart->setChart(new QChart);
+    emit cancelled();
     return;
   }
   if (!outcome.error.isEmpty()) {
@@ -143,6 +159,11 @@ void DatasetEvaluationView::showRecallChart(const std::map<std::string, double>&
   series->attachAxis(x);
   series->attachAxis(y);
   chart->legend()->hide();
+  x->setLabelsAngle(-30);  // "constraints" and "axioms" whole, not "…"
+  QFont small = x->labelsFont();
+  small.setPointSizeF(8);
+  x->setLabelsFont(small);
+  chart->setMargins(QMargins(4, 4, 4, 4));
   m_chart->setChart(chart);
 }
 

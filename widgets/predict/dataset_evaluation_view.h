@@ -33,6 +33,8 @@ class DatasetEvaluationView : public QWidget {
   void cancel() { m_cancel->store(true); }
   bool isRunning() const { return m_evaluation.isRunning(); }
   QString report() const { return m_report; }  // Markdown, as `ogsgg evaluate -o report.md`
+  QTextBrowser* reportView() const { return m_reportView; }
+  QChartView* chartView() const { return m_chart; }
 
  signals:
   void evaluated();

@@ -1,10 +1,13 @@
 #include "widgets/predict/prediction_runner.h"
 
+#include <utility>
+
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QtConcurrent>
 
 #include "core/util/text.h"
+#include "widgets/predict/background_loader.h"
 #include "widgets/annotate/annotation_document.h"
 
 namespace ogsgg {
@@ -26,7 +29,8 @@ Dataset vocabularyOf(const Dataset& d) {
 
 }  // namespace
 
-PredictionRunner::PredictionRunner(AnnotationDocument* document, QObject* parent) : QObject(parent), m_document(document) {
+PredictionRunner::PredictionRunner(AnnotationDocument* document, QObject* parent)
+    : QObject(parent), m_document(document), m_loader(new BackgroundLoader(this)) {
   connect(document, &AnnotationDocument::reset, this, [this] {
     m_scores.clear();
     emit changed(-1);
@@ -48,23 +52,25 @@ QString PredictionRunner::modelName() const {
   return QFileInfo(m_weights).completeBaseName();
 }
 
-bool PredictionRunner::setModel(const QString& weights, QString* error) {
-  auto m = LoadedModel::load(weights.toStdString(), m_vectors.toStdString());
-  if (!m) {
-    if (error) *error = QString::fromStdString(m.error().what());
-    return false;
-  }
-  m_model = *m;
-  m_weights = weights;
-  m_imported.reset();
-  m_scores.clear();
-  emit changed(-1);
-  return true;
-}
+bool PredictionRunner::isLoading() const { return m_loader->isLoading(); }
 
-std::shared_ptr<const LoadedModel> PredictionRunner::model(QString* error) {
-  if (!m_model && !setModel(m_weights, error)) return nullptr;
-  return m_model;
+void PredictionRunner::loadModel(const QString& weights) {
+  m_loader->load<std::shared_ptr<const LoadedModel>>(
+      [weights = weights.toStdString(), vectors = m_vectors.toStdString()] { return LoadedModel::load(weights, vectors); },
+      [this, weights](Result<std::shared_ptr<const LoadedModel>> m) {
+        if (!m) {
+          m_waiting = -1;
+          emit failed(QString::fromStdString(m.error().what()));
+          return;
+        }
+        m_model = *m;
+        m_weights = weights;
+        m_imported.reset();
+        m_scores.clear();
+        emit changed(-1);
+        emit modelLoaded(modelName());
+        if (m_waiting >= 0) run(std::exchange(m_waiting, -1));
+      });
 }
 
 bool PredictionRunner::importScores(const QString& path, QString* error) {
@@ -94,6 +100,8 @@ bool PredictionRunner::importScores(const QString& path, QString* error) {
   m_imported = std::move(s).value();
   m_importedFile = path;
   m_scores.clear();
+  m_loader->cancel();  // a model still loading would replace the scores just imported
+  m_waiting = -1;
   emit changed(-1);
   return true;
 }
@@ -126,23 +134,37 @@ void PredictionRunner::predict(int image) {
     QMetaObject::invokeMethod(this, [this, image] { emit predicted(image); }, Qt::QueuedConnection);
     return;
   }
-  QString error;
-  if (!model(&error)) return fail(error);
+  if (!m_model) {  // loaded first, off the UI thread; the prediction follows
+    m_waiting = image;
+    if (!m_loader->isLoading()) loadModel(m_weights);
+    return;
+  }
+  run(image);
+}
+
+void PredictionRunner::run(int image) {
+  if (image < 0 || image >= m_document->imageCount()) return;
   ++m_running;
+  const SceneGraph& g = m_document->image(image);
   // The worker owns copies of what it reads; the watcher is ours, so a result that arrives after we are
-  // gone is dropped with it.
+  // gone is dropped with it. One that arrives after its image changed is dropped too.
   auto* watcher = new QFutureWatcher<Outcome>(this);
-  connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, image] {
-    const Outcome out = watcher->result();
-    watcher->deleteLater();
-    --m_running;
-    if (!out.ok) {
-      emit failed(out.error);
-      return;
-    }
-    m_scores[image] = out.scores;
-    emit predicted(image);
-  });
+  connect(watcher, &QFutureWatcher<Outcome>::finished, this,
+          [this, watcher, image, generation = m_document->generation(), revision = m_document->revision(image)] {
+            const Outcome out = watcher->result();
+            watcher->deleteLater();
+            --m_running;
+            if (generation != m_document->generation() || revision != m_document->revision(image)) {
+              emit changed(image);  // stale: the status says what to do again
+              return;
+            }
+            if (!out.ok) {
+              emit failed(out.error);
+              return;
+            }
+            m_scores[image] = out.scores;
+            emit predicted(image);
+          });
   watcher->setFuture(QtConcurrent::run([model = m_model, vocab = vocabularyOf(m_document->dataset()), g, file = m_document->imageFile(image).toStdString()] {
     auto r = predictImage(*model, vocab, g, file);
     if (!r) return Outcome{false, {}, QString::fromStdString(r.error().what())};

@@ -1,7 +1,9 @@
 #pragma once
-// Where the predict view's scores come from: a scene graph model (loaded on first use, run on one image's
-// annotated boxes off the UI thread) or an imported score file. Holds the score table of each image predicted
-// so far and drops it when the image's boxes or the vocabulary change, since it no longer fits.
+// Where the predict view's scores come from: a scene graph model (loaded off the UI thread on first use or
+// when picked, through BackgroundLoader; run on one image's annotated boxes off the UI thread) or an
+// imported score file. Holds the score table of each image predicted so far and drops it when the image's
+// boxes or the vocabulary change, since it no longer fits; a prediction that comes back after its image
+// was edited, or after another dataset was opened, is dropped, never shown as current.
 
 #include <map>
 #include <memory>
@@ -16,6 +18,7 @@
 namespace ogsgg {
 
 class AnnotationDocument;
+class BackgroundLoader;
 
 class PredictionRunner : public QObject {
   Q_OBJECT
@@ -24,7 +27,9 @@ class PredictionRunner : public QObject {
 
   /** The weights and vectors used until setModel() picks others (loaded on the first prediction). */
   void setDefaultModel(const QString& weights, const QString& vectors);
-  bool setModel(const QString& weights, QString* error);
+  /** Loads other weights in a worker: modelLoaded() or failed() follows; until then the old model stays. */
+  void loadModel(const QString& weights);
+  bool isLoading() const;
   /** Uses a score file's tables for the images it has, instead of a model. */
   bool importScores(const QString& path, QString* error);
   /** Scores the document's image `image`: predicted(image) or failed(message) follows, queued. */
@@ -35,9 +40,7 @@ class PredictionRunner : public QObject {
   bool exportScores(const QString& path, QString* error) const;
   QString modelName() const;
 
-  /** The model for a whole-dataset run (loaded now if need be); null with `error` set when it cannot load. */
-  std::shared_ptr<const LoadedModel> model(QString* error);
-  /** The model if it is loaded (never loads it: for workers that load it themselves off the UI thread). */
+  /** The model if it is loaded (never loads it: workers that need it load it themselves off the UI thread). */
   std::shared_ptr<const LoadedModel> loadedModel() const { return m_model; }
   const QString& weightsPath() const { return m_weights; }
   const QString& vectorsPath() const { return m_vectors; }
@@ -47,6 +50,7 @@ class PredictionRunner : public QObject {
  signals:
   void predicted(int image);
   void failed(const QString& message);
+  void modelLoaded(const QString& name);
   /** Tables were dropped or the source changed: image −1 means every image. */
   void changed(int image);
 
@@ -58,6 +62,9 @@ class PredictionRunner : public QObject {
   QString m_importedFile;
   std::map<int, ScoreTable> m_scores;  // per image of the document
   int m_running = 0;
+  BackgroundLoader* m_loader;
+  int m_waiting = -1;  // the image to predict once the model has loaded
+  void run(int image);
 };
 
 }  // namespace ogsgg

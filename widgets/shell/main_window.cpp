@@ -4,16 +4,17 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTextBrowser>
 #include <QUndoView>
 #include <QVBoxLayout>
 
@@ -21,6 +22,7 @@
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_canvas.h"
 #include "widgets/annotate/annotation_document.h"
+#include "widgets/annotate/annotation_models.h"
 #include "widgets/assist/assist_actions.h"
 #include "widgets/assist/assist_controller.h"
 #include "widgets/ontology/ontology_panel.h"
@@ -29,6 +31,7 @@
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/predict/scene_graph_view.h"
+#include "widgets/shell/key_sheet.h"
 
 namespace ogsgg {
 
@@ -56,6 +59,10 @@ MainWindow::MainWindow(QWidget* parent)
   history->setWidget(new QUndoView(m_document->undoStack()));
   addDockWidget(Qt::RightDockWidgetArea, history);
   history->hide();
+  auto* objects = new QDockWidget(tr("Objects"), this);
+  objects->setObjectName(QStringLiteral("objectDock"));
+  objects->setWidget(m_workspace->objectList());
+  addDockWidget(Qt::RightDockWidgetArea, objects);
   auto* graphs = new QDockWidget(tr("Scene graph: baseline and OG-SGG"), this);
   graphs->setObjectName(QStringLiteral("predictDock"));
   graphs->setWidget(m_predict);
@@ -67,6 +74,8 @@ MainWindow::MainWindow(QWidget* parent)
     m_workspace->canvas()->highlight(s >= 0 ? std::vector<int>{s, o} : std::vector<int>{});
   });
   connect(m_predict, &PredictPanel::failed, this, &MainWindow::showError);
+  connect(m_predict->runner(), &PredictionRunner::modelLoaded, this,
+          [this](const QString& name) { statusBar()->showMessage(tr("Model %1 loaded: F5 runs it on this image").arg(name), 8000); });
   buildMenus();
   connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(m_workspace, &AnnotateWorkspace::imageChanged, this, [this](int i) {
@@ -82,8 +91,16 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  // The history view goes before the document that owns its undo stack.
-  if (auto* view = findChild<QUndoView*>()) view->setStack(nullptr);
+  // Tiled's order: first what works on the document (model assistance and its worker threads), then every
+  // view of it (the docks, the tabs and the panels in them, whose destructors stop their own workers), and
+  // the document last, explicitly, so no view ever outlives it, nor hears it go.
+  delete m_assist;
+  m_assist = nullptr;
+  if (m_shortcuts) delete m_shortcuts;
+  for (QDockWidget* dock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) delete dock;
+  delete takeCentralWidget();
+  delete m_document;
+  m_document = nullptr;
 }
 
 void MainWindow::buildMenus() {
@@ -130,8 +147,9 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   add(file, tr("Open &Model Weights..."), QKeySequence(), tr("Use another scene graph model (.safetensors written by ogsgg train)"), [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Open Model Weights"), {}, tr("Weights (*.safetensors)"));
-    QString error;
-    if (!p.isEmpty() && !m_predict->runner()->setModel(p, &error)) showError(error);
+    if (p.isEmpty()) return;
+    m_predict->runner()->loadModel(p);  // in a worker: modelLoaded or failed follows
+    statusBar()->showMessage(tr("Loading %1…").arg(QFileInfo(p).fileName()));
   });
   add(file, tr("&Import Scores..."), QKeySequence(), tr("Use a score file (zip of <image id>.npy, or JSON) instead of a model"), [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Import Scores"), {}, tr("Scores (*.zip *.json)"));
@@ -157,8 +175,6 @@ void MainWindow::buildMenus() {
     QString error;
     if (!p.isEmpty() && !m_predict->runner()->exportScores(p, &error)) showError(error);
   });
-  file->addSeparator();
-  add(file, tr("&Quit"), QKeySequence::Quit, tr("Quit (asks about unsaved changes)"), [this] { close(); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->setToolTipsVisible(true);
@@ -166,7 +182,11 @@ void MainWindow::buildMenus() {
   undo->setShortcut(QKeySequence::Undo);
   undo->setToolTip(tr("Undo the last edit"));
   QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  // Ctrl+Shift+Z and the platform's redo keys, each once: a key listed twice is an "ambiguous shortcut" and does nothing.
+  QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)};
+  for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::Redo))
+    if (!redoKeys.contains(k)) redoKeys << k;
+  redo->setShortcuts(redoKeys);
   redo->setToolTip(tr("Redo the edit undone last"));
   edit->addAction(undo);
   edit->addAction(redo);
@@ -195,9 +215,12 @@ void MainWindow::buildMenus() {
   add(tools, tr("&Evaluate Dataset"), QKeySequence(), tr("Predict every annotated image and report R@K / mR@K as ogsgg evaluate"),
       [this] { m_predict->datasetEvaluation()->evaluate(); });
   add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
-  addAssistActions(tools, tools,
+  file->addSeparator();
+  addAssistActions(file, tools,
                    {m_assist, m_workspace, m_workspace->canvas(), m_document, this, [this](const QString& m) { showError(m); },
                     [this](const QString& m) { statusBar()->showMessage(m, 8000); }});
+  file->addSeparator();
+  add(file, tr("&Quit"), QKeySequence::Quit, tr("Quit (asks about unsaved changes)"), [this] { close(); });
 
   QMenu* go = menuBar()->addMenu(tr("&Go"));
   go->setToolTipsVisible(true);
@@ -207,39 +230,23 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(findChild<QDockWidget*>(QStringLiteral("undoDock"))->toggleViewAction());
   view->addAction(findChild<QDockWidget*>(QStringLiteral("predictDock"))->toggleViewAction());
+  view->addAction(findChild<QDockWidget*>(QStringLiteral("objectDock"))->toggleViewAction());
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   add(help, tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1), tr("Every key of the studio"), [this] { showShortcuts(); });
 }
 
 void MainWindow::showShortcuts() {
-  auto* sheet = new QTextBrowser;
-  sheet->setAttribute(Qt::WA_DeleteOnClose);
-  sheet->setWindowTitle(tr("OG-SGG Studio: keys"));
-  sheet->setHtml(tr("<h3>Annotating</h3><table cellpadding=3>"
-                    "<tr><td><b>W</b></td><td>box mode: drag a box, type to filter the classes, Enter</td></tr>"
-                    "<tr><td><b>R</b></td><td>relation mode: click subject, click object, pick a predicate (allowed ones first)</td></tr>"
-                    "<tr><td><b>Esc</b></td><td>select mode: drag to move, drag a corner to resize</td></tr>"
-                    "<tr><td><b>Arrows</b> (Shift: ×10)</td><td>nudge the selected box by one pixel</td></tr>"
-                    "<tr><td><b>Delete</b></td><td>delete the selected box (with its triplets) or triplet</td></tr>"
-                    "<tr><td><b>I</b></td><td>show the implied triplets (dashed)</td></tr>"
-                    "<tr><td><b>F</b>, wheel, middle drag</td><td>fit, zoom about the cursor, pan</td></tr>"
-                    "<tr><td><b>Page Down / Page Up</b></td><td>next / previous image</td></tr>"
-                    "<tr><td><b>F5</b></td><td>run the model: baseline and OG-SGG graphs, pruned triplets, metrics</td></tr></table>"
-                    "<h3>Model assistance</h3><table cellpadding=3>"
-                    "<tr><td><b>D / Shift+D</b></td><td>detect objects in this image / every image (Tools → Open Detector first)</td></tr>"
-                    "<tr><td><b>S</b></td><td>suggest triplets the ontology allows (refreshed after each edit)</td></tr>"
-                    "<tr><td><b>Enter, A</b></td><td>accept the proposal or suggestion under review</td></tr>"
-                    "<tr><td><b>C</b></td><td>accept the proposal as another class, or change the selected box's class</td></tr>"
-                    "<tr><td><b>V</b></td><td>accept the suggestion stated the other way round</td></tr>"
-                    "<tr><td><b>X</b></td><td>reject it</td></tr>"
-                    "<tr><td><b>Tab</b></td><td>the next proposal or suggestion</td></tr>"
-                    "<tr><td><b>Shift+A / Shift+S</b></td><td>accept the proposals of 0.5 or more / the top 5 suggestions</td></tr></table>"
-                    "<h3>Files</h3><table cellpadding=3>"
-                    "<tr><td><b>Ctrl+S</b></td><td>save the dataset (atomic; an autosave is kept between saves)</td></tr>"
-                    "<tr><td><b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo (View → Undo history)</td></tr>"
-                    "<tr><td><b>Ctrl+O</b></td><td>open a project</td></tr></table>"));
-  sheet->resize(600, 680);
-  sheet->show();
+  // A window of ours (Esc closes it; it goes with the main window, so quitting with it open ends the studio).
+  if (!m_shortcuts) m_shortcuts = new KeySheet(this);
+  m_shortcuts->show();
+  m_shortcuts->raise();
+  m_shortcuts->activateWindow();
+}
+
+void MainWindow::clearError() {
+  m_lastError.clear();
+  m_errorBanner->clear();
+  m_errorBanner->hide();
 }
 
 void MainWindow::showError(const QString& message) {
@@ -254,8 +261,7 @@ bool MainWindow::openOntology(const QString& path) {
     showError(tr("Could not open the ontology: %1").arg(QString::fromStdString(loaded.error().what())));
     return false;
   }
-  m_lastError.clear();
-  m_errorBanner->hide();
+  clearError();
   m_ontology = std::make_shared<const Ontology>(std::move(loaded).value());
   m_ontologyPanel->setOntology(m_ontology);
   m_document->setOntology(m_ontology);
@@ -301,7 +307,13 @@ bool MainWindow::openProject(const Project& project) {
     return false;
   }
   if (!recover) m_document->discardAutosave();
-  m_errorBanner->hide();
+  clearError();
+  if (const int missing = m_document->missingImageFiles())
+    showError(tr("%1 of %2 images have no file in %3 (looked for <id>.png, .jpg, .jpeg, .bmp, .tif): their boxes are drawn on grey. "
+                 "Give the images folder with --images or in the project file.")
+                  .arg(missing)
+                  .arg(m_document->imageCount())
+                  .arg(images));
   m_project = {m_project.ontology, project.dataset, images};
   rememberProject(m_project);
   m_tabs->setCurrentWidget(m_workspace);
@@ -322,10 +334,14 @@ bool MainWindow::openProjectFile(const QString& path) {
 bool MainWindow::openImageFolder(const QString& dir) {
   if (!confirmDiscard()) return false;
   QString error;
-  if (!m_document->openImageFolder(dir, &error)) {
+  QStringList skipped;
+  if (!m_document->openImageFolder(dir, &error, &skipped)) {
     showError(error);
     return false;
   }
+  clearError();
+  if (!skipped.isEmpty())
+    showError(tr("%1 left out of %2: %3").arg(counted(skipped.size(), tr("file"), tr("files")), dir, skipped.join(QStringLiteral("; "))));
   m_project = {m_project.ontology, m_document->datasetPath(), dir};
   updateTitle();
   return true;
@@ -343,11 +359,29 @@ bool MainWindow::save() {
   return true;
 }
 
+namespace {
+
+// One entry per (ontology, dataset), whatever path spelled them: absolute and canonical where the file exists.
+QString canonical(const QString& path) {
+  if (path.isEmpty()) return path;
+  const QFileInfo info(path);
+  const QString c = info.canonicalFilePath();
+  return c.isEmpty() ? info.absoluteFilePath() : c;
+}
+
+}  // namespace
+
 void MainWindow::rememberProject(const Project& p) {
   QSettings settings;
   QStringList recent = settings.value(QStringLiteral("recentProjects")).toStringList();
-  const QString entry = p.ontology + QLatin1Char('\n') + p.dataset + QLatin1Char('\n') + p.images;
-  recent.removeAll(entry);
+  const Project c{canonical(p.ontology), canonical(p.dataset), canonical(p.images)};
+  const QString entry = c.ontology + QLatin1Char('\n') + c.dataset + QLatin1Char('\n') + c.images;
+  recent.erase(std::remove_if(recent.begin(), recent.end(),
+                              [&](const QString& e) {
+                                const QStringList parts = e.split(QLatin1Char('\n'));
+                                return parts.size() != 3 || (canonical(parts[0]) == c.ontology && canonical(parts[1]) == c.dataset);
+                              }),
+               recent.end());
   recent.prepend(entry);
   while (recent.size() > 8) recent.removeLast();
   settings.setValue(QStringLiteral("recentProjects"), recent);
@@ -357,11 +391,15 @@ void MainWindow::rememberProject(const Project& p) {
 void MainWindow::refreshRecentMenu() {
   if (!m_recentMenu) return;
   m_recentMenu->clear();
+  m_recentMenu->setToolTipsVisible(true);
   for (const QString& entry : QSettings().value(QStringLiteral("recentProjects")).toStringList()) {
     const QStringList parts = entry.split(QLatin1Char('\n'));
     if (parts.size() != 3) continue;
-    QAction* a = m_recentMenu->addAction(QFileInfo(parts[1]).fileName() + QStringLiteral("  (") + QFileInfo(parts[0]).fileName() + QLatin1Char(')'));
-    a->setToolTip(parts.join(QStringLiteral("\n")));
+    // "teresa-like.json — /home/me/robot/teresa-like (teresa.owl)": the folder tells two datasets of one name apart.
+    const QFileInfo dataset(parts[1]);
+    QAction* a = m_recentMenu->addAction(tr("%1 — %2 (%3)").arg(dataset.fileName(), dataset.absolutePath(), QFileInfo(parts[0]).fileName()));
+    a->setToolTip(tr("Dataset: %1\nOntology: %2\nImages: %3").arg(parts[1], parts[0], parts[2]));
+    a->setStatusTip(parts[1]);
     connect(a, &QAction::triggered, this, [this, parts] { openProject({parts[0], parts[1], parts[2]}); });
   }
   m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
@@ -374,8 +412,12 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (confirmDiscard()) event->accept();
-  else event->ignore();
+  if (!confirmDiscard()) {
+    event->ignore();
+    return;
+  }
+  if (m_shortcuts) m_shortcuts->close();  // the key list goes with the window
+  event->accept();
 }
 
 }  // namespace ogsgg

@@ -19,6 +19,7 @@ namespace ogsgg {
 class AnnotateWorkspace;
 class AnnotationDocument;
 class AssistController;
+class KeySheet;
 class OntologyPanel;
 class PredictPanel;
 
@@ -44,6 +45,8 @@ class MainWindow : public QMainWindow {
   QTabWidget* tabs() const { return m_tabs; }
   std::shared_ptr<const Ontology> ontology() const { return m_ontology; }
   QString lastError() const { return m_lastError; }
+  /** The key list (F1) while it exists. */
+  KeySheet* shortcutSheet() const { return m_shortcuts; }
   Project project() const { return m_project; }
   /** Tests and scripts: answer the "recover the autosave?" and "save changes?" questions without a dialog. */
   void setRecoveryAnswer(std::function<bool(const QString& dataset)> answer) { m_recoveryAnswer = std::move(answer); }
@@ -55,6 +58,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void showError(const QString& message);
+  /** The banner goes once something opened cleanly. */
+  void clearError();
   void rememberProject(const Project& project);
   void refreshRecentMenu();
   void updateTitle();
@@ -69,6 +74,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* m_tabs;
   QLabel* m_errorBanner;
   class QMenu* m_recentMenu = nullptr;
+  KeySheet* m_shortcuts = nullptr;  // the key list (F1), a child window
   std::shared_ptr<const Ontology> m_ontology;
   QString m_lastError;
   Project m_project;

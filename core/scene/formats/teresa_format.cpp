@@ -92,13 +92,8 @@ Result<Dataset> TeresaFormat::read(const std::string& path, const DatasetReadOpt
     if (e.is_regular_file() && e.path().extension() == ".txt" && e.path().filename() != "labels.txt" &&
         e.path().filename() != "relations.txt")
       imageFiles.push_back(e.path());
-  // Numeric ids in numeric order, others after them by name.
-  std::sort(imageFiles.begin(), imageFiles.end(), [](const fs::path& a, const fs::path& b) {
-    int x = 0, y = 0;
-    const bool na = parseInt(a.stem().string(), x), nb = parseInt(b.stem().string(), y);
-    if (na != nb) return na;
-    return na ? x < y : a.stem() < b.stem();
-  });
+  // Natural order of ids (2 before 10, img9 before img10): the folder stores none.
+  std::sort(imageFiles.begin(), imageFiles.end(), [](const fs::path& a, const fs::path& b) { return naturalLess(a.stem().string(), b.stem().string()); });
   std::map<std::string, size_t> imageIndex;
   for (const fs::path& file : imageFiles) {
     SceneGraph g;
