@@ -236,7 +236,7 @@ class AnnotateTest : public QObject {
     QCOMPARE(violations->index(0).data(ViolationListModel::KindRole).toString(), QStringLiteral("functional"));
     QVERIFY(violations->index(0).data().toString().contains(QStringLiteral("sitting on is functional")));
     QVERIFY(w.workspace()->tripletModel()->status(1).contains(QStringLiteral("functional")));
-    QCOMPARE(w.workspace()->datasetViolationsLabel()->text(), QStringLiteral("Dataset: 1 violations in 1 images"));
+    QCOMPARE(w.workspace()->datasetViolationsLabel()->text(), QStringLiteral("Dataset: 1 violation in 1 image"));
     // Clicking the violation highlights its objects; the image list shows the state.
     QCOMPARE(w.workspace()->imageModel()->index(0).data(ImageListModel::StateRole).toString(), QStringLiteral("has violations"));
 

@@ -430,8 +430,10 @@ int AnnotationCanvas::cornerAt(const QPointF& p) const {
 }
 
 ogsgg::Box AnnotationCanvas::clampedBox(const QRectF& in) const {
+  // Each corner to its nearest pixel (not the width on its own): the box's edges are where its corners were.
   const QRectF r = in.normalized().intersected(QRectF(QPointF(0, 0), m_imageSize));
-  return {std::round(r.x()), std::round(r.y()), std::round(r.width()), std::round(r.height())};
+  const double left = std::round(r.left()), top = std::round(r.top());
+  return {left, top, std::round(r.right()) - left, std::round(r.bottom()) - top};
 }
 
 void AnnotationCanvas::mousePressEvent(QMouseEvent* event) {

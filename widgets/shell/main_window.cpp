@@ -68,6 +68,7 @@ MainWindow::MainWindow(QWidget* parent)
   graphs->setWidget(m_predict);
   addDockWidget(Qt::BottomDockWidgetArea, graphs);
   resizeDocks({graphs}, {470}, Qt::Vertical);
+  resizeDocks({objects}, {150}, Qt::Horizontal);  // a narrow list beside the triplets; the canvas keeps the room
   connect(m_workspace, &AnnotateWorkspace::imageChanged, m_predict, &PredictPanel::setImage);
   connect(m_workspace, &AnnotateWorkspace::imageChanged, m_assist, &AssistController::setImage);
   connect(m_predict->view(), &ComparisonView::hoveredPair, this, [this](int s, int o) {
