@@ -556,10 +556,11 @@ void AnnotationCanvas::mouseReleaseEvent(QMouseEvent* event) {
       delete m_rubber;
       m_rubber = nullptr;
     }
-    if (r.width() >= 4 && r.height() >= 4) {
-      const ogsgg::Box b = clampedBox(r);
-      emit boxDrawn(QRectF(b.x, b.y, b.w, b.h), event->position().toPoint());
-    }
+    // A drag of 4 screen pixels or more each way is a box (less is a click that slipped): at a high zoom, boxes
+    // of a few image pixels can be drawn.
+    const QPoint moved = event->position().toPoint() - m_pressView;
+    const ogsgg::Box b = clampedBox(r);
+    if (std::abs(moved.x()) >= 4 && std::abs(moved.y()) >= 4 && b.w >= 1 && b.h >= 1) emit boxDrawn(QRectF(b.x, b.y, b.w, b.h), event->position().toPoint());
     return;
   }
   if ((drag == Drag::Move || drag == Drag::Resize) && m_dragged && m_selected >= 0) {
