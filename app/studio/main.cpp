@@ -1,11 +1,12 @@
 // ogsgg-studio: the desktop app.
-// Usage: ogsgg-studio [ONTOLOGY] [--dataset D [--images DIR]] [--project P] [--image N] [--screenshot FILE]
+// Usage: ogsgg-studio [ONTOLOGY] [--dataset D [--images DIR]] [--project P] [--image N] [--screenshot FILE] [--no-graphs]
 // With nothing given it opens the sample robot data: ontologies/teresa.owl and sample_data/teresa-like.
 
 #include <cstdio>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QIcon>
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
   parser.addOption(proposals);
   const QCommandLineOption suggest(QStringLiteral("suggest"), QStringLiteral("Suggest triplets for the shown image (as S)."));
   parser.addOption(suggest);
+  const QCommandLineOption noGraphs(QStringLiteral("no-graphs"), QStringLiteral("Start with the scene graph dock closed."));
+  parser.addOption(noGraphs);
   const QCommandLineOption violation(QStringLiteral("violation"), QStringLiteral("Select this violation of the image (1-based)."), QStringLiteral("N"));
   for (const auto& o : {dataset, images, project, image, shot, tab, violation}) parser.addOption(o);
   parser.process(app);
@@ -70,6 +73,8 @@ int main(int argc, char** argv) {
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));
     if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
   }
+  if (parser.isSet(noGraphs))
+    if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("predictDock"))) dock->hide();
   window.show();
   if (parser.isSet(proposals)) {
     QString error;
