@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector project autosave)
+all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg project autosave)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
@@ -31,6 +31,8 @@ seed() {  # seed TARGET FILE...: copies files (that exist) into the target's cor
   for f in "$@"; do [ -f "$f" ] && cp "$f" "$corpus/$t/$(echo "$f" | tr '/' '_')"; done
   return 0
 }
+mkdir -p "$corpus/darknet_cfg"
+printf '[net]\nwidth=32\nheight=32\nchannels=3\n\n[maxpool]\nsize=8\nstride=8\n\n[convolutional]\nfilters=18\nsize=1\nstride=1\npad=0\nactivation=linear\n\n[route]\nlayers=-1,0\n\n[shortcut]\nfrom=-2\n\n[yolo]\nmask=0,1,2\nanchors=8,8, 10,10, 4,4\nclasses=1\nnum=3\n' > "$corpus/darknet_cfg/tiny.cfg"
 join_parts() {  # join_parts OUT FILE...: the files separated by "\n----\n" lines (the split the targets use)
   local out=$1; shift
   : > "$out"

@@ -2,6 +2,7 @@
 # a folder of images to a pre-annotated dataset. Above scene and pipeline (the class-map reader); no Qt.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn)
 add_library(ogsgg_detect
+  darknet_cfg.cpp
   detect_images.cpp
   detector_labels.cpp
   dnn_detector.cpp

@@ -7,6 +7,7 @@
 
 #include <opencv2/dnn.hpp>
 
+#include "core/detect/darknet_cfg.h"
 #include "core/detect/detector_labels.h"
 #include "core/util/text.h"
 
@@ -79,6 +80,8 @@ Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o)
   for (const std::string& f : darknet ? std::vector<std::string>{o.model, o.weights} : std::vector<std::string>{o.model})
     if (const std::string why = fileProblem(f); !why.empty()) return makeFileError(f, why);
   if (darknet && !readTextFile(o.model, cfg)) return makeFileError(o.model, readProblem(o.model));
+  if (darknet)
+    if (Status st = checkDarknetCfg(o.model, cfg); !st) return st.error();  // before OpenCV, which trusts it
   std::unique_ptr<DnnDetector> d(new DnnDetector);
   d->m_names = std::move(names).value();
   d->m_decode = o.decode;
