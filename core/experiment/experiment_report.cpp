@@ -225,7 +225,8 @@ Result<ExperimentReport> buildExperimentReport(const ExperimentReportInput& in) 
     md += "- **" + arch + "**: the baseline (unmodified source, no post-processing) reaches R@20 " + fmt(base) + " / mR@20 " + fmt(baseM) +
           "; OG-SGG (filtered + augmented, constraints) " + fmt(ogsgg) + " / " + fmt(ogsggM) + " (" + signedFmt(ogsgg - base) + " / " +
           signedFmt(ogsggM - baseM) + "). Post-processing alone on the unmodified set: " + signedFmt(r20("unmodified", PostLevel::Constraints) - base) +
-          " (constraints), " + signedFmt(r20("unmodified", PostLevel::Axioms) - base) + " (axioms, implied counted). Filtering alone: " +
+          " (constraints), " + signedFmt(r20("unmodified", PostLevel::Axioms) - base) + " (axioms, implied " +
+          (axiomsImplied == ImpliedTriplets::Count ? "counted" : axiomsImplied == ImpliedTriplets::Free ? "free" : "left out") + "). Filtering alone: " +
           signedFmt(r20("filtered", PostLevel::None) - base) + "; augmentation on top: " +
           signedFmt(r20("filtered+augmented", PostLevel::None) - r20("filtered", PostLevel::None)) + ". ";
     const auto& sig = significant[arch];

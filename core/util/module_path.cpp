@@ -30,8 +30,8 @@ std::vector<std::string> librarySearchPath() {
   if (::dlinfo(self, RTLD_DI_SERINFOSIZE, &size) == 0 && size.dls_size >= sizeof(Dl_serinfo)) {
     std::unique_ptr<void, decltype(&std::free)> buffer(std::malloc(size.dls_size), &std::free);
     auto* info = static_cast<Dl_serinfo*>(buffer.get());
-    *info = size;
-    if (info && ::dlinfo(self, RTLD_DI_SERINFO, info) == 0)
+    *info = size;  // (the buffer is never null: new throws rather than return null)
+    if (::dlinfo(self, RTLD_DI_SERINFO, info) == 0)
       for (unsigned i = 0; i < info->dls_cnt; ++i) dirs.emplace_back(info->dls_serpath[i].dls_name);
   }
   ::dlclose(self);

@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/scene/formats/ogsgg_json.h"
 #include "tests/widgets/gui_test_support.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/annotate/annotation_models.h"
@@ -15,6 +16,31 @@ class AssistDocumentTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { test::hermeticGuiTest("assist_document"); }
+
+  // Nudges of one box merge into one undo step on any image of a big dataset (the merge key was image·65536 +
+  // object, an int that overflowed past image 32,767: issue 28).
+  void boxMovesMergeOnImagesPast32767() {
+    QTemporaryDir tmp;
+    Dataset big;
+    big.classes.add("chair");
+    for (int i = 0; i < 40000; ++i) big.images.push_back({std::to_string(i + 1), 64, 64, {}, {}, {}});
+    big.images[32769].objects = {{0, {1, 1, 10, 10}}, {0, {30, 30, 10, 10}}};
+    big.images[1].objects = {{0, {1, 1, 10, 10}}};
+    const QString path = tmp.filePath(QStringLiteral("big.json"));
+    QVERIFY(writeOgsggJson(big, path.toStdString(), tmp.filePath(QStringLiteral("big-names.json")).toStdString()));
+    AnnotationDocument doc;
+    QVERIFY(doc.open(path, tmp.path(), nullptr));
+    doc.setBox(32769, 0, {2, 1, 10, 10}, true);
+    doc.setBox(32769, 0, {3, 1, 10, 10}, true);
+    QCOMPARE(doc.undoStack()->count(), 1);  // one step
+    doc.setBox(32769, 1, {31, 30, 10, 10}, true);
+    doc.setBox(1, 0, {2, 1, 10, 10}, true);  // another object, another image: steps of their own
+    QCOMPARE(doc.undoStack()->count(), 3);
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    QCOMPARE(doc.image(32769).objects[0].box, (Box{1, 1, 10, 10}));
+  }
 
   void proposalsAcceptRejectUndo() {
     QTemporaryDir tmp;

@@ -150,7 +150,7 @@ void AnnotationDocument::revalidateAll() {
   emit violationsChanged();
 }
 
-void AnnotationDocument::pushEdit(int i, Draft after, const QString& text, int mergeId) {
+void AnnotationDocument::pushEdit(int i, Draft after, const QString& text, qint64 mergeId) {
   m_undo.push(new ImageEditCommand(this, i, {image(i), m_dataset.classes, m_dataset.predicates, assist(i)},
                                    {std::move(after.image), std::move(after.classes), std::move(after.predicates), std::move(after.assist)}, text,
                                    mergeId));
@@ -211,7 +211,7 @@ void AnnotationDocument::setBox(int i, int object, const Box& box, bool merge) {
   Draft d = draft(i);
   if (d.image.objects.at(static_cast<size_t>(object)).box == box) return;
   d.image.objects[static_cast<size_t>(object)].box = box;
-  pushEdit(i, std::move(d), tr("Move %1").arg(objectName(i, object)), merge ? i * 65536 + object : -1);
+  pushEdit(i, std::move(d), tr("Move %1").arg(objectName(i, object)), merge ? (static_cast<qint64>(i) << 32) + object : qint64{-1});
 }
 
 void AnnotationDocument::setObjectClass(int i, int object, const QString& className) {

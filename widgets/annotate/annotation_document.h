@@ -135,7 +135,7 @@ class AnnotationDocument : public QObject {
     int predicateId(const QString& name) { return predicates.add(name.toStdString()); }
   };
   Draft draft(int image) const { return {this->image(image), m_dataset.classes, m_dataset.predicates, assist(image)}; }
-  void pushEdit(int image, Draft after, const QString& text, int mergeId = -1);
+  void pushEdit(int image, Draft after, const QString& text, qint64 mergeId = -1);
 
   Dataset m_dataset;
   std::shared_ptr<const Ontology> m_ontology;

@@ -4,7 +4,7 @@
 
 namespace ogsgg {
 
-ImageEditCommand::ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, int mergeKey)
+ImageEditCommand::ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, qint64 mergeKey)
     : m_document(document), m_image(image), m_before(std::move(before)), m_after(std::move(after)), m_mergeKey(mergeKey) {
   setText(text);
 }

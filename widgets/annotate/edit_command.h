@@ -21,7 +21,7 @@ class ImageEditCommand : public QUndoCommand {
     Vocabulary classes, predicates;
     ImageAssist assist;  // proposals waiting for review, rejected suggestions
   };
-  ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, int mergeKey);
+  ImageEditCommand(AnnotationDocument* document, int image, State before, State after, const QString& text, qint64 mergeKey);
   void undo() override;
   void redo() override;
   int id() const override { return m_mergeKey < 0 ? -1 : 1; }
@@ -31,7 +31,7 @@ class ImageEditCommand : public QUndoCommand {
   AnnotationDocument* m_document;
   int m_image;
   State m_before, m_after;
-  int m_mergeKey;  // image·65536 + object for box moves, else −1
+  qint64 m_mergeKey;  // image·2³² + object for box moves (no overflow at any image or object count), else −1
 };
 
 }  // namespace ogsgg
