@@ -59,20 +59,20 @@ struct DnnDetector::Net {
 
 DnnDetector::~DnnDetector() = default;
 
-std::string DetectorOptions::check() const {
-  if (model.empty()) return "detector: no model file given";
-  if (names.empty()) return "names: no class names file given";
-  if (endsWith(model, ".cfg") && weights.empty()) return "weights: a Darknet .cfg needs its .weights";
-  if (!endsWith(model, ".cfg") && !endsWith(model, ".onnx")) return "detector: " + model + ": expected a Darknet .cfg or an .onnx file";
+Status DetectorOptions::check() const {
+  if (model.empty()) return makeError("detector: no model file given");
+  if (names.empty()) return makeError("names: no class names file given");
+  if (endsWith(model, ".cfg") && weights.empty()) return makeError("weights: a Darknet .cfg needs its .weights");
+  if (!endsWith(model, ".cfg") && !endsWith(model, ".onnx")) return makeError("detector: " + model + ": expected a Darknet .cfg or an .onnx file");
   if (inputWidth < 0 || inputHeight < 0 || inputWidth > 8192 || inputHeight > 8192 || inputWidth % 32 || inputHeight % 32)
-    return "input size: width and height must be multiples of 32 up to 8192";
-  if (!(decode.confidence >= 0 && decode.confidence <= 1)) return "conf: must be from 0 to 1";
-  if (!(decode.nms >= 0 && decode.nms <= 1)) return "nms: must be from 0 to 1";
-  return {};
+    return makeError("input size: width and height must be multiples of 32 up to 8192");
+  if (!(decode.confidence >= 0 && decode.confidence <= 1)) return makeError("conf: must be from 0 to 1");
+  if (!(decode.nms >= 0 && decode.nms <= 1)) return makeError("nms: must be from 0 to 1");
+  return okStatus();
 }
 
 Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o) {
-  if (const std::string why = o.check(); !why.empty()) return makeError(why);
+  if (Status st = o.check(); !st) return st.error();
   auto names = readClassNames(o.names);
   if (!names) return names.error();
   const bool darknet = endsWith(o.model, ".cfg");

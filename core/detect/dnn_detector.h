@@ -18,8 +18,8 @@ struct DetectorOptions {
   std::string names;    // class names file, one a line
   int inputWidth = 0, inputHeight = 0;  // 0: the .cfg's [net] width / height, 640 for ONNX
   DecodeOptions decode;
-  /** Empty when usable; else the field and what is wrong. */
-  std::string check() const;
+  /** The first bad field, named (as the other options structs' check() do). */
+  Status check() const;
 };
 
 class DnnDetector : public ObjectDetector {
