@@ -1,9 +1,12 @@
 #include "core/scores/score_table.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 #include <zip.h>
 
 #include "core/util/atomic_file.h"
@@ -214,7 +217,10 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
   for (const auto& [id, t] : scores.images)
     if (const std::string why = entryNameProblem(id); !why.empty())
       return makeFileError(path, "image id \"" + printable(id, 80) + "\" cannot name a zip entry: " + why);
-  const std::string tmp = path + ".partial";
+  auto where = writeTargetOf(path);  // a symlink's target is replaced; a device or FIFO gets the zip's bytes
+  if (!where) return where.error();
+  const std::string tmp = where->direct ? (std::filesystem::temp_directory_path() / ("ogsgg-scores-" + std::to_string(::getpid()) + ".zip.partial")).string()
+                                        : where->path + ".partial";
   std::remove(tmp.c_str());
   int err = 0;
   zip_t* z = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
@@ -234,7 +240,27 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
     zip_discard(z);
     return makeFileError(path, "cannot write the zip");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (where->direct) {
+    std::string bytes;
+    const bool read = readFile(tmp, bytes);
+    std::remove(tmp.c_str());
+    if (!read) return makeFileError(path, "cannot read back the zip made for it");
+    auto fd = openDirectTarget(where->path, path);
+    if (!fd) return fd.error();
+    for (size_t done = 0; done < bytes.size();) {
+      const ssize_t n = ::write(*fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        const std::string reason = std::strerror(errno);
+        ::close(*fd);
+        return makeFileError(path, "cannot write: " + reason);
+      }
+      done += static_cast<size_t>(n);
+    }
+    ::close(*fd);
+    return okStatus();
+  }
+  if (std::rename(tmp.c_str(), where->path.c_str()) != 0) {
     std::remove(tmp.c_str());
     return makeFileError(path, "cannot replace the file");
   }

@@ -1,5 +1,7 @@
 #include "core/util/buffered_output.h"
 
+#include "core/util/atomic_file.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,15 +14,24 @@ namespace ogsgg {
 
 Result<std::unique_ptr<BufferedOutput>> BufferedOutput::toFile(const std::string& path) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) return makeFileError(path, "is a folder; give a file name to write");
+  auto where = writeTargetOf(path);  // a symlink's target; a device or FIFO written in place
+  if (!where) return where.error();
+  if (where->direct) {
+    auto fd = openDirectTarget(where->path, path);
+    if (!fd) return fd.error();
+    auto out = std::unique_ptr<BufferedOutput>(new BufferedOutput(*fd, path, ""));
+    out->m_ownsFd = true;
+    return out;
+  }
+  const fs::path target(where->path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) return makeFileError(path, std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
   ::fchmod(fd, 0644);
-  return std::unique_ptr<BufferedOutput>(new BufferedOutput(fd, path, tmpl));
+  auto out = std::unique_ptr<BufferedOutput>(new BufferedOutput(fd, path, tmpl));
+  out->m_target = where->path;
+  return out;
 }
 
 std::unique_ptr<BufferedOutput> BufferedOutput::toStdout() {
@@ -39,6 +50,7 @@ BufferedOutput::~BufferedOutput() {
     ::unlink(m_tempPath.c_str());
   } else {
     flush();
+    if (m_ownsFd) ::close(m_fd);
   }
 }
 
@@ -72,12 +84,13 @@ Status BufferedOutput::finish() {
   flush();
   m_finished = true;
   if (m_tempPath.empty()) {
+    if (m_ownsFd && ::close(m_fd) != 0 && m_error.empty()) m_error = std::string("cannot close: ") + std::strerror(errno);
     if (!m_error.empty()) return makeFileError(m_name, m_error);
     return okStatus();
   }
   if (m_error.empty() && ::fsync(m_fd) != 0) m_error = std::string("cannot flush: ") + std::strerror(errno);
   if (::close(m_fd) != 0 && m_error.empty()) m_error = std::string("cannot close: ") + std::strerror(errno);
-  if (m_error.empty() && std::rename(m_tempPath.c_str(), m_name.c_str()) != 0)
+  if (m_error.empty() && std::rename(m_tempPath.c_str(), m_target.c_str()) != 0)
     m_error = std::string("cannot replace the file: ") + std::strerror(errno);
   if (!m_error.empty()) {
     ::unlink(m_tempPath.c_str());

@@ -2,7 +2,8 @@
 // BufferedOutput: output that grows with the data (a constraint tensor, a dataset) written in
 // chunks as it is made, never held whole in memory. A file target is saved atomically: the bytes
 // go to a temporary beside it, renamed over the target by finish(); an unfinished output leaves
-// the target untouched. The standard output is written as it comes.
+// the target untouched. The standard output is written as it comes; so are a character device or a FIFO
+// named as the file (core/util/atomic_file.h: writeTargetOf), and a symlink's target is what is replaced.
 
 #include <memory>
 #include <string>
@@ -37,6 +38,8 @@ class BufferedOutput {
   BufferedOutput(int fd, std::string name, std::string tempPath);
   void flush();
   void writeAll(std::string_view bytes);
+  std::string m_target;   // what the temporary is renamed over (a symlink's target)
+  bool m_ownsFd = false;  // a device or FIFO opened by toFile: closed by finish()
 
   int m_fd = -1;
   std::string m_name;

@@ -3,6 +3,7 @@
 #include "core/scores/score_table.h"
 
 #include <cstring>
+#include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -67,6 +68,20 @@ std::string npyHeaderV(int version, const std::string& header) {
     for (int i = 0; i < 4; ++i) out += static_cast<char>((len >> (8 * i)) & 0xFF);
   }
   return out + h;
+}
+
+// A score zip saved through a symlink lands in its target (the link stays); to /dev/null it replaces nothing.
+TEST(ScoreFiles, ZipThroughASymlinkOrToADevice) {
+  namespace fs = std::filesystem;
+  const std::string dir = test::scratchDir("scores-symlink");
+  fs::create_symlink("real.zip", dir + "/link.zip");
+  ASSERT_TRUE(writeScores(sample(), dir + "/link.zip"));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir + "/link.zip")));
+  auto back = readScores(dir + "/real.zip");
+  ASSERT_TRUE(back) << back.error().what();
+  EXPECT_EQ(back->images.size(), sample().images.size());
+  ASSERT_TRUE(writeScores(sample(), "/dev/null"));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST(ScoreFiles, NpyVersionsDtypesAndFortranOrder) {

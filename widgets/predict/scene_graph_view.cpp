@@ -9,7 +9,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPathStroker>
-#include <QSaveFile>
+#include <QBuffer>
 
 #include "core/util/atomic_file.h"
 
@@ -110,10 +110,17 @@ bool SceneGraphView::save(const QString& path, QString* error) const {
     return true;
   }
   if (ext == QStringLiteral("png")) {
-    QSaveFile f(path);
-    if (f.open(QIODevice::WriteOnly) && toImage().save(&f, "PNG") && f.commit()) return true;
-    if (error) *error = tr("%1: cannot be written (%2)").arg(path, f.errorString());
-    return false;
+    QByteArray png;
+    QBuffer buffer(&png);
+    if (!buffer.open(QIODevice::WriteOnly) || !toImage().save(&buffer, "PNG")) {
+      if (error) *error = tr("%1: the PNG could not be made").arg(path);
+      return false;
+    }
+    if (auto s = writeFileAtomic(path.toStdString(), std::string_view(png.constData(), static_cast<size_t>(png.size()))); !s) {
+      if (error) *error = QString::fromStdString(s.error().what());
+      return false;
+    }
+    return true;
   }
   if (error) *error = tr("%1: export as .dot, .svg or .png").arg(path);
   return false;

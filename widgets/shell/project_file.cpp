@@ -8,8 +8,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QObject>
-#include <QSaveFile>
 
+#include "core/util/atomic_file.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
@@ -70,9 +70,10 @@ bool Project::write(const QString& path, QString* error) const {
   QJsonObject o{{QStringLiteral("ontology"), relative(ontology)},
                 {QStringLiteral("dataset"), relative(dataset)},
                 {QStringLiteral("images"), relative(images)}};
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
-    if (error) *error = QObject::tr("%1: cannot be written (%2)").arg(shown(path), f.errorString());
+  // Through core's atomic writer, as every save: a symlink's target is written, a device is never replaced.
+  const QByteArray bytes = QJsonDocument(o).toJson();
+  if (auto st = writeFileAtomic(path.toStdString(), std::string_view(bytes.constData(), static_cast<size_t>(bytes.size()))); !st) {
+    if (error) *error = QString::fromStdString(st.error().what());
     return false;
   }
   return true;
