@@ -18,6 +18,13 @@ Status ModelSpec::check() const {
   if (architecture != "simple-semantic" && architecture != "simple-semantic-positional" && architecture != "vrd-rans")
     return makeError("architecture \"" + architecture + "\" is not one of simple-semantic, simple-semantic-positional, vrd-rans");
   if (vectorDim < 1 || hidden < 1 || predicates.empty()) return makeError("vector_dim, hidden and predicates must be given");
+  // Sizes past these are no network this project trains or runs (hidden 10⁹ asks LibTorch for terabytes).
+  constexpr int kWidest = 65536;
+  if (vectorDim > kWidest || hidden > kWidest) return makeError("vector_dim and hidden must be at most " + std::to_string(kWidest));
+  if (predicates.size() > 100000) return makeError("at most 100,000 predicates");
+  if (hasMask() && maskSize > 512) return makeError("mask_size " + std::to_string(maskSize) + " is more than 512");
+  if (rans() && (semanticWidth > kWidest || stateSize > kWidest || iterations > 100))
+    return makeError("semantic_width and state_size must be at most " + std::to_string(kWidest) + ", iterations at most 100");
   if (hasMask() && (maskSize % 4 != 0 || maskFeature() < 1))
     return makeError("mask_size " + std::to_string(maskSize) + " must be a multiple of 4 and at least 32");
   if (rans() && (semanticWidth < 1 || stateSize < 1 || iterations < 0 || backbone.channels < 1))

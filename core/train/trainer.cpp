@@ -1,7 +1,9 @@
 #include "core/train/trainer.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <fstream>
@@ -20,6 +22,7 @@
 #include "core/model/box_mask.h"
 #include "core/scene/image_files.h"
 #include "core/train/loss_curve.h"
+#include "core/util/text.h"
 
 namespace ogsgg {
 namespace {
@@ -136,7 +139,16 @@ Status fromSafeTensors(Net& net, const SafeTensors& st) {
   auto load = [&](const std::string& name, torch::Tensor& t) -> Status {
     auto it = st.tensors.find(name);
     if (it == st.tensors.end()) return makeError("weights have no tensor " + name);
-    if (static_cast<int64_t>(it->second.numel()) != t.numel()) return makeError("tensor " + name + " has the wrong size");
+    std::vector<size_t> want;
+    for (int64_t d : t.sizes()) want.push_back(static_cast<size_t>(d));
+    if (it->second.shape != want || static_cast<int64_t>(it->second.numel()) != t.numel()) {
+      auto text = [](const std::vector<size_t>& shape) {
+        std::string out = "[";
+        for (size_t i = 0; i < shape.size(); ++i) out += (i ? ", " : "") + std::to_string(shape[i]);
+        return out + "]";
+      };
+      return makeError("tensor " + name + " has shape " + text(it->second.shape) + ", the network's is " + text(want));
+    }
     t.copy_(torch::from_blob(const_cast<float*>(it->second.data.data()), t.sizes(), torch::kFloat32));
     return okStatus();
   };
@@ -233,7 +245,12 @@ Result<Prepared> prepare(const Dataset& ds, const SemanticVectors& vectors, cons
 
 Status TrainOptions::check() const {
   if (epochs < 1) return makeError("epochs must be at least 1");
-  if (!(learningRate > 0)) return makeError("learningRate must be positive");
+  // A rate past 1 (or inf, NaN) makes AdamW's weights non-finite within a step or two.
+  if (!(learningRate > 0 && learningRate <= 1)) return makeError("lr must be above 0 and at most 1, got " + std::to_string(learningRate));
+  if (!(weightDecay >= 0 && weightDecay <= 1)) return makeError("wd must be from 0 to 1, got " + std::to_string(weightDecay));
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (threads < 0 || threads > std::max(64, 4 * cores))
+    return makeError("threads must be from 0 (automatic) to " + std::to_string(std::max(64, 4 * cores)) + ", got " + std::to_string(threads));
   if (patience < 1) return makeError("patience must be at least 1");
   if (resume && checkpointDir.empty()) return makeError("resume needs a checkpoint folder");
   if (gradAccum < 1) return makeError("grad-accum must be at least 1, got " + std::to_string(gradAccum));
@@ -456,14 +473,50 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     if (!last) return last.error();
     if (!bestSaved) return bestSaved.error();
     if (auto s = fromSafeTensors(net, *last); !s) return makeFileError((ckpt / "last.safetensors").string(), s.error().message);
-    try {
-      torch::load(optimizer, (ckpt / "optimizer.pt").string());
-    } catch (const std::exception& e) {
-      return makeFileError((ckpt / "optimizer.pt").string(), std::string("cannot be read: ") + e.what());
+    const std::string lastFile = (ckpt / "last.safetensors").string(), optimizerFile = (ckpt / "optimizer.pt").string();
+    // The numbers first (a checkpoint is outside data): whole numbers in range, a finite loss, each named when wrong.
+    auto whole = [&](const char* key, long long lo, long long hi, int& out) -> Status {
+      auto it = last->metadata.find(key);
+      if (it == last->metadata.end()) return makeFileError(lastFile, std::string("has no \"") + key + "\" in its metadata: not a checkpoint of ogsgg train");
+      long long v = 0;
+      const std::string& text = it->second;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+        return makeFileError(lastFile, std::string("metadata \"") + key + "\" is \"" + printable(text, 40) + "\", not a whole number");
+      if (v < lo || v > hi)
+        return makeFileError(lastFile, std::string("metadata \"") + key + "\" is " + text + ", out of range (" + std::to_string(lo) + " to " + std::to_string(hi) + ")");
+      out = static_cast<int>(v);
+      return okStatus();
+    };
+    int done = 0;
+    if (auto s = whole("epoch", 1, options.epochs, done); !s) {
+      if (last->metadata.count("epoch") && s.error().message.find("out of range") != std::string::npos)
+        return makeFileError(lastFile, "the checkpoint is at epoch " + last->metadata["epoch"] + ", but --epochs is " + std::to_string(options.epochs) +
+                                           ": nothing is left to train (give more epochs, or start afresh)");
+      return s.error();
     }
-    firstEpoch = std::stoi(last->metadata["epoch"]) + 1;
-    bestLoss = std::stod(last->metadata["best_loss"]);
-    sinceBest = std::stoi(last->metadata["since_best"]);
+    if (auto s = whole("since_best", 0, options.patience, sinceBest); !s) return s.error();
+    {
+      auto it = last->metadata.find("best_loss");
+      if (it == last->metadata.end()) return makeFileError(lastFile, "has no \"best_loss\" in its metadata: not a checkpoint of ogsgg train");
+      double v = 0;
+      const std::string& text = it->second;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec != std::errc() || end != text.data() + text.size() || text.empty() || !std::isfinite(v) || v < 0)
+        return makeFileError(lastFile, "metadata \"best_loss\" is \"" + printable(text, 40) + "\", not a finite loss of 0 or more");
+      bestLoss = v;
+    }
+    firstEpoch = done + 1;
+    // A FIFO or a device as optimizer.pt would block LibTorch's reader forever.
+    if (const std::string why = fileProblem(optimizerFile); !why.empty()) return makeFileError(optimizerFile, why);
+    try {
+      torch::load(optimizer, optimizerFile);
+    } catch (const std::exception& e) {
+      // LibTorch's message carries a backtrace: its first line says what is wrong.
+      std::string first = e.what();
+      first = first.substr(0, first.find('\n'));
+      return makeFileError(optimizerFile, "cannot be read as this network's optimizer state: " + printable(first, 200));
+    }
     std::istringstream in(last->metadata["history"]);  // "epoch,train,val epoch,train,val ..."
     EpochReport r;
     char comma;
@@ -473,6 +526,7 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   std::ofstream csv;
   if (!options.lossCsv.empty() && writer) {
     csv.open(options.lossCsv);
+    if (!csv) return makeFileError(options.lossCsv, "cannot be written (the loss curve goes there)");
     csv << "epoch,train_loss,val_loss\n";
     for (const EpochReport& r : history) csv << r.epoch << "," << r.trainLoss << "," << r.valLoss << "\n";
   }
@@ -539,7 +593,10 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     r.steps = steps;
     r.allreduceFloats = group ? flatSize : 0;
     history.push_back(r);
-    if (csv) csv << epoch << "," << r.trainLoss << "," << r.valLoss << std::endl;
+    if (csv.is_open()) {
+      csv << epoch << "," << r.trainLoss << "," << r.valLoss << std::endl;
+      if (!csv) return makeFileError(options.lossCsv, "cannot be written (a full disk?)");
+    }
     if (progress) progress(r);
     if (r.valLoss < bestLoss || !best) {  // (!best: a NaN validation loss still leaves weights to return)
       bestLoss = std::min(bestLoss, r.valLoss);
@@ -582,6 +639,12 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
       return makeError("distributed training: the ranks' weights differ by up to " + std::to_string(spread) +
                        " after training (they must be identical; is every rank given the same data and options?)");
   }
+  // Weights that are not finite (a loss that diverged) are no model: say so instead of writing them.
+  for (const auto& [name, t] : best->tensors)
+    for (float x : t.data)
+      if (!std::isfinite(x))
+        return makeError("training diverged: tensor " + name + " holds non-finite values (NaN or inf) after " + std::to_string(history.size()) +
+                         " epochs; try a smaller --lr");
   return std::move(*best);
 }
 

@@ -9,7 +9,11 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <functional>
+#include <limits>
 #include <set>
+
+#include <sys/stat.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -312,6 +316,85 @@ TEST(Training, CheckpointResumeAndLossCurve) {
   EXPECT_LT(worst, 1e-4);
   o.checkpointDir = dir + "/nothing-here";
   EXPECT_FALSE(trainModel(train, val, *vectors, o));
+}
+
+// Issue 28: a checkpoint is outside data, and so are the options: every bad one is an error naming what is
+// wrong, never std::stoi's terminate, a LibTorch exception, a hang, or a run of the wrong length.
+TEST(Training, HostileCheckpointsAndOptionsAreClearErrors) {
+  auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
+  ASSERT_TRUE(vectors);
+  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 5);
+  Dataset train = gen.dataset(12), val = gen.dataset(16);
+  val.images.erase(val.images.begin(), val.images.begin() + 12);
+  const std::string dir = test::scratchDir("hostile-checkpoint");
+  TrainOptions o;
+  o.spec.hidden = 16;
+  o.learningRate = 1e-3;
+  o.patience = 5;
+  o.epochs = 1;
+  o.checkpointDir = dir + "/good";
+  auto first = trainModel(train, val, *vectors, o);
+  ASSERT_TRUE(first) << first.error().what();
+  auto good = SafeTensors::read(dir + "/good/last.safetensors");
+  ASSERT_TRUE(good) << good.error().what();
+  o.epochs = 2;
+  o.resume = true;
+  auto expectRefused = [&](const std::string& name, const std::function<void(SafeTensors&)>& spoil, const std::string& expected) {
+    namespace fs = std::filesystem;
+    const std::string ckpt = dir + "/" + name;
+    fs::create_directories(ckpt);
+    for (const char* f : {"best.safetensors", "optimizer.pt"}) fs::copy_file(dir + "/good/" + f, ckpt + "/" + f, fs::copy_options::overwrite_existing);
+    SafeTensors last = *good;
+    spoil(last);
+    ASSERT_TRUE(last.write(ckpt + "/last.safetensors"));
+    TrainOptions bad = o;
+    bad.checkpointDir = ckpt;
+    auto r = trainModel(train, val, *vectors, bad);
+    ASSERT_FALSE(r) << name;
+    EXPECT_THAT(r.error().what(), HasSubstr(expected)) << name;
+  };
+  expectRefused("no-epoch", [](SafeTensors& t) { t.metadata.erase("epoch"); }, "has no \"epoch\" in its metadata");
+  expectRefused("text-epoch", [](SafeTensors& t) { t.metadata["epoch"] = "one"; }, "metadata \"epoch\" is \"one\", not a whole number");
+  expectRefused("empty-epoch", [](SafeTensors& t) { t.metadata["epoch"] = ""; }, "not a whole number");
+  expectRefused("real-epoch", [](SafeTensors& t) { t.metadata["epoch"] = "1.5"; }, "not a whole number");
+  expectRefused("huge-epoch", [](SafeTensors& t) { t.metadata["epoch"] = "2147483647"; }, "at epoch 2147483647, but --epochs is 2");
+  expectRefused("negative-epoch", [](SafeTensors& t) { t.metadata["epoch"] = "-100"; }, "at epoch -100, but --epochs is 2");
+  expectRefused("text-since", [](SafeTensors& t) { t.metadata["since_best"] = "x"; }, "metadata \"since_best\" is \"x\"");
+  expectRefused("nan-loss", [](SafeTensors& t) { t.metadata["best_loss"] = "nan"; }, "not a finite loss");
+  expectRefused("minus-inf-loss", [](SafeTensors& t) { t.metadata["best_loss"] = "-inf"; }, "not a finite loss");
+  expectRefused("reshaped", [](SafeTensors& t) {
+    auto& w = t.tensors.at("fc2.weight");
+    w.shape = {w.data.size(), 1};
+  }, "tensor fc2.weight has shape");
+  // optimizer.pt a FIFO: refused at once (LibTorch would wait for a writer forever).
+  {
+    namespace fs = std::filesystem;
+    const std::string ckpt = dir + "/fifo";
+    fs::create_directories(ckpt);
+    for (const char* f : {"best.safetensors", "last.safetensors"}) fs::copy_file(dir + "/good/" + f, ckpt + "/" + f, fs::copy_options::overwrite_existing);
+    ASSERT_EQ(::mkfifo((ckpt + "/optimizer.pt").c_str(), 0600), 0);
+    TrainOptions bad = o;
+    bad.checkpointDir = ckpt;
+    auto r = trainModel(train, val, *vectors, bad);
+    ASSERT_FALSE(r);
+    EXPECT_THAT(r.error().what(), HasSubstr("optimizer.pt"));
+  }
+  // The options.
+  auto refusedOption = [&](const std::function<void(TrainOptions&)>& set, const std::string& expected) {
+    TrainOptions bad;
+    bad.spec.hidden = 16;
+    bad.epochs = 1;
+    set(bad);
+    auto r = trainModel(train, val, *vectors, bad);
+    ASSERT_FALSE(r) << expected;
+    EXPECT_THAT(r.error().what(), HasSubstr(expected));
+  };
+  refusedOption([](TrainOptions& t) { t.learningRate = std::numeric_limits<double>::infinity(); }, "lr must be above 0 and at most 1");
+  refusedOption([](TrainOptions& t) { t.learningRate = 1e30; }, "lr must be above 0 and at most 1");
+  refusedOption([](TrainOptions& t) { t.weightDecay = std::nan(""); }, "wd must be from 0 to 1");
+  refusedOption([](TrainOptions& t) { t.threads = 100000; }, "threads must be from 0 (automatic) to");
+  refusedOption([](TrainOptions& t) { t.spec.hidden = 1000000000; }, "hidden must be at most 65536");
+  refusedOption([&](TrainOptions& t) { t.lossCsv = dir + "/no/such/folder/loss.csv"; }, "loss.csv: cannot be written");
 }
 
 TEST(Training, ACancelStopsWithACancelledError) {
