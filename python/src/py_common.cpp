@@ -21,6 +21,22 @@ py::object loads(const std::string& text) {
 
 }  // namespace
 
+std::shared_ptr<const Ontology> ontologyArg(const py::handle& value, const char* name, bool optional) {
+  if (value.is_none()) {
+    if (optional) return nullptr;
+    throw py::type_error(std::string(name) + ": expected an ogsgg.Ontology, got None");
+  }
+  const std::string type = py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+  if (!py::isinstance<Ontology>(value)) throw py::type_error(std::string(name) + ": expected an ogsgg.Ontology, got " + type);
+  std::shared_ptr<Ontology> onto;
+  try {
+    onto = value.cast<std::shared_ptr<Ontology>>();
+  } catch (const py::cast_error&) {
+  }
+  if (!onto) throw py::type_error(std::string(name) + ": an ogsgg.Ontology that was never loaded (made by __new__ without __init__)");
+  return onto;
+}
+
 std::vector<std::string> predicateLabels(const Ontology& onto) {
   std::vector<std::string> out;
   for (const ObjectProperty& p : onto.properties()) out.push_back(p.label);

@@ -39,6 +39,11 @@ inline void check(const Status& s) {
   if (!s) raise(s.error());
 }
 
+/** An argument that must be an ogsgg.Ontology, as the core objects: a TypeError naming the argument for None, for
+ *  another type and for an Ontology made by __new__ without __init__ (pybind11 would pass any of them on as a null
+ *  object, and the call would crash). With `optional`, None gives nullptr. */
+std::shared_ptr<const Ontology> ontologyArg(const py::handle& value, const char* name, bool optional = false);
+
 /** The labels of the ontology's object properties, in its order (the constraint tensor's last axis). */
 std::vector<std::string> predicateLabels(const Ontology& onto);
 

@@ -153,13 +153,13 @@ class PyPostProcessor {
   BoundPost m_post;
 };
 
-py::dict postProcess(std::shared_ptr<const Ontology> onto, const FloatArray& scores, const std::vector<std::string>& classes,
+py::dict postProcess(const py::object& ontology, const FloatArray& scores, const std::vector<std::string>& classes,
                      const std::string& level, std::optional<std::vector<std::string>> predicates, std::optional<int> k, int limit, bool explain,
                      const std::string& implied) {
   std::vector<std::string> unique;
   for (const std::string& c : classes)
     if (std::find(unique.begin(), unique.end(), c) == unique.end()) unique.push_back(c);
-  PyPostProcessor post(std::move(onto), unique, std::move(predicates), level, implied);
+  PyPostProcessor post(ontologyArg(ontology, "ontology"), unique, std::move(predicates), level, implied);
   const std::vector<int> ids = post.idsOf(classes);
   return post.run(scores, IntArray(static_cast<py::ssize_t>(ids.size()), ids.data()), k, limit, explain);
 }
@@ -168,10 +168,11 @@ py::dict postProcess(std::shared_ptr<const Ontology> onto, const FloatArray& sco
 class Evaluator {
  public:
   Evaluator(const py::object& predicates, std::vector<int> Ks, const std::vector<py::object>& ks, const std::string& divisor,
-            std::shared_ptr<const Ontology> onto, std::optional<std::vector<std::string>> classes,
+            const py::object& ontology, std::optional<std::vector<std::string>> classes,
             std::optional<std::vector<std::string>> levels, const std::optional<std::vector<std::vector<std::string>>>& train,
             const std::string& implied)
       : m_implied(impliedOf(implied)) {
+    const std::shared_ptr<const Ontology> onto = ontologyArg(ontology, "ontology", true);
     if (py::isinstance<py::int_>(predicates)) {
       for (int p = 0, P = predicates.cast<int>(); p < P; ++p) m_predicates.add(std::to_string(p));
     } else {
@@ -337,32 +338,40 @@ class Evaluator {
 }  // namespace
 
 void bindEvaluation(py::module_& m) {
+  // Methods take their object by reference: called unbound with None (PostProcessor.classes.fget(None)), a
+  // pointer would be null; a reference makes it pybind11's TypeError instead.
   py::class_<PyPostProcessor>(m, "PostProcessor", "The ontology bound to a class vocabulary and score columns at one level, for a loop over images")
-      .def(py::init<std::shared_ptr<const Ontology>, std::vector<std::string>, std::optional<std::vector<std::string>>, const std::string&,
-                    const std::string&>(),
+      .def(py::init([](const py::object& ontology, std::vector<std::string> classes, std::optional<std::vector<std::string>> predicates,
+                       const std::string& level, const std::string& implied) {
+             return std::make_unique<PyPostProcessor>(ontologyArg(ontology, "ontology"), std::move(classes), std::move(predicates), level, implied);
+           }),
            py::arg("ontology"), py::arg("classes"), py::arg("predicates") = py::none(), py::arg("level") = "axioms", py::arg("implied") = "free")
-      .def("__call__", &PyPostProcessor::run, py::arg("scores"), py::arg("classes"), py::arg("k") = py::none(), py::arg("limit") = 0,
+      .def("__call__", [](PyPostProcessor& p, const FloatArray& scores, const IntArray& classes, std::optional<int> k, int limit, bool explain) {
+             return p.run(scores, classes, k, limit, explain);
+           },
+           py::arg("scores"), py::arg("classes"), py::arg("k") = py::none(), py::arg("limit") = 0,
            py::arg("explain") = true, "scores float [n(n-1), P]; classes: the objects' class ids into the processor's classes")
-      .def_property_readonly("problems", &PyPostProcessor::problems, "names that matched no ontology entity, or several")
-      .def_property_readonly("classes", &PyPostProcessor::classes)
-      .def_property_readonly("predicates", &PyPostProcessor::predicates);
+      .def_property_readonly("problems", [](const PyPostProcessor& p) { return p.problems(); }, "names that matched no ontology entity, or several")
+      .def_property_readonly("classes", [](const PyPostProcessor& p) { return p.classes(); })
+      .def_property_readonly("predicates", [](const PyPostProcessor& p) { return p.predicates(); });
   m.def("post_process", &postProcess, py::arg("ontology"), py::arg("scores"), py::arg("classes"), py::arg("level") = "axioms",
         py::arg("predicates") = py::none(), py::arg("k") = py::none(), py::arg("limit") = 0, py::arg("explain") = true, py::arg("implied") = "free",
         "OG-SGG §3.3 on one image: scores float [n(n-1), P] (pairs (0,1), (0,2), ..., (1,0), ...), classes: the n objects' class names, "
         "predicates: the column names (default: the ontology's). Returns {triplets [m, 3] (s, p, o) best first, scores [m], implied [m], "
         "pruned [{s, p, o, predicate, score, axiom, conflict}]}");
   py::class_<Evaluator>(m, "Evaluator", "R@K, mR@K and zR@K (OG-SGG §4.4), both per-image means and dataset-global, as ogsgg evaluate")
-      .def(py::init<const py::object&, std::vector<int>, const std::vector<py::object>&, const std::string&, std::shared_ptr<const Ontology>,
+      .def(py::init<const py::object&, std::vector<int>, const std::vector<py::object>&, const std::string&, const py::object&,
                     std::optional<std::vector<std::string>>, std::optional<std::vector<std::string>>,
                     const std::optional<std::vector<std::vector<std::string>>>&, const std::string&>(),
            py::arg("predicates"), py::arg("K") = std::vector<int>{20, 50, 100},
-           py::arg("k") = std::vector<py::object>{py::int_(1), py::str("P")}, py::arg("divisor") = "min", py::arg("ontology") = nullptr,
+           py::arg("k") = std::vector<py::object>{py::int_(1), py::str("P")}, py::arg("divisor") = "min", py::arg("ontology") = py::none(),
            py::arg("classes") = py::none(), py::arg("levels") = py::none(), py::arg("train") = py::none(), py::arg("implied") = "free")
-      .def("add", &Evaluator::add, py::arg("scores"), py::arg("gt"), py::arg("classes") = py::none(),
+      .def("add", [](Evaluator& e, const FloatArray& scores, const py::object& gt, const std::optional<IntArray>& classes) { e.add(scores, gt, classes); },
+           py::arg("scores"), py::arg("gt"), py::arg("classes") = py::none(),
            "One image: scores float [n(n-1), P]; gt an og-sgg image dict, or an int array [m, 3] of (s, p, o) with classes (the n class ids)")
-      .def("result", &Evaluator::result, "{predicates, K, k, divisor, images_evaluated, images_skipped, rows: [{post, metrics: [...]}]}")
-      .def_property_readonly("images_evaluated", &Evaluator::images)
-      .def_property_readonly("images_skipped", &Evaluator::skipped);
+      .def("result", [](const Evaluator& e) { return e.result(); }, "{predicates, K, k, divisor, images_evaluated, images_skipped, rows: [{post, metrics: [...]}]}")
+      .def_property_readonly("images_evaluated", [](const Evaluator& e) { return e.images(); })
+      .def_property_readonly("images_skipped", [](const Evaluator& e) { return e.skipped(); });
 }
 
 }  // namespace ogsgg::python

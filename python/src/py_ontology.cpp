@@ -164,38 +164,51 @@ void bindOntology(py::module_& m) {
       .def(py::init(&loadOntology), py::arg("path"), py::arg("imports") = "follow", py::arg("import_path") = std::vector<std::string>{},
            py::arg("strict_imports") = false,
            "Loads the file; owl:imports are followed offline (the file's folder, import_path, $OGSGG_IMPORT_PATH) unless imports=\"none\"")
-      .def("__repr__", [](const Ontology& o) {
+      .def("__repr__", [](const py::object& self) {
+        const Ontology& o = *ontologyArg(self, "self");
         return "<ogsgg.Ontology " + (o.files().empty() ? o.iri() : o.files().front()) + ": " + std::to_string(o.classCount()) + " classes, " +
                std::to_string(o.propertyCount()) + " predicates>";
       })
-      .def_property_readonly("iri", &Ontology::iri)
-      .def_property_readonly("files", &Ontology::files)
-      .def_property_readonly("classes", [](const Ontology& o) {
+      .def_property_readonly("iri", [](const py::object& self) { return ontologyArg(self, "self")->iri(); })
+      .def_property_readonly("files", [](const py::object& self) { return ontologyArg(self, "self")->files(); })
+      .def_property_readonly("classes", [](const py::object& self) {
         std::vector<std::string> out;
-        for (const OntologyClass& c : o.classes()) out.push_back(c.label);
+        for (const OntologyClass& c : ontologyArg(self, "self")->classes()) out.push_back(c.label);
         return out;
       }, "labels of every named class (imported ones included), in the ontology's order")
-      .def_property_readonly("leaves", [](const Ontology& o) { return labelsOf(o, o.leafClasses()); })
-      .def_property_readonly("predicates", &predicateLabels, "labels of the object properties, in the order of the constraint tensor's last axis")
-      .def_property_readonly("axioms", &axiomsOf, "per predicate: characteristics, inverses, super-properties, domain and range")
-      .def_property_readonly("report", &reportOf, "constructs the engine could not use as written, and likely mistakes")
-      .def("constraints", &constraintsArray, py::arg("classes") = "all",
+      .def_property_readonly("leaves", [](const py::object& self) {
+        const auto o = ontologyArg(self, "self");
+        return labelsOf(*o, o->leafClasses());
+      })
+      .def_property_readonly("predicates", [](const py::object& self) { return predicateLabels(*ontologyArg(self, "self")); }, "labels of the object properties, in the order of the constraint tensor's last axis")
+      .def_property_readonly("axioms", [](const py::object& self) { return axiomsOf(*ontologyArg(self, "self")); }, "per predicate: characteristics, inverses, super-properties, domain and range")
+      .def_property_readonly("report", [](const py::object& self) { return reportOf(*ontologyArg(self, "self")); }, "constructs the engine could not use as written, and likely mistakes")
+      .def("constraints", [](const py::object& self, const py::object& classes) { return constraintsArray(*ontologyArg(self, "self"), classes); },
+           py::arg("classes") = "all",
            "The domain/range tensor C (OG-SGG §3.3) as a numpy bool array [S, O, P]: classes \"all\" (the main file's), \"all-loaded\", "
            "\"leaves\" or a list of names; the same array as `ogsgg ontology constraints -o C.npy`")
-      .def("constraint_classes", [](const Ontology& o, const py::object& classes) { return labelsOf(o, tensorOf(o, classes).ontologyClasses()); },
+      .def("constraint_classes", [](const py::object& self, const py::object& classes) {
+             const auto o = ontologyArg(self, "self");
+             return labelsOf(*o, tensorOf(*o, classes).ontologyClasses());
+           },
            py::arg("classes") = "all", "the class labels along the first two axes of constraints(classes)")
-      .def("is_subclass", [](const Ontology& o, const std::string& sub, const std::string& super) {
+      .def("is_subclass", [](const py::object& self, const std::string& sub, const std::string& super) {
+        const Ontology& o = *ontologyArg(self, "self");
         const NameMatch a = o.matchClass(sub), b = o.matchClass(super);
         if (!a.ok()) raise("no single class is named \"" + sub + "\"");
         if (!b.ok()) raise("no single class is named \"" + super + "\"");
         return o.isSubClassOf(a.index, b.index);
       }, py::arg("sub"), py::arg("super"));
 
-  m.def("closure", &closureOf, py::arg("ontology"), py::arg("scene"), py::arg("names"), py::arg("reflexive_loops") = false,
+  m.def("closure", [](const py::object& ontology, const py::handle& scene, const py::handle& names, bool loops, bool explain) {
+          return closureOf(*ontologyArg(ontology, "ontology"), scene, names, loops, explain);
+        }, py::arg("ontology"), py::arg("scene"), py::arg("names"), py::arg("reflexive_loops") = false,
         py::arg("explain") = false,
         "The scene (an og-sgg JSON image dict) with every implied triplet added (OG-SGG §3.2); explain=True also returns the "
         "implications with their rules");
-  m.def("violations", &violationsOf, py::arg("ontology"), py::arg("scene"), py::arg("names"),
+  m.def("violations", [](const py::object& ontology, const py::handle& scene, const py::handle& names) {
+          return violationsOf(*ontologyArg(ontology, "ontology"), scene, names);
+        }, py::arg("ontology"), py::arg("scene"), py::arg("names"),
         "Every axiom violation of the scene: kind, axiom, explanation, objects, predicate, facts (s, predicate, o, asserted)");
 }
 

@@ -1,0 +1,57 @@
+"""Issue 28: arguments of the wrong kind are a TypeError naming the argument, never a crash. Each case ran in a
+child interpreter before the fix and died with SIGSEGV or SIGBUS; here it must raise in this one."""
+
+import numpy as np
+import pytest
+
+import ogsgg
+
+
+def scores(n=2):
+    return np.zeros((n * (n - 1), 8), np.float32)
+
+
+@pytest.mark.parametrize(
+    "call, named",
+    [
+        (lambda o: ogsgg.post_process(None, scores(), ["person", "chair"]), "ontology: expected an ogsgg.Ontology, got None"),
+        (lambda o: ogsgg.post_process("teresa.owl", scores(), ["person", "chair"]), "ontology: expected an ogsgg.Ontology, got str"),
+        (lambda o: ogsgg.PostProcessor(None, ["person"]), "ontology: expected an ogsgg.Ontology, got None"),
+        (lambda o: ogsgg.Evaluator(8, ontology=42), "ontology: expected an ogsgg.Ontology, got int"),
+        (lambda o: ogsgg.closure(None, {}, {}), "ontology: expected an ogsgg.Ontology, got None"),
+        (lambda o: ogsgg.violations(None, {}, {}), "ontology: expected an ogsgg.Ontology, got None"),
+        (lambda o: ogsgg.Ontology.iri.fget(None), "self: expected an ogsgg.Ontology, got None"),
+        (lambda o: ogsgg.Ontology.__new__(ogsgg.Ontology).classes, "never loaded (made by __new__ without __init__)"),
+        (lambda o: ogsgg.post_process(ogsgg.Ontology.__new__(ogsgg.Ontology), scores(), ["person", "chair"]), "never loaded"),
+    ],
+)
+def test_not_an_ontology_is_a_type_error(ontology, call, named):
+    with pytest.raises(TypeError, match=named.replace("(", r"\(").replace(")", r"\)").replace(".", r"\.")):
+        call(ontology)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda o: ogsgg.PostProcessor.classes.fget(None),
+        lambda o: ogsgg.PostProcessor.predicates.fget(None),
+        lambda o: ogsgg.PostProcessor.__call__(None, scores(), np.array([0, 1])),
+        lambda o: ogsgg.Evaluator.result(None),
+        lambda o: ogsgg.Evaluator.add(None, scores(), np.zeros((0, 3), np.int64), np.array([0, 1])),
+        lambda o: ogsgg.Evaluator.images_evaluated.fget(None),
+        lambda o: ogsgg.Ontology.constraints(None),
+        lambda o: ogsgg.Ontology.is_subclass(None, "chair", "furniture"),
+    ],
+)
+def test_methods_called_unbound_with_none_raise(ontology, call):
+    with pytest.raises(TypeError):
+        call(ontology)
+
+
+def test_the_objects_still_work(ontology):
+    post = ogsgg.PostProcessor(ontology, ["person", "chair"])
+    assert post.classes == ["person", "chair"]
+    out = post(scores(), np.array([0, 1], np.int32), k=1)
+    assert out["triplets"].shape[1] == 3
+    ev = ogsgg.Evaluator(len(ontology.predicates), ontology=None)
+    assert ev.images_evaluated == 0
