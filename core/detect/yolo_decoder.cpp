@@ -133,23 +133,30 @@ Result<std::vector<Detection>> decodeYolo(const std::vector<cv::Mat>& outputs, i
 }
 
 std::vector<Detection> suppressPerClass(std::vector<Detection> detections, float nms, int maxDetections) {
-  std::map<int, std::vector<size_t>> byClass;
-  for (size_t i = 0; i < detections.size(); ++i) byClass[detections[i].label].push_back(i);
+  // Greedy, most confident first, as OpenCV's NMSBoxes per class, but it stops once maxDetections are kept:
+  // each candidate is compared with the kept boxes of its class only, so the work is bounded by
+  // candidates × maxDetections (NMSBoxes compares with every kept box: quadratic when, at a large input
+  // size, hundreds of thousands of candidates survive).
+  std::vector<size_t> order(detections.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return detections[a].confidence > detections[b].confidence; });
+  const size_t cap = maxDetections > 0 ? static_cast<size_t>(maxDetections) : detections.size();
+  std::map<int, std::vector<Box>> keptOf;  // per class
   std::vector<Detection> kept;
-  for (const auto& [label, members] : byClass) {
-    std::vector<cv::Rect2d> boxes;
-    std::vector<float> scores;
-    for (size_t i : members) {
-      const Box& b = detections[i].box;
-      boxes.emplace_back(b.x, b.y, b.w, b.h);
-      scores.push_back(detections[i].confidence);
-    }
-    std::vector<int> indices;
-    cv::dnn::NMSBoxes(boxes, scores, 0.0f, nms, indices);
-    for (int k : indices) kept.push_back(detections[members[static_cast<size_t>(k)]]);
+  auto iou = [](const Box& a, const Box& b) {
+    const double w = std::min(a.x + a.w, b.x + b.w) - std::max(a.x, b.x), h = std::min(a.y + a.h, b.y + b.h) - std::max(a.y, b.y);
+    if (w <= 0 || h <= 0) return 0.0;
+    const double inter = w * h, uni = a.w * a.h + b.w * b.h - inter;
+    return uni > 0 ? inter / uni : 0.0;
+  };
+  for (size_t i : order) {
+    if (kept.size() == cap) break;
+    const Detection& d = detections[i];
+    std::vector<Box>& same = keptOf[d.label];
+    if (std::any_of(same.begin(), same.end(), [&](const Box& k) { return iou(k, d.box) > nms; })) continue;
+    same.push_back(d.box);
+    kept.push_back(d);
   }
-  std::stable_sort(kept.begin(), kept.end(), [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
-  if (maxDetections > 0 && kept.size() > static_cast<size_t>(maxDetections)) kept.resize(static_cast<size_t>(maxDetections));
   return kept;
 }
 

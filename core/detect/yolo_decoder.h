@@ -40,7 +40,8 @@ struct DecodeOptions {
 Result<std::vector<Detection>> decodeYolo(const std::vector<cv::Mat>& outputs, int classes, const Letterbox& letterbox, int imageWidth, int imageHeight,
                                           const DecodeOptions& options);
 
-/** Class-wise non-maximum suppression (OpenCV's NMSBoxes per class); the result sorted by confidence. */
+/** Class-wise non-maximum suppression (greedy, as OpenCV's NMSBoxes per class), stopping at maxDetections kept
+ *  (0: no limit); the result sorted by confidence. Work: candidates × kept of their class. */
 std::vector<Detection> suppressPerClass(std::vector<Detection> detections, float nms, int maxDetections);
 
 }  // namespace ogsgg

@@ -10,6 +10,7 @@
 
 #include "core/detect/detect_images.h"
 #include "core/detect/dnn_detector.h"
+#include "core/detect/yolo_decoder.h"
 #include "tests/support/darknet_writer.h"
 
 namespace ogsgg {
@@ -50,6 +51,18 @@ void DetectSampleImages(benchmark::State& state) {
   state.counters["boxes_per_image"] = static_cast<double>(boxes) / static_cast<double>(state.iterations() * files->size());
 }
 BENCHMARK(DetectSampleImages)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+
+// Class-wise NMS of N candidates on a grid (none overlaps: the worst case, every one survives), kept at 300,
+// as a 8192 × 8192 input's hundreds of thousands of candidates are.
+void SuppressCandidates(benchmark::State& state) {
+  std::vector<Detection> crowd;
+  const int n = static_cast<int>(state.range(0));
+  for (int i = 0; i < n; ++i)
+    crowd.push_back({i % 80, 0.3f + 0.5f * static_cast<float>(i % 1000) / 1000, {static_cast<double>((i % 1000) * 18), static_cast<double>((i / 1000) * 18), 16, 16}});
+  for (auto _ : state) benchmark::DoNotOptimize(suppressPerClass(crowd, 0.45f, 300));
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(SuppressCandidates)->Arg(2000)->Arg(200000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ogsgg

@@ -3,6 +3,10 @@
 
 #include "core/detect/yolo_decoder.h"
 
+#include <random>
+
+#include <opencv2/dnn.hpp>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -121,6 +125,46 @@ TEST(YoloDecoder, ThresholdsAndTheCap) {
   ASSERT_TRUE(d);
   ASSERT_EQ(d->size(), 2u);
   EXPECT_GE((*d)[0].confidence, (*d)[1].confidence);
+}
+
+// Our bounded NMS keeps what OpenCV's NMSBoxes per class keeps (then the most confident maxDetections), on
+// random crowded scenes of three classes; and a crowd of 200,000 candidates is cut at maxDetections (issue 28:
+// NMSBoxes took minutes on the candidates of an 8192 × 8192 input).
+TEST(YoloDecoder, BoundedNmsKeepsWhatNmsBoxesKeeps) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> at(0, 200), size(4, 60), conf(0.05f, 1.0f);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Detection> found;
+    for (int i = 0; i < 300; ++i) found.push_back({static_cast<int>(rng() % 3), conf(rng), {at(rng), at(rng), size(rng), size(rng)}});
+    for (int cap : {0, 25}) {
+      const std::vector<Detection> ours = suppressPerClass(found, 0.45f, cap);
+      std::vector<Detection> want;
+      for (int label = 0; label < 3; ++label) {
+        std::vector<cv::Rect2d> boxes;
+        std::vector<float> scores;
+        std::vector<size_t> members;
+        for (size_t i = 0; i < found.size(); ++i)
+          if (found[i].label == label) {
+            boxes.emplace_back(found[i].box.x, found[i].box.y, found[i].box.w, found[i].box.h);
+            scores.push_back(found[i].confidence);
+            members.push_back(i);
+          }
+        std::vector<int> indices;
+        cv::dnn::NMSBoxes(boxes, scores, 0.0f, 0.45f, indices);
+        for (int k : indices) want.push_back(found[members[static_cast<size_t>(k)]]);
+      }
+      std::stable_sort(want.begin(), want.end(), [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
+      if (cap > 0 && want.size() > static_cast<size_t>(cap)) want.resize(static_cast<size_t>(cap));
+      ASSERT_EQ(ours.size(), want.size()) << "trial " << trial << ", cap " << cap;
+      for (size_t i = 0; i < ours.size(); ++i) {
+        EXPECT_EQ(ours[i].label, want[i].label);
+        EXPECT_EQ(ours[i].box, want[i].box);
+      }
+    }
+  }
+  std::vector<Detection> crowd;
+  for (int i = 0; i < 200000; ++i) crowd.push_back({0, 0.3f + 0.5f * static_cast<float>(i % 1000) / 1000, {static_cast<double>((i % 450) * 18), static_cast<double>((i / 450) * 18), 16, 16}});
+  EXPECT_EQ(suppressPerClass(crowd, 0.45f, 300).size(), 300u);
 }
 
 TEST(YoloDecoder, OutputsThatDoNotFitTheNamesAreErrors) {
