@@ -3,6 +3,7 @@
 // no triplets. The studio opens it for review; `ogsgg evaluate --detections` scores scene graphs on it.
 
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -34,6 +35,8 @@ int run(Options o) {
     }
   }
   if (o.unmapped != "drop" && o.unmapped != "keep") return fail(makeError("--unmapped: expected drop or keep"));
+  if (!o.names.empty() && std::filesystem::weakly_canonical(o.names) == std::filesystem::weakly_canonical(o.out))
+    return fail(makeError("--names-out: " + o.names + " is the dataset's own file (-o); give the names file another name"));
   auto files = imageFilesIn(o.images);
   if (!files) return fail(files.error());
   auto detector = DnnDetector::load(o.detector);

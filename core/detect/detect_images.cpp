@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "core/image/image_codecs.h"
 #include "core/scene/image_files.h"
@@ -31,6 +32,16 @@ Result<std::vector<std::string>> imageFilesIn(const std::string& dir) {
 
 Result<Dataset> detectImages(ObjectDetector& detector, const DetectorLabels& labels, const std::vector<std::string>& files, Unmapped unmapped,
                              const RunOptions& run) {
+  // Each image's id is its file name without the extension: two files of one id (a.png and a.jpg) would make a
+  // dataset no reader accepts, and a name that is not UTF-8 cannot be written as JSON. Both are refused first.
+  std::map<std::string, std::string> idOf;
+  for (const std::string& file : files) {
+    const std::string id = std::filesystem::path(file).stem().string();
+    if (invalidUtf8At(id) != std::string::npos) return makeFileError(file, "its name is not UTF-8, so it cannot be an image id: rename it");
+    if (id.empty()) return makeFileError(file, "has no name before its extension, so it cannot be an image id");
+    if (auto [it, fresh] = idOf.emplace(id, file); !fresh)
+      return makeFileError(file, "has the image id \"" + id + "\" of " + it->second + " too (an id is the file name without its extension): rename one");
+  }
   Dataset out;
   out.classes = labels.classes;
   for (size_t i = 0; i < files.size(); ++i) {

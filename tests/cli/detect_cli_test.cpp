@@ -97,6 +97,10 @@ TEST(DetectCli, ClearErrors) {
   r = test::ogsgg("detect --detector " + dir + "/huge.cfg --weights " + d.weights + " --names " + d.names + images);
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr(dir + "/huge.cfg"));
+  // The names file may not be the dataset itself (it overwrote itself: issue 28).
+  r = test::ogsgg("detect --detector " + d.cfg + " --weights " + d.weights + " --names " + d.names + images + " --names-out " + dir + "/./out.json");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("--names-out: " + dir + "/./out.json is the dataset's own file"));
 }
 
 // SGDet beside predicate detection. On the annotated boxes themselves SGDet is predicate detection with every

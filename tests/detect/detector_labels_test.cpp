@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/detect/detect_images.h"
+#include "core/scene/formats/ogsgg_json.h"
 #include "core/image/image_codecs.h"
 #include "tests/support/darknet_writer.h"
 #include "tests/support/test_paths.h"
@@ -76,6 +77,34 @@ class FixedDetector : public ObjectDetector {
  private:
   std::vector<std::string> m_names{"person", "bicycle"};
 };
+
+// Issue 28: ids are file names without the extension; two files of one id are refused, naming both, and
+// "1" / "01" stay two ids through the written dataset (they were both written as the number 1).
+TEST(DetectImages, OneIdPerImage) {
+  const std::string dir = test::scratchDir("detect-ids");
+  auto png = encodePng(cv::Mat(30, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
+  ASSERT_TRUE(png);
+  for (const char* name : {"a.png", "a.jpg"}) test::writeFile(dir + "/" + name, std::string(png->begin(), png->end()));
+  auto files = imageFilesIn(dir);
+  ASSERT_TRUE(files);
+  FixedDetector detector;
+  const DetectorLabels labels = DetectorLabels::identity({"person", "bicycle"});
+  auto clash = detectImages(detector, labels, *files, Unmapped::Drop);
+  ASSERT_FALSE(clash);
+  EXPECT_THAT(clash.error().what(), HasSubstr("has the image id \"a\" of " + dir + "/a.jpg too"));
+  const std::string zeros = test::scratchDir("detect-zeros");
+  for (const char* name : {"1.png", "01.png"}) test::writeFile(zeros + "/" + name, std::string(png->begin(), png->end()));
+  files = imageFilesIn(zeros);
+  ASSERT_TRUE(files);
+  auto ds = detectImages(detector, labels, *files, Unmapped::Drop);
+  ASSERT_TRUE(ds) << ds.error().what();
+  ASSERT_TRUE(writeOgsggJson(*ds, zeros + "/out.json", zeros + "/out-names.json"));
+  auto back = readOgsggJson(zeros + "/out.json", zeros + "/out-names.json");
+  ASSERT_TRUE(back) << back.error().what();
+  ASSERT_EQ(back->images.size(), 2u);
+  EXPECT_NE(back->images[0].id, back->images[1].id);
+  EXPECT_EQ(back->images[0].id + "," + back->images[1].id, ds->images[0].id + "," + ds->images[1].id);
+}
 
 TEST(DetectImages, AFolderBecomesAPreAnnotatedDataset) {
   const std::string dir = test::scratchDir("detect-images");

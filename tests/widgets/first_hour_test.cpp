@@ -398,7 +398,7 @@ class FirstHourTest : public QObject {
   void badImagesAreListedNotBlocking() {
     QTemporaryDir tmp;
     Studio s;
-    const QString dir = folderOf(tmp, QStringLiteral("mixed"), {QStringLiteral("1.png"), QStringLiteral("3.png")});
+    const QString dir = folderOf(tmp, QStringLiteral("mixed"), {QStringLiteral("1.png"), QStringLiteral("3.png"), QStringLiteral("3.jpg")});
     QFile bad(dir + QStringLiteral("/2.png"));
     QVERIFY(bad.open(QIODevice::WriteOnly));
     bad.write("this is not a PNG");
@@ -407,7 +407,8 @@ class FirstHourTest : public QObject {
     QCOMPARE(s.doc()->imageCount(), 2);
     auto* banner = s.w.findChild<QLabel*>(QStringLiteral("errorBanner"));
     QVERIFY(banner->isVisible());
-    QVERIFY2(banner->text().contains(QStringLiteral("1 file left out")) && banner->text().contains(QStringLiteral("2.png: cannot be read as an image")),
+    QVERIFY2(banner->text().contains(QStringLiteral("2 files left out")) && banner->text().contains(QStringLiteral("2.png: cannot be read as an image")) &&
+                 banner->text().contains(QStringLiteral("has the image id \"3\" of")),
              qPrintable(banner->text()));
     QVERIFY(s.w.openImageFolder(folderOf(tmp, QStringLiteral("clean"), {QStringLiteral("1.png")})));
     QVERIFY(!banner->isVisible());

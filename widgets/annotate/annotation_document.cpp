@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImageReader>
+#include <QMap>
 
 #include "core/scene/image_files.h"
 #include "core/util/text.h"
@@ -75,15 +76,22 @@ bool AnnotationDocument::openImageFolder(const QString& dir, QString* error, QSt
   std::sort(files.begin(), files.end(), [](const QString& a, const QString& b) { return naturalLess(ss(a), ss(b)); });
   Dataset ds;
   QStringList unreadable;
+  QMap<QString, QString> idOf;  // an image's id is its file name without the extension: one file per id
   for (const QString& f : files) {
+    const QString id = QFileInfo(f).completeBaseName();
+    if (idOf.contains(id)) {
+      unreadable << tr("%1: has the image id \"%2\" of %3 too (rename one)").arg(f, id, idOf.value(id));
+      continue;
+    }
     QImageReader reader(QDir(dir).filePath(f));
     const QSize size = reader.size();
     if (!size.isValid()) {  // one bad file never blocks the folder: it is listed, the rest opens
       unreadable << tr("%1: cannot be read as an image (%2)").arg(f, reader.errorString());
       continue;
     }
+    idOf.insert(id, f);
     SceneGraph g;
-    g.id = ss(QFileInfo(f).completeBaseName());
+    g.id = ss(id);
     g.width = size.width();
     g.height = size.height();
     ds.images.push_back(std::move(g));

@@ -361,7 +361,8 @@ void appendImage(std::string& out, const SceneGraph& g) {
   out += "{\"id\":";
   long long numeric = 0;
   auto [end, ec] = std::from_chars(g.id.data(), g.id.data() + g.id.size(), numeric);
-  if (!g.id.empty() && ec == std::errc() && end == g.id.data() + g.id.size()) appendInt(out, numeric);
+  // A number only when it reads back as the same id ("7"); "07", "-0" stay strings, or they would come back as 7 and 0.
+  if (!g.id.empty() && ec == std::errc() && end == g.id.data() + g.id.size() && std::to_string(numeric) == g.id) appendInt(out, numeric);
   else appendJsonString(out, g.id);
   out += ",\"w\":";
   appendInt(out, g.width);
