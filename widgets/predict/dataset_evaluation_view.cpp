@@ -124,7 +124,7 @@ void DatasetEvaluationView::finish(const Outcome& outcome) {
     // A cancelled run leaves no result: the last report is of another state of the dataset, so it goes.
     m_report.clear();
     m_reportView->setMarkdown(tr("**Evaluation cancelled.** Press *Evaluate dataset* to run it again."));
-    m_chart->setChart(new QChart);
+    replaceChart(new QChart);
     emit cancelled();
     return;
   }
@@ -136,6 +136,13 @@ void DatasetEvaluationView::finish(const Outcome& outcome) {
   m_reportView->setMarkdown(outcome.report);
   showRecallChart(outcome.recall20, tr("%1 on %2 images").arg(m_variant).arg(m_document->imageCount()));
   emit evaluated();
+}
+
+void DatasetEvaluationView::replaceChart(QChart* chart) {
+  // QChartView takes the new chart and lets go of the old one without deleting it.
+  QChart* old = m_chart->chart();
+  m_chart->setChart(chart);
+  delete old;
 }
 
 void DatasetEvaluationView::showRecallChart(const std::map<std::string, double>& recall20, const QString& title) {
@@ -164,7 +171,7 @@ void DatasetEvaluationView::showRecallChart(const std::map<std::string, double>&
   small.setPointSizeF(8);
   x->setLabelsFont(small);
   chart->setMargins(QMargins(4, 4, 4, 4));
-  m_chart->setChart(chart);
+  replaceChart(chart);
 }
 
 }  // namespace ogsgg

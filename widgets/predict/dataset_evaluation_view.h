@@ -49,6 +49,7 @@ class DatasetEvaluationView : public QWidget {
   };
   void finish(const Outcome& outcome);
   void showRecallChart(const std::map<std::string, double>& recall20, const QString& title);
+  void replaceChart(class QChart* chart);
 
   AnnotationDocument* m_document;
   PredictionRunner* m_runner;
