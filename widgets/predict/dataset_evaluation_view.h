@@ -12,6 +12,7 @@
 #include <QFuture>
 #include <QWidget>
 
+class QChart;
 class QChartView;
 class QProgressBar;
 class QPushButton;
@@ -49,7 +50,7 @@ class DatasetEvaluationView : public QWidget {
   };
   void finish(const Outcome& outcome);
   void showRecallChart(const std::map<std::string, double>& recall20, const QString& title);
-  void replaceChart(class QChart* chart);
+  void replaceChart(QChart* chart);
 
   AnnotationDocument* m_document;
   PredictionRunner* m_runner;
