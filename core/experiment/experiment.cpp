@@ -202,8 +202,8 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
             for (auto [which, drawing] : {std::pair{std::string("baseline"), drawingOf(*test, g, c.baseline, &c.pruned)},
                                           std::pair{std::string("ogsgg"), drawingOf(*test, g, c.ogsgg)}}) {
               const SceneGraphLayout layout = layoutSceneGraph(drawing);
-              (void)writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ".dot")).string(), layout.dot);
-              (void)writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ".svg")).string(), layout.svg);
+              for (const auto& [ext, bytes] : {std::pair{".dot", &layout.dot}, std::pair{".svg", &layout.svg}})
+                if (auto s = writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ext)).string(), *bytes); !s) return s.error();
             }
             qualitative += "| " + g.id + " | ![](graphs/" + stem + "-baseline.svg) | ![](graphs/" + stem + "-ogsgg.svg) |\n";
           }

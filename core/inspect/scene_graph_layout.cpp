@@ -25,6 +25,18 @@ void set(void* object, const char* name, const std::string& value) {
   agsafeset(object, const_cast<char*>(name), const_cast<char*>(value.c_str()), const_cast<char*>(""));
 }
 
+// A label shown as written: Graphviz reads \N, \G, \E, \T, \H, \n, \l and \r in labels as escapes (a class named
+// "a\Nb" would show the node's id), so every backslash is doubled.
+std::string literalLabel(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 std::string render(GVC_t* gvc, Agraph_t* g, const char* format) {
   char* data = nullptr;
   unsigned int length = 0;
@@ -48,7 +60,7 @@ SceneGraphLayout layoutSceneGraph(const SceneGraphDrawing& in) {
   std::map<int, Agnode_t*> nodes;
   for (const auto& n : in.nodes) {
     Agnode_t* v = agnode(g, const_cast<char*>(std::to_string(n.id).c_str()), 1);
-    set(v, "label", n.label);
+    set(v, "label", literalLabel(n.label));
     set(v, "shape", "box");
     set(v, "style", "rounded,filled");
     set(v, "fillcolor", n.color.hex());
@@ -63,7 +75,7 @@ SceneGraphLayout layoutSceneGraph(const SceneGraphDrawing& in) {
     if (from == nodes.end() || to == nodes.end()) continue;  // an edge to a node not drawn
     Agedge_t* a = agedge(g, from->second, to->second, nullptr, 1);
     const std::string color = edgeColor(e.kind).hex();
-    set(a, "label", e.kind == EdgeKind::Pruned ? "✗ " + e.label : e.label);
+    set(a, "label", literalLabel(e.kind == EdgeKind::Pruned ? "✗ " + e.label : e.label));
     set(a, "fontname", "DejaVu Sans");
     set(a, "fontsize", "10");
     set(a, "color", color);

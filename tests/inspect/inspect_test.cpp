@@ -24,6 +24,18 @@ SceneGraphDrawing triangle() {
   return d;
 }
 
+// Issue 28: a class or predicate name with a backslash is drawn as written, not read as a Graphviz escape
+// (\N was replaced by the node's id, \n broke the line).
+TEST(SceneGraphLayout, BackslashesInNamesAreShownAsWritten) {
+  SceneGraphDrawing d;
+  d.nodes = {{0, "a\\Nb", objectColor(0)}, {1, "c\\nd", objectColor(1)}};
+  d.edges = {{0, 1, "on\\G", EdgeKind::Matched}};
+  const SceneGraphLayout l = layoutSceneGraph(d);
+  EXPECT_NE(l.svg.find(">a\\Nb<"), std::string::npos) << l.svg;
+  EXPECT_NE(l.svg.find(">c\\nd<"), std::string::npos);
+  EXPECT_NE(l.svg.find(">on\\G<"), std::string::npos);
+}
+
 TEST(SceneGraphLayout, LaysOutNodesAndEdgesWithTheirColours) {
   const SceneGraphLayout l = layoutSceneGraph(triangle());
   ASSERT_EQ(l.nodes.size(), 3u);
