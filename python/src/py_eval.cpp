@@ -174,9 +174,16 @@ class Evaluator {
       : m_implied(impliedOf(implied)) {
     const std::shared_ptr<const Ontology> onto = ontologyArg(ontology, "ontology", true);
     if (py::isinstance<py::int_>(predicates)) {
-      for (int p = 0, P = predicates.cast<int>(); p < P; ++p) m_predicates.add(std::to_string(p));
+      const long long P = predicates.cast<long long>();
+      if (P < 1 || P > 100000) raise("predicates: between 1 and 100,000 predicates, got " + std::to_string(P));
+      for (int p = 0; p < static_cast<int>(P); ++p) m_predicates.add(std::to_string(p));
     } else {
-      m_predicates = Vocabulary(predicates.cast<std::vector<std::string>>());
+      const auto names = predicates.cast<std::vector<std::string>>();
+      for (size_t i = 0; i < names.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+          if (names[i] == names[j])  // (they would merge into one column silently)
+            raise("predicates: \"" + names[i] + "\" is given twice (columns " + std::to_string(j) + " and " + std::to_string(i) + ")");
+      m_predicates = Vocabulary(names);
     }
     const int P = m_predicates.size();
     if (P < 1) raise("Evaluator: give the predicates (names, or their number)");
@@ -184,6 +191,7 @@ class Evaluator {
     for (int K : Ks)
       if (K < 1) raise("K: K must be at least 1, got " + std::to_string(K));
     std::sort(Ks.begin(), Ks.end());
+    if (std::adjacent_find(Ks.begin(), Ks.end()) != Ks.end()) raise("K: each K once (a K given twice would be reported twice)");
     m_Ks = Ks;
     for (const py::object& k : ks) {
       if (py::isinstance<py::str>(k) && k.cast<std::string>() == "P") m_ks.push_back(P);
@@ -198,6 +206,7 @@ class Evaluator {
     if (classes) m_classes = Vocabulary(*classes);
     for (const std::string& l : levels.value_or(onto ? std::vector<std::string>{"none", "constraints", "axioms"} : std::vector<std::string>{"none"}))
       m_levels.push_back(levelOf(l));
+    if (m_levels.empty()) raise("levels: give at least one of \"none\", \"constraints\", \"axioms\" (an empty list reports nothing)");
     const bool needsOntology = std::any_of(m_levels.begin(), m_levels.end(), [](PostLevel l) { return l != PostLevel::None; });
     if (needsOntology && !onto) raise("Evaluator: the constraints and axioms levels need ontology=");
     if (needsOntology && !classes) raise("Evaluator: the constraints and axioms levels need classes= (the class names the images' ids index)");

@@ -55,3 +55,17 @@ def test_the_objects_still_work(ontology):
     assert out["triplets"].shape[1] == 3
     ev = ogsgg.Evaluator(len(ontology.predicates), ontology=None)
     assert ev.images_evaluated == 0
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(predicates=["a", "a"]), 'predicates: "a" is given twice'),
+        (dict(predicates=10**9), "between 1 and 100,000 predicates"),
+        (dict(predicates=2, K=[20, 20]), "each K once"),
+        (dict(predicates=2, levels=[]), "levels: give at least one"),
+    ],
+)
+def test_evaluator_arguments_that_would_mislead_are_refused(kwargs, message):
+    with pytest.raises(Exception, match=message):
+        ogsgg.Evaluator(**kwargs)
