@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "core/scene/formats/ogsgg_json.h"
+#include "core/util/text.h"
 
 namespace ogsgg::python {
 
@@ -35,6 +36,12 @@ std::shared_ptr<const Ontology> ontologyArg(const py::handle& value, const char*
   }
   if (!onto) throw py::type_error(std::string(name) + ": an ogsgg.Ontology that was never loaded (made by __new__ without __init__)");
   return onto;
+}
+
+const std::string& pathArg(const std::string& path, const char* name) {
+  if (path.find('\0') != std::string::npos)
+    throw py::value_error(std::string(name) + ": the path holds a NUL byte (\"" + printable(path, 80) + "\"); no file is named so");
+  return path;
 }
 
 std::vector<std::string> predicateLabels(const Ontology& onto) {

@@ -44,6 +44,10 @@ inline void check(const Status& s) {
  *  object, and the call would crash). With `optional`, None gives nullptr. */
 std::shared_ptr<const Ontology> ontologyArg(const py::handle& value, const char* name, bool optional = false);
 
+/** A file path argument: a ValueError naming it when it holds a NUL byte (the C library would read only the part
+ *  before it: "x.owl\0junk" loaded x.owl). Returns the path. */
+const std::string& pathArg(const std::string& path, const char* name);
+
 /** The labels of the ontology's object properties, in its order (the constraint tensor's last axis). */
 std::vector<std::string> predicateLabels(const Ontology& onto);
 

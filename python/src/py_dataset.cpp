@@ -24,6 +24,8 @@ DatasetSplit splitOf(const std::string& name) {
 }
 
 py::tuple readDatasetPy(const std::string& path, const std::string& names, const std::string& split) {
+  pathArg(path, "path");
+  pathArg(names, "names");
   DatasetReadOptions options;
   options.namesPath = names;
   options.split = splitOf(split);
@@ -36,6 +38,7 @@ py::tuple readDatasetPy(const std::string& path, const std::string& names, const
 }
 
 void writeDatasetPy(const std::string& path, const py::handle& images, const py::handle& names, const std::string& format) {
+  pathArg(path, "path");
   const Dataset d = datasetFromPython(images, names, path);
   py::gil_scoped_release unlocked;
   check(writeDataset(d, path, format));
@@ -50,6 +53,7 @@ py::array tableArray(ScoreTable&& table) {
 }
 
 py::tuple readScoresPy(const std::string& path) {
+  pathArg(path, "path");
   Result<ScoreSet> read = [&] {
     py::gil_scoped_release unlocked;
     return readScores(path);
@@ -64,10 +68,13 @@ py::tuple readScoresPy(const std::string& path) {
 }
 
 void writeScoresPy(const std::string& path, const py::dict& tables, const std::vector<std::string>& predicates) {
+  pathArg(path, "path");
   ScoreSet set;
   set.predicates = predicates;
   for (const auto& [key, value] : tables) {
     const auto id = py::str(key).cast<std::string>();
+    if (set.images.count(id))  // {1: a, "1": b}: both are image "1"
+      raise(path + ": two tables are for image \"" + id + "\" (keys " + py::repr(key).cast<std::string>() + " and an earlier one that reads the same)");
     auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(value);
     if (!a || a.ndim() != 2) raise(path + ": image " + id + ": scores must be a 2-D array [n(n-1), P]");
     const auto rows = static_cast<int>(a.shape(0)), P = static_cast<int>(a.shape(1));

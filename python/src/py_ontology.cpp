@@ -22,11 +22,12 @@ std::shared_ptr<Ontology> loadOntology(const std::string& path, const std::strin
   OntologyLoadOptions options;
   if (imports == "none") options.imports = ImportMode::None;
   else if (imports != "follow") raise("imports must be \"follow\" or \"none\", got \"" + imports + "\"");
+  for (const std::string& p : importPath) pathArg(p, "import_path");
   options.importPaths = importPath;
   options.strictImports = strictImports;
   Result<Ontology> loaded = [&] {
     py::gil_scoped_release unlocked;
-    return Ontology::load(path, options);
+    return Ontology::load(pathArg(path, "path"), options);
   }();
   return std::make_shared<Ontology>(unwrap(std::move(loaded)));
 }

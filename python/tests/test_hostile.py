@@ -69,3 +69,16 @@ def test_the_objects_still_work(ontology):
 def test_evaluator_arguments_that_would_mislead_are_refused(kwargs, message):
     with pytest.raises(Exception, match=message):
         ogsgg.Evaluator(**kwargs)
+
+
+def test_a_nul_in_a_path_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="path: the path holds a NUL byte"):
+        ogsgg.Ontology("ontologies/teresa.owl\0junk")
+    with pytest.raises(ValueError, match="path: the path holds a NUL byte"):
+        ogsgg.read_dataset(str(tmp_path / "a.json") + "\0b")
+
+
+def test_two_keys_of_one_image_are_refused(tmp_path):
+    a = np.zeros((2, 3), np.float32)
+    with pytest.raises(Exception, match='two tables are for image "1"'):
+        ogsgg.write_scores(str(tmp_path / "s.zip"), {1: a, "1": a}, ["x", "y", "z"])
