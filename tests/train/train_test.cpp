@@ -11,6 +11,7 @@
 #include <random>
 #include <functional>
 #include <limits>
+#include <map>
 #include <set>
 
 #include <sys/stat.h>
@@ -397,6 +398,52 @@ TEST(Training, HostileCheckpointsAndOptionsAreClearErrors) {
   refusedOption([&](TrainOptions& t) { t.lossCsv = dir + "/no/such/folder/loss.csv"; }, "loss.csv: cannot be written");
 }
 
+// What early stopping promises (issue 28: the test that stood here compared the minimum of a list with one of
+// its members): the weights returned are those of the epoch with the lowest validation loss, not the last
+// epoch's, and training stops once `patience` epochs in a row bring no improvement. Each epoch's weights are
+// caught from the checkpoint (written after the progress call, so epoch e's call sees epoch e − 1's).
+TEST(Training, EarlyStoppingReturnsTheBestEpochsWeights) {
+  auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
+  ASSERT_TRUE(vectors);
+  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 9);
+  Dataset train = gen.dataset(20), val = gen.dataset(26);
+  val.images.erase(val.images.begin(), val.images.begin() + 20);
+  bool stoppedEarly = false;
+  // Large rates: the validation loss goes up and down, so both stopping and restoring happen.
+  for (const auto& [rate, patience] : {std::pair{0.05, 2}, std::pair{0.3, 1}, std::pair{0.6, 1}}) {
+    const std::string dir = test::scratchDir("early-stopping-" + std::to_string(patience) + "-" + std::to_string(static_cast<int>(rate * 100)));
+    TrainOptions o;
+    o.spec.hidden = 16;
+    o.learningRate = rate;
+    o.patience = patience;
+    o.epochs = 12;
+    o.checkpointDir = dir;
+    std::vector<EpochReport> epochs;
+    std::map<int, std::vector<float>> weightsOf;  // epoch -> fc2.weight
+    auto r = trainModel(train, val, *vectors, o, [&](const EpochReport& e) {
+      epochs.push_back(e);
+      if (e.epoch > 1)
+        if (auto last = SafeTensors::read(dir + "/last.safetensors")) weightsOf[e.epoch - 1] = last->tensors.at("fc2.weight").data;
+    });
+    ASSERT_TRUE(r) << r.error().what();
+    auto last = SafeTensors::read(dir + "/last.safetensors");
+    ASSERT_TRUE(last);
+    weightsOf[epochs.back().epoch] = last->tensors.at("fc2.weight").data;
+    const auto best = std::min_element(epochs.begin(), epochs.end(), [](const EpochReport& a, const EpochReport& b) { return a.valLoss < b.valLoss; });
+    std::printf("  lr %.2f, patience %d: %zu epochs, the best %d\n", rate, patience, epochs.size(), best->epoch);
+    EXPECT_EQ(r->tensors.at("fc2.weight").data, weightsOf.at(best->epoch)) << "best epoch " << best->epoch;
+    // Stopped exactly `patience` epochs after the best one, or ran them all.
+    if (static_cast<int>(epochs.size()) < o.epochs) {
+      stoppedEarly = true;
+      EXPECT_EQ(epochs.back().epoch, best->epoch + o.patience);
+      EXPECT_NE(r->tensors.at("fc2.weight").data, weightsOf.at(epochs.back().epoch));  // not the last epoch's
+    } else {
+      EXPECT_GE(best->epoch, o.epochs - o.patience + 1);
+    }
+  }
+  EXPECT_TRUE(stoppedEarly);  // (else the stopping rule went untested)
+}
+
 TEST(Training, ACancelStopsWithACancelledError) {
   auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
   ASSERT_TRUE(vectors);
@@ -439,7 +486,6 @@ TEST(Training, ShortRunLearnsSomething) {
   });
   ASSERT_TRUE(w) << w.error().what();
   ASSERT_GE(epochs.size(), 2u);
-  EXPECT_LT(std::min_element(epochs.begin(), epochs.end(), [](auto& a, auto& b) { return a.valLoss < b.valLoss; })->valLoss, epochs[0].valLoss + 1e-9);
   EXPECT_LT(epochs.back().trainLoss, epochs.front().trainLoss);
   auto model = SceneGraphModel::fromTensors(*w, "trained");
   ASSERT_TRUE(model);
