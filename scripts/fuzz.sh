@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg project autosave)
+all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg onnx_check project autosave)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
@@ -31,7 +31,9 @@ seed() {  # seed TARGET FILE...: copies files (that exist) into the target's cor
   for f in "$@"; do [ -f "$f" ] && cp "$f" "$corpus/$t/$(echo "$f" | tr '/' '_')"; done
   return 0
 }
-mkdir -p "$corpus/darknet_cfg"
+mkdir -p "$corpus/darknet_cfg" "$corpus/onnx_check"
+# A minimal ModelProto: ir_version 7, a graph with one Identity node and one FLOAT initializer [2] of raw data.
+python3 -c 'import sys; node = b"\x0a\x01x\x12\x01y\x22\x08Identity"; t = b"\x08\x02\x10\x01\x42\x01w\x4a\x08" + b"\x00\x00\x80\x3f\x00\x00\x00\x40"; g = b"\x0a" + bytes([len(node)]) + node + b"\x2a" + bytes([len(t)]) + t; sys.stdout.buffer.write(b"\x08\x07\x3a" + bytes([len(g)]) + g)' > "$corpus/onnx_check/tiny.onnx"
 printf '[net]\nwidth=32\nheight=32\nchannels=3\n\n[maxpool]\nsize=8\nstride=8\n\n[convolutional]\nfilters=18\nsize=1\nstride=1\npad=0\nactivation=linear\n\n[route]\nlayers=-1,0\n\n[shortcut]\nfrom=-2\n\n[yolo]\nmask=0,1,2\nanchors=8,8, 10,10, 4,4\nclasses=1\nnum=3\n' > "$corpus/darknet_cfg/tiny.cfg"
 join_parts() {  # join_parts OUT FILE...: the files separated by "\n----\n" lines (the split the targets use)
   local out=$1; shift

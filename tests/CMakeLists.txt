@@ -104,4 +104,5 @@ add_test(NAME layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-layers.sh
 ogsgg_add_test(detect yolo_decoder SOURCES detect/yolo_decoder_test.cpp LIBS ogsgg_detect opencv_dnn)
 ogsgg_add_test(detect dnn_detector SOURCES detect/dnn_detector_test.cpp LIBS ogsgg_detect ogsgg_test_networks)
 ogsgg_add_test(detect darknet_cfg SOURCES detect/darknet_cfg_test.cpp LIBS ogsgg_detect ogsgg_test_networks)
+ogsgg_add_test(detect onnx_check SOURCES detect/onnx_check_test.cpp LIBS ogsgg_detect ogsgg_test_networks)
 ogsgg_add_test(detect detector_labels SOURCES detect/detector_labels_test.cpp LIBS ogsgg_detect ogsgg_image ogsgg_test_networks)

@@ -6,6 +6,7 @@ add_library(ogsgg_detect
   detect_images.cpp
   detector_labels.cpp
   dnn_detector.cpp
+  onnx_check.cpp
   yolo_decoder.cpp)
 target_link_libraries(ogsgg_detect PUBLIC ogsgg_scene ogsgg_pipeline ogsgg_util opencv_core PRIVATE ogsgg_image opencv_imgproc opencv_dnn)
 target_include_directories(ogsgg_detect PUBLIC ${OpenCV_INCLUDE_DIRS})

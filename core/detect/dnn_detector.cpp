@@ -9,6 +9,7 @@
 
 #include "core/detect/darknet_cfg.h"
 #include "core/detect/detector_labels.h"
+#include "core/detect/onnx_check.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
@@ -80,8 +81,13 @@ Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o)
   for (const std::string& f : darknet ? std::vector<std::string>{o.model, o.weights} : std::vector<std::string>{o.model})
     if (const std::string why = fileProblem(f); !why.empty()) return makeFileError(f, why);
   if (darknet && !readTextFile(o.model, cfg)) return makeFileError(o.model, readProblem(o.model));
-  if (darknet)
+  if (darknet) {
     if (Status st = checkDarknetCfg(o.model, cfg); !st) return st.error();  // before OpenCV, which trusts it
+  } else {
+    std::string onnx;
+    if (!readFile(o.model, onnx)) return makeFileError(o.model, readProblem(o.model));
+    if (Status st = checkOnnxModel(o.model, onnx); !st) return st.error();
+  }
   std::unique_ptr<DnnDetector> d(new DnnDetector);
   d->m_names = std::move(names).value();
   d->m_decode = o.decode;

@@ -24,6 +24,7 @@ ogsgg_add_fuzzer(safetensors SOURCES fuzz_safetensors.cpp LIBS ogsgg_model)
 ogsgg_add_fuzzer(vectors SOURCES fuzz_vectors.cpp LIBS ogsgg_model)
 ogsgg_add_fuzzer(detector SOURCES fuzz_detector.cpp LIBS ogsgg_detect)
 ogsgg_add_fuzzer(darknet_cfg SOURCES fuzz_darknet_cfg.cpp LIBS ogsgg_detect)
+ogsgg_add_fuzzer(onnx_check SOURCES fuzz_onnx_check.cpp LIBS ogsgg_detect)
 # The studio's own files (Qt Core and Gui, no widgets): only when the GUI is built.
 if(TARGET ogsgg_document)
   ogsgg_add_fuzzer(project SOURCES fuzz_project.cpp LIBS ogsgg_document)

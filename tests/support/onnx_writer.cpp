@@ -66,8 +66,13 @@ std::string node(const OnnxNode& n, int index) {
   for (const OnnxAttribute& a : n.attributes) {
     std::string attr;
     bytesField(attr, 1, a.name);
-    for (int64_t v : a.ints) intField(attr, 8, v);
-    intField(attr, 20, 7);  // INTS
+    if (a.single) {
+      intField(attr, 3, a.ints.at(0));
+      intField(attr, 20, 2);  // INT
+    } else {
+      for (int64_t v : a.ints) intField(attr, 8, v);
+      intField(attr, 20, 7);  // INTS
+    }
     bytesField(out, 5, attr);
   }
   return out;

@@ -17,7 +17,8 @@ struct OnnxTensor {
 
 struct OnnxAttribute {
   std::string name;
-  std::vector<int64_t> ints;  // an INTS attribute
+  std::vector<int64_t> ints;  // an INTS attribute, or with `single` an INT one (its first value)
+  bool single = false;
 };
 
 struct OnnxNode {
