@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/dnn.hpp>
 
 #include "core/detect/darknet_cfg.h"
@@ -49,6 +50,24 @@ void netSize(const std::string& cfg, int& width, int& height) {
     if (key == "width") width = v;
     if (key == "height") height = v;
   }
+}
+
+// What went wrong, in a sentence of ours: OpenCV's exception text carries its version, a source path, a line and
+// an error code ("OpenCV(4.6.0) /build/...:1234: error: (-215:Assertion failed) ... in function ..."); its `err`
+// member is the failed check alone.
+std::string openCvReason(const cv::Exception& e) {
+  const std::string check = trim(e.err);
+  if (e.code == cv::Error::StsNoMem) return "not enough memory";
+  return check.empty() ? std::string("OpenCV refused it") : "OpenCV's check \"" + printable(check, 160) + "\" failed";
+}
+
+// OpenCV prints its own "[ERROR:0@...]" lines to the terminal as it reads a network; a library says nothing itself.
+void silenceOpenCv() {
+  static const bool once = [] {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)once;
 }
 
 }  // namespace
@@ -105,6 +124,7 @@ Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o)
   if (d->m_width == 0) d->m_width = 640;
   if (d->m_height == 0) d->m_height = 640;
   d->m_net = std::make_unique<Net>();
+  silenceOpenCv();
   try {
     d->m_net->net = darknet ? cv::dnn::readNetFromDarknet(o.model, o.weights) : cv::dnn::readNetFromONNX(o.model);
     if (d->m_net->net.empty()) return makeFileError(o.model, "OpenCV read no network from it");
@@ -130,9 +150,11 @@ Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o)
                                             o.model + " needs " + std::to_string(parameters) + " (cut short, or the weights of another network?)");
     }
   } catch (const cv::Exception& e) {
-    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, "OpenCV cannot load the network: " + printable(trim(e.what()), 400));
-  } catch (const std::exception& e) {  // a hostile .cfg (filters=1e9) fails to allocate: std::bad_alloc, not cv::Exception
-    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, std::string("OpenCV cannot load the network: ") + printable(e.what(), 200));
+    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, "the network cannot be built from it: " + openCvReason(e));
+  } catch (const std::bad_alloc&) {  // a hostile .cfg (filters=1e9) fails to allocate
+    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, "the network it describes is too large to allocate");
+  } catch (const std::exception&) {  // std::out_of_range from an index the importer did not check
+    return makeFileError(darknet ? o.model + " + " + o.weights : o.model, "the network cannot be built from it: it is inconsistent (an index out of range)");
   }
   // One pass on a grey image: a weights file that does not fit its .cfg, or outputs that do not fit the names, fail here.
   auto first = d->detect(cv::Mat(d->m_height, d->m_width, CV_8UC3, cv::Scalar::all(114)));
@@ -149,9 +171,11 @@ Result<std::vector<Detection>> DnnDetector::detect(const cv::Mat& bgr) {
     m_net->net.setInput(blob);
     m_net->net.forward(outs, m_net->outputs);
   } catch (const cv::Exception& e) {
-    return makeFileError(m_file, "OpenCV cannot run the network: " + printable(trim(e.what()), 400));
-  } catch (const std::exception& e) {
-    return makeFileError(m_file, std::string("OpenCV cannot run the network: ") + printable(e.what(), 200));
+    return makeFileError(m_file, "the network cannot be run on this image: " + openCvReason(e));
+  } catch (const std::bad_alloc&) {
+    return makeFileError(m_file, "the network cannot be run on this image: not enough memory");
+  } catch (const std::exception&) {
+    return makeFileError(m_file, "the network cannot be run on this image: it is inconsistent (an index out of range)");
   }
   for (cv::Mat& m : outs)
     if (m.type() != CV_32F) return makeFileError(m_file, "the network's output is not 32-bit float");
