@@ -13,7 +13,8 @@
 
 namespace ogsgg {
 
-/** An image file decoded to 8-bit BGR; errors name the file. */
+/** An image file decoded to 8-bit BGR; errors name the file. Images of more than 100 megapixels are refused
+ *  from their header, before anything is decoded. */
 Result<cv::Mat> readImageFile(const std::string& path);
 /** PNG bytes of an 8-bit image; compression 0 (fast) to 9 (small). */
 Result<std::vector<unsigned char>> encodePng(const cv::Mat& image, int compression = 3);

@@ -80,6 +80,30 @@ class FixedDetector : public ObjectDetector {
 
 // Issue 28: ids are file names without the extension; two files of one id are refused, naming both, and
 // "1" / "01" stay two ids through the written dataset (they were both written as the number 1).
+// Issue 28: an image of more pixels than we decode is refused from its header (a PNG of a few bytes claiming
+// 30,000 × 30,000 would decompress to 2.6 GB); ordinary images still read.
+TEST(ImageFiles, HugeImagesAreRefusedFromTheirHeader) {
+  const std::string dir = test::scratchDir("image-huge");
+  auto be32 = [](uint32_t v) { return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)}; };
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + "IHDR" + be32(30000) + be32(30000) + std::string("\x08\x02\x00\x00\x00", 5) + be32(0);
+  test::writeFile(dir + "/huge.png", png);
+  auto r = readImageFile(dir + "/huge.png");
+  ASSERT_FALSE(r);
+  EXPECT_THAT(r.error().what(), HasSubstr(dir + "/huge.png: is 30000 × 30000 pixels; images of at most 100 megapixels are read"));
+  // JPEG: SOI, an APP0 segment, a fill byte, then SOF0 with 12,000 × 9,000.
+  const std::string jpeg = std::string("\xFF\xD8\xFF\xE0\x00\x04\x00\x00\xFF\xFF\xC0\x00\x11\x08", 14) + "\x23\x28" "\x2E\xE0" + std::string(12, '\0');
+  test::writeFile(dir + "/huge.jpg", jpeg);
+  r = readImageFile(dir + "/huge.jpg");
+  ASSERT_FALSE(r);
+  EXPECT_THAT(r.error().what(), HasSubstr("is 12000 × 9000 pixels"));
+  auto small = encodePng(cv::Mat(30, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
+  ASSERT_TRUE(small);
+  test::writeFile(dir + "/small.png", std::string(small->begin(), small->end()));
+  auto ok = readImageFile(dir + "/small.png");
+  ASSERT_TRUE(ok) << ok.error().what();
+  EXPECT_EQ(ok->cols, 40);
+}
+
 TEST(DetectImages, OneIdPerImage) {
   const std::string dir = test::scratchDir("detect-ids");
   auto png = encodePng(cv::Mat(30, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
