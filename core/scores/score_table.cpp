@@ -1,5 +1,6 @@
 #include "core/scores/score_table.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -72,9 +73,29 @@ Result<ScoreSet> readZip(const std::string& path) {
       zip_close(z);
       return makeFileError(where, "claims " + std::to_string(st.size) + " bytes; a score array larger than 512 MiB is refused");
     }
-    std::string bytes(static_cast<size_t>(st.size), '\0');
+    std::string bytes(static_cast<size_t>(std::min<zip_uint64_t>(st.size, 4096)), '\0');
     zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
     zip_int64_t got = f ? 0 : -1;
+    // The .npy header first: the size its shape needs must be the size the entry declares, before the rest is
+    // inflated (a forged entry of 1.5 GB was inflated whole before its header was looked at).
+    while (f && got >= 0 && static_cast<size_t>(got) < bytes.size()) {
+      const zip_int64_t n = zip_fread(f, bytes.data() + got, bytes.size() - static_cast<size_t>(got));
+      if (n <= 0) {
+        got = n < 0 ? -1 : got;
+        break;
+      }
+      got += n;
+    }
+    if (got == static_cast<zip_int64_t>(bytes.size())) {
+      auto layout = readNpyLayout(bytes, where);
+      if (layout && layout->dataStart + layout->dataBytes != st.size) {
+        if (f) zip_fclose(f);
+        zip_close(z);
+        return makeFileError(where, "declares " + std::to_string(st.size) + " bytes, but its .npy header needs " +
+                                        std::to_string(layout->dataStart + layout->dataBytes) + " (damaged or forged)");
+      }
+    }
+    bytes.resize(static_cast<size_t>(st.size));
     while (f && got >= 0 && static_cast<zip_uint64_t>(got) < st.size) {
       const zip_int64_t n = zip_fread(f, bytes.data() + got, st.size - static_cast<zip_uint64_t>(got));
       if (n <= 0) {

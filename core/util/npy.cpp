@@ -45,7 +45,7 @@ std::string encodeNpyFloat32(const std::vector<float>& values, const std::vector
   return out;
 }
 
-Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name) {
+Result<NpyLayout> readNpyLayout(std::string_view bytes, const std::string& name) {
   if (bytes.size() < 10 || bytes.substr(0, 6) != std::string_view("\x93NUMPY", 6)) return makeFileError(name, "is not a .npy array");
   const int major = static_cast<unsigned char>(bytes[6]);
   size_t headerLen = 0, start = 0;
@@ -75,16 +75,14 @@ Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name)
     return header.substr(v, e - v);
   };
   const std::string descr = value("descr"), fortran = value("fortran_order"), shapeText = value("shape");
-  size_t width = 0;
-  if (descr == "<f4" || descr == "=f4") width = 4;
-  else if (descr == "<f8" || descr == "=f8") width = 8;
+  NpyLayout l;
+  if (descr == "<f4" || descr == "=f4") l.width = 4;
+  else if (descr == "<f8" || descr == "=f8") l.width = 8;
   else return makeFileError(name, "holds dtype '" + descr + "'; little-endian float32 or float64 is expected");
-  NpyArray a;
   // The shape tuple: "(a, b, ...)" of non-negative integers, nothing else. Every product is checked,
   // so a claimed shape can never wrap round or ask for more memory than the file holds.
   if (shapeText.size() < 2 || shapeText.front() != '(' || shapeText.back() != ')')
     return makeFileError(name, "has a .npy header without a shape tuple");
-  const std::string_view bodyView = bytes.substr(start + headerLen);
   uint64_t count = 1;
   bool overflow = false;
   size_t pos = 1;
@@ -96,17 +94,34 @@ Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name)
     if (ec != std::errc() || end == shapeText.data() + pos)
       return makeFileError(name, "has a .npy shape " + printable(shapeText, 60) + " that is not a tuple of non-negative integers");
     pos = static_cast<size_t>(end - shapeText.data());
-    a.shape.push_back(static_cast<size_t>(d));
+    l.shape.push_back(static_cast<size_t>(d));
     overflow = overflow || __builtin_mul_overflow(count, d, &count);
   }
   uint64_t need = 0;
-  overflow = overflow || __builtin_mul_overflow(count, static_cast<uint64_t>(width), &need);
-  if (overflow)
-    return makeFileError(name, "has a .npy shape " + printable(shapeText, 60) + " whose size overflows; the file holds " +
-                                   std::to_string(bodyView.size()) + " data bytes");
-  if (bodyView.size() != need)
-    return makeFileError(name, "holds " + std::to_string(bodyView.size()) + " data bytes, but its shape " + printable(shapeText, 60) +
-                                   " needs " + std::to_string(need));
+  overflow = overflow || __builtin_mul_overflow(count, static_cast<uint64_t>(l.width), &need);
+  if (overflow) return makeFileError(name, "has a .npy shape " + printable(shapeText, 60) + " whose size overflows");
+  l.dataStart = start + headerLen;
+  l.count = count;
+  l.dataBytes = need;
+  l.fortran = fortran == "True";
+  return l;
+}
+
+Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name) {
+  auto layout = readNpyLayout(bytes, name);
+  if (!layout) return layout.error();
+  const std::string_view bodyView = bytes.substr(layout->dataStart);
+  if (bodyView.size() != layout->dataBytes) {
+    std::string shape = "(";
+    for (size_t i = 0; i < layout->shape.size(); ++i) shape += (i ? ", " : "") + std::to_string(layout->shape[i]);
+    shape += layout->shape.size() == 1 ? ",)" : ")";
+    return makeFileError(name, "holds " + std::to_string(bodyView.size()) + " data bytes, but its shape " + shape + " needs " + std::to_string(layout->dataBytes));
+  }
+  NpyArray a;
+  a.shape = layout->shape;
+  const uint64_t count = layout->count;
+  const size_t width = layout->width;
+  const bool fortranOrder = layout->fortran;
   const std::string_view body = bodyView;
   a.data.resize(count);
   if (width == 4) {
@@ -118,7 +133,7 @@ Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name)
       a.data[i] = static_cast<float>(d);
     }
   }
-  if (fortran == "True" && a.shape.size() == 2) {  // column-major: transpose into C order
+  if (fortranOrder && a.shape.size() == 2) {  // column-major: transpose into C order
     std::vector<float> c(count);
     const size_t rows = a.shape[0], cols = a.shape[1];
     for (size_t r = 0; r < rows; ++r)

@@ -84,6 +84,22 @@ TEST(ScoreFiles, ZipThroughASymlinkOrToADevice) {
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
+// Issue 28: an entry whose .npy header needs fewer bytes than the entry declares is refused from its first bytes,
+// before the rest is inflated (a forged entry of 1.5 GB of zeros compresses to a few MB).
+TEST(ScoreFiles, AnEntryLargerThanItsHeaderSaysIsRefusedEarly) {
+  const std::string dir = test::scratchDir("scores-forged");
+  std::string npy = encodeNpyFloat32(std::vector<float>(12, 0.f), {6, 2});
+  npy += std::string(8 << 20, '\0');  // 8 MiB more than the shape needs
+  int err = 0;
+  zip_t* z = zip_open((dir + "/forged.zip").c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
+  ASSERT_TRUE(z);
+  zip_file_add(z, "5.npy", zip_source_buffer(z, npy.data(), npy.size(), 0), 0);
+  ASSERT_EQ(zip_close(z), 0);
+  auto r = readScores(dir + "/forged.zip");
+  ASSERT_FALSE(r);
+  EXPECT_THAT(r.error().what(), HasSubstr("declares " + std::to_string(npy.size()) + " bytes, but its .npy header needs"));
+}
+
 TEST(ScoreFiles, NpyVersionsDtypesAndFortranOrder) {
   const std::string dir = test::scratchDir("scores-npy");
   const std::string path = dir + "/savez.zip";
