@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -188,8 +189,14 @@ Result<ScoreSet> readJson(const std::string& path) {
       if (!row.is_array() || row.size() != p) return fail(where, "score rows of image " + printable(id, 80) + " differ in length or are not lists");
       for (size_t k = 0; k < p; ++k) {
         const auto& v = row[k];
-        if (!v.is_number() && !v.is_null()) return fail(where, "image " + printable(id, 80) + " has a score that is neither a number nor null");
-        t.at(r, static_cast<int>(k)) = v.is_number() ? v.get<float>() : std::nanf("");
+        // JSON has no infinities: they are written as the strings "inf" and "-inf" (null is NaN, "not allowed").
+        const bool infinite = v.is_string() && (v.get_ref<const std::string&>() == "inf" || v.get_ref<const std::string&>() == "-inf");
+        if (!v.is_number() && !v.is_null() && !infinite)
+          return fail(where, "image " + printable(id, 80) + " has a score that is neither a number, \"inf\", \"-inf\" nor null");
+        t.at(r, static_cast<int>(k)) = v.is_number() ? v.get<float>()
+                                       : infinite    ? (v.get_ref<const std::string&>() == "inf" ? std::numeric_limits<float>::infinity()
+                                                                                                  : -std::numeric_limits<float>::infinity())
+                                                     : std::nanf("");
       }
     }
     if (set.images.count(id)) return fail(where + ".id", "repeats the image id " + printable(id, 80));
@@ -227,7 +234,10 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
       nlohmann::json rows = nlohmann::json::array();
       for (int r = 0; r < t.rows(); ++r) {
         nlohmann::json row = nlohmann::json::array();
-        for (int k = 0; k < t.predicates(); ++k) row.push_back(std::isfinite(t.at(r, k)) ? nlohmann::json(t.at(r, k)) : nlohmann::json());
+        for (int k = 0; k < t.predicates(); ++k) {
+          const float v = t.at(r, k);
+          row.push_back(std::isfinite(v) ? nlohmann::json(v) : std::isnan(v) ? nlohmann::json() : nlohmann::json(v > 0 ? "inf" : "-inf"));
+        }
         rows.push_back(std::move(row));
       }
       j["images"].push_back({{"id", id}, {"objects", t.objects()}, {"scores", std::move(rows)}});

@@ -2,6 +2,8 @@
 
 #include "core/scores/score_table.h"
 
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 
@@ -86,6 +88,27 @@ TEST(ScoreFiles, ZipThroughASymlinkOrToADevice) {
 
 // Issue 28: an entry whose .npy header needs fewer bytes than the entry declares is refused from its first bytes,
 // before the rest is inflated (a forged entry of 1.5 GB of zeros compresses to a few MB).
+// ±inf survive the JSON form (as "inf" / "-inf"; they came back as NaN, "not allowed"); NaN stays null.
+TEST(ScoreFiles, InfinitiesSurviveTheJsonForm) {
+  const std::string dir = test::scratchDir("scores-inf");
+  ScoreSet set;
+  set.predicates = {"a", "b"};
+  ScoreTable t(2, 2);
+  t.at(0, 0) = std::numeric_limits<float>::infinity();
+  t.at(0, 1) = -std::numeric_limits<float>::infinity();
+  t.at(1, 0) = std::nanf("");
+  t.at(1, 1) = 0.5f;
+  set.images["1"] = t;
+  ASSERT_TRUE(writeScores(set, dir + "/s.json"));
+  auto back = readScores(dir + "/s.json");
+  ASSERT_TRUE(back) << back.error().what();
+  const ScoreTable& b = back->images.at("1");
+  EXPECT_EQ(b.at(0, 0), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(b.at(0, 1), -std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(b.at(1, 0)));
+  EXPECT_EQ(b.at(1, 1), 0.5f);
+}
+
 TEST(ScoreFiles, AnEntryLargerThanItsHeaderSaysIsRefusedEarly) {
   const std::string dir = test::scratchDir("scores-forged");
   std::string npy = encodeNpyFloat32(std::vector<float>(12, 0.f), {6, 2});
