@@ -88,7 +88,7 @@ Result<ScoreSet> readZip(const std::string& path) {
       got += n;
     }
     if (got == static_cast<zip_int64_t>(bytes.size())) {
-      auto layout = readNpyLayout(bytes, where);
+      auto layout = readNpyHeaderInfo(bytes, where);
       if (layout && layout->dataStart + layout->dataBytes != st.size) {
         if (f) zip_fclose(f);
         zip_close(z);

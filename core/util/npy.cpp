@@ -45,7 +45,7 @@ std::string encodeNpyFloat32(const std::vector<float>& values, const std::vector
   return out;
 }
 
-Result<NpyLayout> readNpyLayout(std::string_view bytes, const std::string& name) {
+Result<NpyHeaderInfo> readNpyHeaderInfo(std::string_view bytes, const std::string& name) {
   if (bytes.size() < 10 || bytes.substr(0, 6) != std::string_view("\x93NUMPY", 6)) return makeFileError(name, "is not a .npy array");
   const int major = static_cast<unsigned char>(bytes[6]);
   size_t headerLen = 0, start = 0;
@@ -75,7 +75,7 @@ Result<NpyLayout> readNpyLayout(std::string_view bytes, const std::string& name)
     return header.substr(v, e - v);
   };
   const std::string descr = value("descr"), fortran = value("fortran_order"), shapeText = value("shape");
-  NpyLayout l;
+  NpyHeaderInfo l;
   if (descr == "<f4" || descr == "=f4") l.width = 4;
   else if (descr == "<f8" || descr == "=f8") l.width = 8;
   else return makeFileError(name, "holds dtype '" + descr + "'; little-endian float32 or float64 is expected");
@@ -108,7 +108,7 @@ Result<NpyLayout> readNpyLayout(std::string_view bytes, const std::string& name)
 }
 
 Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name) {
-  auto layout = readNpyLayout(bytes, name);
+  auto layout = readNpyHeaderInfo(bytes, name);
   if (!layout) return layout.error();
   const std::string_view bodyView = bytes.substr(layout->dataStart);
   if (bodyView.size() != layout->dataBytes) {

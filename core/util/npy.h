@@ -24,7 +24,7 @@ struct NpyArray {
 };
 
 /** What a .npy header says: where the data starts, the element width, the shape, and so the bytes the data needs. */
-struct NpyLayout {
+struct NpyHeaderInfo {
   size_t dataStart = 0, width = 0;
   std::vector<size_t> shape;
   uint64_t count = 0, dataBytes = 0;
@@ -32,7 +32,7 @@ struct NpyLayout {
 };
 /** The header alone, from the first bytes of a file (the whole header must be among them): a caller can check
  *  the size a shape claims before it reads, or inflates, the data. */
-Result<NpyLayout> readNpyLayout(std::string_view prefix, const std::string& name);
+Result<NpyHeaderInfo> readNpyHeaderInfo(std::string_view prefix, const std::string& name);
 
 /** Reads .npy versions 1-3 holding little-endian float32 or float64 (C or Fortran order); `name` is for messages. */
 Result<NpyArray> decodeNpyFloat(std::string_view bytes, const std::string& name);

@@ -2,6 +2,7 @@
 // PostProcessor / post_process() and Evaluator, the same code as `ogsgg evaluate`.
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -24,6 +25,24 @@ namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using IntArray = py::array_t<int, py::array::c_style | py::array::forcecast>;
+
+// An array of integer ids or indices, as given: floats are refused (forcecast truncated 1.9 to 1) and values outside
+// a C int are refused (an int64 of 2^32 + 2 became 2). An empty list (numpy makes it float64) is fine.
+IntArray strictInts(const py::handle& value, const std::string& name) {
+  py::array a = py::array::ensure(value);
+  if (!a) throw py::type_error(name + ": expected an array of integers");
+  const char kind = a.dtype().kind();
+  if (a.size() > 0 && kind != 'i' && kind != 'u' && kind != 'b')
+    throw py::type_error(name + ": expected integers, got dtype " + py::str(a.dtype()).cast<std::string>() + " (a fraction would be cut off)");
+  const auto wide = py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
+  if (!wide) throw py::type_error(name + ": expected an array of integers");
+  const int64_t* v = wide.data();
+  for (py::ssize_t i = 0; i < wide.size(); ++i)
+    if (v[i] < std::numeric_limits<int>::min() || v[i] > std::numeric_limits<int>::max() ||
+        (kind == 'u' && a.itemsize() == 8 && v[i] < 0))
+      throw py::value_error(name + ": value " + std::to_string(v[i]) + " (element " + std::to_string(i) + ") is out of range");
+  return IntArray::ensure(wide);
+}
 
 PostLevel levelOf(const std::string& name) { return unwrap(parsePostLevel(name)); }
 ImpliedTriplets impliedOf(const std::string& name) { return unwrap(parseImplied(name)); }
@@ -226,13 +245,14 @@ class Evaluator {
       for (int k : m_ks) m_acc.emplace(std::pair(l, k), MetricsAccumulator(P, m_Ks, k, m_divisor));
   }
 
-  void add(const FloatArray& scores, const py::object& gt, const std::optional<IntArray>& classes) {
+  void add(const FloatArray& scores, const py::object& gt, const py::object& classArg) {
+    const std::optional<IntArray> classes = classArg.is_none() ? std::nullopt : std::optional<IntArray>(strictInts(classArg, "classes"));
     SceneGraph image;
     image.id = std::to_string(m_images + m_skipped);
     if (py::isinstance<py::dict>(gt)) {
       readImage(gt.cast<py::dict>(), image);
     } else {
-      const IntArray t = IntArray::ensure(gt);
+      const IntArray t = strictInts(gt, "gt");
       if (!t || (t.size() > 0 && (t.ndim() != 2 || t.shape(1) != 3))) raise("add: gt is an og-sgg image dict or an int array [m, 3] of (s, p, o)");
       const int n = classes ? static_cast<int>(classes->size()) : (scores.ndim() == 2 ? objectsForRows(scores.shape(0), "add") : 0);
       for (int i = 0; i < n; ++i) image.objects.push_back({classes ? classes->data()[i] : -1, {}});
@@ -355,8 +375,8 @@ void bindEvaluation(py::module_& m) {
              return std::make_unique<PyPostProcessor>(ontologyArg(ontology, "ontology"), std::move(classes), std::move(predicates), level, implied);
            }),
            py::arg("ontology"), py::arg("classes"), py::arg("predicates") = py::none(), py::arg("level") = "axioms", py::arg("implied") = "free")
-      .def("__call__", [](PyPostProcessor& p, const FloatArray& scores, const IntArray& classes, std::optional<int> k, int limit, bool explain) {
-             return p.run(scores, classes, k, limit, explain);
+      .def("__call__", [](PyPostProcessor& p, const FloatArray& scores, const py::object& classes, std::optional<int> k, int limit, bool explain) {
+             return p.run(scores, strictInts(classes, "classes"), k, limit, explain);
            },
            py::arg("scores"), py::arg("classes"), py::arg("k") = py::none(), py::arg("limit") = 0,
            py::arg("explain") = true, "scores float [n(n-1), P]; classes: the objects' class ids into the processor's classes")
@@ -375,7 +395,7 @@ void bindEvaluation(py::module_& m) {
            py::arg("predicates"), py::arg("K") = std::vector<int>{20, 50, 100},
            py::arg("k") = std::vector<py::object>{py::int_(1), py::str("P")}, py::arg("divisor") = "min", py::arg("ontology") = py::none(),
            py::arg("classes") = py::none(), py::arg("levels") = py::none(), py::arg("train") = py::none(), py::arg("implied") = "free")
-      .def("add", [](Evaluator& e, const FloatArray& scores, const py::object& gt, const std::optional<IntArray>& classes) { e.add(scores, gt, classes); },
+      .def("add", [](Evaluator& e, const FloatArray& scores, const py::object& gt, const py::object& classes) { e.add(scores, gt, classes); },
            py::arg("scores"), py::arg("gt"), py::arg("classes") = py::none(),
            "One image: scores float [n(n-1), P]; gt an og-sgg image dict, or an int array [m, 3] of (s, p, o) with classes (the n class ids)")
       .def("result", [](const Evaluator& e) { return e.result(); }, "{predicates, K, k, divisor, images_evaluated, images_skipped, rows: [{post, metrics: [...]}]}")

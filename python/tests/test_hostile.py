@@ -82,3 +82,16 @@ def test_two_keys_of_one_image_are_refused(tmp_path):
     a = np.zeros((2, 3), np.float32)
     with pytest.raises(Exception, match='two tables are for image "1"'):
         ogsgg.write_scores(str(tmp_path / "s.zip"), {1: a, "1": a}, ["x", "y", "z"])
+
+
+def test_ids_that_would_wrap_or_be_cut_are_refused(ontology):
+    post = ogsgg.PostProcessor(ontology, ["person", "chair"])
+    with pytest.raises(ValueError, match="value 4294967296 .* is out of range"):
+        post(scores(), np.array([2**32, 1], np.int64))
+    with pytest.raises(TypeError, match="expected integers, got dtype float64"):
+        post(scores(), np.array([0.0, 1.9]))
+    ev = ogsgg.Evaluator(8)
+    with pytest.raises(ValueError, match="value 4294967298"):
+        ev.add(scores(), np.array([[2**32 + 2, 0, 1]], np.int64), np.array([0, 1]))
+    ev.add(scores(), np.zeros((0, 3), np.int64), np.array([0, 1]))
+    ev.add(scores(), [], np.array([0, 1]))  # an empty list is float64 to numpy: fine when empty
