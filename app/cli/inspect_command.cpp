@@ -54,6 +54,12 @@ Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGrap
 int run(const Options& o) {
   if (o.model.empty() == o.scores.empty()) return fail(makeError("give --model or --scores (one of them)"));
   if (o.K < 1) return fail(makeError("--K must be at least 1"));
+  // The graphs are laid out by Graphviz, whose time grows fast with the edges (--K 5000 on 200 objects ran past a
+  // minute): a drawing of more triplets than this is no picture anyone reads; `ogsgg evaluate` reports any K.
+  constexpr int kMostDrawn = 500;
+  if (o.K > kMostDrawn)
+    return fail(makeError("--K " + std::to_string(o.K) + ": at most " + std::to_string(kMostDrawn) +
+                          " triplets are drawn (ogsgg evaluate --K reports the metrics of any K)"));
   auto level = parsePostLevel(o.post);
   if (!level) return fail(level.error());
   auto onto = Ontology::load(o.ontology);
@@ -106,7 +112,7 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
   cmd->add_option("--images", o->images, "VRD-RANS: folder of the images (default: images/ beside the dataset)");
   cmd->add_option("--image", o->image, "the image's id")->required();
-  cmd->add_option("--K", o->K, "triplets shown (top K; default 16, as the studio)");
+  cmd->add_option("--K", o->K, "triplets shown (top K, at most 500; default 16, as the studio)");
   cmd->add_option("--k", o->k, "graph constraint: predicates per pair (default 1)");
   cmd->add_option("--post", o->post, "post-processing level: none, constraints, axioms (default)");
   cmd->add_option("-o,--output", o->out, "folder for the files")->required();

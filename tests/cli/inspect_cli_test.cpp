@@ -85,6 +85,13 @@ TEST(InspectCli, ClearErrors) {
   r = test::ogsgg(kCommon + "--model " + kModel + " --post everything -o " + d.string());
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("everything"));
+  // A drawing of thousands of triplets is refused at once (Graphviz ran past a minute on --K 5000; issue 28).
+  for (const char* K : {"5000", "2147483647"}) {
+    r = test::ogsgg("inspect --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " +
+                    test::repoPath("sample_data/teresa-like/teresa-like.json") + " --image 7 --K " + K + " --k 8 --model " + kModel + " -o " + d.string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.out, HasSubstr(std::string("--K ") + K + ": at most 500 triplets are drawn"));
+  }
   fs::remove_all(d);
 }
 
