@@ -7,6 +7,7 @@ add_library(ogsgg_ontology
   ontology_builder.cpp
   ontology_loader.cpp
   ontology_report.cpp
+  pair_predicates.cpp
   rdf_graph.cpp
   reasoner.cpp
   scene_binding.cpp)

@@ -9,6 +9,7 @@
 #include <QImageReader>
 #include <QMap>
 
+#include "core/ontology/pair_predicates.h"
 #include "core/scene/image_files.h"
 #include "core/util/text.h"
 #include "core/scene/formats/dataset_format.h"
@@ -351,54 +352,14 @@ std::vector<Implication> AnnotationDocument::implied(int i) const {
 }
 
 std::vector<PredicateOption> AnnotationDocument::predicateOptions(int i, int subject, int object) const {
-  std::vector<PredicateOption> allowed, warned, refused;
+  std::vector<PredicateOption> out;
   if (!m_ontology) {
-    for (const std::string& p : m_dataset.predicates.names()) allowed.push_back({qs(p), true, {}, {}});
-    return allowed;
+    for (const std::string& p : m_dataset.predicates.names()) out.push_back({qs(p), true, {}, {}});
+    return out;
   }
-  // Every ontology predicate, each tried as one more triplet of the whole image: objects are named as
-  // everywhere else ("chair 2", not the pair's own "chair 1"), and a functional, inverse-functional or
-  // asymmetric conflict with the image's other triplets is known before the triplet exists.
-  Vocabulary predicates = m_dataset.predicates;  // the image's triplets keep their ids; ontology names are added
-  std::vector<int> offered;
-  for (const ObjectProperty& p : m_ontology->properties()) offered.push_back(predicates.add(p.label));
-  const Reasoner check(*m_ontology, SceneBinding::bind(*m_ontology, m_dataset.classes, predicates));
-  SceneGraph g = image(i);
-  std::multiset<std::string> before;
-  for (const Violation& v : check.violations(g)) before.insert(v.explanation);
-  const size_t asserted = g.triplets.size();
-  for (size_t k = 0; k < offered.size(); ++k) {
-    const int p = offered[k];
-    const QString name = qs(predicates.name(p));
-    if (g.hasTriplet({subject, p, object})) {
-      allowed.push_back({name, true, {}, tr("already annotated")});
-      continue;
-    }
-    g.triplets.resize(asserted);
-    g.triplets.push_back({subject, p, object});
-    QStringList reasons, warnings;
-    std::multiset<std::string> old = before;
-    for (const Violation& v : check.violations(g)) {
-      if (auto it = old.find(v.explanation); it != old.end()) {  // there before this triplet
-        old.erase(it);
-        continue;
-      }
-      switch (v.kind) {
-        case Violation::Kind::Domain:
-        case Violation::Kind::Range: reasons << qs(v.explanation); break;
-        case Violation::Kind::Functional:
-        case Violation::Kind::InverseFunctional:
-        case Violation::Kind::Asymmetric: warnings << qs(v.explanation); break;
-        default: break;
-      }
-    }
-    if (!reasons.isEmpty()) refused.push_back({name, false, reasons.join(QStringLiteral("; ")), {}});
-    else if (!warnings.isEmpty()) warned.push_back({name, true, {}, warnings.join(QStringLiteral("; "))});
-    else allowed.push_back({name, true, {}, {}});
-  }
-  allowed.insert(allowed.end(), warned.begin(), warned.end());
-  allowed.insert(allowed.end(), refused.begin(), refused.end());
-  return allowed;
+  for (const PairPredicate& p : pairPredicates(*m_ontology, m_dataset.classes, m_dataset.predicates, image(i), subject, object))
+    out.push_back({qs(p.name), p.allowed, qs(p.reason), qs(p.warning)});
+  return out;
 }
 
 std::vector<std::pair<QString, QString>> AnnotationDocument::classOptions() const {

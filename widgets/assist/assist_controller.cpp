@@ -9,8 +9,7 @@
 #include "core/scene/formats/dataset_format.h"
 #include "core/image/image_codecs.h"
 #include "core/inspect/loaded_model.h"
-#include "core/ontology/reasoner.h"
-#include "core/ontology/scene_binding.h"
+#include "core/ontology/pair_predicates.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/predict/background_loader.h"
 #include "widgets/predict/prediction_runner.h"
@@ -383,14 +382,7 @@ bool AssistController::acceptCurrentAs(const QString& className) {
 
 std::optional<Triplet> AssistController::reversed(const Triplet& t) const {
   if (!m_document->ontology() || m_image < 0 || m_image >= m_document->imageCount()) return std::nullopt;
-  SceneGraph alone = m_document->image(m_image);
-  alone.triplets = {t};
-  const Reasoner reasoner(*m_document->ontology(), SceneBinding::bind(*m_document->ontology(), m_document->dataset().classes, m_document->dataset().predicates));
-  std::vector<Implication> implied;
-  reasoner.closure(alone, {}, &implied);
-  for (const Implication& i : implied)
-    if ((i.rule == "symmetric" || i.rule.rfind("inverse", 0) == 0) && i.triplet.s == t.o && i.triplet.o == t.s) return i.triplet;
-  return std::nullopt;
+  return otherStatement(*m_document->ontology(), m_document->dataset().classes, m_document->dataset().predicates, m_document->image(m_image), t);
 }
 
 bool AssistController::acceptCurrentReversed() {
