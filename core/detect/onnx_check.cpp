@@ -23,6 +23,14 @@ struct Reader {
     }
     return false;
   }
+  // A little-endian fixed32 / fixed64.
+  bool fixed(size_t bytes, uint64_t& v) {
+    if (data.size() - at < bytes) return false;
+    v = 0;
+    for (size_t k = bytes; k-- > 0;) v = v << 8 | static_cast<uint8_t>(data[at + k]);
+    at += bytes;
+    return true;
+  }
 };
 
 struct Field {
@@ -51,9 +59,7 @@ struct Walk {
           if (!r.varint(f.value)) return notOnnx(where);
           break;
         case 1:
-          if (r.data.size() - r.at < 8) return notOnnx(where);
-          for (int k = 7; k >= 0; --k) f.value = f.value << 8 | static_cast<uint8_t>(r.data[r.at + static_cast<size_t>(k)]);
-          r.at += 8;
+          if (!r.fixed(8, f.value)) return notOnnx(where);
           break;
         case 2: {
           uint64_t n = 0;
@@ -63,9 +69,7 @@ struct Walk {
           break;
         }
         case 5:
-          if (r.data.size() - r.at < 4) return notOnnx(where);
-          for (int k = 3; k >= 0; --k) f.value = f.value << 8 | static_cast<uint8_t>(r.data[r.at + static_cast<size_t>(k)]);
-          r.at += 4;
+          if (!r.fixed(4, f.value)) return notOnnx(where);
           break;
         default: return notOnnx(where);
       }

@@ -1,9 +1,7 @@
 #include "core/scores/score_table.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -271,25 +269,12 @@ Status writeScores(const ScoreSet& scores, const std::string& path) {
     zip_discard(z);
     return makeFileError(path, "cannot write the zip");
   }
-  if (where->direct) {
+  if (where->direct) {  // the zip's bytes to the device or FIFO, as every direct write goes
     std::string bytes;
     const bool read = readFile(tmp, bytes);
     std::remove(tmp.c_str());
     if (!read) return makeFileError(path, "cannot read back the zip made for it");
-    auto fd = openDirectTarget(where->path, path);
-    if (!fd) return fd.error();
-    for (size_t done = 0; done < bytes.size();) {
-      const ssize_t n = ::write(*fd, bytes.data() + done, bytes.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) {
-        const std::string reason = std::strerror(errno);
-        ::close(*fd);
-        return makeFileError(path, "cannot write: " + reason);
-      }
-      done += static_cast<size_t>(n);
-    }
-    ::close(*fd);
-    return okStatus();
+    return writeFileAtomic(path, bytes);
   }
   if (std::rename(tmp.c_str(), where->path.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -489,12 +489,10 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
       return okStatus();
     };
     int done = 0;
-    if (auto s = whole("epoch", 1, options.epochs, done); !s) {
-      if (last->metadata.count("epoch") && s.error().message.find("out of range") != std::string::npos)
-        return makeFileError(lastFile, "the checkpoint is at epoch " + last->metadata["epoch"] + ", but --epochs is " + std::to_string(options.epochs) +
-                                           ": nothing is left to train (give more epochs, or start afresh)");
-      return s.error();
-    }
+    if (auto s = whole("epoch", std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), done); !s) return s.error();
+    if (done < 1 || done > options.epochs)
+      return makeFileError(lastFile, "the checkpoint is at epoch " + std::to_string(done) + ", but --epochs is " + std::to_string(options.epochs) +
+                                         ": nothing is left to train (give more epochs, or start afresh)");
     if (auto s = whole("since_best", 0, options.patience, sinceBest); !s) return s.error();
     {
       auto it = last->metadata.find("best_loss");

@@ -63,6 +63,17 @@ Result<int> openDirectTarget(const std::string& path, const std::string& named) 
   return fd;
 }
 
+Result<Temporary> temporaryBeside(const std::string& target, const std::string& named) {
+  namespace fs = std::filesystem;
+  const fs::path t(target);
+  const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  std::string tmpl = (dir / ("." + t.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) return makeFileError(named, std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
+  ::fchmod(fd, 0644);
+  return Temporary{fd, tmpl};
+}
+
 Status writeFileAtomic(const std::string& path, std::string_view bytes) {
   namespace fs = std::filesystem;
   auto where = writeTargetOf(path);
@@ -74,17 +85,15 @@ Status writeFileAtomic(const std::string& path, std::string_view bytes) {
     if (::close(*fd) != 0 && st) st = makeFileError(path, std::string("cannot close: ") + std::strerror(errno));
     return st;
   }
-  const fs::path target(where->path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) return makeFileError(path, std::string("cannot create a temporary file: ") + std::strerror(errno));
+  auto temp = temporaryBeside(where->path, path);
+  if (!temp) return temp.error();
+  const int fd = temp->fd;
+  const std::string& tmpl = temp->path;
   if (Status st = writeAllTo(fd, bytes, path); !st) {
     ::close(fd);
     ::unlink(tmpl.c_str());
     return st;
   }
-  ::fchmod(fd, 0644);
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     ::unlink(tmpl.c_str());
     return makeFileError(path, std::string("cannot flush: ") + std::strerror(errno));

@@ -23,6 +23,14 @@ Result<WriteTarget> writeTargetOf(const std::string& path);
 /** Opens a direct target for writing; a FIFO without a reader is an error at once, never a wait. */
 Result<int> openDirectTarget(const std::string& path, const std::string& named);
 
+/** A new temporary file beside `target` (same folder, so a rename over the target is atomic), mode 0644: its
+ *  descriptor and path; the error names `named`. */
+struct Temporary {
+  int fd = -1;
+  std::string path;
+};
+Result<Temporary> temporaryBeside(const std::string& target, const std::string& named);
+
 Status writeFileAtomic(const std::string& path, std::string_view bytes);
 
 }  // namespace ogsgg

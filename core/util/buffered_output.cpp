@@ -13,7 +13,6 @@
 namespace ogsgg {
 
 Result<std::unique_ptr<BufferedOutput>> BufferedOutput::toFile(const std::string& path) {
-  namespace fs = std::filesystem;
   auto where = writeTargetOf(path);  // a symlink's target; a device or FIFO written in place
   if (!where) return where.error();
   if (where->direct) {
@@ -23,13 +22,9 @@ Result<std::unique_ptr<BufferedOutput>> BufferedOutput::toFile(const std::string
     out->m_ownsFd = true;
     return out;
   }
-  const fs::path target(where->path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) return makeFileError(path, std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
-  ::fchmod(fd, 0644);
-  auto out = std::unique_ptr<BufferedOutput>(new BufferedOutput(fd, path, tmpl));
+  auto temp = temporaryBeside(where->path, path);
+  if (!temp) return temp.error();
+  auto out = std::unique_ptr<BufferedOutput>(new BufferedOutput(temp->fd, path, temp->path));
   out->m_target = where->path;
   return out;
 }

@@ -263,7 +263,9 @@ void AnnotateWorkspace::showPredicatePicker(int subject, int object, const QPoin
   m_pendingSubject = subject;
   m_pendingObject = object;
   std::vector<Choice> choices;
-  for (const PredicateOption& o : m_document->predicateOptions(m_image, subject, object)) choices.push_back({o.name, o.reason, o.allowed, o.warning});
+  m_offered = m_document->predicateOptions(m_image, subject, object);
+  for (const PairPredicate& o : m_offered)
+    choices.push_back({QString::fromStdString(o.name), QString::fromStdString(o.reason), o.allowed, QString::fromStdString(o.warning)});
   m_predicatePicker->setChoices(choices);
   m_predicatePicker->showAt(m_canvas->mapTo(this, at));
 }
@@ -285,9 +287,9 @@ void AnnotateWorkspace::setReviewLine(const QString& text) {
 
 bool AnnotateWorkspace::confirmRefused(const QString& predicate) {
   if (m_unasked.contains(predicate)) return true;
-  QString reason;
-  for (const PredicateOption& o : m_document->predicateOptions(m_image, m_pendingSubject, m_pendingObject))
-    if (o.name == predicate) reason = o.reason;
+  QString reason;  // as the picker showed it
+  for (const PairPredicate& o : m_offered)
+    if (QString::fromStdString(o.name) == predicate) reason = QString::fromStdString(o.reason);
   RefusedAnswer answer = RefusedAnswer::Cancel;
   if (m_confirmRefused) {
     answer = m_confirmRefused(predicate, reason);

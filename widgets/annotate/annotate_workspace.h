@@ -3,9 +3,12 @@
 // AnnotationDocument, with the class and predicate pickers.
 
 #include <functional>
+#include <vector>
 
 #include <QSet>
 #include <QWidget>
+
+#include "core/ontology/pair_predicates.h"
 
 class QLabel;
 class QLineEdit;
@@ -99,6 +102,7 @@ class AnnotateWorkspace : public QWidget {
   QRectF m_pendingBox;
   std::function<void(const QString&)> m_classThen;  // set while the class picker serves pickClass()
   int m_pendingSubject = -1, m_pendingObject = -1;
+  std::vector<PairPredicate> m_offered;  // what the predicate picker shows, with the reasons
   int m_editedTriplet = -1;  // the triplet row whose predicate the picker changes, or −1 for a new triplet
   bool m_filtering = false;  // the image filter is re-filtering: the list's current row moves, the image does not
   QSet<QString> m_unasked;  // "don't ask again for this predicate"

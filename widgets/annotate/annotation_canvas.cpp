@@ -265,8 +265,8 @@ void AnnotationCanvas::rebuild() {
   if (m_showImplied)
     for (const Implication& imp : m_document->implied(m_image)) arrow(imp.triplet.s, imp.triplet.o, m_document->predicateName(imp.triplet.p), true);
   m_denseArrows = g.triplets.size() > 10;
-  restyle();
-  drawReview();
+  applyStyles();
+  drawReview();  // (it lays the labels out, the review's with them)
 }
 
 void AnnotationCanvas::setReview(const CanvasReview& review) {
@@ -383,6 +383,11 @@ void AnnotationCanvas::setPendingBox(const QRectF& box) {
 }
 
 void AnnotationCanvas::restyle() {
+  applyStyles();
+  layoutLabels();
+}
+
+void AnnotationCanvas::applyStyles() {
   for (size_t i = 0; i < m_objects.size(); ++i) {
     const int obj = static_cast<int>(i);
     const QColor c = boxColor(obj);
@@ -399,7 +404,6 @@ void AnnotationCanvas::restyle() {
                                   : false;
     a.label->setVisible(labelled);
   }
-  layoutLabels();
 }
 
 std::vector<int> AnnotationCanvas::objectsAt(const QPointF& p) const {

@@ -91,6 +91,8 @@ class AnnotationCanvas : public QGraphicsView {
   ogsgg::Box clampedBox(const QRectF& r) const;
   /** Pens, brushes, handles and arrow labels for the selection, subject and highlight: no items made. */
   void restyle();
+  /** restyle() without the label layout (rebuild() lays the labels out once, after the review is drawn). */
+  void applyStyles();
   void clearDrawing();
   void drawReview();
   /** Moves the labels (constant screen size) so that none covers another: the current review item's first,

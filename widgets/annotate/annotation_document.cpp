@@ -9,7 +9,6 @@
 #include <QImageReader>
 #include <QMap>
 
-#include "core/ontology/pair_predicates.h"
 #include "core/scene/image_files.h"
 #include "core/util/text.h"
 #include "core/scene/formats/dataset_format.h"
@@ -351,14 +350,10 @@ std::vector<Implication> AnnotationDocument::implied(int i) const {
   return out;
 }
 
-std::vector<PredicateOption> AnnotationDocument::predicateOptions(int i, int subject, int object) const {
-  std::vector<PredicateOption> out;
-  if (!m_ontology) {
-    for (const std::string& p : m_dataset.predicates.names()) out.push_back({qs(p), true, {}, {}});
-    return out;
-  }
-  for (const PairPredicate& p : pairPredicates(*m_ontology, m_dataset.classes, m_dataset.predicates, image(i), subject, object))
-    out.push_back({qs(p.name), p.allowed, qs(p.reason), qs(p.warning)});
+std::vector<PairPredicate> AnnotationDocument::predicateOptions(int i, int subject, int object) const {
+  if (m_ontology) return pairPredicates(*m_ontology, m_dataset.classes, m_dataset.predicates, image(i), subject, object);
+  std::vector<PairPredicate> out;
+  for (const std::string& p : m_dataset.predicates.names()) out.push_back({p, true, {}, {}});
   return out;
 }
 

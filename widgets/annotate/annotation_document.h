@@ -13,21 +13,13 @@
 #include <QUndoStack>
 
 #include "core/ontology/ontology.h"
+#include "core/ontology/pair_predicates.h"
 #include "core/ontology/reasoner.h"
 #include "core/scene/dataset.h"
 #include "widgets/annotate/edit_command.h"
 #include "widgets/annotate/image_assist.h"
 
 namespace ogsgg {
-
-/** A predicate offered for a (subject, object) pair: allowed by the ontology, or why not; and, when allowed,
- *  the conflict it would make with the image's other triplets (functional, inverse-functional, asymmetric). */
-struct PredicateOption {
-  QString name;
-  bool allowed = true;
-  QString reason;   // "the domain of sitting on is person; cup 1 is a grabbable object > cup"
-  QString warning;  // "sitting on is functional: person 1 sitting on 2 objects (chair 1, chair 2)"
-};
 
 class AnnotationDocument : public QObject {
   Q_OBJECT
@@ -93,7 +85,7 @@ class AnnotationDocument : public QObject {
   /** Implied triplets of an image (inverse, symmetric, transitive, subproperty), not in the image. */
   std::vector<Implication> implied(int image) const;
   /** Every ontology predicate for the pair, allowed ones first. */
-  std::vector<PredicateOption> predicateOptions(int image, int subject, int object) const;
+  std::vector<PairPredicate> predicateOptions(int image, int subject, int object) const;
   /** Ontology classes for the class picker: label and hierarchy path. */
   std::vector<std::pair<QString, QString>> classOptions() const;
 

@@ -40,23 +40,22 @@ QVariant ImageListModel::data(const QModelIndex& index, int role) const {
   }
 }
 
-TripletTableModel::TripletTableModel(AnnotationDocument* document, QObject* parent) : QAbstractTableModel(parent), m_document(document) {
+template <class Base>
+ImageItemModel<Base>::ImageItemModel(AnnotationDocument* document, QObject* parent) : Base(parent), m_document(document) {
   auto refresh = [this] {
-    beginResetModel();
+    this->beginResetModel();
     if (m_image >= m_document->imageCount()) m_image = -1;
-    endResetModel();
+    this->endResetModel();
   };
-  connect(document, &AnnotationDocument::reset, this, refresh);
-  connect(document, &AnnotationDocument::imageEdited, this, [this, refresh](int i) {
+  QObject::connect(document, &AnnotationDocument::reset, this, refresh);
+  QObject::connect(document, &AnnotationDocument::imageEdited, this, [this, refresh](int i) {
     if (i == m_image) refresh();
   });
 }
+template class ImageItemModel<QAbstractListModel>;
+template class ImageItemModel<QAbstractTableModel>;
 
-void TripletTableModel::setImage(int image) {
-  beginResetModel();
-  m_image = image;
-  endResetModel();
-}
+TripletTableModel::TripletTableModel(AnnotationDocument* document, QObject* parent) : ImageItemModel(document, parent) {}
 
 int TripletTableModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() || m_image < 0 ? 0 : static_cast<int>(m_document->image(m_image).triplets.size());
@@ -145,23 +144,7 @@ QVariant ViolationListModel::data(const QModelIndex& index, int role) const {
   }
 }
 
-ObjectListModel::ObjectListModel(AnnotationDocument* document, QObject* parent) : QAbstractListModel(parent), m_document(document) {
-  auto refresh = [this] {
-    beginResetModel();
-    if (m_image >= m_document->imageCount()) m_image = -1;
-    endResetModel();
-  };
-  connect(document, &AnnotationDocument::reset, this, refresh);
-  connect(document, &AnnotationDocument::imageEdited, this, [this, refresh](int i) {
-    if (i == m_image) refresh();
-  });
-}
-
-void ObjectListModel::setImage(int image) {
-  beginResetModel();
-  m_image = image;
-  endResetModel();
-}
+ObjectListModel::ObjectListModel(AnnotationDocument* document, QObject* parent) : ImageItemModel(document, parent) {}
 
 int ObjectListModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() || m_image < 0 ? 0 : static_cast<int>(m_document->image(m_image).objects.size());

@@ -27,23 +27,37 @@ class ImageListModel : public QAbstractListModel {
   AnnotationDocument* m_document;
 };
 
-class TripletTableModel : public QAbstractTableModel {
+/** What an item model over one image of the document shares: the image shown (setImage), and a reset when a
+ *  new dataset comes or that image is edited. Instantiated for list and table models (annotation_models.cpp). */
+template <class Base>
+class ImageItemModel : public Base {
+ public:
+  void setImage(int image) {
+    this->beginResetModel();
+    m_image = image;
+    this->endResetModel();
+  }
+  int image() const { return m_image; }
+
+ protected:
+  ImageItemModel(AnnotationDocument* document, QObject* parent);
+  AnnotationDocument* m_document;
+  int m_image = -1;
+};
+extern template class ImageItemModel<QAbstractListModel>;
+extern template class ImageItemModel<QAbstractTableModel>;
+
+class TripletTableModel : public ImageItemModel<QAbstractTableModel> {
   Q_OBJECT
  public:
   enum Column { Subject, Predicate, Object, Status, ColumnCount };
   explicit TripletTableModel(AnnotationDocument* document, QObject* parent = nullptr);
-  void setImage(int image);
-  int image() const { return m_image; }
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
   QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
   /** The violations a triplet takes part in, as one line ("" when it is fine). */
   QString status(int triplet) const;
-
- private:
-  AnnotationDocument* m_document;
-  int m_image = -1;
 };
 
 class ViolationListModel : public QAbstractListModel {
@@ -61,17 +75,12 @@ class ViolationListModel : public QAbstractListModel {
 };
 
 /** The current image's objects ("chair 2"), for the object list: every box reachable, covered or not. */
-class ObjectListModel : public QAbstractListModel {
+class ObjectListModel : public ImageItemModel<QAbstractListModel> {
   Q_OBJECT
  public:
   explicit ObjectListModel(AnnotationDocument* document, QObject* parent = nullptr);
-  void setImage(int image);
   int rowCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
-
- private:
-  AnnotationDocument* m_document;
-  int m_image = -1;
 };
 
 }  // namespace ogsgg

@@ -97,7 +97,7 @@ MainWindow::~MainWindow() {
   // the document last, explicitly, so no view ever outlives it, nor hears it go.
   delete m_assist;
   m_assist = nullptr;
-  if (m_shortcuts) delete m_shortcuts;
+  delete m_shortcuts;
   for (QDockWidget* dock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) delete dock;
   delete takeCentralWidget();
   delete m_document;
