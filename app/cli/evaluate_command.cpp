@@ -38,6 +38,7 @@ struct Options {
   std::string output;
   std::string detections, detectionNames;
   double iou = 0.5;
+  int maxDetections = kDefaultMaxDetections, maxObjects = kDefaultMaxObjects;
   int threads = 0;
 };
 
@@ -99,6 +100,7 @@ Result<DetectionRecallReport> detectionRecall(const Options& o, const Evaluation
   auto detections = readDataset(o.detections, r);
   if (!detections) return detections.error();
   detections->predicates = test.predicates;
+  const size_t trimmed = keepMostConfident(*detections, o.maxDetections);
   auto scores = predict(*detections);
   if (!scores) return scores.error();
   if (auto aligned = alignScores(*scores, test.predicates.names(), o.model); !aligned) return aligned.error();
@@ -108,7 +110,12 @@ Result<DetectionRecallReport> detectionRecall(const Options& o, const Evaluation
   d.k = evaluation.ks.front();
   d.iou = o.iou;
   d.implied = evaluation.implied;
-  return evaluateDetections(test, *detections, *scores, onto, d);
+  auto report = evaluateDetections(test, *detections, *scores, onto, d);
+  if (report) {
+    report->maxDetections = o.maxDetections;
+    report->trimmed = trimmed;
+  }
+  return report;
 }
 
 // The SGDet table after the report: Markdown and text as a second table, JSON as a "sgdet" member; CSV has one table only.
@@ -126,7 +133,8 @@ Status appendDetectionRecall(std::string& file, const DetectionRecallReport& r, 
     for (int K : r.Ks) jr["metrics"].push_back({{"K", K}, {"R", row.recall.at(K)}, {"mR", row.meanRecall.at(K)}});
     rows.push_back(std::move(jr));
   }
-  j["sgdet"] = {{"k", r.k}, {"iou", r.iou}, {"images", r.images}, {"images_without_detections", r.withoutDetections}, {"rows", rows}};
+  j["sgdet"] = {{"k", r.k}, {"iou", r.iou}, {"images", r.images}, {"images_without_detections", r.withoutDetections},
+                {"max_detections", r.maxDetections}, {"images_trimmed", r.trimmed}, {"rows", rows}};
   file = j.dump(1) + "\n";
   return okStatus();
 }
@@ -172,7 +180,8 @@ int run(const Options& o) {
     vectors.emplace(std::move(v).value());
   }
   const Predict predict = [&](const Dataset& d) {
-    return predictDataset(*model, d, *vectors, {{o.threads, {}}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
+    return predictDataset(*model, d, *vectors,
+                          {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr, o.maxObjects});
   };
   auto scores = o.model.empty() ? readScores(o.scores) : predict(*test);
   if (!scores) return fail(scores.error());
@@ -259,6 +268,11 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--detections", o->detections, "also SGDet: run --model on these detected boxes (ogsgg detect's dataset) and match by IoU");
   cmd->add_option("--detection-names", o->detectionNames, "names file of the detections (default: beside them)");
   cmd->add_option("--iou", o->iou, "SGDet: box overlap for a match (default 0.5)");
+  cmd->add_option("--max-detections", o->maxDetections, "SGDet: the most confident detections kept per image (default 80)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--max-objects", o->maxObjects,
+                  "--model: an image with more boxes is an error (default 500: n(n-1) pairs are scored; 0 = no limit)")
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
   cmd->callback([o, &exitCode] { exitCode = run(*o); });
 }

@@ -88,6 +88,14 @@ int runConstraints(const Options& o) {
     if (auto s = out->finish(); !s) return fail(s.error());
     return 0;
   }
+  if (!o.output.ends_with(".json")) {
+    // A dense file of every cell: say its size before a long write (60,000 classes x 10 predicates are 36 GB).
+    const uint64_t cells = tensor->cellCount(), bytes = o.packBits ? cells / std::max(1, tensor->predicateCount()) * ((tensor->predicateCount() + 7) / 8) : cells;
+    if (bytes >= (uint64_t{1} << 30))
+      std::cerr << "ogsgg: writing " << bytes / (1 << 20) << " MiB of cells" << (o.output.ends_with(".xz") ? " (before compression)" : "")
+                << (o.packBits ? "" : "; --packbits writes an eighth of that") << ", and a .json output lists only the " << tensor->countAllowed()
+                << " allowed cells\n";
+  }
   if (auto s = writeConstraints(*onto, *tensor, o.output, layout); !s) return fail(s.error());
   std::cerr << "wrote " << o.output << ": " << tensor->classCount() << " classes x " << tensor->classCount() << " x "
             << tensor->predicateCount() << " predicates, " << tensor->countAllowed() << " allowed cells"

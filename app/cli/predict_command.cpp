@@ -17,7 +17,7 @@ namespace {
 
 struct Options {
   std::string model, test, names, vectors = defaultVectorsPath(), output, images;
-  int threads = 0;
+  int threads = 0, maxObjects = kDefaultMaxObjects;
 };
 
 int run(const Options& o) {
@@ -32,7 +32,7 @@ int run(const Options& o) {
   if (!test) return fail(test.error());
   const auto start = std::chrono::steady_clock::now();
   auto scores = predictDataset(*model, *test, *vectors,
-                               {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr});
+                               {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.test) : o.images, nullptr, o.maxObjects});
   if (!scores) return fail(scores.error());
   if (auto s = writeScores(*scores, o.output); !s) return fail(s.error());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -52,6 +52,9 @@ void addPredictCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
   cmd->add_option("--images", o->images, "VRD-RANS: folder of the images, <image id>.png or .jpg (default: images/ beside the dataset)");
   cmd->add_option("-o,--output", o->output, "scores: .zip of <image id>.npy, or .json")->required();
+  cmd->add_option("--max-objects", o->maxObjects,
+                  "an image with more boxes is an error (default 500: all n(n-1) pairs are scored; 0 = no limit)")
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
   cmd->callback([o, &exitCode] { exitCode = run(*o); });
 }

@@ -16,6 +16,34 @@ double intersectionOverUnion(const Box& a, const Box& b) {
   return uni > 0 ? inter / uni : 0;
 }
 
+size_t keepMostConfident(Dataset& detections, int maxPerImage) {
+  size_t trimmed = 0;
+  if (maxPerImage < 1) return 0;
+  for (SceneGraph& g : detections.images) {
+    if (g.objects.size() <= static_cast<size_t>(maxPerImage)) continue;
+    ++trimmed;
+    std::vector<int> order(g.objects.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    const auto confidence = [&](int i) { return g.objects[static_cast<size_t>(i)].score.value_or(2.f); };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return confidence(a) > confidence(b); });
+    order.resize(static_cast<size_t>(maxPerImage));
+    std::sort(order.begin(), order.end());
+    std::vector<int> newIndex(g.objects.size(), -1);
+    std::vector<SceneObject> kept;
+    for (int i : order) {
+      newIndex[static_cast<size_t>(i)] = static_cast<int>(kept.size());
+      kept.push_back(g.objects[static_cast<size_t>(i)]);
+    }
+    std::vector<Triplet> triplets;
+    for (const Triplet& t : g.triplets)
+      if (newIndex[static_cast<size_t>(t.s)] >= 0 && newIndex[static_cast<size_t>(t.o)] >= 0)
+        triplets.push_back({newIndex[static_cast<size_t>(t.s)], t.p, newIndex[static_cast<size_t>(t.o)]});
+    g.objects = std::move(kept);
+    g.triplets = std::move(triplets);
+  }
+  return trimmed;
+}
+
 Status DetectionRecallOptions::check() const {
   if (levels.empty()) return makeError("levels: give at least one post-processing level");
   if (Ks.empty()) return makeError("Ks: give at least one K");
@@ -134,7 +162,11 @@ std::string formatDetectionRecall(const DetectionRecallReport& r, ReportFormat f
   std::snprintf(iou, sizeof iou, "%g", r.iou);
   std::string out = std::string(format == ReportFormat::Markdown ? "## " : "") + "SGDet: the detector's boxes, k = " + std::to_string(r.k) +
                     " (a triplet matches when its predicate and both classes match and both boxes have IoU >= " + iou + "); " +
-                    std::to_string(r.images) + " images, " + std::to_string(r.withoutDetections) + " without two detections\n\n";
+                    std::to_string(r.images) + " images, " + std::to_string(r.withoutDetections) + " without two detections" +
+                    (r.maxDetections > 0 ? "; at most " + std::to_string(r.maxDetections) + " detections per image, the most confident (" +
+                                               std::to_string(r.trimmed) + (r.trimmed == 1 ? " image had" : " images had") + " more)"
+                                         : std::string()) +
+                    "\n\n";
   std::vector<std::string> header{"level"};
   for (const char* metric : {"R", "mR"})
     for (int K : r.Ks) header.push_back(std::string(metric) + "@" + std::to_string(K));

@@ -17,6 +17,15 @@ namespace ogsgg {
 
 double intersectionOverUnion(const Box& a, const Box& b);
 
+/** SGDet scores every ordered pair of an image's detections, so their number is bounded: by default the 80 most
+ *  confident of each image are kept, as SGDet evaluations keep a fixed number per image. */
+inline constexpr int kDefaultMaxDetections = 80;
+
+/** Keeps each image's `maxPerImage` most confident objects (by score, highest first; an object without a score
+ *  counts as certain; ties keep the file's order), in their original order; triplets between kept objects are
+ *  renumbered, the others dropped. Returns how many images had more. */
+size_t keepMostConfident(Dataset& detections, int maxPerImage);
+
 struct DetectionRecallOptions {
   std::vector<PostLevel> levels{PostLevel::None, PostLevel::Constraints, PostLevel::Axioms};
   std::vector<int> Ks{20, 50, 100};
@@ -37,6 +46,8 @@ struct DetectionRecallReport {
   double iou = 0.5;
   size_t images = 0;             // annotated images with triplets
   size_t withoutDetections = 0;  // of those, the ones the detections lack or give fewer than two boxes (recall 0)
+  int maxDetections = 0;         // when the detections were cut to the most confident (keepMostConfident)
+  size_t trimmed = 0;            // images that had more
   std::vector<DetectionRecallRow> rows;
 };
 

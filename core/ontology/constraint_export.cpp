@@ -1,5 +1,7 @@
 #include "core/ontology/constraint_export.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "core/util/atomic_file.h"
@@ -9,8 +11,7 @@
 namespace ogsgg {
 namespace {
 
-// Collects the output in memory: for the string form and for .npy.xz, whose compressor takes
-// the whole array.
+// Collects the output in memory, for the string form.
 class StringSink {
  public:
   explicit StringSink(std::string& s) : m_s(s) {}
@@ -19,6 +20,37 @@ class StringSink {
 
  private:
   std::string& m_s;
+};
+
+// The objects o with any allowed cell (s, o, ·), in order, for one subject after another: the union of
+// the objects in the range of each predicate whose domain s satisfies, so the work follows the cells,
+// not classes² (60,000 classes are 3.6 billion pairs).
+class ObjectsOfSubject {
+ public:
+  explicit ObjectsOfSubject(const ConstraintTensor& t) : m_t(t), m_inRange(static_cast<size_t>(t.predicateCount())), m_seen(static_cast<size_t>(t.classCount()), 0) {
+    for (int o = 0; o < t.classCount(); ++o)
+      for (size_t w = 0; w < t.rowWordCount(); ++w)
+        for (uint64_t bits = t.rangeBits(o, w); bits; bits &= bits - 1) m_inRange[w * 64 + static_cast<size_t>(__builtin_ctzll(bits))].push_back(o);
+  }
+  const std::vector<int>& of(int s) {
+    for (int o : m_objects) m_seen[static_cast<size_t>(o)] = 0;
+    m_objects.clear();
+    for (size_t w = 0; w < m_t.rowWordCount(); ++w)
+      for (uint64_t bits = m_t.domainBits(s, w); bits; bits &= bits - 1)
+        for (int o : m_inRange[w * 64 + static_cast<size_t>(__builtin_ctzll(bits))])
+          if (!m_seen[static_cast<size_t>(o)]) {
+            m_seen[static_cast<size_t>(o)] = 1;
+            m_objects.push_back(o);
+          }
+    std::sort(m_objects.begin(), m_objects.end());
+    return m_objects;
+  }
+
+ private:
+  const ConstraintTensor& m_t;
+  std::vector<std::vector<int>> m_inRange;  // per predicate, the objects in its range
+  std::vector<char> m_seen;
+  std::vector<int> m_objects;
 };
 
 template <typename Sink>
@@ -38,16 +70,13 @@ void jsonTo(const Ontology& onto, const ConstraintTensor& tensor, Sink& out) {
   list(" \"predicates\": [", predicates);
   out.write(" \"allowed\": [");
   bool first = true;
-  const int n = tensor.classCount(), P = tensor.predicateCount();
-  std::vector<uint64_t> words;
-  for (int s = 0; s < n; ++s)
-    for (int o = 0; o < n; ++o) {
-      if (P <= 64)
-        words.assign(1, tensor.row(s, o));
-      else
-        words = tensor.rowWords(s, o);
-      for (size_t w = 0; w < words.size(); ++w)
-        for (uint64_t bits = words[w]; bits; bits &= bits - 1) {
+  const int n = tensor.classCount();
+  const size_t W = tensor.rowWordCount();
+  ObjectsOfSubject objects(tensor);
+  for (int s = 0; s < n; ++s) {
+    for (int o : objects.of(s)) {
+      for (size_t w = 0; w < W; ++w)
+        for (uint64_t bits = tensor.rowWord(s, o, w); bits; bits &= bits - 1) {
           const int p = static_cast<int>(w * 64) + __builtin_ctzll(bits);
           out.write(first ? "\n  [" : ",\n  [");
           first = false;
@@ -59,6 +88,7 @@ void jsonTo(const Ontology& onto, const ConstraintTensor& tensor, Sink& out) {
           out.put(']');
         }
     }
+  }
   out.write(first ? "]}\n" : "\n ]}\n");
 }
 
@@ -69,18 +99,16 @@ void npyTo(const ConstraintTensor& tensor, NpyLayout layout, Sink& out) {
   const size_t width = packed ? (P + 7) / 8 : P;
   out.write(npyHeader(packed ? "|u1" : "|b1", {n, n, width}));
   std::string row(n * width, '\0');  // one subject at a time
+  ObjectsOfSubject objects(tensor);
   for (size_t s = 0; s < n; ++s) {
     std::fill(row.begin(), row.end(), '\0');
-    for (size_t o = 0; o < n; ++o) {
-      char* cell = row.data() + o * width;
-      for (size_t p = 0; p < P; ++p) {
-        if (!tensor.allowed(static_cast<int>(s), static_cast<int>(o), static_cast<int>(p))) continue;
-        if (packed)
-          cell[p / 8] = static_cast<char>(static_cast<unsigned char>(cell[p / 8]) | (0x80u >> (p % 8)));
-        else
-          cell[p] = 1;
-      }
-    }
+    for (int o : objects.of(static_cast<int>(s)))
+      for (size_t w = 0; w < tensor.rowWordCount(); ++w)
+        for (uint64_t bits = tensor.rowWord(static_cast<int>(s), o, w); bits; bits &= bits - 1) {
+          const size_t p = w * 64 + static_cast<size_t>(__builtin_ctzll(bits));
+          char& cell = row[static_cast<size_t>(o) * width + (packed ? p / 8 : p)];
+          cell = packed ? static_cast<char>(static_cast<unsigned char>(cell) | (0x80u >> (p % 8))) : char{1};
+        }
     out.write(row);
   }
 }
@@ -105,16 +133,17 @@ std::string constraintsJson(const Ontology& onto, const ConstraintTensor& tensor
 Status writeConstraints(const Ontology& onto, const ConstraintTensor& tensor, const std::string& path, NpyLayout layout) {
   const bool json = path.ends_with(".json"), xz = path.ends_with(".npy.xz");
   if (!json && !xz && !path.ends_with(".npy")) return makeFileError(path, "unknown output type: use .json, .npy or .npy.xz");
-  if (xz) {
-    std::string bytes;
-    StringSink sink(bytes);
-    npyTo(tensor, layout, sink);
-    auto packed = compressXz(bytes);
-    if (!packed) return makeFileError(path, packed.error().message);
-    return writeFileAtomic(path, *packed);
-  }
   auto out = BufferedOutput::toFile(path);
   if (!out) return out.error();
+  if (xz) {
+    // Compressed as it is made: a tensor of 4 GB is never held (issue 28).
+    BufferedOutput& file = **out;
+    auto encoder = XzWriter::start([&file](std::string_view piece) { file.write(piece); });
+    if (!encoder) return makeFileError(path, encoder.error().message);
+    npyTo(tensor, layout, **encoder);
+    if (auto s = (*encoder)->finish(); !s) return makeFileError(path, s.error().message);
+    return file.finish();
+  }
   if (json)
     writeConstraintsJson(onto, tensor, **out);
   else

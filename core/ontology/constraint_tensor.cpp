@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <unordered_map>
 
 #include "core/util/text.h"
 
@@ -16,19 +17,14 @@ using Bits = std::vector<uint64_t>;
 // cost is then one pass over the expression tree per axiom, not one per class.
 class ExprEvaluator {
  public:
-  explicit ExprEvaluator(const Ontology& onto) : m_onto(onto), m_words((static_cast<size_t>(onto.classCount()) + 63) / 64) {
-    m_descendants.assign(static_cast<size_t>(onto.classCount()), Bits(m_words, 0));
-    for (int c = 0; c < onto.classCount(); ++c)
-      for (int a = 0; a < onto.classCount(); ++a)
-        if (onto.isSubClassOf(c, a)) m_descendants[static_cast<size_t>(a)][static_cast<size_t>(c) >> 6] |= uint64_t{1} << (c & 63);
-  }
+  explicit ExprEvaluator(const Ontology& onto) : m_onto(onto), m_words((static_cast<size_t>(onto.classCount()) + 63) / 64) {}
 
   Bits eval(ExprId e) const {
     const ClassExpression& x = m_onto.expr(e);
     switch (x.kind) {
       case ClassExpression::Kind::Thing: return full();
       case ClassExpression::Kind::Nothing: return Bits(m_words, 0);
-      case ClassExpression::Kind::Named: return m_descendants[static_cast<size_t>(x.cls)];
+      case ClassExpression::Kind::Named: return descendants(x.cls);
       case ClassExpression::Kind::Union: {
         Bits out(m_words, 0);
         for (ExprId o : x.operands) {
@@ -65,9 +61,20 @@ class ExprEvaluator {
 
  private:
   Bits full() const { return Bits(m_words, ~uint64_t{0}); }
+  // The classes under `a` (itself included), computed for the classes the axioms name only: a table for every
+  // class would be classes² bits (450 MB for 60,000 classes).
+  const Bits& descendants(int a) const {
+    auto [it, added] = m_descendants.try_emplace(a);
+    if (added) {
+      it->second.assign(m_words, 0);
+      for (int c = 0; c < m_onto.classCount(); ++c)
+        if (m_onto.isSubClassOf(c, a)) it->second[static_cast<size_t>(c) >> 6] |= uint64_t{1} << (c & 63);
+    }
+    return it->second;
+  }
   const Ontology& m_onto;
   size_t m_words;
-  std::vector<Bits> m_descendants;
+  mutable std::unordered_map<int, Bits> m_descendants;
 };
 
 bool test(const Bits& b, int i) { return (b[static_cast<size_t>(i) >> 6] >> (i & 63)) & 1u; }
@@ -111,97 +118,70 @@ ConstraintTensor ConstraintTensor::build(const Ontology& ontology, const std::ve
   t.m_classes = classes;
   t.m_predicates = ontology.propertyCount();
   const int n = t.classCount(), p = t.m_predicates;
-  t.m_bits.assign((t.cellCount() + 63) / 64 + 1, 0);
-
+  const size_t W = t.words();
   // Per class, the predicates whose domain (range) it satisfies; C[s][o] = dom[s] & ran[o].
-  const size_t predWords = (static_cast<size_t>(p) + 63) / 64;
-  std::vector<Bits> dom(static_cast<size_t>(n), Bits(predWords, 0)), ran(static_cast<size_t>(n), Bits(predWords, 0));
+  t.m_domain.assign(static_cast<size_t>(n) * W, 0);
+  t.m_range.assign(static_cast<size_t>(n) * W, 0);
   ExprEvaluator eval(ontology);
   for (int k = 0; k < p; ++k) {
     const Bits d = eval.evalAll(ontology.property(k).domains);
     const Bits r = eval.evalAll(ontology.property(k).ranges);
+    const uint64_t bit = uint64_t{1} << (k & 63);
     for (int i = 0; i < n; ++i) {
       const int c = classes[static_cast<size_t>(i)];
-      if (test(d, c)) dom[static_cast<size_t>(i)][static_cast<size_t>(k) >> 6] |= uint64_t{1} << (k & 63);
-      if (test(r, c)) ran[static_cast<size_t>(i)][static_cast<size_t>(k) >> 6] |= uint64_t{1} << (k & 63);
-    }
-  }
-  // Write each pair's P bits at its packed offset; rows straddle word boundaries.
-  for (int s = 0; s < n; ++s) {
-    for (int o = 0; o < n; ++o) {
-      const uint64_t base = t.cellIndex(s, o);
-      for (size_t w = 0; w < predWords; ++w) {
-        uint64_t bits = dom[static_cast<size_t>(s)][w] & ran[static_cast<size_t>(o)][w];
-        if (!bits) continue;
-        const uint64_t at = base + w * 64;
-        const size_t word = at >> 6;
-        const unsigned shift = at & 63;
-        t.m_bits[word] |= bits << shift;
-        if (shift) t.m_bits[word + 1] |= bits >> (64 - shift);
-      }
+      const size_t at = static_cast<size_t>(i) * W + (static_cast<size_t>(k) >> 6);
+      if (test(d, c)) t.m_domain[at] |= bit;
+      if (test(r, c)) t.m_range[at] |= bit;
     }
   }
   return t;
 }
 
-uint64_t ConstraintTensor::row(int s, int o) const {
-  const uint64_t at = cellIndex(s, o);
-  const size_t word = at >> 6;
-  const unsigned shift = at & 63;
-  uint64_t bits = m_bits[word] >> shift;
-  if (shift) bits |= m_bits[word + 1] << (64 - shift);
-  return m_predicates >= 64 ? bits : bits & ((uint64_t{1} << m_predicates) - 1);
-}
+uint64_t ConstraintTensor::row(int s, int o) const { return domainWord(s, 0) & rangeWord(o, 0); }
 
 std::vector<uint64_t> ConstraintTensor::rowWords(int s, int o) const {
-  std::vector<uint64_t> out((static_cast<size_t>(m_predicates) + 63) / 64, 0);
-  for (int p = 0; p < m_predicates; ++p)
-    if (allowed(s, o, p)) out[static_cast<size_t>(p) >> 6] |= uint64_t{1} << (p & 63);
+  std::vector<uint64_t> out(words(), 0);
+  for (size_t w = 0; w < out.size(); ++w) out[w] = domainWord(s, w) & rangeWord(o, w);
   return out;
 }
 
 uint64_t ConstraintTensor::countAllowed() const {
+  // Σ_p |{s : p ∈ dom[s]}| · |{o : p ∈ ran[o]}|.
   uint64_t total = 0;
-  for (uint64_t w : m_bits) total += static_cast<uint64_t>(std::popcount(w));
+  const int n = classCount();
+  for (int p = 0; p < m_predicates; ++p) {
+    uint64_t subjects = 0, objects = 0;
+    const size_t w = static_cast<size_t>(p) >> 6;
+    for (int c = 0; c < n; ++c) {
+      subjects += (domainWord(c, w) >> (p & 63)) & 1u;
+      objects += (rangeWord(c, w) >> (p & 63)) & 1u;
+    }
+    total += subjects * objects;
+  }
   return total;
 }
 
-void ConstraintTensor::spreadBits(uint8_t* out) const {
-  // Cell i of the C-order array is bit i of the packed storage: each non-zero byte of bits becomes
-  // eight bytes at once (a 2,000 x 2,000 x 50 tensor is 200 M cells).
-  static const auto spread = [] {
-    std::array<uint64_t, 256> table{};
-    for (unsigned b = 0; b < 256; ++b)
-      for (unsigned bit = 0; bit < 8; ++bit)
-        if (b & (1u << bit)) table[b] |= uint64_t{1} << (8 * bit);  // little-endian: byte `bit` holds 1
-    return table;
-  }();
-  static_assert(std::endian::native == std::endian::little, "the byte spreading assumes a little-endian machine");
-  const uint64_t cells = cellCount();
-  for (uint64_t w = 0; w * 64 < cells; ++w) {
-    const uint64_t bits = m_bits[w];
-    if (!bits) continue;
-    for (unsigned byte = 0; byte < 8; ++byte) {
-      const uint64_t at = w * 64 + byte * 8;
-      if (at >= cells) break;
-      const uint8_t chunk = static_cast<uint8_t>(bits >> (8 * byte));
-      if (!chunk) continue;
-      const uint64_t v = spread[chunk];
-      std::memcpy(out + at, &v, static_cast<size_t>(std::min<uint64_t>(8, cells - at)));  // little-endian: low bytes first
-    }
-  }
+void ConstraintTensor::writeSubjectBytes(int s, uint8_t* out) const {
+  const size_t n = m_classes.size(), P = static_cast<size_t>(m_predicates), W = words();
+  std::memset(out, 0, n * P);
+  bool any = false;
+  for (size_t w = 0; w < W; ++w) any = any || domainWord(s, w);
+  if (!any) return;
+  for (size_t o = 0; o < n; ++o)
+    for (size_t w = 0; w < W; ++w)
+      for (uint64_t bits = domainWord(s, w) & rangeWord(static_cast<int>(o), w); bits; bits &= bits - 1)
+        out[o * P + w * 64 + static_cast<size_t>(std::countr_zero(bits))] = 1;
 }
 
 void ConstraintTensor::writeBytes(uint8_t* out) const {
-  std::memset(out, 0, static_cast<size_t>(cellCount()));
-  spreadBits(out);
+  const size_t stride = m_classes.size() * static_cast<size_t>(m_predicates);
+  for (int s = 0; s < classCount(); ++s) writeSubjectBytes(s, out + static_cast<size_t>(s) * stride);
 }
 
 std::vector<uint8_t> ConstraintTensor::toBytes() const {
-  std::vector<uint8_t> out(cellCount());  // already zero
-  spreadBits(out.data());
+  std::vector<uint8_t> out(cellCount());
+  writeBytes(out.data());
   return out;
 }
 
 }  // namespace ogsgg
-

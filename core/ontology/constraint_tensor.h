@@ -1,8 +1,10 @@
 #pragma once
 // OG-SGG §3.3: the domain/range tensor C[s][o][p] over an ordered class list and the ontology's
 // object properties. C[s][o][p] is true iff class s satisfies every domain expression of p and o
-// every range expression (closed world, as the paper). Stored packed, one bit per cell; a pair's
-// P-bit row is read in O(1) for P <= 64.
+// every range expression (closed world, as the paper). The tensor is that product, so it is stored
+// as its two factors: per class, the P bits of the predicates whose domain it satisfies and the P
+// bits of those whose range it does (O(classes · P) memory: 60,000 classes take 2 MB where the
+// dense tensor would be 36 GB); a pair's row is dom[s] & ran[o], in O(1) for P <= 64.
 
 #include <cstdint>
 #include <string>
@@ -39,33 +41,39 @@ class ConstraintTensor {
   const std::vector<int>& ontologyClasses() const { return m_classes; }
 
   bool allowed(int s, int o, int p) const {
-    const uint64_t bit = cellIndex(s, o) + static_cast<uint64_t>(p);
-    return (m_bits[bit >> 6] >> (bit & 63)) & 1u;
+    const size_t w = static_cast<size_t>(p) >> 6;
+    return ((domainWord(s, w) & rangeWord(o, w)) >> (p & 63)) & 1u;
   }
   /** Bit p of the result is C[s][o][p]. Precondition: predicateCount() <= 64. */
   uint64_t row(int s, int o) const;
   /** Any P: the row as words, bit p of word p/64. */
   std::vector<uint64_t> rowWords(int s, int o) const;
+  /** Word w of that row, without a vector; w < rowWordCount(). */
+  uint64_t rowWord(int s, int o, size_t w) const { return domainWord(s, w) & rangeWord(o, w); }
+  size_t rowWordCount() const { return words(); }
+  /** Word w of class s's domain bits (the predicates whose domain it satisfies), and of its range bits. */
+  uint64_t domainBits(int s, size_t w) const { return domainWord(s, w); }
+  uint64_t rangeBits(int o, size_t w) const { return rangeWord(o, w); }
 
   /** Number of true cells. */
   uint64_t countAllowed() const;
-  size_t storageBytes() const { return m_bits.size() * sizeof(uint64_t); }
+  size_t storageBytes() const { return (m_domain.size() + m_range.size()) * sizeof(uint64_t); }
   uint64_t cellCount() const { return static_cast<uint64_t>(classCount()) * classCount() * m_predicates; }
 
   /** The tensor as a C-order byte array [classes][classes][predicates], for .npy export. */
   std::vector<uint8_t> toBytes() const;
   /** The same bytes into `out`, which must hold cellCount() bytes (every one is written). */
   void writeBytes(uint8_t* out) const;
+  /** Subject s's cells [o][p] as bytes (0/1) into `out`, which holds classCount() · predicateCount() bytes. */
+  void writeSubjectBytes(int s, uint8_t* out) const;
 
  private:
-  /** Writes the true cells' bytes (1) into `out`, which holds cellCount() zero bytes. */
-  void spreadBits(uint8_t* out) const;
-  uint64_t cellIndex(int s, int o) const {
-    return (static_cast<uint64_t>(s) * m_classes.size() + static_cast<uint64_t>(o)) * static_cast<uint64_t>(m_predicates);
-  }
+  size_t words() const { return (static_cast<size_t>(m_predicates) + 63) / 64; }
+  uint64_t domainWord(int s, size_t w) const { return m_domain[static_cast<size_t>(s) * words() + w]; }
+  uint64_t rangeWord(int o, size_t w) const { return m_range[static_cast<size_t>(o) * words() + w]; }
   std::vector<int> m_classes;
   int m_predicates = 0;
-  std::vector<uint64_t> m_bits;  // one spare word so row() may read two words at the end
+  std::vector<uint64_t> m_domain, m_range;  // per tensor class, words() words of predicate bits
 };
 
 }  // namespace ogsgg

@@ -1,7 +1,6 @@
 #include "core/ontology/ontology.h"
 
 #include <algorithm>
-#include <deque>
 #include <set>
 #include <unordered_map>
 
@@ -99,22 +98,28 @@ Result<Ontology> Ontology::fromGraph(const RdfGraph& graph) {
 void Ontology::finish() {
   const int n = classCount();
   const size_t words = (static_cast<size_t>(n) + 63) / 64;
-  m_ancestors.assign(static_cast<size_t>(n), std::vector<uint64_t>(words, 0));
+  m_ancestorList.assign(static_cast<size_t>(n), {});
+  m_ancestorBits.assign(static_cast<size_t>(n), {});
+  std::vector<int> seen(static_cast<size_t>(n), -1);  // the class whose search last reached it
   for (int c = 0; c < n; ++c) {
-    std::vector<uint64_t>& bits = m_ancestors[static_cast<size_t>(c)];
-    std::deque<int> queue{c};
-    setBit(bits, c);
-    while (!queue.empty()) {  // cycles are harmless: a visited class is never queued again
-      const int x = queue.front();
-      queue.pop_front();
-      auto visit = [&](int y) {
-        if (!testBit(bits, y)) {
-          setBit(bits, y);
-          queue.push_back(y);
-        }
-      };
-      for (int y : m_classes[static_cast<size_t>(x)].parents) visit(y);
-      for (int y : m_classes[static_cast<size_t>(x)].equivalents) visit(y);
+    std::vector<int> found{c};
+    seen[static_cast<size_t>(c)] = c;
+    for (size_t next = 0; next < found.size(); ++next) {  // cycles are harmless: a reached class is never queued again
+      const OntologyClass& x = m_classes[static_cast<size_t>(found[next])];
+      for (const std::vector<int>* edges : {&x.parents, &x.equivalents})
+        for (int y : *edges)
+          if (seen[static_cast<size_t>(y)] != c) {
+            seen[static_cast<size_t>(y)] = c;
+            found.push_back(y);
+          }
+    }
+    if (found.size() * sizeof(int) > words * sizeof(uint64_t)) {
+      std::vector<uint64_t>& bits = m_ancestorBits[static_cast<size_t>(c)];
+      bits.assign(words, 0);
+      for (int y : found) setBit(bits, y);
+    } else {
+      std::sort(found.begin(), found.end());
+      m_ancestorList[static_cast<size_t>(c)] = std::move(found);
     }
   }
 
@@ -189,7 +194,12 @@ NameMatch Ontology::matchProperty(const std::string& name) const {
   return matchByLabel<ObjectProperty>(m_properties, name, [](const ObjectProperty&) { return true; });
 }
 
-bool Ontology::isSubClassOf(int sub, int super) const { return testBit(m_ancestors.at(static_cast<size_t>(sub)), super); }
+bool Ontology::isSubClassOf(int sub, int super) const {
+  const std::vector<uint64_t>& bits = m_ancestorBits.at(static_cast<size_t>(sub));
+  if (!bits.empty()) return testBit(bits, super);
+  const std::vector<int>& list = m_ancestorList[static_cast<size_t>(sub)];
+  return std::binary_search(list.begin(), list.end(), super);
+}
 
 std::vector<int> Ontology::declaredClasses() const {
   std::vector<int> out;

@@ -174,7 +174,10 @@ class Ontology {
   std::vector<ClassExpression> m_exprs;
   std::vector<OntologyNote> m_report;
   std::vector<ImportRecord> m_imports;
-  std::vector<std::vector<uint64_t>> m_ancestors;  // per class, bitset over classes (reflexive)
+  // Per class, its ancestors (itself included) as a sorted list, or as a bitset over the classes where that is
+  // smaller: a tree of 60,000 classes takes a few ancestors a class, not 450 MB of bits.
+  std::vector<std::vector<int>> m_ancestorList;
+  std::vector<std::vector<uint64_t>> m_ancestorBits;
 };
 
 }  // namespace ogsgg

@@ -64,6 +64,65 @@ Result<std::string> decompressXz(std::string_view data) {
   return runStream(strm, data, "xz decompression", std::max<uint64_t>(uint64_t{64} << 20, data.size() * uint64_t{kMaxXzRatio}));
 }
 
+struct XzWriter::State {
+  lzma_stream strm = LZMA_STREAM_INIT;
+  Sink sink;
+  std::string error;
+  bool finished = false;
+};
+
+Result<std::unique_ptr<XzWriter>> XzWriter::start(Sink sink, int preset) {
+  auto state = std::make_unique<State>();
+  state->sink = std::move(sink);
+  lzma_mt mt{};
+  mt.threads = std::max(1u, std::min(lzma_cputhreads(), 16u));
+  mt.preset = static_cast<uint32_t>(preset);
+  mt.check = LZMA_CHECK_CRC64;
+  if (lzma_stream_encoder_mt(&state->strm, &mt) != LZMA_OK) return makeError("cannot start the xz encoder");
+  return std::unique_ptr<XzWriter>(new XzWriter(std::move(state)));
+}
+
+XzWriter::XzWriter(std::unique_ptr<State> state) : m_state(std::move(state)) {}
+
+XzWriter::~XzWriter() { lzma_end(&m_state->strm); }
+
+bool XzWriter::run(int action) {
+  State& st = *m_state;
+  uint8_t buffer[1 << 16];
+  for (;;) {
+    st.strm.next_out = buffer;
+    st.strm.avail_out = sizeof buffer;
+    const lzma_ret ret = lzma_code(&st.strm, static_cast<lzma_action>(action));
+    if (const size_t made = sizeof buffer - st.strm.avail_out) st.sink(std::string_view(reinterpret_cast<const char*>(buffer), made));
+    if (ret == LZMA_STREAM_END) return true;
+    if (ret != LZMA_OK) {
+      st.error = "xz compression failed (liblzma code " + std::to_string(ret) + ")";
+      return false;
+    }
+    if (action == LZMA_RUN && st.strm.avail_in == 0) return true;
+  }
+}
+
+void XzWriter::write(std::string_view bytes) {
+  State& st = *m_state;
+  if (!st.error.empty() || st.finished || bytes.empty()) return;
+  st.strm.next_in = reinterpret_cast<const uint8_t*>(bytes.data());
+  st.strm.avail_in = bytes.size();
+  run(LZMA_RUN);
+}
+
+Status XzWriter::finish() {
+  State& st = *m_state;
+  if (st.error.empty() && !st.finished) {
+    st.strm.next_in = nullptr;
+    st.strm.avail_in = 0;
+    run(LZMA_FINISH);
+  }
+  st.finished = true;
+  if (!st.error.empty()) return makeError(st.error);
+  return okStatus();
+}
+
 bool hasXzMagic(std::string_view data) {
   static constexpr unsigned char magic[6] = {0xFD, '7', 'z', 'X', 'Z', 0x00};
   if (data.size() < 6) return false;

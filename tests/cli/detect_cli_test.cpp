@@ -1,6 +1,7 @@
 // `ogsgg detect` end to end: a Darknet YOLO written here, run by OpenCV dnn over the sample images, the
 // proposals written as an og-sgg JSON dataset the rest of the tools read; clear errors for bad inputs.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -150,6 +151,49 @@ TEST(EvaluateDetectionsCli, OnTheAnnotatedBoxesSgdetIsPredicateDetection) {
                              "/none.zip --detections " + dir + "/same.json");
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("--detections needs --model"));
+}
+
+// 2,000 detections in one image took 44 s (4 million pairs scored): each image keeps its 80 most confident
+// detections, and the report says how many images had more. An image of more boxes than --max-objects is an error.
+TEST(EvaluateDetectionsCli, ThousandsOfDetectionsAreCutToTheMostConfident) {
+  const std::string dir = test::scratchDir("evaluate-many-detections");
+  const std::string sample = test::repoPath("sample_data/teresa-like/teresa-like.json");
+  auto ds = readOgsggJson(sample, test::repoPath("sample_data/teresa-like/teresa-like-names.json"));
+  ASSERT_TRUE(ds) << ds.error().what();
+  Dataset crowded = *ds;
+  for (SceneGraph& g : crowded.images) {
+    g.triplets.clear();
+    for (SceneObject& o : g.objects) o.score = 0.9f;
+  }
+  SceneGraph& first = crowded.images.front();
+  const size_t annotated = first.objects.size();
+  for (int i = 0; first.objects.size() < 2000; ++i)
+    first.objects.push_back({i % crowded.classes.size(), {static_cast<double>(i % 600), static_cast<double>(i % 440), 20, 30}, 0.1f + 0.0001f * (i % 1000)});
+  ASSERT_TRUE(writeOgsggJson(crowded, dir + "/crowded.json", dir + "/crowded-names.json"));
+  const std::string common = "evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + sample + " --model " +
+                             test::repoPath("resources/models/embedded.safetensors") + " --detections " + dir + "/crowded.json ";
+  auto r = test::ogsgg(common + "-o " + dir + "/report.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("at most 80 detections per image, the most confident (1 image had more)"));
+  std::ifstream in(dir + "/report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["sgdet"]["max_detections"], 80);
+  EXPECT_EQ(j["sgdet"]["images_trimmed"], 1);
+  EXPECT_GT(annotated, 10u);
+  r = test::ogsgg(common + "--max-detections 10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto over = std::count_if(crowded.images.begin(), crowded.images.end(), [](const SceneGraph& g) { return g.objects.size() > 10; });
+  EXPECT_GT(over, 1);
+  EXPECT_THAT(r.out, HasSubstr("at most 10 detections per image, the most confident (" + std::to_string(over) + " images had more)"));
+  // Scoring every pair of 2,000 boxes is refused with the image, its pairs and the limit.
+  r = test::ogsgg("predict --model " + test::repoPath("resources/models/embedded.safetensors") + " --test " + dir + "/crowded.json -o " + dir +
+                  "/s.zip");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("has 2000 objects, 3998000 pairs to score: more than the limit of 500 objects (249500 pairs)"));
+  r = test::ogsgg("predict --model " + test::repoPath("resources/models/embedded.safetensors") + " --test " + sample + " --max-objects 5 -o " +
+                  dir + "/s.zip");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("raise the limit to score it"));
 }
 
 }  // namespace

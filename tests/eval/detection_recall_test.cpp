@@ -101,5 +101,37 @@ TEST_F(DetectionRecallTest, AScoreTableOfTheWrongShapeNamesTheImage) {
   EXPECT_THAT(r.error().what(), HasSubstr("image 1: no score table of 3 detected objects x 8 predicates"));
 }
 
+TEST(KeepMostConfident, KeepsTheMostConfidentInTheirOrderAndRenumbersTriplets) {
+  Dataset d;
+  SceneGraph g;
+  g.id = "a";
+  // Scores 0.1, 0.9, none (certain), 0.5, 0.9: the three kept are 1, 2 and 4 (the tie at 0.9 keeps the file's order).
+  g.objects = {{0, {0, 0, 1, 1}, 0.1f}, {1, {1, 0, 1, 1}, 0.9f}, {2, {2, 0, 1, 1}, std::nullopt}, {3, {3, 0, 1, 1}, 0.5f}, {4, {4, 0, 1, 1}, 0.9f}};
+  g.triplets = {{1, 0, 4}, {0, 0, 1}, {2, 1, 1}};
+  SceneGraph small;
+  small.id = "b";
+  small.objects = {{0, {0, 0, 1, 1}, 0.2f}};
+  d.images = {g, small};
+  EXPECT_EQ(keepMostConfident(d, 3), 1u);
+  ASSERT_EQ(d.images[0].objects.size(), 3u);
+  EXPECT_EQ(d.images[0].objects[0].cls, 1);
+  EXPECT_EQ(d.images[0].objects[1].cls, 2);
+  EXPECT_EQ(d.images[0].objects[2].cls, 4);
+  EXPECT_EQ(d.images[0].triplets, (std::vector<Triplet>{{0, 0, 2}, {1, 1, 0}}));
+  EXPECT_EQ(d.images[1].objects.size(), 1u);
+  EXPECT_EQ(keepMostConfident(d, 3), 0u);  // nothing left to cut
+}
+
+TEST_F(DetectionRecallTest, TheReportSaysWhenDetectionsWereCut) {
+  DetectionRecallOptions o;
+  o.levels = {PostLevel::None};
+  auto r = evaluateDetections(gt, detected(0), scoresOn(), *onto, o);
+  ASSERT_TRUE(r) << r.error().what();
+  EXPECT_THAT(formatDetectionRecall(*r, ReportFormat::Text), ::testing::Not(HasSubstr("most confident")));
+  r->maxDetections = 80;
+  r->trimmed = 1;
+  EXPECT_THAT(formatDetectionRecall(*r, ReportFormat::Text), HasSubstr("at most 80 detections per image, the most confident (1 image had more)"));
+}
+
 }  // namespace
 }  // namespace ogsgg

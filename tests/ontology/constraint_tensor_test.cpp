@@ -9,6 +9,7 @@
 
 #include "core/ontology/constraint_export.h"
 #include "core/util/npy.h"
+#include "core/util/xz.h"
 #include "tests/ontology/turtle_fixture.h"
 #include "tests/support/test_paths.h"
 
@@ -33,7 +34,8 @@ TEST(ConstraintTensor, PackedCellsMatchTheOntologyForManyPredicates) {
   ASSERT_TRUE(onto) << onto.error().what();
   const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
   ASSERT_EQ(c.predicateCount(), 70);
-  EXPECT_LE(c.storageBytes() * 8, c.cellCount() + 128);  // one bit per cell (+ at most two spare words)
+  // The tensor's two factors: per class, one 64-bit word per 64 predicates for the domain and one for the range.
+  EXPECT_EQ(c.storageBytes(), 5u * 2 * 2 * sizeof(uint64_t));
   uint64_t expected = 0;
   for (int s = 0; s < c.classCount(); ++s)
     for (int o = 0; o < c.classCount(); ++o) {
@@ -187,6 +189,11 @@ TEST(ConstraintTensor, StreamedFilesMatchTheTensor) {
         ASSERT_EQ(((byte >> (7 - p % 8)) & 1) != 0, c.allowed(s, o, p)) << s << "," << o << "," << p;
       }
 
+  ASSERT_TRUE(writeConstraints(*onto, c, dir + "/c.npy.xz"));
+  auto unpacked = decompressXz(readAll(dir + "/c.npy.xz"));
+  ASSERT_TRUE(unpacked) << unpacked.error().what();
+  EXPECT_EQ(*unpacked, encodeNpyBool(c.toBytes(), {6, 6, 70}));
+
   ASSERT_TRUE(writeConstraints(*onto, c, dir + "/c.json"));
   EXPECT_EQ(readAll(dir + "/c.json"), constraintsJson(*onto, c));
   auto bad = writeConstraints(*onto, c, dir + "/c.csv");
@@ -195,6 +202,27 @@ TEST(ConstraintTensor, StreamedFilesMatchTheTensor) {
   auto noDir = writeConstraints(*onto, c, dir + "/missing/c.npy");
   ASSERT_FALSE(noDir);
   EXPECT_THAT(noDir.error().what(), HasSubstr("missing/c.npy"));
+}
+
+// 60,000 classes: the dense tensor would be 36 GB (it was held packed, 4.5 GB, and aborted with bad_alloc
+// under a 4 GB limit: issue 28); the factors take 2 × 60,000 words, and the JSON skips classes in no domain.
+TEST(ConstraintTensor, SixtyThousandClassesTakeMegabytes) {
+  auto onto = test::turtleOntology(generated(60000, 10));
+  ASSERT_TRUE(onto) << onto.error().what();
+  const ConstraintTensor c = ConstraintTensor::build(*onto, onto->declaredClasses());
+  ASSERT_EQ(c.classCount(), 60000);
+  EXPECT_EQ(c.cellCount(), 36'000'000'000u);
+  EXPECT_EQ(c.storageBytes(), 2u * 60000 * sizeof(uint64_t));
+  EXPECT_EQ(c.countAllowed(), 10u);  // Pk: C(k) -> C(k + 1), nothing else
+  const std::string json = constraintsJson(*onto, c);
+  const nlohmann::json doc = nlohmann::json::parse(json);
+  ASSERT_EQ(doc["allowed"].size(), 10u);
+  for (const auto& cell : doc["allowed"]) {
+    const std::string subject = cell[0], predicate = cell[1], object = cell[2];
+    const int k = std::stoi(predicate.substr(1));
+    EXPECT_EQ(subject, "C" + std::to_string(k));
+    EXPECT_EQ(object, "C" + std::to_string(k + 1));
+  }
 }
 
 }  // namespace
