@@ -7,7 +7,7 @@ option(OGSGG_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON
 option(OGSGG_TRAINING "Build core/train and `ogsgg train` with LibTorch when it is found" ON)
 option(OGSGG_NATIVE "Compile for this machine's CPU (-march=native); Eigen is several times faster with it" ON)
 option(OGSGG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (no recovery)" OFF)
-option(OGSGG_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan and UBSan; no GUI)" OFF)
+option(OGSGG_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan and UBSan)" OFF)
 option(OGSGG_PYTHON "Build the Python module (python/) when Python 3 and pybind11 are found" ON)
 # Packages are built for a fixed x86-64 level instead of -march=native (see scripts/build-packages.sh).
 set(OGSGG_ARCH "" CACHE STRING "With OGSGG_NATIVE=OFF: compile for this -march level (e.g. x86-64-v2); empty: the compiler's default")

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz, clang with ASan + UBSan) in build/fuzz, seeds a corpus for
-# each from the repository's own files, and runs every target for N seconds. New crashes, leaks and
-# timeouts are kept in build/fuzz/findings/<target>/; the script exits non-zero if there is any.
-#   bash scripts/fuzz.sh [--seconds N] [--jobs J] [TARGET...]     (default 60 s a target, every target)
+# Builds the libFuzzer targets (tests/fuzz, clang with ASan + UBSan) in the sanitizer build (build/asan, as
+# scripts/test-sanitizers.sh configures it: the targets are made from the objects the sanitizer tests ran),
+# seeds a corpus for each from the repository's own files, and runs every target for N seconds, one per core
+# at a time. New crashes, leaks and timeouts are kept in build/asan/fuzz/findings/<target>/; the script exits
+# non-zero if there is any.
+#   bash scripts/fuzz.sh [--seconds N] [TARGET...]     (default 60 s a target, every target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache: paths relative to the checkout, so builds (debug info included) hit the cache from any checkout folder.
@@ -19,12 +21,16 @@ all=(rdfxml turtle ntriples catalog ogsgg_json teresa vgsgg gqa_tags name_map np
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
-CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOGSGG_FUZZ=ON -DOGSGG_BUILD_GUI=ON \
-  -DOGSGG_BUILD_TESTS=OFF -DOGSGG_BUILD_BENCH=OFF -DOGSGG_TRAINING=OFF > build/fuzz-configure.log 2>&1 ||
-  { cat build/fuzz-configure.log; exit 1; }
-ninja -C build/fuzz $(printf 'tests/fuzz/fuzz_%s ' "${targets[@]}")
+build=build/asan
+# The sanitizer build's configuration (scripts/test-sanitizers.sh), made here when it is not there yet.
+if [ ! -f "$build/build.ninja" ]; then
+  bash scripts/configure-sanitizers.sh "$build" > build/asan-configure.log 2>&1 || { cat build/asan-configure.log; exit 1; }
+fi
+ninja -C "$build" $(printf 'tests/fuzz/fuzz_%s ' "${targets[@]}")
+out=$build/fuzz
+mkdir -p "$out"
 
-corpus=build/fuzz/corpus
+corpus=$out/corpus
 seed() {  # seed TARGET FILE...: copies files (that exist) into the target's corpus
   local t=$1; shift
   mkdir -p "$corpus/$t"
@@ -69,23 +75,40 @@ mkdir -p "$corpus/project" "$corpus/autosave"
 printf '{"ontology": "../ontologies/teresa.owl", "dataset": "teresa-like.json", "images": "images"}' > "$corpus/project/project"
 join_parts "$corpus/autosave/teresa-check" tests/data/scenes/teresa-check.json tests/data/scenes/teresa-check-names.json
 
+# One target per core at a time; each writes its own log, and the verdicts are read after all have run.
+run_target() {
+  local t=$1 findings=$out/findings/$1
+  mkdir -p "$findings" "$corpus/$t"
+  ls "$findings" | wc -l > "$out/$t.before"
+  # -timeout: a run over 10 s is a hang; -rss_limit_mb: over 2 GiB is unbounded work.
+  local rc=0
+  LSAN_OPTIONS=suppressions="$PWD/tests/fuzz/lsan.supp" "$build/tests/fuzz/fuzz_$t" "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=262144 -artifact_prefix="$findings/" -print_final_stats=1 > "$out/$t.log" 2>&1 || rc=$?
+  echo "$rc" > "$out/$t.rc"
+}
+jobs=$(nproc)
+echo "== ${#targets[@]} fuzz targets, $seconds s each, $jobs at a time"
+running=0
+for t in "${targets[@]}"; do
+  run_target "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+
 status=0
 for t in "${targets[@]}"; do
-  findings=build/fuzz/findings/$t
-  mkdir -p "$findings" "$corpus/$t"
-  before=$(ls "$findings" | wc -l)
-  echo "== fuzz_$t: $seconds s"
-  # -timeout: a run over 10 s is a hang; -rss_limit_mb: over 2 GiB is unbounded work.
-  set +e
-  LSAN_OPTIONS=suppressions="$PWD/tests/fuzz/lsan.supp" build/fuzz/tests/fuzz/fuzz_$t "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=262144 \
-    -artifact_prefix="$findings/" -print_final_stats=1 > "build/fuzz/$t.log" 2>&1
-  rc=$?
-  set -e
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build/fuzz/$t.log" | tr '\n' ' '; echo
+  findings=$out/findings/$t
+  rc=$(cat "$out/$t.rc")
+  before=$(cat "$out/$t.before")
   after=$(ls "$findings" | wc -l)
-  if [ $rc -ne 0 ] || [ "$after" -gt "$before" ]; then
-    echo "fuzz_$t: FOUND a problem (exit $rc); inputs in $findings, log in build/fuzz/$t.log"
-    grep -E "ERROR|SUMMARY|runtime error" "build/fuzz/$t.log" | head -5
+  echo "fuzz_$t: $(grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$out/$t.log" | tr '\n' ' ')"
+  if [ "$rc" -ne 0 ] || [ "$after" -gt "$before" ]; then
+    echo "fuzz_$t: FOUND a problem (exit $rc); inputs in $findings, log in $out/$t.log"
+    grep -E "ERROR|SUMMARY|runtime error" "$out/$t.log" | head -5
     status=1
   fi
 done

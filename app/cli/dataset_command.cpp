@@ -1,6 +1,7 @@
 #include "app/cli/dataset_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
 #include <cstring>
@@ -232,7 +233,7 @@ int runPrepare(const Options& o) {
 
 void addDatasetCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("dataset", "Convert, filter, augment, split and describe scene graph datasets (OG-SGG §3.2)");
+  CLI::App* cmd = app.add_subcommand("dataset", commandSummary("dataset"));
   cmd->require_subcommand(1);
   auto reading = [o](CLI::App* sub, bool many) {
     auto* in = sub->add_option("INPUT", o->inputs, "og-sgg JSON (.json/.json.xz), TERESA folder, or VG-SGG.h5")->required();

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 #include "app/cli/progress_bar.h"
 #include "core/detect/detect_images.h"
@@ -41,14 +42,9 @@ int run(Options o) {
   if (!files) return fail(files.error());
   auto detector = DnnDetector::load(o.detector);
   if (!detector) return fail(detector.error());
-  DetectorLabels labels = DetectorLabels::identity((*detector)->classNames());
-  if (!o.classMap.empty()) {
-    auto map = readNameMap(o.classMap, o.mapName, "class_map");
-    if (!map) return fail(map.error());
-    auto mapped = DetectorLabels::fromMap(*map, (*detector)->classNames());
-    if (!mapped) return fail(mapped.error());
-    labels = std::move(mapped).value();
-  }
+  auto loadedLabels = DetectorLabels::load((*detector)->classNames(), o.classMap, o.mapName);
+  if (!loadedLabels) return fail(loadedLabels.error());
+  const DetectorLabels& labels = *loadedLabels;
   const auto start = std::chrono::steady_clock::now();
   auto ds = detectImages(**detector, labels, *files, o.unmapped == "keep" ? Unmapped::Keep : Unmapped::Drop, {1, progressBar("detect")});
   if (!ds) return fail(ds.error());
@@ -66,7 +62,7 @@ int run(Options o) {
 
 void addDetectCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("detect", "Propose object boxes with a YOLO detector (Darknet or ONNX via OpenCV dnn): a pre-annotated dataset");
+  CLI::App* cmd = app.add_subcommand("detect", commandSummary("detect"));
   cmd->add_option("--detector", o->detector.model, "the network: a Darknet .cfg (with --weights) or an .onnx export (YOLOv5- or YOLOv8-style head)")
       ->required();
   cmd->add_option("--weights", o->detector.weights, "Darknet .weights");

@@ -1,6 +1,7 @@
 #include "app/cli/evaluate_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
 #include <filesystem>
@@ -103,7 +104,7 @@ Result<DetectionRecallReport> detectionRecall(const Options& o, const Evaluation
   const size_t trimmed = keepMostConfident(*detections, o.maxDetections);
   auto scores = predict(*detections);
   if (!scores) return scores.error();
-  if (auto aligned = alignScores(*scores, test.predicates.names(), o.model); !aligned) return aligned.error();
+  if (auto fitted = fitScores(*scores, *detections, o.model); !fitted) return fitted.error();
   DetectionRecallOptions d;
   d.levels = evaluation.levels;
   d.Ks = evaluation.Ks;
@@ -197,18 +198,11 @@ int run(const Options& o) {
     if (!table) return fail(table.error());
     auto map = PredicateMap::bind(*table, *onto, Vocabulary(*names));
     if (!map) return fail(map.error());
-    const std::vector<std::vector<int>> sourcesOf = map->sourcesOf(test->predicates);
-    for (auto& [id, t] : scores->images) {
-      if (t.predicates() != static_cast<int>(names->size()))
-        return fail(makeFileError(o.scores, "image " + id + ": " + std::to_string(t.predicates()) + " score columns, but " +
-                                                std::to_string(names->size()) + " source predicates are named"));
-      t = adaptScores(t, sourcesOf);
-    }
-    scores->predicates = test->predicates.names();
-  } else if (auto aligned = alignScores(*scores, test->predicates.names(), o.scores.empty() ? o.model : o.scores); !aligned) {
-    return fail(aligned.error());  // named columns (a model's, a JSON file's) are put in the test set's order
+    if (auto s = adaptScores(*scores, map->sourcesOf(test->predicates), names->size(), test->predicates.names(), o.scores.empty() ? o.model : o.scores); !s)
+      return fail(s.error());
   }
-  if (auto s = checkScores(*scores, *test, P, o.scores); !s) return fail(s.error());
+  // Named columns (a model's, a JSON file's) are put in the test set's order, and every table's shape checked.
+  if (auto s = fitScores(*scores, *test, o.scores.empty() ? o.model : o.scores); !s) return fail(s.error());
 
   std::optional<TrainingTriplets> train;
   if (!o.train.empty()) {
@@ -242,7 +236,7 @@ int run(const Options& o) {
 
 void addEvaluateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("evaluate", "R@K / mR@K / zR@K of a model's scores, with ontology post-processing (OG-SGG §3.3, §4.4)");
+  CLI::App* cmd = app.add_subcommand("evaluate", commandSummary("evaluate"));
   cmd->add_option("--ontology", o->ontology, "OWL ontology")->required();
   cmd->add_option("--test", o->test, "annotated test set (any readable dataset; VG-SGG reads its test split)")->required();
   cmd->add_option("--names", o->names, "names file of an og-sgg JSON test set (default: beside it)");

@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/command_list.h"
 #include "app/cli/distributed_flags.h"
 #include "app/cli/model_commands.h"
 #include "core/experiment/experiment.h"
@@ -11,9 +12,9 @@ void addExperimentCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ExperimentOptions>();
   o->vectorsPath = defaultVectorsPath();
   auto seeds = std::make_shared<std::vector<unsigned>>(std::vector<unsigned>{1});
-  CLI::App* cmd = app.add_subcommand("experiment",
-                                     "The paper's experiment end to end: prepare the three training sets, train, evaluate with every post level, "
-                                     "write the report (Tables 2 and 3, CSV/JSON, loss curves, graphs, results.md)");
+  CLI::App* cmd = app.add_subcommand("experiment", commandSummary("experiment"));
+  cmd->footer("It prepares the three training sets, trains, evaluates with every post level and writes the report (Tables 2 and 3, "
+              "CSV/JSON, loss curves, graphs, results.md).");
   cmd->add_option("--source", o->sourcePath, "source dataset (e.g. VG-SGG.h5 or og-sgg JSON)");
   cmd->add_option("--synth", o->synthImages, "instead of --source: this many images of the synthetic VG-like world (one per seed)");
   cmd->add_option("--synth-profile", o->synthProfile,

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "core/inspect/image_comparison.h"
@@ -38,14 +39,12 @@ Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGrap
     }
     return predictImage(**model, ds, g, file);
   }
-  auto set = readScores(o.scores);
-  if (!set) return set.error();
-  if (auto s = alignScores(*set, ds.predicates.names(), o.scores); !s) return s.error();
   Dataset one;  // the image alone, for the same shape check `ogsgg evaluate` makes
   one.classes = ds.classes;
   one.predicates = ds.predicates;
   one.images = {g};
-  if (auto s = checkScores(*set, one, ds.predicates.size(), o.scores); !s) return s.error();
+  auto set = readScoresFor(o.scores, one);
+  if (!set) return set.error();
   auto it = set->images.find(g.id);
   if (it == set->images.end()) return makeFileError(o.scores, "has no scores for image " + printable(g.id, 80));
   return it->second;
@@ -79,8 +78,7 @@ int run(const Options& o) {
   if (!scores) return fail(scores.error());
 
   const ImageComparison c = compareImage(*onto, *ds, *g, *scores, o.K, o.k, *level);
-  const SceneGraphLayout baseline = layoutSceneGraph(drawingOf(*ds, *g, c.baseline, &c.pruned));
-  const SceneGraphLayout ogsgg = layoutSceneGraph(drawingOf(*ds, *g, c.ogsgg));
+  const auto [baseline, ogsgg] = layoutComparison(*ds, *g, c);
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) return fail(makeFileError(o.out, "cannot create the folder: " + ec.message()));
@@ -103,7 +101,7 @@ int run(const Options& o) {
 
 void addInspectCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("inspect", "What the studio's predict view shows for one image, as files: graphs, pruned triplets, metrics, captions, Turtle");
+  CLI::App* cmd = app.add_subcommand("inspect", commandSummary("inspect"));
   cmd->add_option("--ontology", o->ontology, "the ontology (OWL: RDF/XML, Turtle, N-Triples)")->required();
   cmd->add_option("--test", o->test, "the annotated dataset (any readable format)")->required();
   cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");

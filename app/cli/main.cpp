@@ -9,29 +9,13 @@
 
 #include <dlfcn.h>
 
+#include "app/cli/command_list.h"
 #include "core/util/module_path.h"
 
 namespace {
 
-struct Command {
-  const char* name;
-  const char* module;  // libogsgg_cmd_<module>.so
-  const char* summary;
-};
-
-// One line per command of the modules (a CLI test runs `ogsgg <command> --help` for each).
-constexpr Command kCommands[] = {
-    {"ontology", "ontology", "Inspect an OWL ontology, export its constraint tensor, reason over scenes"},
-    {"dataset", "dataset", "Convert, filter, augment, split and describe scene graph datasets (OG-SGG §3.2)"},
-    {"evaluate", "evaluate", "R@K / mR@K / zR@K of a model's scores, with ontology post-processing (OG-SGG §3.3, §4.4)"},
-    {"vectors", "vectors", "Semantic vectors for class names (OG-SGG §3.1)"},
-    {"synth", "synth", "Generate a synthetic dataset: vg-like (source) or teresa-like (robot test set)"},
-    {"predict", "predict", "Run a scene graph model on a dataset's annotated boxes (predicate detection); write a score file"},
-    {"detect", "detect", "Propose object boxes with a YOLO detector (Darknet or ONNX via OpenCV dnn): a pre-annotated dataset"},
-    {"inspect", "inspect", "What the studio's predict view shows for one image, as files: graphs, pruned triplets, metrics, captions, Turtle"},
-    {"train", "train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)"},
-    {"experiment", "train", "The paper's experiment end to end: prepare, train, evaluate, report (LibTorch)"},
-};
+using ogsgg::cli::Command;
+using ogsgg::cli::kCommands;
 
 void usage(std::ostream& out) {
   out << "ogsgg: ontology-guided scene graph generation (OG-SGG) tools\n"

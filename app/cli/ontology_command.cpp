@@ -1,6 +1,7 @@
 #include "app/cli/ontology_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
 #include <cstring>
@@ -141,7 +142,7 @@ int runClosure(const Options& o) {
 
 void addOntologyCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("ontology", "Inspect an OWL ontology, export its constraint tensor, reason over scenes");
+  CLI::App* cmd = app.add_subcommand("ontology", commandSummary("ontology"));
   cmd->require_subcommand(1);
   auto common = [opts](CLI::App* sub) {
     sub->add_option("FILE", opts->file, "OWL ontology (RDF/XML, Turtle or N-Triples)")->required();

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "core/scene/image_files.h"
@@ -45,7 +46,7 @@ int run(const Options& o) {
 
 void addPredictCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("predict", "Run a scene graph model on a dataset's annotated boxes (predicate detection); write a score file");
+  CLI::App* cmd = app.add_subcommand("predict", commandSummary("predict"));
   cmd->add_option("--model", o->model, "weights (.safetensors)")->required();
   cmd->add_option("--test", o->test, "dataset with boxes (any readable format)")->required();
   cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");

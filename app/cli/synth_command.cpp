@@ -1,6 +1,7 @@
 #include "app/cli/synth_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
 #include <chrono>
@@ -59,7 +60,7 @@ int run(const Options& o) {
 
 void addSynthCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("synth", "Generate a synthetic dataset: vg-like (source) or teresa-like (robot test set)");
+  CLI::App* cmd = app.add_subcommand("synth", commandSummary("synth"));
   cmd->add_option("--profile", o->profile,
                   "vg-like (a source shaped like VG-SGG: 150 classes, its 50 predicates and long tail), vg-like-clean (the earlier "
                   "source: every predicate an alias of a robot relation) or teresa-like (robot test set)")

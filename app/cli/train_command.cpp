@@ -4,9 +4,11 @@
 #include <sstream>
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 #include "app/cli/distributed_flags.h"
 #include "app/cli/model_commands.h"
+#include "core/model/model_spec.h"
 #include "core/scene/image_files.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/train/trainer.h"
@@ -100,9 +102,9 @@ int run(const Options& o) {
 
 void addTrainCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)");
+  CLI::App* cmd = app.add_subcommand("train", commandSummary("train"));
   cmd->add_option("--arch", o->arch, "simple-semantic, simple-semantic-positional or vrd-rans")
-      ->check(CLI::IsMember({"simple-semantic", "simple-semantic-positional", "vrd-rans"}));
+      ->check(CLI::IsMember(architectureNames()));
   cmd->add_option("--train", o->train, "training set")->required();
   cmd->add_option("--val", o->val, "validation set (early stopping)")->required();
   cmd->add_option("--train-names", o->trainNames, "names file of the training set (default: beside it)");

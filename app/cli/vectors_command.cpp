@@ -1,6 +1,7 @@
 #include "app/cli/vectors_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
 #include <chrono>
@@ -91,7 +92,7 @@ int runSubset(const Options& o) {
 
 void addVectorsCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("vectors", "Semantic vectors for class names (OG-SGG §3.1)");
+  CLI::App* cmd = app.add_subcommand("vectors", commandSummary("vectors"));
   cmd->require_subcommand(1);
   CLI::App* build = cmd->add_subcommand("build", "Build WordNet-graph vectors for a list of names (no download, no training)");
   build->add_option("--wordnet", o->wordnet, "WordNet database folder (Debian's wordnet-base)");

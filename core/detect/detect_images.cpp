@@ -11,9 +11,8 @@
 namespace ogsgg {
 
 int datasetClassOf(const DetectorLabels& labels, int detectorClass, Unmapped unmapped, Vocabulary& classes) {
-  if (detectorClass < 0 || detectorClass >= static_cast<int>(labels.classOf.size())) return -1;
-  const int mapped = labels.classOf[static_cast<size_t>(detectorClass)];
-  if (mapped >= 0) return mapped;
+  if (!labels.known(detectorClass)) return -1;
+  if (const int mapped = labels.classFor(detectorClass); mapped >= 0) return mapped;
   return unmapped == Unmapped::Keep ? classes.add(labels.detectorNames[static_cast<size_t>(detectorClass)]) : -1;
 }
 

@@ -78,6 +78,13 @@ Result<DetectorLabels> DetectorLabels::fromMap(const NameMapTable& map, const st
   return l;
 }
 
+Result<DetectorLabels> DetectorLabels::load(const std::vector<std::string>& detectorNames, const std::string& classMapFile, const std::string& mapName) {
+  if (classMapFile.empty()) return identity(detectorNames);
+  auto map = readNameMap(classMapFile, mapName, "class_map");
+  if (!map) return map.error();
+  return fromMap(*map, detectorNames);
+}
+
 int DetectorLabels::mappedCount() const {
   int n = 0;
   for (int c : classOf) n += c >= 0 ? 1 : 0;

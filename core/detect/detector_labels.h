@@ -25,7 +25,14 @@ struct DetectorLabels {
   static DetectorLabels identity(const std::vector<std::string>& detectorNames);
   /** Every detector name the map gives must be one of `detectorNames`; one listed under two classes is an error naming both lines. */
   static Result<DetectorLabels> fromMap(const NameMapTable& map, const std::vector<std::string>& detectorNames);
+  /** The labels a detector's proposals get: its own names, or through table [<mapName>.class_map] of `classMapFile`
+   *  when one is given (`ogsgg detect --class-map` and the studio's detector both load them so). */
+  static Result<DetectorLabels> load(const std::vector<std::string>& detectorNames, const std::string& classMapFile, const std::string& mapName);
   int mappedCount() const;
+  /** Whether a detector's label is one of its classes. */
+  bool known(int detectorClass) const { return detectorClass >= 0 && detectorClass < static_cast<int>(detectorNames.size()); }
+  /** The dataset class of a known detector class; -1 when the map leaves it out. */
+  int classFor(int detectorClass) const { return classOf[static_cast<size_t>(detectorClass)]; }
 };
 
 }  // namespace ogsgg

@@ -2,6 +2,7 @@ add_library(ogsgg_eval
   bootstrap.cpp
   detection_recall.cpp
   evaluation.cpp
+  incremental_evaluation.cpp
   metrics.cpp
   post_processor.cpp)
 target_link_libraries(ogsgg_eval PUBLIC ogsgg_ontology ogsgg_scene ogsgg_scores

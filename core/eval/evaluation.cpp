@@ -1,5 +1,7 @@
 #include "core/eval/evaluation.h"
 
+#include "core/eval/incremental_evaluation.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -37,70 +39,34 @@ TrainingTriplets trainingTriplets(const Dataset& train) {
 
 Status evaluate(const Dataset& test, const ScoreSet& scores, const Ontology& ontology, const SceneBinding& binding,
                 const TrainingTriplets* train, const EvaluationOptions& options, const std::string& variant, EvaluationReport& report) {
-  if (auto s = options.check(); !s) return s;
-  const int P = test.predicates.size();
-  std::vector<int> ks = options.ks.empty() ? std::vector<int>{1, P} : options.ks;
-  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
-  std::vector<int> Ks = options.Ks;
-  std::sort(Ks.begin(), Ks.end());
-  if (report.rows.empty()) {
-    report.predicates = test.predicates.names();
-    report.Ks = Ks;
-    report.ks = ks;
-    report.divisor = options.divisor;
-    report.zeroShot = train != nullptr;
-  } else if (report.Ks != Ks || report.ks != ks || report.predicates != test.predicates.names()) {
-    return makeError("variant " + variant + " was evaluated with other K, k or predicates than the report's first rows");
-  }
-
-  // Zero-shot flags per image's GT triplet.
-  std::vector<std::vector<bool>> zero(test.images.size());
-  if (train)
-    for (size_t i = 0; i < test.images.size(); ++i)
-      for (const Triplet& t : test.images[i].triplets) {
-        const SceneGraph& g = test.images[i];
-        zero[i].push_back(!train->contains(test.classes.name(g.objects[static_cast<size_t>(t.s)].cls), test.predicates.name(t.p),
-                                           test.classes.name(g.objects[static_cast<size_t>(t.o)].cls)));
-      }
-  report.imagesEvaluated = report.imagesSkipped = 0;
-  for (const SceneGraph& g : test.images) (g.objects.size() >= 2 && !g.triplets.empty() ? report.imagesEvaluated : report.imagesSkipped)++;
-
-  PostBinding pb{binding.predicates, binding.classes, binding.predicateOf};
+  // The ontology is the caller's: a shared pointer that does not own it.
+  auto whole = IncrementalEvaluation::make(std::shared_ptr<const Ontology>(std::shared_ptr<const Ontology>(), &ontology), test.classes, test.predicates,
+                                           train, options, &binding);
+  if (!whole) return whole.error();
   std::vector<const ScoreTable*> tables(test.images.size(), nullptr);
   for (size_t i = 0; i < test.images.size(); ++i) {
     const SceneGraph& g = test.images[i];
-    if (g.objects.size() < 2 || g.triplets.empty()) continue;
+    if (!IncrementalEvaluation::evaluates(g)) continue;
     auto it = scores.images.find(g.id);
-    if (it == scores.images.end() || it->second.objects() != static_cast<int>(g.objects.size()) || it->second.predicates() != P)
-      return makeError("image " + g.id + " has no score table of " + std::to_string(g.objects.size()) + " objects x " + std::to_string(P) +
-                       " predicates (run checkScores first)");
+    if (it == scores.images.end()) return makeError("image " + g.id + " has no score table (run checkScores first)");
     tables[i] = &it->second;
   }
-  const int maxK = Ks.back();
-  for (PostLevel level : options.levels) {
-    const PostProcessor post(ontology, pb, level, options.implied);
-    EvaluationRow row{variant, level, {}, options.implied};
-    for (int k : ks) {
-      // Fixed chunks merged in order: the numbers do not depend on the thread count.
-      const size_t chunk = 256, chunks = (test.images.size() + chunk - 1) / chunk;
-      std::vector<MetricsAccumulator> parts(chunks, MetricsAccumulator(P, Ks, k, options.divisor));
-      const bool finished = parallelFor(chunks, options.run, [&](size_t c) {
-        PostResult ranked;
-        for (size_t i = c * chunk; i < std::min(test.images.size(), (c + 1) * chunk); ++i) {
-          const SceneGraph& g = test.images[i];
-          if (g.objects.size() < 2 || g.triplets.empty()) continue;
-          post.run(g, *tables[i], k, maxK, ranked);
-          parts[c].add(static_cast<int>(g.objects.size()), g.triplets, zero[i], ranked);
-        }
-      });
-      if (!finished) return cancelledError("evaluation");
-      MetricsAccumulator all(P, Ks, k, options.divisor);
-      for (const auto& p : parts) all.merge(p);
-      for (int K : Ks) row.values[k][K] = all.values(K);
+  // Fixed chunks merged in order: the numbers do not depend on the thread count.
+  const size_t chunk = 256, chunks = (test.images.size() + chunk - 1) / chunk;
+  std::vector<IncrementalEvaluation> parts(chunks, whole->emptyCopy());
+  std::vector<Status> errors(chunks, okStatus());
+  const bool finished = parallelFor(chunks, options.run, [&](size_t c) {
+    for (size_t i = c * chunk; i < std::min(test.images.size(), (c + 1) * chunk) && errors[c]; ++i) {
+      if (tables[i]) errors[c] = parts[c].add(test.images[i], *tables[i]);
+      else parts[c].skip();
     }
-    report.rows.push_back(std::move(row));
+  });
+  if (!finished) return cancelledError("evaluation");
+  for (size_t c = 0; c < chunks; ++c) {
+    if (!errors[c]) return errors[c];
+    whole->merge(parts[c]);
   }
-  return okStatus();
+  return whole->appendTo(report, variant);
 }
 
 ReportFormat reportFormatFor(const std::string& path) {
@@ -161,7 +127,9 @@ std::string formatReport(const EvaluationReport& r, ReportFormat format) {
     j["images_skipped"] = r.imagesSkipped;
     j["rows"] = nlohmann::json::array();
     for (const EvaluationRow& row : r.rows) {
+      // A row without a variant name (the Python Evaluator's) has no "variant" member.
       nlohmann::json jr{{"variant", row.variant}, {"post", postLevelName(row.level)}, {"metrics", nlohmann::json::array()}};
+      if (row.variant.empty()) jr.erase("variant");
       if (row.level == PostLevel::Axioms) jr["implied"] = impliedName(row.implied);
       for (const auto& [k, byK] : row.values)
         for (const auto& [K, v] : byK) {

@@ -8,6 +8,7 @@
 #include "core/experiment/experiment_report.h"
 #include "core/inspect/image_comparison.h"
 #include "core/model/model_scores.h"
+#include "core/model/model_spec.h"
 #include "core/ontology/scene_binding.h"
 #include "core/pipeline/prepare.h"
 #include "core/scene/formats/dataset_format.h"
@@ -73,7 +74,7 @@ Status ExperimentOptions::check() const {
   if (bootstrapResamples < 1) return makeError("the bootstrap needs at least one resample");
   if (architectures.empty() || seeds.empty()) return makeError("at least one architecture and one seed");
   for (const std::string& a : architectures)
-    if (a != "simple-semantic" && a != "simple-semantic-positional" && a != "vrd-rans") return makeError("unknown architecture " + a);
+    if (const std::string problem = architectureProblem(a); !problem.empty()) return makeError(problem);
   return okStatus();
 }
 
@@ -182,8 +183,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
         auto scores = predictDataset(*model, *test, *vectors, {{o.threads, {}}, arch == "vrd-rans" ? testImages : "", nullptr});
         if (!scores) return scores.error();
         if (v.adapt) {
-          for (auto& [id, scoreTable] : scores->images) scoreTable = adaptScores(scoreTable, map->sourcesOf(test->predicates));
-          scores->predicates = test->predicates.names();
+          if (auto s = adaptScores(*scores, map->sourcesOf(test->predicates), map->targetsOf.size(), test->predicates.names(), tag); !s) return s.error();
         } else if (auto s = alignScores(*scores, test->predicates.names(), tag, MissingColumn::NaN); !s) {
           return s.error();
         }
@@ -199,11 +199,10 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
             // What the studio's predict view shows for the image (the same comparison and renderer).
             const ImageComparison c = compareImage(*onto, *test, g, scores->images.at(g.id), 16, 1, PostLevel::Axioms);
             const std::string stem = arch + "-" + g.id;
-            for (auto [which, drawing] : {std::pair{std::string("baseline"), drawingOf(*test, g, c.baseline, &c.pruned)},
-                                          std::pair{std::string("ogsgg"), drawingOf(*test, g, c.ogsgg)}}) {
-              const SceneGraphLayout layout = layoutSceneGraph(drawing);
-              for (const auto& [ext, bytes] : {std::pair{".dot", &layout.dot}, std::pair{".svg", &layout.svg}})
-                if (auto s = writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + which + ext)).string(), *bytes); !s) return s.error();
+            const ComparisonLayouts layouts = layoutComparison(*test, g, c);
+            for (const auto& [which, layout] : {std::pair{"baseline", &layouts.baseline}, std::pair{"ogsgg", &layouts.ogsgg}}) {
+              for (const auto& [ext, bytes] : {std::pair{".dot", &layout->dot}, std::pair{".svg", &layout->svg}})
+                if (auto s = writeFileAtomic((fs::path(o.outDir) / "graphs" / (stem + "-" + std::string(which) + ext)).string(), *bytes); !s) return s.error();
             }
             qualitative += "| " + g.id + " | ![](graphs/" + stem + "-baseline.svg) | ![](graphs/" + stem + "-ogsgg.svg) |\n";
           }

@@ -75,13 +75,6 @@ const Codecs& codecs() {
 
 }  // namespace
 
-bool imageCodecsLoaded() {
-  // RTLD_NOLOAD: ask without loading it.
-  void* handle = ::dlopen(modulePath(kImageCodecsModule).c_str(), RTLD_NOW | RTLD_NOLOAD);
-  if (handle) ::dlclose(handle);
-  return handle != nullptr;
-}
-
 Result<cv::Mat> readImageFile(const std::string& path) {
   // The header first: a 30,000 × 30,000 PNG of a few KB would decompress to 2.6 GB.
   if (const auto [w, h] = headerSize(readHead(path, 64 * 1024)); w && h && w * h > kMaxPixels)

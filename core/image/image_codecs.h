@@ -18,7 +18,5 @@ namespace ogsgg {
 Result<cv::Mat> readImageFile(const std::string& path);
 /** PNG bytes of an 8-bit image; compression 0 (fast) to 9 (small). */
 Result<std::vector<unsigned char>> encodePng(const cv::Mat& image, int compression = 3);
-/** True once the codec module is loaded in this process. */
-bool imageCodecsLoaded();
 
 }  // namespace ogsgg

@@ -7,9 +7,8 @@ namespace ogsgg {
 
 Result<EvaluationReport> evaluateScoresOn(const Dataset& test, const Ontology& ontology, ScoreSet scores, const std::string& scoresFile,
                                           const std::string& variant, const RunOptions& run) {
-  if (auto s = alignScores(scores, test.predicates.names(), scoresFile); !s) return s.error();
+  if (auto s = fitScores(scores, test, scoresFile); !s) return s.error();
   const int P = test.predicates.size();
-  if (auto s = checkScores(scores, test, P, scoresFile); !s) return s.error();
   EvaluationOptions options;
   options.ks = {1, P};
   options.run = run;  // progress over chunks of images, per level and k

@@ -180,4 +180,8 @@ SceneGraphDrawing drawingOf(const Dataset& ds, const SceneGraph& image, const st
   return d;
 }
 
+ComparisonLayouts layoutComparison(const Dataset& dataset, const SceneGraph& image, const ImageComparison& comparison) {
+  return {layoutSceneGraph(drawingOf(dataset, image, comparison.baseline, &comparison.pruned)), layoutSceneGraph(drawingOf(dataset, image, comparison.ogsgg))};
+}
+
 }  // namespace ogsgg

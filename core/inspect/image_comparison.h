@@ -53,4 +53,11 @@ std::string prunedMarkdown(const Dataset& dataset, const SceneGraph& image, cons
 SceneGraphDrawing drawingOf(const Dataset& dataset, const SceneGraph& image, const std::vector<GraphTriplet>& triplets,
                             const std::vector<PrunedTriplet>* pruned = nullptr);
 
+/** The comparison's two pictures, laid out: the baseline graph with OG-SGG's pruned triplets marked, and OG-SGG's
+ *  graph. The studio's predict view, `ogsgg inspect` and the experiment's qualitative page draw these. */
+struct ComparisonLayouts {
+  SceneGraphLayout baseline, ogsgg;
+};
+ComparisonLayouts layoutComparison(const Dataset& dataset, const SceneGraph& image, const ImageComparison& comparison);
+
 }  // namespace ogsgg

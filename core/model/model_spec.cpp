@@ -1,10 +1,20 @@
 #include "core/model/model_spec.h"
 
+#include <algorithm>
+
 #include "core/util/json_document.h"
 
 #include <nlohmann/json.hpp>
 
 namespace ogsgg {
+
+std::string architectureProblem(const std::string& name) {
+  const auto& names = architectureNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return {};
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return "architecture \"" + name + "\" is not one of " + list;
+}
 
 ModelSpec ModelSpec::defaults(const std::string& architecture) {
   ModelSpec s;
@@ -15,8 +25,7 @@ ModelSpec ModelSpec::defaults(const std::string& architecture) {
 }
 
 Status ModelSpec::check() const {
-  if (architecture != "simple-semantic" && architecture != "simple-semantic-positional" && architecture != "vrd-rans")
-    return makeError("architecture \"" + architecture + "\" is not one of simple-semantic, simple-semantic-positional, vrd-rans");
+  if (const std::string problem = architectureProblem(architecture); !problem.empty()) return makeError(problem);
   if (vectorDim < 1 || hidden < 1 || predicates.empty()) return makeError("vector_dim, hidden and predicates must be given");
   // Sizes past these are no network this project trains or runs (hidden 10⁹ asks LibTorch for terabytes).
   constexpr int kWidest = 65536;

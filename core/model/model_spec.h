@@ -11,6 +11,14 @@
 
 namespace ogsgg {
 
+/** The three networks, by the names weights files, the CLI and the experiment use. */
+inline const std::vector<std::string>& architectureNames() {
+  static const std::vector<std::string> names{"simple-semantic", "simple-semantic-positional", "vrd-rans"};
+  return names;
+}
+/** Empty when `name` is one of them; else the error's sentence. */
+std::string architectureProblem(const std::string& name);
+
 struct ModelSpec {
   std::string architecture = "simple-semantic";  // or "simple-semantic-positional", "vrd-rans"
   int vectorDim = 250;

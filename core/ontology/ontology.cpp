@@ -315,12 +315,4 @@ std::string Ontology::hierarchyPath(int c) const {
   return join(path, " > ");
 }
 
-std::vector<int> Ontology::superPropertiesOf(int p) const {
-  std::vector<int> out{p};
-  for (size_t i = 0; i < out.size(); ++i)
-    for (int q : property(out[i]).superProperties)
-      if (std::find(out.begin(), out.end(), q) == out.end()) out.push_back(q);
-  return out;
-}
-
 }  // namespace ogsgg

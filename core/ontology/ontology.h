@@ -159,9 +159,6 @@ class Ontology {
   /** Direct, named superclass path from a root to c, by labels ("furniture > chair"). */
   std::string hierarchyPath(int c) const;
 
-  /** p and every superproperty above it (reflexive, transitive). */
-  std::vector<int> superPropertiesOf(int p) const;
-
  private:
   friend class OntologyBuilder;
   friend class OntologyLoader;

@@ -65,7 +65,7 @@ std::optional<Triplet> otherStatement(const Ontology& ontology, const Vocabulary
   std::vector<Implication> implied;
   reasoner.closure(alone, {}, &implied);
   for (const Implication& i : implied)
-    if ((i.rule == "symmetric" || i.rule.rfind("inverse", 0) == 0) && i.triplet.s == t.o && i.triplet.o == t.s) return i.triplet;
+    if (i.reverses() && i.triplet.s == t.o && i.triplet.o == t.s) return i.triplet;
   return std::nullopt;
 }
 

@@ -68,7 +68,6 @@ class RdfGraph {
 
   const std::vector<RdfTriple>& triples() const { return m_triples; }
   const RdfTerm& term(TermId id) const { return m_terms.at(static_cast<size_t>(id)); }
-  int termCount() const { return static_cast<int>(m_terms.size()); }
   /** Id of an IRI term, or kNoTerm if the graph never mentions it. */
   TermId findIri(std::string_view iri) const;
   bool isIri(TermId id) const { return id >= 0 && term(id).kind == RdfTerm::Kind::Iri; }

@@ -78,6 +78,16 @@ struct Reasoner::FactSet {
     from.push_back(source);
     return true;
   }
+  ImplicationRule ruleOf(size_t i) const {
+    switch (why[i].rule) {
+      case Rule::Asserted:
+      case Rule::Symmetric: return ImplicationRule::Symmetric;
+      case Rule::InverseOf: return ImplicationRule::InverseOf;
+      case Rule::SubPropertyOf: return ImplicationRule::SubPropertyOf;
+      case Rule::Transitive: return ImplicationRule::Transitive;
+    }
+    return ImplicationRule::Symmetric;
+  }
   std::string text(size_t i, const Ontology& onto) const {
     switch (why[i].rule) {
       case Rule::Asserted: return "";
@@ -89,6 +99,16 @@ struct Reasoner::FactSet {
     return "";
   }
 };
+
+const char* implicationRuleName(ImplicationRule rule) {
+  switch (rule) {
+    case ImplicationRule::Symmetric: return "symmetric";
+    case ImplicationRule::InverseOf: return "inverse";
+    case ImplicationRule::SubPropertyOf: return "subproperty";
+    case ImplicationRule::Transitive: return "transitive";
+  }
+  return "?";
+}
 
 Reasoner::Reasoner(const Ontology& ontology, SceneBinding binding) : m_onto(ontology), m_binding(std::move(binding)) {
   const int n = ontology.propertyCount();
@@ -189,7 +209,7 @@ SceneGraph Reasoner::closure(const SceneGraph& scene, const ClosureOptions& opti
     if (f.s == f.o && !(options.reflexiveLoops && m_onto.property(f.property).has(Characteristic::Reflexive))) continue;
     const Triplet t{f.s, vocabPredicate, f.o};
     if (!out.addTriplet(t)) continue;
-    if (implied) implied->push_back({t, set.text(i, m_onto), set.facts[static_cast<size_t>(set.from[i])]});
+    if (implied) implied->push_back({t, set.ruleOf(i), set.text(i, m_onto), set.facts[static_cast<size_t>(set.from[i])]});
   }
   return out;
 }

@@ -21,11 +21,19 @@ struct Fact {
   bool operator==(const Fact& f) const { return s == f.s && property == f.property && o == f.o; }
 };
 
+/** The rule that implies a triplet. */
+enum class ImplicationRule { Symmetric, InverseOf, SubPropertyOf, Transitive };
+/** "symmetric", "inverse", "subproperty", "transitive": the rule's kind, as reports count them. */
+const char* implicationRuleName(ImplicationRule rule);
+
 /** An implied triplet and the rule that gave it. */
 struct Implication {
   Triplet triplet;   // in the vocabulary's predicate ids
-  std::string rule;  // "symmetric", "inverse of on top of", "transitive", "subproperty of near"
+  ImplicationRule kind = ImplicationRule::Symmetric;
+  std::string rule;  // for people: "symmetric", "inverse of on top of", "transitive", "subproperty of near"
   Fact from;         // the fact it was derived from (ontology terms)
+  /** One statement said the other way round: an inverse or symmetric implication. */
+  bool reverses() const { return kind == ImplicationRule::Symmetric || kind == ImplicationRule::InverseOf; }
 };
 
 struct ClosureOptions {

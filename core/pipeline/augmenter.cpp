@@ -1,16 +1,6 @@
 #include "core/pipeline/augmenter.h"
 
 namespace ogsgg {
-namespace {
-
-std::string ruleKind(const std::string& rule) {
-  for (const char* kind : {"symmetric", "inverse", "transitive", "subproperty"})
-    if (rule.starts_with(kind)) return kind;
-  return rule;
-}
-
-}  // namespace
-
 Dataset augmentDataset(const Reasoner& reasoner, const Dataset& dataset, const RunOptions& run, AugmentReport* report) {
   Dataset out;
   out.classes = dataset.classes;
@@ -26,7 +16,7 @@ Dataset augmentDataset(const Reasoner& reasoner, const Dataset& dataset, const R
       r.asserted += dataset.images[i].triplets.size();
       r.added += why[i].size();
       for (const Implication& imp : why[i]) {
-        ++r.byRule[ruleKind(imp.rule)];
+        ++r.byRule[implicationRuleName(imp.kind)];
         ++r.byPredicate[static_cast<size_t>(imp.triplet.p)];
       }
     }

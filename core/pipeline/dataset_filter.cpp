@@ -7,15 +7,6 @@
 
 namespace ogsgg {
 
-const char* ambiguousPolicyName(AmbiguousPolicy p) {
-  switch (p) {
-    case AmbiguousPolicy::All: return "all";
-    case AmbiguousPolicy::First: return "first";
-    case AmbiguousPolicy::Drop: return "drop";
-  }
-  return "?";
-}
-
 Status ImageFilter::check(const Vocabulary& classes) const {
   std::vector<std::string> unknown;
   for (const auto* list : {&withClasses, &withoutClasses})

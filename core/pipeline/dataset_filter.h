@@ -23,7 +23,6 @@ struct ImageFilter {
 };
 
 enum class AmbiguousPolicy { All, First, Drop };
-const char* ambiguousPolicyName(AmbiguousPolicy p);
 
 struct MappingOptions {
   AmbiguousPolicy ambiguous = AmbiguousPolicy::All;

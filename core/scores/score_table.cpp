@@ -370,4 +370,38 @@ Result<ScoreTable> alignScores(const ScoreTable& table, const std::vector<std::s
   return adaptScores(table, columnOf);
 }
 
+Status adaptScores(ScoreSet& scores, const std::vector<std::vector<int>>& sourcesOf, size_t sourceCount, const std::vector<std::string>& targets,
+                   const std::string& file) {
+  for (auto& [id, t] : scores.images) {
+    if (t.predicates() != static_cast<int>(sourceCount))
+      return makeFileError(file, "image " + printable(id, 80) + ": " + std::to_string(t.predicates()) + " score columns, but " +
+                                     std::to_string(sourceCount) + " source predicates are named");
+    t = adaptScores(t, sourcesOf);
+  }
+  scores.predicates = targets;
+  return okStatus();
+}
+
+Status fitScores(ScoreSet& scores, const Dataset& dataset, const std::string& file, const ScoreFit& fit) {
+  const std::vector<std::string> names = dataset.predicates.names();
+  if (auto s = alignScores(scores, names, file, fit.missing); !s) return s;
+  if (fit.everyImage) {
+    if (auto s = checkScores(scores, dataset, static_cast<int>(names.size()), file); !s) return s;
+  } else {
+    for (const auto& [id, t] : scores.images)
+      if (t.predicates() != static_cast<int>(names.size()))
+        return makeFileError(file, "image " + printable(id, 80) + " has " + std::to_string(t.predicates()) + " score columns, but the dataset has " +
+                                       std::to_string(names.size()) + " predicates");
+  }
+  scores.predicates = names;
+  return okStatus();
+}
+
+Result<ScoreSet> readScoresFor(const std::string& path, const Dataset& dataset, const ScoreFit& fit) {
+  auto scores = readScores(path);
+  if (!scores) return scores.error();
+  if (auto s = fitScores(*scores, dataset, path, fit); !s) return s.error();
+  return scores;
+}
+
 }  // namespace ogsgg

@@ -68,6 +68,10 @@ Status checkScores(const ScoreSet& scores, const Dataset& dataset, int predicate
  * sourcesOf[t] lists the source columns of target t.
  */
 ScoreTable adaptScores(const ScoreTable& source, const std::vector<std::vector<int>>& sourcesOf);
+/** Every table of a set over `sourceCount` source predicates adapted so (a table of another column count is an
+ *  error naming `file` and the image); afterwards scores.predicates = targets. */
+Status adaptScores(ScoreSet& scores, const std::vector<std::vector<int>>& sourcesOf, size_t sourceCount, const std::vector<std::string>& targets,
+                   const std::string& file);
 
 /** sourcesOf for named columns put in another order: wanted[t] takes the columns of `names` with the same matching key (none: NaN). */
 std::vector<std::vector<int>> columnsByName(const std::vector<std::string>& names, const std::vector<std::string>& wanted);
@@ -83,6 +87,20 @@ enum class MissingColumn { Error, NaN };
  * an error naming `file`.
  */
 Status alignScores(ScoreSet& scores, const std::vector<std::string>& wanted, const std::string& file, MissingColumn missing = MissingColumn::Error);
+/** How scores meet a dataset (fitScores): which tables must be there. */
+struct ScoreFit {
+  MissingColumn missing = MissingColumn::Error;
+  /** true: every image of two or more objects has a table of n(n−1) rows (an evaluation); false: the tables
+   *  there are have the dataset's predicate count, and images may lack one (the studio's import). */
+  bool everyImage = true;
+};
+
+/** The one way scores meet a dataset: columns put in its predicate order (alignScores), then the tables'
+ *  shapes checked (checkScores); errors name `file`. Afterwards scores.predicates names the dataset's. */
+Status fitScores(ScoreSet& scores, const Dataset& dataset, const std::string& file, const ScoreFit& fit = {});
+/** readScores, then fitScores. */
+Result<ScoreSet> readScoresFor(const std::string& path, const Dataset& dataset, const ScoreFit& fit = {});
+
 /** One table whose columns are named `names`. */
 Result<ScoreTable> alignScores(const ScoreTable& table, const std::vector<std::string>& names, const std::vector<std::string>& wanted,
                                MissingColumn missing = MissingColumn::NaN);

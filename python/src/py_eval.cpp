@@ -14,6 +14,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/eval/incremental_evaluation.h"
 #include "core/eval/metrics.h"
 #include "core/eval/post_processor.h"
 #include "core/ontology/scene_binding.h"
@@ -183,153 +184,109 @@ py::dict postProcess(const py::object& ontology, const FloatArray& scores, const
   return post.run(scores, IntArray(static_cast<py::ssize_t>(ids.size()), ids.data()), k, limit, explain);
 }
 
-/** ogsgg.Evaluator: MetricsAccumulator per (level, k), fed one image at a time, as evaluate() does. */
+/** ogsgg.Evaluator: core/eval's IncrementalEvaluation (the one `ogsgg evaluate` runs), fed one image at a time;
+ *  here only the Python arguments are read. */
 class Evaluator {
  public:
   Evaluator(const py::object& predicates, std::vector<int> Ks, const std::vector<py::object>& ks, const std::string& divisor,
             const py::object& ontology, std::optional<std::vector<std::string>> classes,
             std::optional<std::vector<std::string>> levels, const std::optional<std::vector<std::vector<std::string>>>& train,
-            const std::string& implied)
-      : m_implied(impliedOf(implied)) {
-    const std::shared_ptr<const Ontology> onto = ontologyArg(ontology, "ontology", true);
+            const std::string& implied) {
+    std::shared_ptr<const Ontology> onto = ontologyArg(ontology, "ontology", true);
+    Vocabulary names;
     if (py::isinstance<py::int_>(predicates)) {
       const long long P = predicates.cast<long long>();
       if (P < 1 || P > 100000) raise("predicates: between 1 and 100,000 predicates, got " + std::to_string(P));
-      for (int p = 0; p < static_cast<int>(P); ++p) m_predicates.add(std::to_string(p));
+      for (int p = 0; p < static_cast<int>(P); ++p) names.add(std::to_string(p));
     } else {
-      const auto names = predicates.cast<std::vector<std::string>>();
-      for (size_t i = 0; i < names.size(); ++i)
+      const auto given = predicates.cast<std::vector<std::string>>();
+      for (size_t i = 0; i < given.size(); ++i)
         for (size_t j = 0; j < i; ++j)
-          if (names[i] == names[j])  // (they would merge into one column silently)
-            raise("predicates: \"" + names[i] + "\" is given twice (columns " + std::to_string(j) + " and " + std::to_string(i) + ")");
-      m_predicates = Vocabulary(names);
+          if (given[i] == given[j])  // (they would merge into one column silently)
+            raise("predicates: \"" + given[i] + "\" is given twice (columns " + std::to_string(j) + " and " + std::to_string(i) + ")");
+      names = Vocabulary(given);
     }
-    const int P = m_predicates.size();
-    if (P < 1) raise("Evaluator: give the predicates (names, or their number)");
-    if (Ks.empty()) raise("K: give at least one K");
-    for (int K : Ks)
-      if (K < 1) raise("K: K must be at least 1, got " + std::to_string(K));
+    if (names.size() < 1) raise("Evaluator: give the predicates (names, or their number)");
+    EvaluationOptions o;
     std::sort(Ks.begin(), Ks.end());
     if (std::adjacent_find(Ks.begin(), Ks.end()) != Ks.end()) raise("K: each K once (a K given twice would be reported twice)");
-    m_Ks = Ks;
+    o.Ks = Ks;
     for (const py::object& k : ks) {
-      if (py::isinstance<py::str>(k) && k.cast<std::string>() == "P") m_ks.push_back(P);
-      else if (py::isinstance<py::int_>(k) && k.cast<int>() >= 1) m_ks.push_back(k.cast<int>());
+      if (py::isinstance<py::str>(k) && k.cast<std::string>() == "P") o.ks.push_back(names.size());
+      else if (py::isinstance<py::int_>(k) && k.cast<int>() >= 1) o.ks.push_back(k.cast<int>());
       else raise("k: each graph constraint is a positive integer or \"P\"");
     }
-    if (m_ks.empty()) raise("k: give at least one graph constraint");
-    m_ks.erase(std::unique(m_ks.begin(), m_ks.end()), m_ks.end());
-    if (divisor == "min") m_divisor = RecallDivisor::MinKGt;
-    else if (divisor == "gt") m_divisor = RecallDivisor::Gt;
+    if (o.ks.empty()) raise("k: give at least one graph constraint");
+    if (divisor == "min") o.divisor = RecallDivisor::MinKGt;
+    else if (divisor == "gt") o.divisor = RecallDivisor::Gt;
     else raise("divisor must be \"min\" (min(K, |GT|), the paper's) or \"gt\" (|GT|)");
-    if (classes) m_classes = Vocabulary(*classes);
+    o.implied = impliedOf(implied);
+    o.levels.clear();
     for (const std::string& l : levels.value_or(onto ? std::vector<std::string>{"none", "constraints", "axioms"} : std::vector<std::string>{"none"}))
-      m_levels.push_back(levelOf(l));
-    if (m_levels.empty()) raise("levels: give at least one of \"none\", \"constraints\", \"axioms\" (an empty list reports nothing)");
-    const bool needsOntology = std::any_of(m_levels.begin(), m_levels.end(), [](PostLevel l) { return l != PostLevel::None; });
+      o.levels.push_back(levelOf(l));
+    const bool needsOntology = std::any_of(o.levels.begin(), o.levels.end(), [](PostLevel l) { return l != PostLevel::None; });
     if (needsOntology && !onto) raise("Evaluator: the constraints and axioms levels need ontology=");
     if (needsOntology && !classes) raise("Evaluator: the constraints and axioms levels need classes= (the class names the images' ids index)");
-    if (onto) {
-      if (!classes) m_classes = Vocabulary(std::vector<std::string>{});
-      m_post.emplace(std::move(onto), m_classes, m_predicates, m_implied);
-    }
+    std::optional<TrainingTriplets> seen;
     if (train) {
       if (!classes) raise("Evaluator: zR@K (train=) needs classes=");
-      m_train.emplace();
+      seen.emplace();
       for (const auto& t : *train) {
         if (t.size() != 3) raise("train: each training triplet is (subject class, predicate, object class)");
-        m_train->add(t[0], t[1], t[2]);
+        seen->add(t[0], t[1], t[2]);
       }
     }
-    for (size_t l = 0; l < m_levels.size(); ++l)
-      for (int k : m_ks) m_acc.emplace(std::pair(l, k), MetricsAccumulator(P, m_Ks, k, m_divisor));
+    const Vocabulary classNames(classes.value_or(std::vector<std::string>{}));
+    m_classesGiven = classes.has_value();
+    auto made = IncrementalEvaluation::make(std::move(onto), classNames, names, seen ? &*seen : nullptr, o);
+    if (!made) raise("Evaluator: " + made.error().message);
+    m_eval.emplace(std::move(made).value());
+    m_predicates = names.size();
   }
 
   void add(const FloatArray& scores, const py::object& gt, const py::object& classArg) {
     const std::optional<IntArray> classes = classArg.is_none() ? std::nullopt : std::optional<IntArray>(strictInts(classArg, "classes"));
     SceneGraph image;
-    image.id = std::to_string(m_images + m_skipped);
+    image.id = std::to_string(m_eval->images() + m_eval->skipped());
     if (py::isinstance<py::dict>(gt)) {
       readImage(gt.cast<py::dict>(), image);
     } else {
       const IntArray t = strictInts(gt, "gt");
       if (!t || (t.size() > 0 && (t.ndim() != 2 || t.shape(1) != 3))) raise("add: gt is an og-sgg image dict or an int array [m, 3] of (s, p, o)");
       const int n = classes ? static_cast<int>(classes->size()) : (scores.ndim() == 2 ? objectsForRows(scores.shape(0), "add") : 0);
-      for (int i = 0; i < n; ++i) image.objects.push_back({classes ? classes->data()[i] : -1, {}});
+      // Without classes= the images' class ids are never read (level "none", no zR@K): class 0 stands in.
+      for (int i = 0; i < n; ++i) image.objects.push_back({classes ? classes->data()[i] : (m_classesGiven ? -1 : 0), {}});
       for (py::ssize_t i = 0; i < (t.size() > 0 ? t.shape(0) : 0); ++i) image.triplets.push_back({t.at(i, 0), t.at(i, 1), t.at(i, 2)});
     }
-    const int n = static_cast<int>(image.objects.size()), P = m_predicates.size();
-    for (const SceneObject& o : image.objects)
-      if ((m_post || m_train) && (o.cls < 0 || o.cls >= m_classes.size()))
-        raise("add: image " + image.id + ": class id " + std::to_string(o.cls) + " is not among the " + std::to_string(m_classes.size()) + " classes");
-    for (const Triplet& t : image.triplets)
-      if (t.s < 0 || t.s >= n || t.o < 0 || t.o >= n || t.s == t.o || t.p < 0 || t.p >= P)
-        raise("add: image " + image.id + ": triplet (" + std::to_string(t.s) + ", " + std::to_string(t.p) + ", " + std::to_string(t.o) +
-              ") does not fit " + std::to_string(n) + " objects and " + std::to_string(P) + " predicates");
-    if (n < 2 || image.triplets.empty()) {
-      ++m_skipped;
-      return;
+    const int n = static_cast<int>(image.objects.size());
+    const ScoreTable table = IncrementalEvaluation::evaluates(image) ? tableOf(scores, n, m_predicates, "add: image " + image.id) : ScoreTable();
+    Status added = okStatus();
+    {
+      py::gil_scoped_release unlocked;
+      // Without the GIL two Python threads may feed one evaluator: their images are added one at a time.
+      const std::lock_guard lock(m_mutex);
+      added = m_eval->add(image, table);
     }
-    const ScoreTable table = tableOf(scores, n, P, "add: image " + image.id);
-    std::vector<bool> zero;
-    if (m_train)
-      for (const Triplet& t : image.triplets)
-        zero.push_back(!m_train->contains(m_classes.name(image.objects[static_cast<size_t>(t.s)].cls), m_predicates.name(t.p),
-                                          m_classes.name(image.objects[static_cast<size_t>(t.o)].cls)));
-    std::vector<const PostProcessor*> posts;
-    for (PostLevel l : m_levels) posts.push_back(m_post ? &m_post->at(l) : nullptr);
-    py::gil_scoped_release unlocked;
-    // Without the GIL two Python threads may feed one evaluator: their images are added one at a time.
-    const std::lock_guard lock(m_mutex);
-    PostResult ranked;
-    for (size_t l = 0; l < m_levels.size(); ++l)
-      for (int k : m_ks) {
-        if (posts[l]) posts[l]->run(image, table, k, m_Ks.back(), ranked);
-        else rankUnprocessed(image, table, k, ranked);
-        m_acc.at({l, k}).add(n, image.triplets, zero, ranked);
-      }
-    ++m_images;
+    if (!added) raise("add: " + added.error().message);
   }
 
-  /** The same document as `ogsgg evaluate -o report.json`, without the variant names. */
-  py::dict result() const {
-    const std::lock_guard lock(m_mutex);  // an add() in another thread may be running without the GIL
-    py::dict out;
-    out["predicates"] = m_predicates.names();
-    out["K"] = m_Ks;
-    out["k"] = m_ks;
-    out["divisor"] = m_divisor == RecallDivisor::MinKGt ? "min(K, |GT|)" : "|GT|";
-    out["images_evaluated"] = m_images;
-    out["images_skipped"] = m_skipped;
-    py::list rows;
-    for (size_t l = 0; l < m_levels.size(); ++l) {
-      py::list metrics;
-      for (int k : m_ks)
-        for (int K : m_Ks) {
-          const MetricValues v = m_acc.at({l, k}).values(K);
-          py::dict per;
-          for (size_t p = 0; p < v.perPredicate.size(); ++p)
-            per[py::str(m_predicates.name(static_cast<int>(p)))] = std::isnan(v.perPredicate[p]) ? py::object(py::none()) : py::object(py::float_(v.perPredicate[p]));
-          py::dict m;
-          m["k"] = k, m["K"] = K, m["R"] = v.recall, m["mR"] = v.meanRecall, m["R_global"] = v.recallGlobal, m["images"] = v.images;
-          m["per_predicate_R"] = per;
-          if (m_train) m["zR"] = v.zeroShot, m["zR_global"] = v.zeroShotGlobal, m["zero_shot_images"] = v.zeroShotImages;
-          metrics.append(m);
-        }
-      py::dict row;
-      row["post"] = postLevelName(m_levels[l]);
-      if (m_levels[l] == PostLevel::Axioms) row["implied"] = impliedName(m_implied);
-      row["metrics"] = metrics;
-      rows.append(row);
+  /** The same document as `ogsgg evaluate -o report.json` (core's formatReport), without the variant names. */
+  py::object result() const {
+    EvaluationReport report;
+    {
+      const std::lock_guard lock(m_mutex);  // an add() in another thread may be running without the GIL
+      if (auto s = m_eval->appendTo(report, ""); !s) raise(s.error().message);
     }
-    out["rows"] = rows;
-    return out;
+    return py::module_::import("json").attr("loads")(formatReport(report, ReportFormat::Json));
   }
   size_t images() const {
     const std::lock_guard lock(m_mutex);
-    return m_images;
+    return m_eval->images();
   }
-  size_t skipped() const { return m_skipped; }
+  size_t skipped() const {
+    const std::lock_guard lock(m_mutex);
+    return m_eval->skipped();
+  }
 
  private:
   void readImage(const py::dict& d, SceneGraph& image) const {
@@ -345,23 +302,11 @@ class Evaluator {
       raise("add: image " + image.id + " is not an og-sgg image dict ({\"objs\": [{\"v\"}], \"rels\": [{\"si\", \"di\", \"v\"}]}): " + e.what());
     }
   }
-  // The "none" level without an ontology: a PostProcessor at PostLevel::None never reads it, so any bound one will do.
-  void rankUnprocessed(const SceneGraph& image, const ScoreTable& table, int k, PostResult& ranked) const {
-    static const Ontology* empty = new Ontology();  // no classes, no properties; never destroyed (module lifetime)
-    static const PostProcessor* none = new PostProcessor(*empty, PostBinding{}, PostLevel::None);
-    none->run(image, table, k, m_Ks.back(), ranked);
-  }
 
-  Vocabulary m_predicates, m_classes;
-  std::vector<int> m_Ks, m_ks;
-  RecallDivisor m_divisor = RecallDivisor::MinKGt;
-  ImpliedTriplets m_implied;
-  std::vector<PostLevel> m_levels;
-  std::optional<BoundPost> m_post;
-  std::optional<TrainingTriplets> m_train;
-  std::map<std::pair<size_t, int>, MetricsAccumulator> m_acc;
-  size_t m_images = 0, m_skipped = 0;
-  mutable std::mutex m_mutex;  // guards the accumulators while add() runs without the GIL
+  std::optional<IncrementalEvaluation> m_eval;
+  int m_predicates = 0;
+  bool m_classesGiven = false;
+  mutable std::mutex m_mutex;  // guards the evaluation while add() runs without the GIL
 };
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "app/cli/command_list.h"
+
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/util/text.h"
 #include "core/util/xz.h"
@@ -120,8 +122,10 @@ TEST(Cli, UserErrorsExitOneWithAMessage) {
 TEST(Cli, EveryCommandOfTheHelpLoads) {
   const CliRun help = ogsgg("--help");
   ASSERT_EQ(help.code, 0) << help.out;
-  for (const char* command : {"ontology", "dataset", "evaluate", "vectors", "synth", "predict", "train", "experiment"}) {
+  for (const cli::Command& c : cli::kCommands) {
+    const char* command = c.name;
     EXPECT_THAT(help.out, HasSubstr("\n  " + std::string(command) + " ")) << command;
+    EXPECT_THAT(help.out, HasSubstr(c.summary)) << command;
     const CliRun r = ogsgg(std::string(command) + " --help");
 #ifdef OGSGG_WITH_TORCH
     EXPECT_EQ(r.code, 0) << command << ": " << r.out;

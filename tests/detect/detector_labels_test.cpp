@@ -64,6 +64,27 @@ TEST(DetectorLabels, MapErrorsNameTheFileAndLine) {
   EXPECT_THAT(l.error().what(), HasSubstr("names detector classes the names file does not have: \"human\" (line 2)"));
 }
 
+// The one loader `ogsgg detect` and the studio use: no map file, the detector's names; a map file, its table.
+TEST(DetectorLabels, LoadReadsTheClassMapWhenOneIsGiven) {
+  const std::vector<std::string> names{"person", "chair"};
+  auto plain = DetectorLabels::load(names, "", "teresa");
+  ASSERT_TRUE(plain) << plain.error().what();
+  EXPECT_EQ(plain->classes.names(), names);
+  EXPECT_TRUE(plain->known(1));
+  EXPECT_FALSE(plain->known(2));
+  EXPECT_FALSE(plain->known(-1));
+  const std::string dir = test::scratchDir("labels-load");
+  test::writeFile(dir + "/m.toml", "[teresa.class_map]\nseat = [\"chair\"]\n");
+  auto mapped = DetectorLabels::load(names, dir + "/m.toml", "teresa");
+  ASSERT_TRUE(mapped) << mapped.error().what();
+  EXPECT_EQ(mapped->classes.names(), (std::vector<std::string>{"seat"}));
+  EXPECT_EQ(mapped->classFor(0), -1);
+  EXPECT_EQ(mapped->classFor(1), 0);
+  auto other = DetectorLabels::load(names, dir + "/m.toml", "robot");
+  ASSERT_FALSE(other);
+  EXPECT_THAT(other.error().what(), HasSubstr("m.toml"));
+}
+
 // Proposes the same boxes for every image: two of "person", one of "bicycle".
 class FixedDetector : public ObjectDetector {
  public:

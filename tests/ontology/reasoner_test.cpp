@@ -53,6 +53,9 @@ TEST_F(TeresaScene, InverseGivesTheOtherDirection) {
   EXPECT_TRUE(closed.hasTriplet(t(table, "below", cup)));
   ASSERT_EQ(why.size(), 1u);
   EXPECT_EQ(why[0].rule, "inverse of on top of");
+  EXPECT_EQ(why[0].kind, ImplicationRule::InverseOf);
+  EXPECT_TRUE(why[0].reverses());
+  EXPECT_STREQ(implicationRuleName(why[0].kind), "inverse");
   EXPECT_EQ(closed.triplets.size(), 2u);
 }
 

@@ -53,6 +53,53 @@ TEST(ScoreFiles, ZipAndJsonRoundTrip) {
   }
 }
 
+// The one way a score file meets a dataset: named columns reordered to the dataset's predicates, then every
+// image's table checked (an evaluation), or only the tables there are (the studio's import, NaN for a missing
+// predicate).
+TEST(ScoreFiles, ReadScoresForPutsColumnsInTheDatasetsOrderAndChecksShapes) {
+  const std::string dir = test::scratchDir("scores-for");
+  ScoreSet named;
+  named.predicates = {"near", "on"};
+  ScoreTable t(2, 2);
+  t.data() = {1, 2, 3, 4};  // row 0: near 1, on 2
+  named.images["a"] = t;
+  ASSERT_TRUE(writeScores(named, dir + "/s.json"));
+  Dataset d;
+  d.classes = Vocabulary({"cup", "table"});
+  d.predicates = Vocabulary({"on", "near"});
+  SceneGraph a;
+  a.id = "a";
+  a.objects = {{0, {0, 0, 1, 1}, {}}, {1, {2, 0, 1, 1}, {}}};
+  d.images = {a};
+  auto fitted = readScoresFor(dir + "/s.json", d);
+  ASSERT_TRUE(fitted) << fitted.error().what();
+  EXPECT_EQ(fitted->predicates, (std::vector<std::string>{"on", "near"}));
+  EXPECT_EQ(fitted->images.at("a").at(0, 0), 2.f);
+  EXPECT_EQ(fitted->images.at("a").at(0, 1), 1.f);
+  // An evaluation needs every image; the import takes the tables there are.
+  SceneGraph b = a;
+  b.id = "b";
+  d.images.push_back(b);
+  auto missing = readScoresFor(dir + "/s.json", d);
+  ASSERT_FALSE(missing);
+  EXPECT_THAT(missing.error().what(), HasSubstr("has no scores for image b"));
+  EXPECT_THAT(missing.error().what(), HasSubstr("s.json"));
+  EXPECT_TRUE(readScoresFor(dir + "/s.json", d, {MissingColumn::Error, false}));
+  // A predicate without a column: an error, or NaN for the import.
+  d.predicates = Vocabulary({"on", "near", "under"});
+  EXPECT_FALSE(readScoresFor(dir + "/s.json", d, {MissingColumn::Error, false}));
+  auto withNaN = readScoresFor(dir + "/s.json", d, {MissingColumn::NaN, false});
+  ASSERT_TRUE(withNaN) << withNaN.error().what();
+  EXPECT_TRUE(std::isnan(withNaN->images.at("a").at(0, 2)));
+  // Unnamed columns must already be the dataset's count.
+  ScoreSet unnamed;
+  unnamed.images["a"] = t;
+  ASSERT_TRUE(writeScores(unnamed, dir + "/u.zip"));
+  auto wrongCount = readScoresFor(dir + "/u.zip", d, {MissingColumn::NaN, false});
+  ASSERT_FALSE(wrongCount);
+  EXPECT_THAT(wrongCount.error().what(), HasSubstr("image a has 2 score columns, but the dataset has 3 predicates"));
+}
+
 // A zip as numpy's savez writes it (stored entries), with float64 arrays in npy v2 and v3 and Fortran order.
 std::string npyHeaderV(int version, const std::string& header) {
   std::string h = header;

@@ -48,8 +48,6 @@ class AnnotateWorkspace : public QWidget {
   void pickClass(const QPoint& viewportAt, std::function<void(const QString&)> then);
   QListView* imageList() const { return m_imageList; }
   QLineEdit* imageFilter() const { return m_filter; }
-  QTableView* tripletTable() const { return m_triplets; }
-  QListView* violationList() const { return m_violations; }
   /** The current image's objects: selecting one selects it on the canvas (in relation mode: picks it). The main window docks it. */
   QListView* objectList() const { return m_objects; }
   /** The line over the canvas that says what is under review ("Suggestion 2 of 9: person 1 sitting on chair 2, score 0.83"). */
@@ -66,7 +64,6 @@ class AnnotateWorkspace : public QWidget {
    *  predicate (until the studio closes). Tests answer without a dialog. */
   void setConfirmRefused(std::function<RefusedAnswer(const QString& predicate, const QString& reason)> ask) { m_confirmRefused = std::move(ask); }
   /** The predicates whose refusals are no longer asked about. */
-  const QSet<QString>& unaskedPredicates() const { return m_unasked; }
 
  signals:
   void imageChanged(int image);

@@ -40,7 +40,6 @@ class AnnotationCanvas : public QGraphicsView {
   void setMode(Mode mode);
   Mode mode() const { return m_mode; }
   void setShowImplied(bool show);
-  bool showImplied() const { return m_showImplied; }
   int selectedObject() const { return m_selected; }
   void selectObject(int object);
   /** Objects drawn emphasised (a violation's or a triplet's), without changing the selection. */

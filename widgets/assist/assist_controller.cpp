@@ -20,8 +20,8 @@ namespace {
 std::vector<Proposal> proposalsOf(const std::vector<Detection>& found, const DetectorLabels& labels) {
   std::vector<Proposal> out;
   for (const Detection& d : found) {
-    if (d.label < 0 || d.label >= static_cast<int>(labels.detectorNames.size())) continue;
-    const int cls = labels.classOf[static_cast<size_t>(d.label)];
+    if (!labels.known(d.label)) continue;
+    const int cls = labels.classFor(d.label);
     out.push_back({cls >= 0 ? labels.classes.name(cls) : std::string(), labels.detectorNames[static_cast<size_t>(d.label)], d.confidence, d.box});
   }
   return out;
@@ -87,15 +87,9 @@ void AssistController::loadDetector(const QString& model, const QString& weights
         o.names = names;
         auto d = DnnDetector::load(o);
         if (!d) return d.error();
-        DetectorLabels labels = DetectorLabels::identity((*d)->classNames());
-        if (!classMap.empty()) {
-          auto map = readNameMap(classMap, mapName, "class_map");
-          if (!map) return map.error();
-          auto mapped = DetectorLabels::fromMap(*map, (*d)->classNames());
-          if (!mapped) return mapped.error();
-          labels = std::move(mapped).value();
-        }
-        return Loaded{std::shared_ptr<ObjectDetector>(std::move(d).value()), std::move(labels)};
+        auto labels = DetectorLabels::load((*d)->classNames(), classMap, mapName);
+        if (!labels) return labels.error();
+        return Loaded{std::shared_ptr<ObjectDetector>(std::move(d).value()), std::move(labels).value()};
       },
       [this, name = QFileInfo(model).fileName()](Result<Loaded> loaded) {
         if (!loaded) {

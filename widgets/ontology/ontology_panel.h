@@ -34,7 +34,6 @@ class OntologyPanel : public QWidget {
   ClassTreeModel* classModel() const { return m_classModel; }
   PredicateTableModel* predicateModel() const { return m_predicateModel; }
   ConstraintMatrixModel* matrixModel() const { return m_matrixModel; }
-  QListWidget* notesList() const { return m_notes; }
   ImportTreeWidget* importTree() const { return m_imports; }
 
  private:

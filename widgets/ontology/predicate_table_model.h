@@ -16,7 +16,6 @@ class PredicateTableModel : public QAbstractTableModel {
   explicit PredicateTableModel(QObject* parent = nullptr);
 
   void setOntology(std::shared_ptr<const Ontology> ontology);
-  int propertyAt(const QModelIndex& index) const { return index.isValid() ? index.row() : -1; }
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;

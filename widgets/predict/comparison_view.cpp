@@ -91,8 +91,9 @@ void ComparisonView::clear() {
 }
 
 void ComparisonView::showComparison(const Dataset& dataset, const SceneGraph& image, const ImageComparison& c) {
-  m_baselineView->setGraph(layoutSceneGraph(drawingOf(dataset, image, c.baseline, &c.pruned)));
-  m_ogsggView->setGraph(layoutSceneGraph(drawingOf(dataset, image, c.ogsgg)));
+  ComparisonLayouts layouts = layoutComparison(dataset, image, c);
+  m_baselineView->setGraph(std::move(layouts.baseline));
+  m_ogsggView->setGraph(std::move(layouts.ogsgg));
   m_pruned->clear();
   for (const PrunedTriplet& p : c.pruned) {
     const QString text = QString::fromStdString(prunedLine(dataset, image, p));

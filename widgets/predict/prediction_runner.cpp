@@ -74,29 +74,14 @@ void PredictionRunner::loadModel(const QString& weights) {
 }
 
 bool PredictionRunner::importScores(const QString& path, QString* error) {
-  auto s = readScores(path.toStdString());
+  // Columns in the document's predicate order now (named ones by name, NaN where the file has none);
+  // unnamed columns must already be that many. Named after the document's predicates from here on, so a
+  // vocabulary that grows later gets NaN columns for the new predicates.
+  auto s = readScoresFor(path.toStdString(), m_document->dataset(), {MissingColumn::NaN, false});
   if (!s) {
     if (error) *error = QString::fromStdString(s.error().what());
     return false;
   }
-  // Columns in the document's predicate order now (named ones by name, NaN where the file has none);
-  // unnamed columns must already be that many. Named after the document's predicates from here on, so a
-  // vocabulary that grows later gets NaN columns for the new predicates.
-  const std::vector<std::string> names = m_document->dataset().predicates.names();
-  if (auto aligned = alignScores(*s, names, path.toStdString(), MissingColumn::NaN); !aligned) {
-    if (error) *error = QString::fromStdString(aligned.error().what());
-    return false;
-  }
-  for (const auto& [id, t] : s->images)
-    if (t.predicates() != static_cast<int>(names.size())) {
-      if (error)
-        *error = tr("%1: image %2 has %3 score columns, but the dataset has %4 predicates")
-                     .arg(path, QString::fromStdString(printable(id, 80)))
-                     .arg(t.predicates())
-                     .arg(names.size());
-      return false;
-    }
-  s->predicates = names;
   m_imported = std::move(s).value();
   m_importedFile = path;
   m_scores.clear();
