@@ -228,7 +228,7 @@ cv::Mat draw(const SynthScene& scene, Profile profile, bool withBoxes) {
   }
   // Stable per-scene randomness for textures.
   uint64_t seed = 0x2545F4914F6CDD1Dull;
-  for (const Object3& o : w.objects) seed = seed * 31 + static_cast<uint64_t>(o.x * 1000) + static_cast<uint64_t>(o.cls);
+  for (const Object3& o : w.objects) seed = seed * 31 + static_cast<uint64_t>(static_cast<int64_t>(o.x * 1000)) + static_cast<uint64_t>(o.cls);  // x may be negative
   cv::RNG rng(seed);
   std::vector<size_t> order(w.objects.size());
   std::iota(order.begin(), order.end(), 0);

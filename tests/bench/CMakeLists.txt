@@ -26,7 +26,7 @@ endif()
 
 if(OGSGG_BUILD_GUI)
   add_executable(bench_studio studio_bench.cpp)
-  target_link_libraries(bench_studio PRIVATE ogsgg_defaults ogsgg_widgets benchmark::benchmark)
+  target_link_libraries(bench_studio PRIVATE ogsgg_defaults ogsgg_widgets ogsgg_test_networks benchmark::benchmark)
   target_compile_definitions(bench_studio PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

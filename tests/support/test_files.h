@@ -13,7 +13,14 @@
 namespace ogsgg::test {
 
 /** Bounds on time (never on results) widen in a sanitized build, which runs several times slower. */
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__)  // gcc
+#define OGSGG_TEST_SANITIZED 1
+#elif defined(__has_feature)  // clang
+#if __has_feature(address_sanitizer)
+#define OGSGG_TEST_SANITIZED 1
+#endif
+#endif
+#ifdef OGSGG_TEST_SANITIZED
 inline constexpr double kTimeScale = 5.0;
 #else
 inline constexpr double kTimeScale = 1.0;
