@@ -21,7 +21,9 @@
 
 #include "core/model/box_mask.h"
 #include "core/scene/image_files.h"
+#include "core/train/checkpoint.h"
 #include "core/train/loss_curve.h"
+#include "core/util/atomic_file.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
@@ -358,6 +360,198 @@ ScoreTable torchPredict(const SafeTensors& weights, const std::vector<std::vecto
   return TorchPredictor(weights).predict(vectors, boxes, width, height, threads, features);
 }
 
+namespace {
+
+// One optimizer step's sums over the ranks: every parameter's gradient, then every batch-norm running statistic,
+// as one buffer and one all-reduce, written back; the statistics become their mean over the step's images. In one
+// process (--grad-accum) the gradients are already the step's, and only the statistics are averaged.
+class StepReducer {
+ public:
+  StepReducer(Net& net, ProcessGroup* group) : m_net(net), m_group(group) {
+    // Batch-norm running statistics (not num_batches_tracked, which nothing reads: momentum is set).
+    for (auto& b : net->named_buffers())
+      if (b.key().find("num_batches_tracked") == std::string::npos) m_stats.push_back(b.value());
+    for (const auto& p : net->parameters()) m_flatSize += static_cast<size_t>(p.numel());
+    for (const auto& t : m_stats) m_flatSize += static_cast<size_t>(t.numel());
+  }
+  std::vector<torch::Tensor>& stats() { return m_stats; }
+  /** Values in each step's all-reduce (0 in one process). */
+  size_t floats() const { return m_group ? m_flatSize : 0; }
+
+  Status reduce(const std::vector<torch::Tensor>& statSums, double images) {
+    torch::NoGradGuard guard;
+    if (!m_group) {
+      for (size_t k = 0; k < m_stats.size(); ++k) m_stats[k].copy_(statSums[k] / images);
+      return okStatus();
+    }
+    m_flat.assign(m_flatSize, 0.f);
+    size_t at = 0;
+    auto put = [&](const torch::Tensor& t) {
+      if (t.defined()) {
+        const torch::Tensor c = t.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+        std::copy(c.data_ptr<float>(), c.data_ptr<float>() + c.numel(), m_flat.begin() + static_cast<std::ptrdiff_t>(at));
+      }
+    };
+    for (const auto& p : m_net->parameters()) put(p.grad()), at += static_cast<size_t>(p.numel());
+    for (size_t k = 0; k < m_stats.size(); ++k) put(statSums[k]), at += static_cast<size_t>(m_stats[k].numel());
+    if (auto s = m_group->allreduceSum(m_flat.data(), m_flat.size()); !s) return s;
+    at = 0;
+    auto view = [&](const torch::Tensor& like) { return torch::from_blob(m_flat.data() + at, like.sizes(), torch::kFloat32).to(like.device()); };
+    for (auto& p : m_net->parameters()) {
+      const torch::Tensor summed = view(p);
+      if (p.grad().defined()) p.mutable_grad().copy_(summed);
+      else p.mutable_grad() = summed.clone();
+      at += static_cast<size_t>(p.numel());
+    }
+    for (auto& t : m_stats) t.copy_(view(t) / images), at += static_cast<size_t>(t.numel());
+    return okStatus();
+  }
+
+ private:
+  Net& m_net;
+  ProcessGroup* m_group;
+  std::vector<torch::Tensor> m_stats;
+  size_t m_flatSize = 0;
+  std::vector<float> m_flat;
+};
+
+// The mean loss over the validation images (eval mode, no gradients); in a distributed run each rank takes
+// every W-th one and the sums are added up, so every rank sees the same number.
+Result<double> meanValidationLoss(Net& net, const Dataset& val, const Prepared& in, const ModelSpec& spec, unsigned seed, ProcessGroup* group,
+                                  const std::function<torch::Tensor(const Batch&)>& lossOf) {
+  const int world = group ? group->size() : 1, me = group ? group->rank() : 0, P = static_cast<int>(spec.predicates.size());
+  net->eval();
+  std::vector<double> sumCount{0, 0};
+  {
+    torch::NoGradGuard guard;
+    int eligible = 0;
+    for (size_t i = 0; i < val.images.size(); ++i) {
+      const SceneGraph& g = val.images[i];
+      if (g.objects.size() < 2 || g.triplets.empty()) continue;
+      if (eligible++ % world != me) continue;
+      const auto rows = sampleMinibatch(g, seed ^ static_cast<unsigned>(i * 7919));
+      const Batch b = makeBatch(spec, in.vectors[i], in.masks[i], in.features[i], g, rows, P);
+      sumCount[0] += lossOf(b).item<double>();
+      sumCount[1] += 1;
+    }
+  }
+  net->train();
+  if (group)
+    if (auto s = group->allreduceSum(sumCount.data(), sumCount.size()); !s) return s.error();
+  return sumCount[1] > 0 ? sumCount[0] / sumCount[1] : 0.0;
+}
+
+struct StepTotals {
+  double lossSum = 0, images = 0;  // this rank's
+  double allreduceSeconds = 0;
+  size_t steps = 0;
+};
+
+// One epoch's optimizer steps over `order` (shuffled): a step takes the next W x gradAccum images, position j of
+// the step going to rank j % W; each image's loss is divided by the step's image count, so the summed gradient is
+// the step's mean. With several images in a step, each one's forward starts from the step's running statistics,
+// and the statistics become the mean of their updates (on every rank the same, as the gradients).
+Result<StepTotals> trainSteps(Net& net, torch::optim::AdamW& optimizer, StepReducer& reducer, const Dataset& train, const Prepared& in,
+                              const ModelSpec& spec, const std::vector<size_t>& order, const std::vector<unsigned>& seeds, const TrainOptions& options,
+                              const std::function<torch::Tensor(const Batch&)>& lossOf) {
+  ProcessGroup* const group = options.group;
+  const int world = group ? group->size() : 1, me = group ? group->rank() : 0, P = static_cast<int>(spec.predicates.size());
+  const size_t perStep = static_cast<size_t>(world) * static_cast<size_t>(options.gradAccum);
+  const bool shared = perStep > 1;
+  std::vector<torch::Tensor>& stats = reducer.stats();
+  StepTotals totals;
+  for (size_t first = 0; first < order.size(); first += perStep, ++totals.steps) {
+    if (options.cancelled && options.cancelled()) return cancelledError("training");
+    const size_t inStep = std::min(perStep, order.size() - first);
+    optimizer.zero_grad();
+    std::vector<torch::Tensor> start, statSums;
+    if (shared)
+      for (const auto& t : stats) start.push_back(t.detach().clone()), statSums.push_back(torch::zeros_like(t));
+    for (size_t j = static_cast<size_t>(me); j < inStep; j += static_cast<size_t>(world)) {
+      const size_t i = order[first + j];
+      const SceneGraph& g = train.images[i];
+      const Batch b = makeBatch(spec, in.vectors[i], in.masks[i], in.features[i], g, sampleMinibatch(g, seeds[first + j]), P);
+      if (shared) {
+        torch::NoGradGuard guard;
+        for (size_t k = 0; k < stats.size(); ++k) stats[k].copy_(start[k]);
+      }
+      torch::Tensor loss = lossOf(b);
+      (inStep == 1 ? loss : loss / static_cast<double>(inStep)).backward();
+      if (shared) {
+        torch::NoGradGuard guard;
+        for (size_t k = 0; k < stats.size(); ++k) statSums[k] += stats[k];
+      }
+      totals.lossSum += loss.item<double>();
+      totals.images += 1;
+    }
+    if (shared) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (auto s = reducer.reduce(statSums, static_cast<double>(inStep)); !s) return s.error();
+      totals.allreduceSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    optimizer.step();
+  }
+  return totals;
+}
+
+// Every rank must hold the same weights (same updates from the same summed gradients): element-wise largest
+// and smallest over the ranks must agree before rank 0 writes them.
+Status sameOnEveryRank(const SafeTensors& weights, ProcessGroup* group) {
+  if (!group) return okStatus();
+  std::vector<double> hi, lo;
+  for (const auto& [name, t] : weights.tensors)
+    for (float x : t.data) hi.push_back(x);
+  lo = hi;
+  if (auto s = group->allreduceMax(hi.data(), hi.size()); !s) return s;
+  if (auto s = group->allreduceMin(lo.data(), lo.size()); !s) return s;
+  double spread = 0;
+  for (size_t i = 0; i < hi.size(); ++i) spread = std::max(spread, hi[i] - lo[i]);
+  if (!(spread == 0))
+    return makeError("distributed training: the ranks' weights differ by up to " + std::to_string(spread) +
+                     " after training (they must be identical; is every rank given the same data and options?)");
+  return okStatus();
+}
+
+// Weights that are not finite (a loss that diverged) are no model: say so instead of writing them.
+Status finiteWeights(const SafeTensors& weights, size_t epochs) {
+  for (const auto& [name, t] : weights.tensors)
+    for (float x : t.data)
+      if (!std::isfinite(x))
+        return makeError("training diverged: tensor " + name + " holds non-finite values (NaN or inf) after " + std::to_string(epochs) +
+                         " epochs; try a smaller --lr");
+  return okStatus();
+}
+
+// LibTorch's message carries a backtrace: its first line says what is wrong.
+std::string firstLine(const std::exception& e) {
+  std::string first = e.what();
+  return printable(first.substr(0, first.find('\n')), 200);
+}
+
+Status loadOptimizer(torch::optim::AdamW& optimizer, const std::string& file) {
+  // A FIFO or a device as optimizer.pt would block LibTorch's reader forever.
+  if (const std::string why = fileProblem(file); !why.empty()) return makeFileError(file, why);
+  try {
+    torch::load(optimizer, file);
+  } catch (const std::exception& e) {
+    return makeFileError(file, "cannot be read as this network's optimizer state: " + firstLine(e));
+  }
+  return okStatus();
+}
+
+/** The optimizer state serialised in memory, then saved atomically (LibTorch's own file writing is neither checked nor atomic). */
+Status saveOptimizer(const torch::optim::AdamW& optimizer, const std::string& file) {
+  std::ostringstream bytes;
+  try {
+    torch::save(optimizer, bytes);
+  } catch (const std::exception& e) {
+    return makeFileError(file, "the optimizer state cannot be serialised: " + firstLine(e));
+  }
+  return writeFileAtomic(file, bytes.str());
+}
+
+}  // namespace
+
 Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const SemanticVectors& vectors, const TrainOptions& options,
                                const std::function<void(const EpochReport&)>& progress) {
   if (auto s = options.check(); !s) return s.error();
@@ -387,10 +581,8 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   Net net(spec);
   net->to(device);
   torch::optim::AdamW optimizer(net->parameters(), torch::optim::AdamWOptions(options.learningRate).weight_decay(options.weightDecay));
-  const int P = static_cast<int>(spec.predicates.size());
   ProcessGroup* const group = options.group;
-  const int world = group ? group->size() : 1, me = group ? group->rank() : 0;
-  const bool writer = me == 0;  // rank 0 alone writes loss files and checkpoints
+  const bool writer = !group || group->rank() == 0;  // rank 0 alone writes loss files and checkpoints
   auto forward = [&](const Batch& b) {
     if (device.is_cpu()) return net->forward(b.s1, b.s2, b.masks, b.features);
     return net->forward(b.s1.to(device), b.s2.to(device), b.masks.to(device), b.features.to(device));
@@ -398,136 +590,35 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
   auto lossOf = [&](const Batch& b) { return torchRankingLoss(forward(b), device.is_cpu() ? b.targets : b.targets.to(device)); };
   // Sums every rank's values in place (a no-op in one process).
   auto sumOverRanks = [&](std::vector<double>& v) -> Status { return group ? group->allreduceSum(v.data(), v.size()) : okStatus(); };
-  // Batch-norm running statistics (not num_batches_tracked, which nothing reads: momentum is set).
-  std::vector<torch::Tensor> stats;
-  for (auto& b : net->named_buffers())
-    if (b.key().find("num_batches_tracked") == std::string::npos) stats.push_back(b.value());
-  // One step's sums over the ranks: every parameter's gradient, then every running statistic, as one
-  // buffer and one all-reduce, written back; the statistics become their mean over the step's images.
-  // In one process (--grad-accum) the gradients are already the step's, and only the statistics are averaged.
-  size_t flatSize = 0;
-  for (const auto& p : net->parameters()) flatSize += static_cast<size_t>(p.numel());
-  for (const auto& t : stats) flatSize += static_cast<size_t>(t.numel());
-  std::vector<float> flat;
-  auto reduceStep = [&](const std::vector<torch::Tensor>& statSums, double images) -> Status {
-    torch::NoGradGuard guard;
-    if (!group) {
-      for (size_t k = 0; k < stats.size(); ++k) stats[k].copy_(statSums[k] / images);
-      return okStatus();
-    }
-    flat.assign(flatSize, 0.f);
-    size_t at = 0;
-    auto put = [&](const torch::Tensor& t) {
-      if (t.defined()) {
-        const torch::Tensor c = t.detach().to(torch::kCPU, torch::kFloat32).contiguous();
-        std::copy(c.data_ptr<float>(), c.data_ptr<float>() + c.numel(), flat.begin() + static_cast<std::ptrdiff_t>(at));
-      }
-    };
-    for (const auto& p : net->parameters()) put(p.grad()), at += static_cast<size_t>(p.numel());
-    for (size_t k = 0; k < stats.size(); ++k) put(statSums[k]), at += static_cast<size_t>(stats[k].numel());
-    if (auto s = group->allreduceSum(flat.data(), flat.size()); !s) return s;
-    at = 0;
-    auto view = [&](const torch::Tensor& like) { return torch::from_blob(flat.data() + at, like.sizes(), torch::kFloat32).to(like.device()); };
-    for (auto& p : net->parameters()) {
-      const torch::Tensor summed = view(p);
-      if (p.grad().defined()) p.mutable_grad().copy_(summed);
-      else p.mutable_grad() = summed.clone();
-      at += static_cast<size_t>(p.numel());
-    }
-    for (auto& t : stats) t.copy_(view(t) / images), at += static_cast<size_t>(t.numel());
-    return okStatus();
-  };
+  StepReducer reducer(net, group);
   std::vector<size_t> order;
   for (size_t i = 0; i < train.images.size(); ++i)
     if (train.images[i].objects.size() >= 2 && !train.images[i].triplets.empty()) order.push_back(i);
   if (order.empty()) return makeError("the training set has no image with two objects and a triplet");
-  // Mean over the validation images; in a distributed run each rank takes every W-th one and the sums
-  // are added up, so every rank sees the same number.
-  auto validationLoss = [&]() -> Result<double> {
-    net->eval();
-    torch::NoGradGuard guard;
-    std::vector<double> sumCount{0, 0};
-    int eligible = 0;
-    for (size_t i = 0; i < val.images.size(); ++i) {
-      const SceneGraph& g = val.images[i];
-      if (g.objects.size() < 2 || g.triplets.empty()) continue;
-      if (eligible++ % world != me) continue;
-      const auto rows = sampleMinibatch(g, options.seed ^ static_cast<unsigned>(i * 7919));
-      const Batch b = makeBatch(spec, valIn->vectors[i], valIn->masks[i], valIn->features[i], g, rows, P);
-      sumCount[0] += lossOf(b).item<double>();
-      sumCount[1] += 1;
-    }
-    net->train();
-    if (auto s = sumOverRanks(sumCount); !s) return s.error();
-    return sumCount[1] > 0 ? sumCount[0] / sumCount[1] : 0.0;
-  };
+  auto validationLoss = [&]() { return meanValidationLoss(net, val, *valIn, spec, options.seed, group, lossOf); };
   std::optional<SafeTensors> best;
   double bestLoss = std::numeric_limits<double>::infinity();
   int sinceBest = 0, firstEpoch = 1;
   std::vector<EpochReport> history;
-  namespace fs = std::filesystem;
-  const fs::path ckpt(options.checkpointDir);
   if (options.resume) {
-    auto last = SafeTensors::read((ckpt / "last.safetensors").string());
-    auto bestSaved = SafeTensors::read((ckpt / "best.safetensors").string());
-    if (!last) return last.error();
-    if (!bestSaved) return bestSaved.error();
-    if (auto s = fromSafeTensors(net, *last); !s) return makeFileError((ckpt / "last.safetensors").string(), s.error().message);
-    const std::string lastFile = (ckpt / "last.safetensors").string(), optimizerFile = (ckpt / "optimizer.pt").string();
-    // The numbers first (a checkpoint is outside data): whole numbers in range, a finite loss, each named when wrong.
-    auto whole = [&](const char* key, long long lo, long long hi, int& out) -> Status {
-      auto it = last->metadata.find(key);
-      if (it == last->metadata.end()) return makeFileError(lastFile, std::string("has no \"") + key + "\" in its metadata: not a checkpoint of ogsgg train");
-      long long v = 0;
-      const std::string& text = it->second;
-      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-        return makeFileError(lastFile, std::string("metadata \"") + key + "\" is \"" + printable(text, 40) + "\", not a whole number");
-      if (v < lo || v > hi)
-        return makeFileError(lastFile, std::string("metadata \"") + key + "\" is " + text + ", out of range (" + std::to_string(lo) + " to " + std::to_string(hi) + ")");
-      out = static_cast<int>(v);
-      return okStatus();
-    };
-    int done = 0;
-    if (auto s = whole("epoch", std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), done); !s) return s.error();
-    if (done < 1 || done > options.epochs)
-      return makeFileError(lastFile, "the checkpoint is at epoch " + std::to_string(done) + ", but --epochs is " + std::to_string(options.epochs) +
-                                         ": nothing is left to train (give more epochs, or start afresh)");
-    if (auto s = whole("since_best", 0, options.patience, sinceBest); !s) return s.error();
-    {
-      auto it = last->metadata.find("best_loss");
-      if (it == last->metadata.end()) return makeFileError(lastFile, "has no \"best_loss\" in its metadata: not a checkpoint of ogsgg train");
-      double v = 0;
-      const std::string& text = it->second;
-      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec != std::errc() || end != text.data() + text.size() || text.empty() || !std::isfinite(v) || v < 0)
-        return makeFileError(lastFile, "metadata \"best_loss\" is \"" + printable(text, 40) + "\", not a finite loss of 0 or more");
-      bestLoss = v;
-    }
-    firstEpoch = done + 1;
-    // A FIFO or a device as optimizer.pt would block LibTorch's reader forever.
-    if (const std::string why = fileProblem(optimizerFile); !why.empty()) return makeFileError(optimizerFile, why);
-    try {
-      torch::load(optimizer, optimizerFile);
-    } catch (const std::exception& e) {
-      // LibTorch's message carries a backtrace: its first line says what is wrong.
-      std::string first = e.what();
-      first = first.substr(0, first.find('\n'));
-      return makeFileError(optimizerFile, "cannot be read as this network's optimizer state: " + printable(first, 200));
-    }
-    std::istringstream in(last->metadata["history"]);  // "epoch,train,val epoch,train,val ..."
-    EpochReport r;
-    char comma;
-    while (in >> r.epoch >> comma >> r.trainLoss >> comma >> r.valLoss) history.push_back(r);
-    best = std::move(bestSaved).value();
+    auto saved = Checkpoint::read(options.checkpointDir, options.epochs, options.patience);
+    if (!saved) return saved.error();
+    if (auto s = fromSafeTensors(net, saved->last); !s) return makeFileError(Checkpoint::lastPath(options.checkpointDir), s.error().message);
+    if (auto s = loadOptimizer(optimizer, Checkpoint::optimizerPath(options.checkpointDir)); !s) return s.error();
+    firstEpoch = saved->epoch + 1;
+    bestLoss = saved->bestLoss;
+    sinceBest = saved->sinceBest;
+    history = std::move(saved->history);
+    best = std::move(saved->best);
   }
-  std::ofstream csv;
-  if (!options.lossCsv.empty() && writer) {
-    csv.open(options.lossCsv);
-    if (!csv) return makeFileError(options.lossCsv, "cannot be written (the loss curve goes there)");
-    csv << "epoch,train_loss,val_loss\n";
-    for (const EpochReport& r : history) csv << r.epoch << "," << r.trainLoss << "," << r.valLoss << "\n";
-  }
+  // The loss curve, rewritten atomically after each epoch (and now, so that a path that cannot be written stops the run before it starts).
+  const bool writesCsv = !options.lossCsv.empty() && writer;
+  auto writeCsv = [&]() -> Status {
+    if (!writesCsv) return okStatus();
+    if (auto s = writeFileAtomic(options.lossCsv, lossCsv(history)); !s) return makeFileError(options.lossCsv, "cannot be written (the loss curve goes there): " + s.error().message);
+    return okStatus();
+  };
+  if (auto s = writeCsv(); !s) return s.error();
   net->train();
   for (int epoch = firstEpoch; epoch <= options.epochs && sinceBest < options.patience; ++epoch) {
     const auto start = std::chrono::steady_clock::now();
@@ -537,47 +628,11 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     // Each position's minibatch seed, drawn in order on every rank (one process draws the same ones).
     std::vector<unsigned> seeds(order.size());
     for (unsigned& seed : seeds) seed = static_cast<unsigned>(rng());
-    // A step takes the next W x gradAccum images; position j of the step goes to rank j % W. Each image's
-    // loss is divided by the step's image count, so the summed gradient is the step's mean.
-    const size_t perStep = static_cast<size_t>(world) * static_cast<size_t>(options.gradAccum);
-    std::vector<double> lossSum{0, 0};  // this rank's loss sum and image count
-    double allreduceTime = 0;
-    size_t steps = 0;
-    for (size_t first = 0; first < order.size(); first += perStep, ++steps) {
-      if (options.cancelled && options.cancelled()) return cancelledError("training");
-      const size_t inStep = std::min(perStep, order.size() - first);
-      optimizer.zero_grad();
-      // With several images in a step, each one's forward starts from the step's running statistics, and
-      // the statistics become the mean of their updates (on every rank the same, as the gradients).
-      const bool shared = perStep > 1;
-      std::vector<torch::Tensor> start, statSums;
-      if (shared)
-        for (const auto& t : stats) start.push_back(t.detach().clone()), statSums.push_back(torch::zeros_like(t));
-      for (size_t j = static_cast<size_t>(me); j < inStep; j += static_cast<size_t>(world)) {
-        const size_t i = order[first + j];
-        const SceneGraph& g = train.images[i];
-        const auto rows = sampleMinibatch(g, seeds[first + j]);
-        const Batch b = makeBatch(spec, trainIn->vectors[i], trainIn->masks[i], trainIn->features[i], g, rows, P);
-        if (shared) {
-          torch::NoGradGuard guard;
-          for (size_t k = 0; k < stats.size(); ++k) stats[k].copy_(start[k]);
-        }
-        torch::Tensor loss = lossOf(b);
-        (inStep == 1 ? loss : loss / static_cast<double>(inStep)).backward();
-        if (shared) {
-          torch::NoGradGuard guard;
-          for (size_t k = 0; k < stats.size(); ++k) statSums[k] += stats[k];
-        }
-        lossSum[0] += loss.item<double>();
-        lossSum[1] += 1;
-      }
-      if (shared) {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (auto s = reduceStep(statSums, static_cast<double>(inStep)); !s) return s.error();
-        allreduceTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      }
-      optimizer.step();
-    }
+    auto totals = trainSteps(net, optimizer, reducer, train, *trainIn, spec, order, seeds, options, lossOf);
+    if (!totals) return totals.error();
+    std::vector<double> lossSum{totals->lossSum, totals->images};
+    const double allreduceTime = totals->allreduceSeconds;
+    const size_t steps = totals->steps;
     const double mine = lossSum[1];
     if (auto s = sumOverRanks(lossSum); !s) return s.error();
     EpochReport r;
@@ -589,12 +644,9 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
     r.imagesPerSecond = mine / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.allreduceSeconds = allreduceTime;
     r.steps = steps;
-    r.allreduceFloats = group ? flatSize : 0;
+    r.allreduceFloats = reducer.floats();
     history.push_back(r);
-    if (csv.is_open()) {
-      csv << epoch << "," << r.trainLoss << "," << r.valLoss << std::endl;
-      if (!csv) return makeFileError(options.lossCsv, "cannot be written (a full disk?)");
-    }
+    if (auto s = writeCsv(); !s) return s.error();
     if (progress) progress(r);
     if (r.valLoss < bestLoss || !best) {  // (!best: a NaN validation loss still leaves weights to return)
       bestLoss = std::min(bestLoss, r.valLoss);
@@ -604,45 +656,17 @@ Result<SafeTensors> trainModel(const Dataset& train, const Dataset& val, const S
       ++sinceBest;  // early stopping once this reaches the patience: the best weights are returned
     }
     if (!options.checkpointDir.empty() && writer) {
-      std::error_code ec;
-      fs::create_directories(ckpt, ec);
-      SafeTensors last = toSafeTensors(net);
-      last.metadata["epoch"] = std::to_string(epoch);
-      last.metadata["best_loss"] = std::to_string(bestLoss);
-      last.metadata["since_best"] = std::to_string(sinceBest);
-      std::string h;
-      for (const EpochReport& e : history) h += std::to_string(e.epoch) + "," + std::to_string(e.trainLoss) + "," + std::to_string(e.valLoss) + " ";
-      last.metadata["history"] = h;
-      if (auto s = last.write((ckpt / "last.safetensors").string()); !s) return s.error();
-      if (auto s = best->write((ckpt / "best.safetensors").string()); !s) return s.error();
-      torch::save(optimizer, (ckpt / "optimizer.pt").string());
+      const Checkpoint state{toSafeTensors(net), *best, epoch, bestLoss, sinceBest, history};
+      if (auto s = state.write(options.checkpointDir); !s) return s.error();
+      if (auto s = saveOptimizer(optimizer, Checkpoint::optimizerPath(options.checkpointDir)); !s) return s.error();
     }
     if (group && !options.checkpointDir.empty())
       if (auto s = group->barrier(); !s) return s.error();  // no rank runs ahead of a checkpoint being written
   }
   if (!options.lossPng.empty() && writer)
     if (auto s = writeLossCurvePng(history, options.lossPng); !s) return s.error();
-  if (group) {
-    // Every rank must hold the same weights (same updates from the same summed gradients): element-wise
-    // largest and smallest over the ranks must agree before rank 0 writes them.
-    std::vector<double> hi, lo;
-    for (const auto& [name, t] : best->tensors)
-      for (float x : t.data) hi.push_back(x);
-    lo = hi;
-    if (auto s = group->allreduceMax(hi.data(), hi.size()); !s) return s.error();
-    if (auto s = group->allreduceMin(lo.data(), lo.size()); !s) return s.error();
-    double spread = 0;
-    for (size_t i = 0; i < hi.size(); ++i) spread = std::max(spread, hi[i] - lo[i]);
-    if (!(spread == 0))
-      return makeError("distributed training: the ranks' weights differ by up to " + std::to_string(spread) +
-                       " after training (they must be identical; is every rank given the same data and options?)");
-  }
-  // Weights that are not finite (a loss that diverged) are no model: say so instead of writing them.
-  for (const auto& [name, t] : best->tensors)
-    for (float x : t.data)
-      if (!std::isfinite(x))
-        return makeError("training diverged: tensor " + name + " holds non-finite values (NaN or inf) after " + std::to_string(history.size()) +
-                         " epochs; try a smaller --lr");
+  if (auto s = sameOnEveryRank(*best, group); !s) return s.error();
+  if (auto s = finiteWeights(*best, history.size()); !s) return s.error();
   return std::move(*best);
 }
 

@@ -199,7 +199,13 @@ class Evaluator {
       if (P < 1 || P > 100000) raise("predicates: between 1 and 100,000 predicates, got " + std::to_string(P));
       for (int p = 0; p < static_cast<int>(P); ++p) names.add(std::to_string(p));
     } else {
-      const auto given = predicates.cast<std::vector<std::string>>();
+      std::vector<std::string> given;
+      try {
+        given = predicates.cast<std::vector<std::string>>();
+      } catch (const py::cast_error&) {
+        throw py::type_error("predicates: expected the predicate names (a list of str) or their number, got " +
+                             py::str(py::type::handle_of(predicates).attr("__name__")).cast<std::string>());
+      }
       for (size_t i = 0; i < given.size(); ++i)
         for (size_t j = 0; j < i; ++j)
           if (given[i] == given[j])  // (they would merge into one column silently)

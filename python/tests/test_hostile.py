@@ -95,3 +95,25 @@ def test_ids_that_would_wrap_or_be_cut_are_refused(ontology):
         ev.add(scores(), np.array([[2**32 + 2, 0, 1]], np.int64), np.array([0, 1]))
     ev.add(scores(), np.zeros((0, 3), np.int64), np.array([0, 1]))
     ev.add(scores(), [], np.array([0, 1]))  # an empty list is float64 to numpy: fine when empty
+
+
+# Every public callable given values of the wrong type (None, numbers, strings, bytes, lists, dicts, arrays, an
+# ontology) in its first three places: a TypeError or our own error, never pybind11's "Unable to cast Python
+# instance to C++ type" (Evaluator(None) gave it: issue 28).
+def test_wrong_types_never_surface_pybind11s_cast_message(ontology, tmp_path, monkeypatch):
+    import itertools
+
+    monkeypatch.chdir(tmp_path)  # a writer given "x" writes there
+
+    wrong = [None, 1, 1.5, "x", b"x", [1], {"a": 1}, object(), np.zeros(3), ontology]
+    callables = [getattr(ogsgg, n) for n in dir(ogsgg) if not n.startswith("_") and callable(getattr(ogsgg, n)) and n != "Error"]
+    ev = ogsgg.Evaluator(8)
+    post = ogsgg.PostProcessor(ontology, ["person", "chair"])
+    callables += [ev.add, post, ontology.constraints]
+    for f in callables:
+        for n in (1, 2, 3):
+            for args in itertools.product(wrong, repeat=n):
+                try:
+                    f(*args)
+                except Exception as e:  # noqa: BLE001 (any error of ours is fine: the message is what is checked)
+                    assert "Unable to cast" not in str(e), (f, args, e)

@@ -1,6 +1,7 @@
 // LibTorch twins vs the Eigen engine, the minibatch sampler, the ranking loss, and a short training run.
 
 #include "core/train/trainer.h"
+#include "core/train/checkpoint.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -24,6 +25,7 @@
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/scene/image_files.h"
 #include "core/synth/scene_generator.h"
+#include "tests/support/test_files.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -396,6 +398,38 @@ TEST(Training, HostileCheckpointsAndOptionsAreClearErrors) {
   refusedOption([](TrainOptions& t) { t.threads = 100000; }, "threads must be from 0 (automatic) to");
   refusedOption([](TrainOptions& t) { t.spec.hidden = 1000000000; }, "hidden must be at most 65536");
   refusedOption([&](TrainOptions& t) { t.lossCsv = dir + "/no/such/folder/loss.csv"; }, "loss.csv: cannot be written");
+  // Every write of the trainer is checked: a checkpoint folder that is a file stops the run with its name.
+  test::writeBytes(dir + "/a-file", "x");
+  refusedOption([&](TrainOptions& t) { t.checkpointDir = dir + "/a-file"; }, "a-file: cannot be made for the checkpoint");
+}
+
+// The checkpoint's state, written and read back as the trainer does (torch-free: core/train/checkpoint).
+TEST(Training, CheckpointStateRoundTrips) {
+  const std::string dir = test::scratchDir("checkpoint-state") + "/ckpt";
+  Checkpoint c;
+  c.last.tensors["w"] = {{2}, {1.f, 2.f}};
+  c.best.tensors["w"] = {{2}, {3.f, 4.f}};
+  c.epoch = 3;
+  c.bestLoss = 0.25;
+  c.sinceBest = 1;
+  c.history = {{1, 0.9, 0.8}, {2, 0.7, 0.25}, {3, 0.6, 0.3}};
+  ASSERT_TRUE(c.write(dir));
+  auto back = Checkpoint::read(dir, 5, 2);
+  ASSERT_TRUE(back) << back.error().what();
+  EXPECT_EQ(back->epoch, 3);
+  EXPECT_DOUBLE_EQ(back->bestLoss, 0.25);
+  EXPECT_EQ(back->sinceBest, 1);
+  ASSERT_EQ(back->history.size(), 3u);
+  EXPECT_DOUBLE_EQ(back->history[1].valLoss, 0.25);
+  EXPECT_EQ(back->best.tensors.at("w").data, (std::vector<float>{3.f, 4.f}));
+  // Read for a shorter run or a smaller patience: named, not trained on.
+  auto done = Checkpoint::read(dir, 2, 2);
+  ASSERT_FALSE(done);
+  EXPECT_THAT(done.error().what(), HasSubstr("at epoch 3, but --epochs is 2"));
+  auto impatient = Checkpoint::read(dir, 5, 0);
+  ASSERT_FALSE(impatient);
+  EXPECT_THAT(impatient.error().what(), HasSubstr("metadata \"since_best\" is 1, out of range (0 to 0)"));
+  EXPECT_EQ(lossCsv(c.history).substr(0, 32), "epoch,train_loss,val_loss\n1,0.9,");
 }
 
 // What early stopping promises (issue 28: the test that stood here compared the minimum of a list with one of
