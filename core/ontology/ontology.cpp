@@ -190,6 +190,51 @@ std::vector<NameMatch> Ontology::matchProperties(const std::vector<std::string>&
   return matchAllByLabel<ObjectProperty>(m_properties, names, [](const ObjectProperty&) { return true; });
 }
 
+const char* restrictionKindName(ClassRestriction::Kind kind) {
+  switch (kind) {
+    case ClassRestriction::Kind::All: return "all values from";
+    case ClassRestriction::Kind::Some: return "some values from";
+    case ClassRestriction::Kind::HasValue: return "has value";
+    case ClassRestriction::Kind::Max: return "at most";
+    case ClassRestriction::Kind::Min: return "at least";
+    case ClassRestriction::Kind::Exactly: return "exactly";
+  }
+  return "?";
+}
+
+std::vector<std::pair<int, const ClassRestriction*>> Ontology::restrictionsOf(int c) const {
+  std::vector<std::pair<int, const ClassRestriction*>> out;
+  for (const ClassRestriction& r : cls(c).restrictions) out.push_back({c, &r});
+  auto add = [&](int a) {
+    if (a != c)
+      for (const ClassRestriction& r : cls(a).restrictions) out.push_back({a, &r});
+  };
+  // The ancestors as stored (a sorted list, or a bitset where that is smaller): never a pass over every class.
+  const std::vector<uint64_t>& bits = m_ancestorBits.at(static_cast<size_t>(c));
+  if (bits.empty()) {
+    for (int a : m_ancestorList[static_cast<size_t>(c)]) add(a);
+  } else {
+    for (size_t w = 0; w < bits.size(); ++w)
+      for (uint64_t b = bits[w]; b; b &= b - 1) add(static_cast<int>(w * 64) + __builtin_ctzll(b));
+  }
+  return out;
+}
+
+std::string Ontology::describe(const ClassRestriction& r) const {
+  const std::string p = r.property >= 0 ? property(r.property).label : "?";
+  const std::string on = r.inverse ? "inverse(" + p + ")" : p;
+  const std::string filler = r.filler >= 0 ? "." + describe(r.filler) : "";
+  switch (r.kind) {
+    case ClassRestriction::Kind::All: return "\u2200 " + on + filler;
+    case ClassRestriction::Kind::Some: return "\u2203 " + on + filler;
+    case ClassRestriction::Kind::HasValue: return on + " \u220b " + iriFragment(r.value);
+    case ClassRestriction::Kind::Max: return "\u2264 " + std::to_string(r.cardinality) + " " + on + filler;
+    case ClassRestriction::Kind::Min: return "\u2265 " + std::to_string(r.cardinality) + " " + on + filler;
+    case ClassRestriction::Kind::Exactly: return "= " + std::to_string(r.cardinality) + " " + on + filler;
+  }
+  return "?";
+}
+
 NameMatch Ontology::matchProperty(const std::string& name) const {
   return matchByLabel<ObjectProperty>(m_properties, name, [](const ObjectProperty&) { return true; });
 }

@@ -30,6 +30,22 @@ inline constexpr Characteristic kAllCharacteristics[] = {
     Characteristic::Asymmetric, Characteristic::Reflexive,        Characteristic::Irreflexive};
 const char* characteristicName(Characteristic c);
 
+/** A restriction a class states on its members (`C rdfs:subClassOf R`, or R a conjunct of C's superclass or
+ *  equivalent-class intersection): DESIGN.md "Class-local restrictions and property chains". */
+struct ClassRestriction {
+  enum class Kind { All, Some, HasValue, Max, Min, Exactly };
+  Kind kind = Kind::All;
+  int property = -1;     // the named object property of owl:onProperty
+  bool inverse = false;  // owl:onProperty [owl:inverseOf p]: p read backwards
+  int cardinality = -1;  // Max, Min, Exactly
+  ExprId filler = -1;    // All, Some, and qualified cardinalities (owl:onClass); -1: none (unqualified, HasValue)
+  std::string value;     // HasValue: the individual's IRI
+  std::string file;
+  int line = 0;
+};
+/** "∀ hasPart.handle", "≤ 1 inverse(isOn)", "∃ hasPart.handle", "= 2 hasPart.leg", "hasColor ∋ red" (labels). */
+const char* restrictionKindName(ClassRestriction::Kind kind);
+
 struct OntologyClass {
   std::string iri;
   std::string label;                // display label: untagged or English rdfs:label, else any, else the IRI fragment
@@ -37,6 +53,7 @@ struct OntologyClass {
   std::vector<int> parents;         // direct named superclasses (subClassOf, and named conjuncts of superclass expressions)
   std::vector<int> equivalents;     // named classes declared equivalent (both directions)
   std::vector<int> disjoints;       // declared disjoint (both directions)
+  std::vector<ClassRestriction> restrictions;  // its own (see Ontology::restrictionsOf for the inherited ones)
   bool declared = true;             // false: used in an axiom but never declared as a class
   int file = 0;                     // file of its declaration (the main file, 0, if it declares it)
   int line = 0;
@@ -119,6 +136,11 @@ class Ontology {
   const std::vector<OntologyClass>& classes() const { return m_classes; }
   const std::vector<ObjectProperty>& properties() const { return m_properties; }
   const OntologyClass& cls(int i) const { return m_classes.at(static_cast<size_t>(i)); }
+  /** The restrictions on class c's members: its own and every superclass's (equivalents included), each with the
+   *  class that states it, own first. */
+  std::vector<std::pair<int, const ClassRestriction*>> restrictionsOf(int c) const;
+  /** "∀ hasPart.handle", "≤ 1 hasPart", "∃ inverse(isOn).table" with labels. */
+  std::string describe(const ClassRestriction& r) const;
   const ObjectProperty& property(int i) const { return m_properties.at(static_cast<size_t>(i)); }
   int classCount() const { return static_cast<int>(m_classes.size()); }
   int propertyCount() const { return static_cast<int>(m_properties.size()); }

@@ -1,6 +1,7 @@
 #include "core/ontology/ontology_builder.h"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 
 #include "core/util/text.h"
@@ -10,6 +11,8 @@ namespace ogsgg {
 struct OntologyBuilder::Iris {
   TermId type, label, subClassOf, equivalentClass, disjointWith, members, disjointUnionOf, inverseOf, subPropertyOf,
       equivalentProperty, domain, range, unionOf, intersectionOf, complementOf, oneOf, onProperty, propertyChain;
+  TermId allValuesFrom, someValuesFrom, hasValue, maxCardinality, minCardinality, cardinality, maxQualifiedCardinality,
+      minQualifiedCardinality, qualifiedCardinality, onClass;
   TermId owlClass, rdfsClass, objectProperty, datatypeProperty, annotationProperty, functional, inverseFunctional,
       transitive, symmetric, asymmetric, reflexive, irreflexive, allDisjointClasses, restriction, datatype, thing,
       nothing, topObjectProperty, bottomObjectProperty, ontology, rdfsLiteral;
@@ -35,6 +38,16 @@ struct OntologyBuilder::Iris {
     oneOf = f(owl + "oneOf");
     onProperty = f(owl + "onProperty");
     propertyChain = f(owl + "propertyChainAxiom");
+    allValuesFrom = f(owl + "allValuesFrom");
+    someValuesFrom = f(owl + "someValuesFrom");
+    hasValue = f(owl + "hasValue");
+    maxCardinality = f(owl + "maxCardinality");
+    minCardinality = f(owl + "minCardinality");
+    cardinality = f(owl + "cardinality");
+    maxQualifiedCardinality = f(owl + "maxQualifiedCardinality");
+    minQualifiedCardinality = f(owl + "minQualifiedCardinality");
+    qualifiedCardinality = f(owl + "qualifiedCardinality");
+    onClass = f(owl + "onClass");
     owlClass = f(owl + "Class");
     rdfsClass = f(rdfs + "Class");
     objectProperty = f(owl + "ObjectProperty");
@@ -313,6 +326,116 @@ std::optional<ExprId> OntologyBuilder::parseExpr(TermId t, const RdfTriple& wher
   return result;
 }
 
+void OntologyBuilder::addRestriction(int cls, TermId t, const RdfTriple& where, const char* axiom) {
+  std::string why;
+  auto r = parseRestriction(t, where, why);
+  OntologyClass& c = m_onto.m_classes[static_cast<size_t>(cls)];
+  if (!r) {
+    note(OntologyNote::Kind::Unsupported, c.label, std::string(axiom) + " " + why + " is not used", where);
+    return;
+  }
+  // Read and listed (ontology info, the studio's ontology view); the tensor, post-processing and the closure use
+  // domain and range only, so the report still says so.
+  note(OntologyNote::Kind::Unsupported, c.label,
+       std::string(axiom) + " restriction " + m_onto.describe(*r) + " is listed, but pruning and reasoning do not use class restrictions", where);
+  for (const ClassRestriction& have : c.restrictions)
+    if (have.kind == r->kind && have.property == r->property && have.inverse == r->inverse && have.cardinality == r->cardinality &&
+        have.filler == r->filler && have.value == r->value)
+      return;
+  c.restrictions.push_back(std::move(*r));
+}
+
+bool OntologyBuilder::isRestriction(TermId t) const { return m_graph.isBlank(t) && !m_graph.objects(t, m_iri->onProperty).empty(); }
+
+std::optional<ClassRestriction> OntologyBuilder::parseRestriction(TermId t, const RdfTriple& where, std::string& why) {
+  const Iris& I = *m_iri;
+  auto one = [&](TermId p) -> std::optional<TermId> {
+    const std::vector<TermId> v = p == kNoTerm ? std::vector<TermId>{} : m_graph.objects(t, p);
+    if (v.empty()) return std::nullopt;
+    return v.front();
+  };
+  ClassRestriction r;
+  r.file = where.file < static_cast<int>(m_graph.files().size()) ? m_graph.files()[static_cast<size_t>(where.file)] : "";
+  r.line = where.line;
+  // The property: a named object property, or [owl:inverseOf p].
+  const TermId on = *one(I.onProperty);
+  TermId named = on;
+  if (m_graph.isBlank(on)) {
+    const std::vector<TermId> of = m_graph.objects(on, I.inverseOf);
+    if (of.empty() || !m_graph.isIri(of.front())) {
+      why = "a restriction on an anonymous property that is not [owl:inverseOf p]";
+      return std::nullopt;
+    }
+    named = of.front();
+    r.inverse = true;
+  }
+  r.property = propertyFor(named);
+  if (r.property < 0) {
+    why = "a restriction on " + entityName(named) + ", which is not an object property";
+    return std::nullopt;
+  }
+  auto filler = [&](TermId f) -> bool {
+    auto e = parseExpr(f, where, why, 1);
+    if (!e) {
+      why = "a restriction whose filler is " + why;
+      return false;
+    }
+    r.filler = *e;
+    return true;
+  };
+  auto count = [&](TermId lit) -> bool {
+    const std::string& text = m_graph.term(lit).value;
+    long long n = -1;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (m_graph.isIri(lit) || m_graph.isBlank(lit) || ec != std::errc() || end != text.data() + text.size() || n < 0 || n > 1'000'000) {
+      why = "a cardinality restriction whose number is \"" + printable(text, 40) + "\" (not a whole number from 0)";
+      return false;
+    }
+    r.cardinality = static_cast<int>(n);
+    return true;
+  };
+  const std::pair<TermId, ClassRestriction::Kind> cardinalities[] = {
+      {I.maxCardinality, ClassRestriction::Kind::Max},          {I.minCardinality, ClassRestriction::Kind::Min},
+      {I.cardinality, ClassRestriction::Kind::Exactly},         {I.maxQualifiedCardinality, ClassRestriction::Kind::Max},
+      {I.minQualifiedCardinality, ClassRestriction::Kind::Min}, {I.qualifiedCardinality, ClassRestriction::Kind::Exactly}};
+  if (auto f = one(I.allValuesFrom)) {
+    r.kind = ClassRestriction::Kind::All;
+    if (!filler(*f)) return std::nullopt;
+    return r;
+  }
+  if (auto f = one(I.someValuesFrom)) {
+    r.kind = ClassRestriction::Kind::Some;
+    if (!filler(*f)) return std::nullopt;
+    return r;
+  }
+  if (auto v = one(I.hasValue)) {
+    r.kind = ClassRestriction::Kind::HasValue;
+    if (!m_graph.isIri(*v)) {
+      why = "an owl:hasValue restriction whose value is not an individual's IRI";
+      return std::nullopt;
+    }
+    r.value = m_graph.term(*v).value;
+    return r;
+  }
+  for (const auto& [property, kind] : cardinalities)
+    if (auto n = one(property)) {
+      r.kind = kind;
+      if (!count(*n)) return std::nullopt;
+      const bool qualified = property == I.maxQualifiedCardinality || property == I.minQualifiedCardinality || property == I.qualifiedCardinality;
+      if (qualified) {
+        const auto c = one(I.onClass);
+        if (!c) {
+          why = "a qualified cardinality restriction without owl:onClass";
+          return std::nullopt;
+        }
+        if (!filler(*c)) return std::nullopt;
+      }
+      return r;
+    }
+  why = describeTerm(t);
+  return std::nullopt;
+}
+
 void OntologyBuilder::readClassAxioms() {
   const Iris& I = *m_iri;
   auto namedClass = [&](TermId t) -> int {
@@ -361,12 +484,21 @@ void OntologyBuilder::readClassAxioms() {
             continue;
           }
           std::string why;
+          if (isRestriction(item)) {
+            addRestriction(sub, item, t, axiom);
+            continue;
+          }
           auto part = parseExpr(item, t, why);
           note(OntologyNote::Kind::Unsupported, cls(sub).label,
                std::string(axiom) + " conjunct " + (part ? "\"" + m_onto.describe(*part) + "\"" : why) +
                    " adds nothing to the named hierarchy",
                t);
         }
+        continue;
+      }
+      if (isRestriction(t.o)) {
+        // C ⊑ R; of C ≡ R, the ⊑ direction only (C's members satisfy R).
+        addRestriction(sub, t.o, t, axiom);
         continue;
       }
       std::string why;

@@ -30,6 +30,11 @@ class OntologyBuilder {
   /** Parses a class expression; std::nullopt when unsupported, with the reason in `why`. */
   std::optional<ExprId> parseExpr(TermId t, const RdfTriple& where, std::string& why, int depth = 0);
   ExprId addExpr(ClassExpression e);
+  /** An owl:Restriction (a blank node with owl:onProperty). */
+  bool isRestriction(TermId t) const;
+  std::optional<ClassRestriction> parseRestriction(TermId t, const RdfTriple& where, std::string& why);
+  /** Parses restriction t as one of class cls's (a note when unsupported; a repeated one is kept once). */
+  void addRestriction(int cls, TermId t, const RdfTriple& where, const char* axiom);
   std::string describeTerm(TermId t) const;
   std::string entityName(TermId t) const;
   bool hasType(TermId s, TermId type) const;

@@ -66,6 +66,23 @@ std::string ontologyInfoText(const Ontology& onto) {
       print(c, 0, path);
     }
   }
+  // Each class's restrictions, own and inherited, with where they are stated.
+  std::vector<std::string> restricted;
+  for (int c : declared) {
+    const auto rs = onto.restrictionsOf(c);
+    if (rs.empty()) continue;
+    std::string line = "  " + onto.cls(c).label + ":";
+    for (const auto& [from, r] : rs) {
+      line += "\n    " + onto.describe(*r);
+      if (from != c) line += "  (from " + onto.cls(from).label + ")";
+      if (!r->file.empty()) line += "  [" + std::filesystem::path(r->file).filename().string() + (r->line > 0 ? ":" + std::to_string(r->line) : "") + "]";
+    }
+    restricted.push_back(line);
+  }
+  if (!restricted.empty()) {
+    out << "\nClass restrictions (" << restricted.size() << " classes; listed, not used by pruning or reasoning):\n";
+    for (const std::string& l : restricted) out << l << "\n";
+  }
   std::set<std::pair<int, int>> disjoint;
   for (int c : declared)
     for (int d : onto.cls(c).disjoints) disjoint.insert({std::min(c, d), std::max(c, d)});

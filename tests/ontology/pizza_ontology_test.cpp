@@ -66,13 +66,18 @@ TEST_F(Pizza, RestrictionsAreReportedNotDropped) {
     if (n.kind != OntologyNote::Kind::Unsupported) continue;
     if (n.message.find("restriction") != std::string::npos) ++restrictions;
     if (n.message.find("oneOf") != std::string::npos) ++oneOf;
-    if (n.entity == "Margherita" && n.message.find("someValuesFrom restriction on hasTopping") != std::string::npos) margherita = true;
+    if (n.entity == "Margherita" && n.message.find("restriction \u2203 hasTopping.") != std::string::npos) margherita = true;
     EXPECT_FALSE(n.file.empty());
     EXPECT_GT(n.line, 0) << n.text();
   }
   EXPECT_GT(restrictions, 50);
   EXPECT_GE(oneOf, 1);
   EXPECT_TRUE(margherita);
+  // And read: Margherita's own restrictions name hasTopping; NamedPizza's are inherited below it.
+  bool some = false;
+  for (const auto& [from, r] : onto->restrictionsOf(cls("Margherita")))
+    some = some || (from == cls("Margherita") && r->kind == ClassRestriction::Kind::Some && r->property == prop("hasTopping"));
+  EXPECT_TRUE(some);
 }
 
 TEST_F(Pizza, PropertyCharacteristics) {
