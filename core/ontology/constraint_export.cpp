@@ -53,22 +53,43 @@ class ObjectsOfSubject {
   std::vector<int> m_objects;
 };
 
+// The axes' labels and IRIs as JSON strings.
+struct Axes {
+  std::vector<std::string> classes, classIris, predicates, predicateIris;
+  Axes(const Ontology& onto, const ConstraintTensor& tensor) {
+    for (int c : tensor.ontologyClasses()) {
+      classes.push_back(nlohmann::json(onto.cls(c).label).dump());
+      classIris.push_back(nlohmann::json(onto.cls(c).iri).dump());
+    }
+    for (const ObjectProperty& p : onto.properties()) {
+      predicates.push_back(nlohmann::json(p.label).dump());
+      predicateIris.push_back(nlohmann::json(p.iri).dump());
+    }
+  }
+  template <typename Sink>
+  void writeTo(Sink& out) const {
+    auto list = [&](const char* key, const std::vector<std::string>& items) {
+      out.write(key);
+      for (size_t i = 0; i < items.size(); ++i) {
+        if (i) out.write(", ");
+        out.write(items[i]);
+      }
+      out.write("]");
+    };
+    list("{\"classes\": [", classes);
+    list(",\n \"class_iris\": [", classIris);
+    list(",\n \"predicates\": [", predicates);
+    list(",\n \"predicate_iris\": [", predicateIris);
+  }
+};
+
 template <typename Sink>
 void jsonTo(const Ontology& onto, const ConstraintTensor& tensor, Sink& out) {
-  std::vector<std::string> classes, predicates;
-  for (int c : tensor.ontologyClasses()) classes.push_back(nlohmann::json(onto.cls(c).label).dump());
-  for (const ObjectProperty& p : onto.properties()) predicates.push_back(nlohmann::json(p.label).dump());
-  auto list = [&](const char* key, const std::vector<std::string>& items) {
-    out.write(key);
-    for (size_t i = 0; i < items.size(); ++i) {
-      if (i) out.write(", ");
-      out.write(items[i]);
-    }
-    out.write("],\n");
-  };
-  list("{\"classes\": [", classes);
-  list(" \"predicates\": [", predicates);
-  out.write(" \"allowed\": [");
+  const Axes axes(onto, tensor);
+  const std::vector<std::string>& classes = axes.classes;
+  const std::vector<std::string>& predicates = axes.predicates;
+  axes.writeTo(out);
+  out.write(",\n \"allowed\": [");
   bool first = true;
   const int n = tensor.classCount();
   const size_t W = tensor.rowWordCount();
@@ -130,9 +151,36 @@ std::string constraintsJson(const Ontology& onto, const ConstraintTensor& tensor
   return s;
 }
 
+// The .npy or .npy.xz file alone.
+static Status writeConstraintsArray(const ConstraintTensor& tensor, const std::string& path, NpyLayout layout, bool xz);
+
+std::string constraintAxesJson(const Ontology& onto, const ConstraintTensor& tensor) {
+  std::string s;
+  StringSink sink(s);
+  Axes(onto, tensor).writeTo(sink);
+  return s + "}\n";
+}
+
+std::string constraintNamesPathFor(const std::string& npyPath) {
+  const std::string stem = npyPath.ends_with(".npy.xz") ? npyPath.substr(0, npyPath.size() - 7) : npyPath.substr(0, npyPath.size() - 4);
+  return stem + "-names.json";
+}
+
 Status writeConstraints(const Ontology& onto, const ConstraintTensor& tensor, const std::string& path, NpyLayout layout) {
   const bool json = path.ends_with(".json"), xz = path.ends_with(".npy.xz");
   if (!json && !xz && !path.ends_with(".npy")) return makeFileError(path, "unknown output type: use .json, .npy or .npy.xz");
+  if (json) {
+    auto out = BufferedOutput::toFile(path);
+    if (!out) return out.error();
+    writeConstraintsJson(onto, tensor, **out);
+    return (*out)->finish();
+  }
+  if (auto s = writeConstraintsArray(tensor, path, layout, xz); !s) return s;
+  // The array's axes beside it (an array alone does not say which class is which).
+  return writeFileAtomic(constraintNamesPathFor(path), constraintAxesJson(onto, tensor));
+}
+
+static Status writeConstraintsArray(const ConstraintTensor& tensor, const std::string& path, NpyLayout layout, bool xz) {
   auto out = BufferedOutput::toFile(path);
   if (!out) return out.error();
   if (xz) {
@@ -144,10 +192,7 @@ Status writeConstraints(const Ontology& onto, const ConstraintTensor& tensor, co
     if (auto s = (*encoder)->finish(); !s) return makeFileError(path, s.error().message);
     return file.finish();
   }
-  if (json)
-    writeConstraintsJson(onto, tensor, **out);
-  else
-    writeConstraintsNpy(tensor, layout, **out);
+  writeConstraintsNpy(tensor, layout, **out);
   return (*out)->finish();
 }
 

@@ -8,6 +8,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/ontology/constraint_export.h"
 #include "core/ontology/constraint_tensor.h"
 #include "core/ontology/ontology.h"
 #include "core/ontology/reasoner.h"
@@ -193,6 +194,13 @@ void bindOntology(py::module_& m) {
              return labelsOf(*o, tensorOf(*o, classes).ontologyClasses());
            },
            py::arg("classes") = "all", "the class labels along the first two axes of constraints(classes)")
+      .def("constraint_axes", [](const py::object& self, const py::object& classes) {
+             const auto o = ontologyArg(self, "self");
+             return py::module_::import("json").attr("loads")(constraintAxesJson(*o, tensorOf(*o, classes)));
+           },
+           py::arg("classes") = "all",
+           "{classes, class_iris, predicates, predicate_iris} of constraints(classes): the axes' labels and IRIs (two classes may "
+           "share a label), as the CLI writes them beside a .npy")
       .def("is_subclass", [](const py::object& self, const std::string& sub, const std::string& super) {
         const Ontology& o = *ontologyArg(self, "self");
         const NameMatch a = o.matchClass(sub), b = o.matchClass(super);

@@ -1,5 +1,7 @@
 """ogsgg.Ontology, its constraint tensor against the CLI's .npy, closure() and violations()."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -37,6 +39,12 @@ def test_constraints_equal_the_cli_npy_bit_for_bit(ontology, tmp_path, classes):
     packed = tmp_path / "P.npy"
     run_cli("ontology", "constraints", ONTOLOGY, "--classes", classes, "--packbits", "-o", packed)
     assert np.array_equal(np.packbits(got, axis=-1), np.load(packed))
+    # The axes, with IRIs: the CLI's names file beside the array, and the labels constraint_classes gives.
+    axes = ontology.constraint_axes(classes)
+    assert axes == json.loads((tmp_path / "C-names.json").read_text())
+    assert axes["classes"] == ontology.constraint_classes(classes)
+    assert axes["predicates"] == ontology.predicates
+    assert all(iri.startswith("http") for iri in axes["class_iris"] + axes["predicate_iris"])
 
 
 def test_constraints_are_the_paper_rule(ontology):

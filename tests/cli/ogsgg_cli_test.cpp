@@ -48,6 +48,12 @@ TEST(Cli, ConstraintsAsJsonNpyAndNpyXz) {
   std::string npy;
   ASSERT_TRUE(readFile(dir + "/c.npy", npy));
   EXPECT_THAT(npy.substr(0, 128), HasSubstr("'shape': (18, 18, 8)"));
+  // The array's axes beside it, labels and IRIs (issue 29: two classes may share a label).
+  std::string names;
+  ASSERT_TRUE(readFile(dir + "/c-names.json", names));
+  EXPECT_THAT(names, HasSubstr("\"class_iris\": [\"http"));
+  EXPECT_THAT(names, HasSubstr("\"predicate_iris\": [\"http"));
+  EXPECT_THAT(json, HasSubstr("\"class_iris\""));
 
   r = ogsgg("ontology constraints " + kTeresa + " -o " + dir + "/c.npy.xz");
   ASSERT_EQ(r.code, 0) << r.out;

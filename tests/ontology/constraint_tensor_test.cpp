@@ -176,6 +176,14 @@ TEST(ConstraintTensor, StreamedFilesMatchTheTensor) {
   const std::string dir = test::scratchDir("constraint-export");
   ASSERT_TRUE(writeConstraints(*onto, c, dir + "/c.npy"));
   EXPECT_EQ(readAll(dir + "/c.npy"), encodeNpyBool(c.toBytes(), {6, 6, 70}));
+  // Its axes beside it: the labels and IRIs of both, in the array's order.
+  const nlohmann::json axes = nlohmann::json::parse(readAll(dir + "/c-names.json"));
+  ASSERT_EQ(axes["class_iris"].size(), 6u);
+  ASSERT_EQ(axes["predicate_iris"].size(), 70u);
+  EXPECT_EQ(axes["class_iris"][0], onto->cls(c.ontologyClass(0)).iri);
+  EXPECT_EQ(axes["classes"][0], onto->cls(c.ontologyClass(0)).label);
+  EXPECT_EQ(axes["predicate_iris"][69], onto->property(69).iri);
+  EXPECT_EQ(constraintNamesPathFor("/x/c.npy.xz"), "/x/c-names.json");
 
   ASSERT_TRUE(writeConstraints(*onto, c, dir + "/p.npy", NpyLayout::PackedBits));
   const std::string packed = readAll(dir + "/p.npy");
@@ -196,6 +204,7 @@ TEST(ConstraintTensor, StreamedFilesMatchTheTensor) {
 
   ASSERT_TRUE(writeConstraints(*onto, c, dir + "/c.json"));
   EXPECT_EQ(readAll(dir + "/c.json"), constraintsJson(*onto, c));
+  EXPECT_EQ(nlohmann::json::parse(readAll(dir + "/c.json"))["class_iris"], axes["class_iris"]);
   auto bad = writeConstraints(*onto, c, dir + "/c.csv");
   ASSERT_FALSE(bad);
   EXPECT_THAT(bad.error().what(), HasSubstr("c.csv"));
