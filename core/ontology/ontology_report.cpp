@@ -42,7 +42,14 @@ std::string ontologyInfoText(const Ontology& onto) {
   out << "\nClasses (" << declared.size();
   if (onto.ownClasses().size() != declared.size()) out << ", " << onto.ownClasses().size() << " in the main file";
   out << "):\n";
-  // Tree by direct parents; a class with several parents appears under each.
+  // Tree by direct parents; a class with several parents appears under each. The children of each class, in the
+  // declared order, found once (a pass over every class per class took 8 s for 60,000 classes).
+  std::vector<std::vector<int>> children(static_cast<size_t>(onto.classCount()));
+  for (int d : declared)
+    for (int p : onto.cls(d).parents) {
+      auto& list = children[static_cast<size_t>(p)];
+      if (std::find(list.begin(), list.end(), d) == list.end()) list.push_back(d);
+    }
   std::function<void(int, int, std::set<int>&)> print = [&](int c, int depth, std::set<int>& path) {
     out << std::string(static_cast<size_t>(2 + 2 * depth), ' ') << onto.cls(c).label << fromFile(onto.cls(c).file);
     if (!onto.cls(c).equivalents.empty()) {
@@ -52,10 +59,8 @@ std::string ontologyInfoText(const Ontology& onto) {
     }
     out << "\n";
     if (!path.insert(c).second) return;
-    for (int d : declared) {
-      const auto& parents = onto.cls(d).parents;
-      if (std::find(parents.begin(), parents.end(), c) != parents.end() && !path.count(d)) print(d, depth + 1, path);
-    }
+    for (int d : children[static_cast<size_t>(c)])
+      if (!path.count(d)) print(d, depth + 1, path);
     path.erase(c);
   };
   for (int c : declared) {
