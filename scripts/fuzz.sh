@@ -41,6 +41,9 @@ mkdir -p "$corpus/darknet_cfg" "$corpus/onnx_check"
 # A minimal ModelProto: ir_version 7, a graph with one Identity node and one FLOAT initializer [2] of raw data.
 python3 -c 'import sys; node = b"\x0a\x01x\x12\x01y\x22\x08Identity"; t = b"\x08\x02\x10\x01\x42\x01w\x4a\x08" + b"\x00\x00\x80\x3f\x00\x00\x00\x40"; g = b"\x0a" + bytes([len(node)]) + node + b"\x2a" + bytes([len(t)]) + t; sys.stdout.buffer.write(b"\x08\x07\x3a" + bytes([len(g)]) + g)' > "$corpus/onnx_check/tiny.onnx"
 printf '[net]\nwidth=32\nheight=32\nchannels=3\n\n[maxpool]\nsize=8\nstride=8\n\n[convolutional]\nfilters=18\nsize=1\nstride=1\npad=0\nactivation=linear\n\n[route]\nlayers=-1,0\n\n[shortcut]\nfrom=-2\n\n[yolo]\nmask=0,1,2\nanchors=8,8, 10,10, 4,4\nclasses=1\nnum=3\n' > "$corpus/darknet_cfg/tiny.cfg"
+# A network small enough for the whole load (the target's second part): a 1x1 convolution of 6 filters and a
+# [yolo] head of one anchor and one class, then "----" and its .weights (header 0.2.0, 6 biases + 18 weights).
+python3 -c 'import sys, struct; cfg = b"[net]\nwidth=8\nheight=8\nchannels=3\n\n[convolutional]\nfilters=6\nsize=1\nstride=1\npad=0\nactivation=linear\n\n[yolo]\nmask=0\nanchors=2,2\nclasses=1\nnum=1\n"; w = struct.pack("<iiiQ", 0, 2, 0, 0) + struct.pack("<24f", *([0.1] * 24)); sys.stdout.buffer.write(cfg + b"\n----\n" + w)' > "$corpus/darknet_cfg/tiny-net"
 join_parts() {  # join_parts OUT FILE...: the files separated by "\n----\n" lines (the split the targets use)
   local out=$1; shift
   : > "$out"

@@ -144,7 +144,9 @@ Result<std::unique_ptr<DnnDetector>> DnnDetector::load(const DetectorOptions& o)
       const auto bytes = std::filesystem::file_size(o.weights, ec);
       int32_t version[2] = {0, 0};
       std::ifstream(o.weights, std::ios::binary).read(reinterpret_cast<char*>(version), sizeof version);
-      const size_t header = version[0] * 10 + version[1] >= 2 ? 20 : 16;
+      // Darknet's rule: a 64-bit "seen" counter from version 0.2 on (the version is the file's: any int32 values).
+      const int64_t version10 = int64_t{version[0]} * 10 + version[1];
+      const size_t header = version10 >= 2 && version[0] < 1000 && version[1] < 1000 ? 20 : 16;
       if (ec || bytes < header || (bytes - header) != parameters * sizeof(float))
         return makeFileError(o.weights, "holds " + std::to_string(ec || bytes < header ? 0 : (bytes - header) / sizeof(float)) + " parameters, but " +
                                             o.model + " needs " + std::to_string(parameters) + " (cut short, or the weights of another network?)");

@@ -9,6 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "tests/support/darknet_writer.h"
 #include "tests/support/onnx_writer.h"
 #include "tests/support/test_paths.h"
@@ -162,6 +164,16 @@ TEST(DnnDetector, BadFilesAreClearErrors) {
   DetectorOptions shortWeights = o;
   shortWeights.weights = f.dir + "/short.weights";
   expectError(shortWeights, f.dir + "/short.weights: holds 62 parameters, but " + f.cfg + " needs 72");
+  // A header whose version overflows major * 10 + minor in an int (the fuzz target found it: signed overflow) is
+  // read as Darknet reads it (a 32-bit "seen" unless 0.2 <= version and both parts under 1000): here that leaves
+  // one float too many, a clear error.
+  std::string hostile = all;
+  const int32_t major = -855638016;
+  std::memcpy(hostile.data(), &major, sizeof major);
+  test::writeFile(f.dir + "/version.weights", hostile);
+  DetectorOptions version = o;
+  version.weights = f.dir + "/version.weights";
+  expectError(version, f.dir + "/version.weights: holds 73 parameters, but " + f.cfg + " needs 72");
   // Not an ONNX file at all.
   test::writeFile(f.dir + "/junk.onnx", "this is not a protobuf");
   DetectorOptions junk;
