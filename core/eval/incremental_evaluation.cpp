@@ -16,6 +16,7 @@ struct IncrementalEvaluation::Setup {
   RecallDivisor divisor = RecallDivisor::MinKGt;
   ImpliedTriplets implied = ImpliedTriplets::Free;
   std::vector<std::unique_ptr<PostProcessor>> posts;  // per level
+  bool readsClasses = false;  // a level other than "none", or zR@K: the images' class ids are looked at
 };
 
 Result<IncrementalEvaluation> IncrementalEvaluation::make(std::shared_ptr<const Ontology> ontology, const Vocabulary& classes, const Vocabulary& predicates,
@@ -41,6 +42,7 @@ Result<IncrementalEvaluation> IncrementalEvaluation::make(std::shared_ptr<const 
   std::optional<SceneBinding> bound;
   if (!binding && needsOntology) binding = &bound.emplace(SceneBinding::bind(*setup->ontology, classes, predicates));
   const PostBinding pb = binding ? PostBinding{binding->predicates, binding->classes, binding->predicateOf} : PostBinding{};
+  setup->readsClasses = needsOntology || train;
   for (PostLevel level : setup->levels) setup->posts.push_back(std::make_unique<PostProcessor>(*setup->ontology, pb, level, setup->implied));
   return IncrementalEvaluation(std::move(setup));
 }
@@ -56,9 +58,8 @@ IncrementalEvaluation IncrementalEvaluation::emptyCopy() const { return Incremen
 Status IncrementalEvaluation::add(const SceneGraph& image, const ScoreTable& table) {
   const Setup& s = *m_setup;
   const int n = static_cast<int>(image.objects.size()), P = s.predicates.size();
-  const bool classesNamed = s.train || std::any_of(s.levels.begin(), s.levels.end(), [](PostLevel l) { return l != PostLevel::None; });
   for (const SceneObject& o : image.objects)
-    if (classesNamed && (o.cls < 0 || o.cls >= s.classes.size()))
+    if (s.readsClasses && (o.cls < 0 || o.cls >= s.classes.size()))
       return makeError("image " + printable(image.id, 80) + ": class id " + std::to_string(o.cls) + " is not among the " + std::to_string(s.classes.size()) +
                        " classes");
   for (const Triplet& t : image.triplets)

@@ -394,10 +394,15 @@ std::optional<ClassRestriction> OntologyBuilder::parseRestriction(TermId t, cons
     r.cardinality = static_cast<int>(n);
     return true;
   };
-  const std::pair<TermId, ClassRestriction::Kind> cardinalities[] = {
-      {I.maxCardinality, ClassRestriction::Kind::Max},          {I.minCardinality, ClassRestriction::Kind::Min},
-      {I.cardinality, ClassRestriction::Kind::Exactly},         {I.maxQualifiedCardinality, ClassRestriction::Kind::Max},
-      {I.minQualifiedCardinality, ClassRestriction::Kind::Min}, {I.qualifiedCardinality, ClassRestriction::Kind::Exactly}};
+  struct Cardinality {
+    TermId property;
+    ClassRestriction::Kind kind;
+    bool qualified;  // with owl:onClass
+  };
+  const Cardinality cardinalities[] = {
+      {I.maxCardinality, ClassRestriction::Kind::Max, false},         {I.minCardinality, ClassRestriction::Kind::Min, false},
+      {I.cardinality, ClassRestriction::Kind::Exactly, false},        {I.maxQualifiedCardinality, ClassRestriction::Kind::Max, true},
+      {I.minQualifiedCardinality, ClassRestriction::Kind::Min, true}, {I.qualifiedCardinality, ClassRestriction::Kind::Exactly, true}};
   if (auto f = one(I.allValuesFrom)) {
     r.kind = ClassRestriction::Kind::All;
     if (!filler(*f)) return std::nullopt;
@@ -417,12 +422,11 @@ std::optional<ClassRestriction> OntologyBuilder::parseRestriction(TermId t, cons
     r.value = m_graph.term(*v).value;
     return r;
   }
-  for (const auto& [property, kind] : cardinalities)
-    if (auto n = one(property)) {
-      r.kind = kind;
+  for (const Cardinality& c : cardinalities)
+    if (auto n = one(c.property)) {
+      r.kind = c.kind;
       if (!count(*n)) return std::nullopt;
-      const bool qualified = property == I.maxQualifiedCardinality || property == I.minQualifiedCardinality || property == I.qualifiedCardinality;
-      if (qualified) {
+      if (c.qualified) {
         const auto c = one(I.onClass);
         if (!c) {
           why = "a qualified cardinality restriction without owl:onClass";

@@ -42,14 +42,12 @@ Result<std::string> runStream(lzma_stream& strm, std::string_view data, const ch
 }  // namespace
 
 Result<std::string> compressXz(std::string_view data, int preset) {
-  lzma_stream strm = LZMA_STREAM_INIT;
-  // Multi-threaded (blocks compressed in parallel); the output is a standard .xz stream.
-  lzma_mt mt{};
-  mt.threads = std::max(1u, std::min(lzma_cputhreads(), 16u));
-  mt.preset = static_cast<uint32_t>(preset);
-  mt.check = LZMA_CHECK_CRC64;
-  if (lzma_stream_encoder_mt(&strm, &mt) != LZMA_OK) return makeError("cannot start the xz encoder");
-  return runStream(strm, data, "xz compression");
+  std::string out;
+  auto writer = XzWriter::start([&out](std::string_view piece) { out.append(piece); }, preset);
+  if (!writer) return writer.error();
+  (*writer)->write(data);
+  if (auto s = (*writer)->finish(); !s) return s.error();
+  return out;
 }
 
 Result<std::string> decompressXz(std::string_view data) {

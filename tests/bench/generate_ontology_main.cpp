@@ -10,7 +10,8 @@
 #include "tests/bench/generated_ontology.h"
 
 int main(int argc, char** argv) {
-  if (argc != 2 && argc != 6) {
+  // An option where the output goes (--help) is no file name: it would have been written as one.
+  if ((argc != 2 && argc != 6) || argv[1][0] == '-') {
     std::fprintf(stderr, "usage: bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED]\n");
     return 1;
   }

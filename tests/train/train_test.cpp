@@ -281,12 +281,22 @@ TEST(RankingLoss, MatchesFiniteDifferences) {
   EXPECT_DOUBLE_EQ(rankingLoss({1.f, 0.5f}, {1.f, 0.f}, 1, 2), 0.25);
 }
 
+// A synthetic TERESA-like training set of `trainImages` and, for validation, the `valImages` the generator makes after them.
+struct TrainVal {
+  Dataset train, val;
+};
+TrainVal trainAndVal(unsigned seed, int trainImages, int valImages) {
+  const synth::SceneGenerator gen(synth::Profile::TeresaLike, seed);
+  TrainVal sets{gen.dataset(trainImages), gen.dataset(trainImages + valImages)};
+  sets.val.images.erase(sets.val.images.begin(), sets.val.images.begin() + trainImages);
+  return sets;
+}
+
 TEST(Training, CheckpointResumeAndLossCurve) {
   auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
   ASSERT_TRUE(vectors);
-  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 5);
-  Dataset train = gen.dataset(40), val = gen.dataset(50);
-  val.images.erase(val.images.begin(), val.images.begin() + 40);
+  TrainVal sets = trainAndVal(5, 40, 10);
+  Dataset &train = sets.train, &val = sets.val;
   const std::string dir = test::scratchDir("checkpoint");
   TrainOptions o;
   o.spec.hidden = 32;
@@ -326,9 +336,8 @@ TEST(Training, CheckpointResumeAndLossCurve) {
 TEST(Training, HostileCheckpointsAndOptionsAreClearErrors) {
   auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
   ASSERT_TRUE(vectors);
-  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 5);
-  Dataset train = gen.dataset(12), val = gen.dataset(16);
-  val.images.erase(val.images.begin(), val.images.begin() + 12);
+  TrainVal sets = trainAndVal(5, 12, 4);
+  Dataset &train = sets.train, &val = sets.val;
   const std::string dir = test::scratchDir("hostile-checkpoint");
   TrainOptions o;
   o.spec.hidden = 16;
@@ -439,9 +448,8 @@ TEST(Training, CheckpointStateRoundTrips) {
 TEST(Training, EarlyStoppingReturnsTheBestEpochsWeights) {
   auto vectors = SemanticVectors::load(test::repoPath("resources/vectors/wordnet-250.vec"));
   ASSERT_TRUE(vectors);
-  const synth::SceneGenerator gen(synth::Profile::TeresaLike, 9);
-  Dataset train = gen.dataset(20), val = gen.dataset(26);
-  val.images.erase(val.images.begin(), val.images.begin() + 20);
+  TrainVal sets = trainAndVal(9, 20, 6);
+  Dataset &train = sets.train, &val = sets.val;
   bool stoppedEarly = false;
   // Large rates: the validation loss goes up and down, so both stopping and restoring happen.
   for (const auto& [rate, patience] : {std::pair{0.05, 2}, std::pair{0.3, 1}, std::pair{0.6, 1}}) {
