@@ -4,6 +4,7 @@
 #include <cstring>
 #include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace ogsgg {
 
@@ -43,12 +44,24 @@ int PostResult::counted() const {
   return static_cast<int>(std::count_if(ranked.begin(), ranked.end(), [this](const RankedTriplet& t) { return counts(t); }));
 }
 
-PostProcessor::PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level, ImpliedTriplets implied)
-    : m_onto(ontology), m_binding(std::move(binding)), m_level(level), m_implied(implied) {
+PostProcessor::PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level, ImpliedTriplets implied, Semantics semantics)
+    : m_onto(ontology), m_binding(std::move(binding)), m_level(level), m_implied(implied), m_semantics(semantics) {
   std::vector<int> all(static_cast<size_t>(ontology.classCount()));
   std::iota(all.begin(), all.end(), 0);
-  m_tensor = ConstraintTensor::build(ontology, all);
+  m_tensor = ConstraintTensor::build(ontology, all, semantics);
   const size_t columns = m_binding.columnProperty.size();
+  m_atMostOne.assign(columns, {});
+  if (semantics == Semantics::Restrictions)
+    for (size_t c = 0; c < columns; ++c) {
+      const int p = m_binding.columnProperty[c];
+      if (p < 0) continue;
+      const std::vector<RestrictionRule>& rules = ontology.restrictionRules();
+      for (size_t k = 0; k < rules.size(); ++k) {
+        if (rules[k].kind != RestrictionRule::Kind::AtMostOne) continue;
+        if (RestrictionRule::has(rules[k].forward, p)) m_atMostOne[c].push_back({static_cast<int>(k), true});
+        if (RestrictionRule::has(rules[k].backward, p)) m_atMostOne[c].push_back({static_cast<int>(k), false});
+      }
+    }
   m_functional.assign(columns, 0);
   m_inverseFunctional.assign(columns, 0);
   m_asymmetric.assign(columns, 0);
@@ -78,10 +91,17 @@ bool PostProcessor::allowed(int sClass, int oClass, int column) const {
 }
 
 std::string PostProcessor::constraintReason(int sClass, int oClass, int column) const {
-  const ObjectProperty& p = m_onto.property(m_binding.columnProperty[static_cast<size_t>(column)]);
+  const int property = m_binding.columnProperty[static_cast<size_t>(column)];
+  const ObjectProperty& p = m_onto.property(property);
   if (!m_onto.satisfiesAll(sClass, p.domains))
     return "the domain of " + p.label + " is " + m_onto.describe(p.domains) + "; the subject is a " + m_onto.cls(sClass).label;
-  return "the range of " + p.label + " is " + m_onto.describe(p.ranges) + "; the object is a " + m_onto.cls(oClass).label;
+  if (!m_onto.satisfiesAll(oClass, p.ranges))
+    return "the range of " + p.label + " is " + m_onto.describe(p.ranges) + "; the object is a " + m_onto.cls(oClass).label;
+  const std::vector<int> rules = m_tensor.clearedBy(sClass, oClass, property);
+  if (rules.empty()) return "not allowed by C";
+  const RestrictionRule& rule = m_onto.restrictionRules()[static_cast<size_t>(rules.front())];
+  const bool anchorSubject = m_onto.isSubClassOf(sClass, rule.cls) && RestrictionRule::has(rule.forward, property);
+  return "the class restriction " + m_onto.describe(rule) + "; the " + (anchorSubject ? "object is a " + m_onto.cls(oClass).label : "subject is a " + m_onto.cls(sClass).label);
 }
 
 void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k, int limit, PostResult& out, bool explain) const {
@@ -120,13 +140,20 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
       if (o == s) continue;
       const int sc = cls[static_cast<size_t>(s)], oc = cls[static_cast<size_t>(o)];
       const bool checkC = useC && sc >= 0 && oc >= 0;
+      uint64_t rowBits[4] = {0, 0, 0, 0};  // the pair's C row, computed once (restrictions make each cell a search)
+      if (checkC)
+        for (size_t w = 0; w < m_tensor.rowWordCount() && w < 4; ++w) rowBits[w] = m_tensor.rowWord(sc, oc, w);
+      auto allowedHere = [&](int column) {
+        const int q = m_binding.columnProperty[static_cast<size_t>(column)];
+        return q < 0 || static_cast<size_t>(q >> 6) >= 4 ? (q < 0 || allowed(sc, oc, column)) : ((rowBits[q >> 6] >> (q & 63)) & 1u) != 0;
+      };
       const float* rowScores = &scores.data()[static_cast<size_t>(row) * static_cast<size_t>(P)];
       // Calls take(key) for each finite, allowed score of the pair; records the C-pruned ones.
       auto forEachScore = [&](auto&& take) {
         for (int p = 0; p < P; ++p) {
           const float v = rowScores[p];
           if (!std::isfinite(v)) continue;
-          if (checkC && !allowed(sc, oc, p)) {
+          if (checkC && !allowedHere(p)) {
             if (explain) out.pruned.push_back({s, p, o, v, constraintReason(sc, oc, p), std::nullopt});
             continue;
           }
@@ -185,8 +212,26 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
   objectTaken.assign(static_cast<size_t>(n) * columns, -1);
   acceptedAt.assign(static_cast<size_t>(n) * static_cast<size_t>(n) * columns, -1);
   auto key = [&](int s, int p, int o) { return (static_cast<size_t>(s) * static_cast<size_t>(n) + static_cast<size_t>(o)) * columns + static_cast<size_t>(p); };
+  // ≤ 1 class restrictions: (rule, anchor object) -> the accepted triplet that gave it its one other end.
+  thread_local std::unordered_map<uint64_t, std::pair<int, int>> oneTaken;  // -> (other end, index into out.ranked)
+  oneTaken.clear();
+  const std::vector<RestrictionRule>& rules = m_onto.restrictionRules();
+  // Calls f(rule key, other end) for each ≤ 1 rule that counts triplet (s, column, o).
+  auto forEachAtMostOne = [&](int s, int column, int o, auto&& f) {
+    for (const AtMostOne& a : m_atMostOne[static_cast<size_t>(column)]) {
+      const int anchor = a.anchorIsSubject ? s : o, other = a.anchorIsSubject ? o : s;
+      const int ac = cls[static_cast<size_t>(anchor)], oc = cls[static_cast<size_t>(other)];
+      const RestrictionRule& rule = rules[static_cast<size_t>(a.rule)];
+      if (ac < 0 || oc < 0 || !m_onto.isSubClassOf(ac, rule.cls) || !m_onto.ruleAdmits(rule, oc)) continue;
+      if (!f((static_cast<uint64_t>(a.rule) << 32) | static_cast<uint32_t>(anchor), other, a.rule)) return;
+    }
+  };
   auto accept = [&](int s, int p, int o, float score, bool implied) {
     const int at = static_cast<int>(out.ranked.size());
+    forEachAtMostOne(s, p, o, [&](uint64_t k, int other, int) {
+      oneTaken.emplace(k, std::make_pair(other, at));
+      return true;
+    });
     acceptedAt[key(s, p, o)] = at;
     out.ranked.push_back({s, p, o, score, implied});
     int& subj = subjectTaken[static_cast<size_t>(s) * columns + static_cast<size_t>(p)];
@@ -214,9 +259,21 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
       conflict = acceptedAt[key(o, p, s)];
       rule = " is asymmetric";
     }
+    int oneRule = -1;
+    if (conflict < 0 && !m_atMostOne[col].empty())
+      forEachAtMostOne(s, p, o, [&](uint64_t k, int other, int ruleIndex) {
+        auto it = oneTaken.find(k);
+        if (it == oneTaken.end() || it->second.first == other) return true;  // none yet, or the same other end
+        conflict = it->second.second;
+        oneRule = ruleIndex;
+        return false;
+      });
     if (conflict >= 0) {
       if (explain)
-        out.pruned.push_back({s, p, o, c.score, m_onto.property(m_binding.columnProperty[col]).label + rule, out.ranked[static_cast<size_t>(conflict)]});
+        out.pruned.push_back({s, p, o, c.score,
+                              oneRule >= 0 ? "at most one: " + m_onto.describe(rules[static_cast<size_t>(oneRule)])
+                                           : m_onto.property(m_binding.columnProperty[col]).label + rule,
+                              out.ranked[static_cast<size_t>(conflict)]});
       continue;
     }
     accept(s, p, o, c.score, false);

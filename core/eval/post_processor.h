@@ -6,7 +6,9 @@
 //                subject already has an accepted p, an inverse-functional p whose object has one, an
 //                asymmetric p whose reverse was accepted; an accepted triplet also accepts its implied
 //                inverse / symmetric triplet; by default (ImpliedTriplets::Free) it does not count towards
-//                K (the paper's figures), with Count it does, with None it is not added.
+//                K (the paper's figures), with Count it does, with None it is not added. Under
+//                Semantics::Restrictions C also holds the ∀ / ≤ 0 class restrictions, and the walk culls a
+//                second object a ≤ 1 restriction allows one of.
 // Every removed triplet can carry its reason and the accepted triplet it conflicts with.
 
 #include <optional>
@@ -64,10 +66,12 @@ struct PostBinding {
 
 class PostProcessor {
  public:
-  PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level, ImpliedTriplets implied = ImpliedTriplets::Free);
+  PostProcessor(const Ontology& ontology, PostBinding binding, PostLevel level, ImpliedTriplets implied = ImpliedTriplets::Free,
+                Semantics semantics = Semantics::Restrictions);
 
   PostLevel level() const { return m_level; }
   ImpliedTriplets implied() const { return m_implied; }
+  Semantics semantics() const { return m_semantics; }
   /**
    * Ranks the image's triplets under graph constraint k (each pair's k best finite scores), keeping
    * at most `limit` counted triplets (0: all). Ties break by pair row, then column (deterministic).
@@ -83,7 +87,13 @@ class PostProcessor {
   PostBinding m_binding;
   PostLevel m_level;
   ImpliedTriplets m_implied;
+  Semantics m_semantics;
   ConstraintTensor m_tensor;           // over every ontology class
+  struct AtMostOne {
+    int rule;    // index into Ontology::restrictionRules()
+    bool anchorIsSubject;
+  };
+  std::vector<std::vector<AtMostOne>> m_atMostOne;  // per column: the ≤ 1 rules its predicate reaches
   std::vector<uint8_t> m_functional, m_inverseFunctional, m_asymmetric;  // per column
   std::vector<int> m_impliedColumn;    // per column: the column of its inverse (or itself when symmetric), -1
 };

@@ -10,6 +10,7 @@ add_library(ogsgg_ontology
   pair_predicates.cpp
   rdf_graph.cpp
   reasoner.cpp
+  restriction_rules.cpp
   scene_binding.cpp)
 target_link_libraries(ogsgg_ontology
   PUBLIC ogsgg_util ogsgg_scene

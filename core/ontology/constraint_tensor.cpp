@@ -81,11 +81,11 @@ bool test(const Bits& b, int i) { return (b[static_cast<size_t>(i) >> 6] >> (i &
 
 }  // namespace
 
-Result<ConstraintTensor> ConstraintTensor::build(const Ontology& ontology, const ClassSelection& selection) {
+Result<ConstraintTensor> ConstraintTensor::build(const Ontology& ontology, const ClassSelection& selection, Semantics semantics) {
   switch (selection.kind) {
-    case ClassSelection::Kind::All: return build(ontology, ontology.ownClasses());
-    case ClassSelection::Kind::AllLoaded: return build(ontology, ontology.declaredClasses());
-    case ClassSelection::Kind::Leaves: return build(ontology, ontology.leafClasses());
+    case ClassSelection::Kind::All: return build(ontology, ontology.ownClasses(), semantics);
+    case ClassSelection::Kind::AllLoaded: return build(ontology, ontology.declaredClasses(), semantics);
+    case ClassSelection::Kind::Leaves: return build(ontology, ontology.leafClasses(), semantics);
     case ClassSelection::Kind::Names: break;
   }
   std::vector<int> classes;
@@ -110,12 +110,13 @@ Result<ConstraintTensor> ConstraintTensor::build(const Ontology& ontology, const
     if (!ambiguous.empty()) message += std::string(message.empty() ? "" : "; ") + "ambiguous class names " + join(ambiguous, ", ");
     return makeError(message);
   }
-  return build(ontology, classes);
+  return build(ontology, classes, semantics);
 }
 
-ConstraintTensor ConstraintTensor::build(const Ontology& ontology, const std::vector<int>& classes) {
+ConstraintTensor ConstraintTensor::build(const Ontology& ontology, const std::vector<int>& classes, Semantics semantics) {
   ConstraintTensor t;
   t.m_classes = classes;
+  t.m_semantics = semantics;
   t.m_predicates = ontology.propertyCount();
   const int n = t.classCount(), p = t.m_predicates;
   const size_t W = t.words();
@@ -134,14 +135,109 @@ ConstraintTensor ConstraintTensor::build(const Ontology& ontology, const std::ve
       if (test(r, c)) t.m_range[at] |= bit;
     }
   }
+  if (semantics == Semantics::Restrictions && !ontology.restrictionRules().empty()) {
+    std::vector<Bits> fillers;  // per rule, the classes its filler holds (evaluated once for all classes)
+    for (const RestrictionRule& rule : ontology.restrictionRules())
+      fillers.push_back(rule.kind == RestrictionRule::Kind::Values && rule.filler >= 0 ? eval.eval(rule.filler) : Bits{});
+    t.addRestrictions(ontology, fillers);
+  }
   return t;
 }
 
-uint64_t ConstraintTensor::row(int s, int o) const { return domainWord(s, 0) & rangeWord(o, 0); }
+void ConstraintTensor::addRestrictions(const Ontology& ontology, const std::vector<std::vector<uint64_t>>& fillers) {
+  const int n = classCount();
+  const size_t W = words(), classWords = (static_cast<size_t>(n) + 63) / 64;
+  std::vector<std::vector<uint32_t>> under(static_cast<size_t>(n));
+  const std::vector<RestrictionRule>& rules = ontology.restrictionRules();
+  for (size_t k = 0; k < rules.size(); ++k) {
+    const RestrictionRule& rule = rules[k];
+    if (rule.kind != RestrictionRule::Kind::Values) continue;
+    Rule r;
+    r.rule = static_cast<int>(k);
+    r.forward.assign(W, 0);
+    r.backward.assign(W, 0);
+    for (size_t w = 0; w < W && w < rule.forward.size(); ++w) {
+      r.forward[w] = rule.forward[w];
+      r.backward[w] = rule.backward[w];
+    }
+    // The other end may be a class the filler admits (its negation for ≤ 0 p.D; nothing for ≤ 0 p).
+    const Bits& fill = fillers[k];
+    r.admitted.assign(classWords, 0);
+    bool anyUnder = false;
+    for (int i = 0; i < n; ++i) {
+      const int c = m_classes[static_cast<size_t>(i)];
+      if (rule.filler >= 0 && test(fill, c) != rule.negated) r.admitted[static_cast<size_t>(i) >> 6] |= uint64_t{1} << (i & 63);
+      if (ontology.isSubClassOf(c, rule.cls)) {
+        under[static_cast<size_t>(i)].push_back(static_cast<uint32_t>(m_rules.size()));
+        anyUnder = true;
+      }
+    }
+    if (anyUnder) m_rules.push_back(std::move(r));
+  }
+  if (m_rules.empty()) return;
+  m_underStart.assign(static_cast<size_t>(n) + 1, 0);
+  for (int i = 0; i < n; ++i) m_underStart[static_cast<size_t>(i) + 1] = m_underStart[static_cast<size_t>(i)] + static_cast<uint32_t>(under[static_cast<size_t>(i)].size());
+  m_under.reserve(m_underStart.back());
+  for (const auto& u : under) m_under.insert(m_under.end(), u.begin(), u.end());
+}
+
+uint64_t ConstraintTensor::clearedWord(int s, int o, size_t w) const {
+  uint64_t cleared = 0;
+  for (uint32_t k = m_underStart[static_cast<size_t>(s)]; k < m_underStart[static_cast<size_t>(s) + 1]; ++k) {
+    const Rule& r = m_rules[m_under[k]];
+    if (r.forward[w] && !admitted(r, o)) cleared |= r.forward[w];
+  }
+  for (uint32_t k = m_underStart[static_cast<size_t>(o)]; k < m_underStart[static_cast<size_t>(o) + 1]; ++k) {
+    const Rule& r = m_rules[m_under[k]];
+    if (r.backward[w] && !admitted(r, s)) cleared |= r.backward[w];
+  }
+  return cleared;
+}
+
+std::vector<int> ConstraintTensor::clearedBy(int s, int o, int p) const {
+  std::vector<int> out;
+  const size_t w = static_cast<size_t>(p) >> 6;
+  const uint64_t bit = uint64_t{1} << (p & 63);
+  if (m_rules.empty() || !(domainWord(s, w) & rangeWord(o, w) & bit)) return out;
+  auto add = [&](int rule) {
+    if (std::find(out.begin(), out.end(), rule) == out.end()) out.push_back(rule);
+  };
+  for (uint32_t k = m_underStart[static_cast<size_t>(s)]; k < m_underStart[static_cast<size_t>(s) + 1]; ++k) {
+    const Rule& r = m_rules[m_under[k]];
+    if ((r.forward[w] & bit) && !admitted(r, o)) add(r.rule);
+  }
+  for (uint32_t k = m_underStart[static_cast<size_t>(o)]; k < m_underStart[static_cast<size_t>(o) + 1]; ++k) {
+    const Rule& r = m_rules[m_under[k]];
+    if ((r.backward[w] & bit) && !admitted(r, s)) add(r.rule);
+  }
+  return out;
+}
+
+uint64_t ConstraintTensor::countCleared() const {
+  if (m_rules.empty()) return 0;
+  // Only a pair with an end under a restricted class can lose cells.
+  uint64_t cleared = 0;
+  const int n = classCount();
+  const size_t W = words();
+  auto hasRules = [&](int i) { return m_underStart[static_cast<size_t>(i)] != m_underStart[static_cast<size_t>(i) + 1]; };
+  for (int s = 0; s < n; ++s) {
+    const bool sRules = hasRules(s);
+    for (int o = 0; o < n; ++o) {
+      if (!sRules && !hasRules(o)) continue;
+      for (size_t w = 0; w < W; ++w) {
+        const uint64_t base = domainWord(s, w) & rangeWord(o, w);
+        if (base) cleared += static_cast<uint64_t>(std::popcount(base & clearedWord(s, o, w)));
+      }
+    }
+  }
+  return cleared;
+}
+
+uint64_t ConstraintTensor::row(int s, int o) const { return rowWord(s, o, 0); }
 
 std::vector<uint64_t> ConstraintTensor::rowWords(int s, int o) const {
   std::vector<uint64_t> out(words(), 0);
-  for (size_t w = 0; w < out.size(); ++w) out[w] = domainWord(s, w) & rangeWord(o, w);
+  for (size_t w = 0; w < out.size(); ++w) out[w] = rowWord(s, o, w);
   return out;
 }
 
@@ -158,7 +254,7 @@ uint64_t ConstraintTensor::countAllowed() const {
     }
     total += subjects * objects;
   }
-  return total;
+  return total - countCleared();
 }
 
 void ConstraintTensor::writeSubjectBytes(int s, uint8_t* out) const {
@@ -169,7 +265,7 @@ void ConstraintTensor::writeSubjectBytes(int s, uint8_t* out) const {
   if (!any) return;
   for (size_t o = 0; o < n; ++o)
     for (size_t w = 0; w < W; ++w)
-      for (uint64_t bits = domainWord(s, w) & rangeWord(static_cast<int>(o), w); bits; bits &= bits - 1)
+      for (uint64_t bits = rowWord(s, static_cast<int>(o), w); bits; bits &= bits - 1)
         out[o * P + w * 64 + static_cast<size_t>(std::countr_zero(bits))] = 1;
 }
 

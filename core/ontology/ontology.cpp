@@ -164,6 +164,7 @@ void Ontology::finish() {
       }
     }
   }
+  buildRestrictionRules();
 }
 
 std::optional<int> Ontology::classByIri(const std::string& iri) const {

@@ -43,8 +43,32 @@ struct ClassRestriction {
   std::string file;
   int line = 0;
 };
-/** "∀ hasPart.handle", "≤ 1 inverse(isOn)", "∃ hasPart.handle", "= 2 hasPart.leg", "hasColor ∋ red" (labels). */
 const char* restrictionKindName(ClassRestriction::Kind kind);
+/** ∃, ≥ n (n ≥ 1), = n (n ≥ 1) and owl:hasValue: relations a member is expected to have; they never prune. */
+bool isExpectedRelation(const ClassRestriction& r);
+
+/** Which axioms prune and reason: the paper's (domain/range, the characteristics, inverses, sub-properties), or
+ *  those and the class restrictions and property chains of DESIGN.md "Class-local restrictions and property chains". */
+enum class Semantics { Paper, Restrictions };
+const char* semanticsName(Semantics s);
+Result<Semantics> parseSemantics(const std::string& name);
+
+/** A restriction that prunes, read as a rule on triplets q(s, o): ∀ and ≤ 0 (Values), ≤ 1 and = 1 (AtMostOne).
+ *  The anchor is the end that is a member of the stating class: the subject for the `forward` predicates (q ⊑ the
+ *  restricted property), the object for the `backward` ones (q ⊑ its inverse). */
+struct RestrictionRule {
+  enum class Kind { Values, AtMostOne };
+  Kind kind = Kind::Values;
+  int cls = -1;                    // the class stating the restriction
+  int restriction = -1;            // its index in that class's restrictions
+  std::vector<uint64_t> forward;   // bit q: q(s, o) implies the restricted property from s to o
+  std::vector<uint64_t> backward;  // bit q: q(s, o) implies it from o to s
+  ExprId filler = -1;              // Values: the other end must satisfy it (-1: nothing may); AtMostOne: only ends satisfying it count (-1: all)
+  bool negated = false;            // Values from ≤ 0 p.D: the other end must not satisfy the filler
+  static bool has(const std::vector<uint64_t>& bits, int q) {
+    return static_cast<size_t>(q >> 6) < bits.size() && ((bits[static_cast<size_t>(q) >> 6] >> (q & 63)) & 1u);
+  }
+};
 
 struct OntologyClass {
   std::string iri;
@@ -74,6 +98,7 @@ struct ObjectProperty {
   uint8_t characteristics = 0;
   std::vector<int> inverses;          // both directions, whichever side declared it
   std::vector<int> superProperties;   // direct, owl:topObjectProperty excluded
+  std::vector<std::vector<int>> chains;  // owl:propertyChainAxiom: q1 ∘ … ∘ qn ⊑ this (inverse steps read as the named inverse)
   std::vector<ExprId> declaredDomains;
   std::vector<ExprId> declaredRanges;
   std::vector<AxiomSource> domains;   // effective: intersection of all of them
@@ -141,6 +166,17 @@ class Ontology {
   std::vector<std::pair<int, const ClassRestriction*>> restrictionsOf(int c) const;
   /** "∀ hasPart.handle", "≤ 1 hasPart", "∃ inverse(isOn).table" with labels. */
   std::string describe(const ClassRestriction& r) const;
+  /** The restrictions that prune (∀, ≤ 0, ≤ 1, = 0, = 1), as rules over the predicates they reach. */
+  const std::vector<RestrictionRule>& restrictionRules() const { return m_rules; }
+  const ClassRestriction& restrictionOf(const RestrictionRule& rule) const {
+    return cls(rule.cls).restrictions.at(static_cast<size_t>(rule.restriction));
+  }
+  /** Values: may the other end of a triplet be of class c? AtMostOne: does an other end of class c count? */
+  bool ruleAdmits(const RestrictionRule& rule, int c) const;
+  /** "∀ hasPart.handle on drawer (kitchen.owl:12)". */
+  std::string describe(const RestrictionRule& rule) const;
+  /** "q1 ∘ q2 ⊑ p" of p's chain k. */
+  std::string describeChain(int p, size_t k) const;
   const ObjectProperty& property(int i) const { return m_properties.at(static_cast<size_t>(i)); }
   int classCount() const { return static_cast<int>(m_classes.size()); }
   int propertyCount() const { return static_cast<int>(m_properties.size()); }
@@ -197,6 +233,8 @@ class Ontology {
   // smaller: a tree of 60,000 classes takes a few ancestors a class, not 450 MB of bits.
   std::vector<std::vector<int>> m_ancestorList;
   std::vector<std::vector<uint64_t>> m_ancestorBits;
+  std::vector<RestrictionRule> m_rules;
+  void buildRestrictionRules();
 };
 
 }  // namespace ogsgg

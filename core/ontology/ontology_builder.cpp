@@ -334,10 +334,18 @@ void OntologyBuilder::addRestriction(int cls, TermId t, const RdfTriple& where, 
     note(OntologyNote::Kind::Unsupported, c.label, std::string(axiom) + " " + why + " is not used", where);
     return;
   }
-  // Read and listed (ontology info, the studio's ontology view); the tensor, post-processing and the closure use
-  // domain and range only, so the report still says so.
-  note(OntologyNote::Kind::Unsupported, c.label,
-       std::string(axiom) + " restriction " + m_onto.describe(*r) + " is listed, but pruning and reasoning do not use class restrictions", where);
+  // ∀, ≤ 0 and ≤ 1 prune (under the restrictions semantics), ∃ / ≥ n / hasValue are expected relations; an
+  // upper bound above one is listed but used by nothing, and the report says so.
+  const bool upper = r->kind == ClassRestriction::Kind::Max || r->kind == ClassRestriction::Kind::Exactly;
+  if (upper && r->cardinality > 1 && r->kind == ClassRestriction::Kind::Max)
+    note(OntologyNote::Kind::Unsupported, c.label,
+         std::string(axiom) + " restriction " + m_onto.describe(*r) + " is listed, but only bounds of 0 and 1 prune", where);
+  else if (r->kind == ClassRestriction::Kind::Exactly && r->cardinality > 1)
+    note(OntologyNote::Kind::Unsupported, c.label,
+         std::string(axiom) + " restriction " + m_onto.describe(*r) + " is used as an expected relation; its upper bound is not used (only 0 and 1 prune)",
+         where);
+  else if (r->kind == ClassRestriction::Kind::Min && r->cardinality == 0)
+    note(OntologyNote::Kind::Warning, c.label, std::string(axiom) + " restriction " + m_onto.describe(*r) + " says nothing (every class satisfies it)", where);
   for (const ClassRestriction& have : c.restrictions)
     if (have.kind == r->kind && have.property == r->property && have.inverse == r->inverse && have.cardinality == r->cardinality &&
         have.filler == r->filler && have.value == r->value)
@@ -427,12 +435,12 @@ std::optional<ClassRestriction> OntologyBuilder::parseRestriction(TermId t, cons
       r.kind = c.kind;
       if (!count(*n)) return std::nullopt;
       if (c.qualified) {
-        const auto c = one(I.onClass);
-        if (!c) {
+        const auto onClass = one(I.onClass);
+        if (!onClass) {
           why = "a qualified cardinality restriction without owl:onClass";
           return std::nullopt;
         }
-        if (!filler(*c)) return std::nullopt;
+        if (!filler(*onClass)) return std::nullopt;
       }
       return r;
     }
@@ -562,13 +570,23 @@ void OntologyBuilder::readPropertyAxioms() {
       {I.transitive, Characteristic::Transitive}, {I.symmetric, Characteristic::Symmetric},
       {I.asymmetric, Characteristic::Asymmetric}, {I.reflexive, Characteristic::Reflexive},
       {I.irreflexive, Characteristic::Irreflexive}};
+  std::vector<std::pair<int, RdfTriple>> chains;
   const auto& triples = m_graph.triples();
+  // [owl:inverseOf p] where it is read: a restriction's property, a step of a property chain.
+  std::set<TermId> readInverses;
+  for (const RdfTriple& t : triples) {
+    if (t.p == I.onProperty && m_graph.isBlank(t.o)) readInverses.insert(t.o);
+    if (t.p == I.propertyChain)
+      if (const std::vector<TermId>* items = m_graph.list(t.o))
+        for (TermId item : *items)
+          if (m_graph.isBlank(item)) readInverses.insert(item);
+  }
   for (size_t k = 0; k < triples.size(); ++k) {
     const RdfTriple t = triples[k];
     auto sit = m_propertyOf.find(t.s);
     if (sit == m_propertyOf.end()) {
       // [owl:inverseOf p] used inline as a property expression: anonymous, not a predicate.
-      if (t.p == I.inverseOf && m_graph.isBlank(t.s))
+      if (t.p == I.inverseOf && m_graph.isBlank(t.s) && !readInverses.count(t.s))
         note(OntologyNote::Kind::Unsupported, entityName(t.o), "an anonymous inverse property expression is not used", t);
       continue;
     }
@@ -606,8 +624,45 @@ void OntologyBuilder::readPropertyAxioms() {
       }
       (isDomain ? prop(p).declaredDomains : prop(p).declaredRanges).push_back(*e);
     } else if (t.p == I.propertyChain) {
-      note(OntologyNote::Kind::Unsupported, prop(p).label, "owl:propertyChainAxiom is not used for reasoning", t);
+      chains.push_back({p, t});
     }
+  }
+  // Chains once every inverse is known: an inverse step [owl:inverseOf q] reads as q's named inverse.
+  for (const auto& [p, t] : chains) {
+    const std::vector<TermId>* items = m_graph.list(t.o);
+    if (!items || items->size() < 2) {
+      note(OntologyNote::Kind::Unsupported, prop(p).label, "owl:propertyChainAxiom that is not a list of two or more properties is not used", t);
+      continue;
+    }
+    std::vector<int> steps;
+    std::string why;
+    for (TermId item : *items) {
+      if (m_graph.isBlank(item)) {
+        const std::vector<TermId> of = m_graph.objects(item, I.inverseOf);
+        const int q = of.empty() ? -1 : propertyFor(of.front());
+        if (q < 0) {
+          why = "a step that is neither a named object property nor [owl:inverseOf p]";
+          break;
+        }
+        if (prop(q).inverses.empty()) {
+          why = "the step inverse(" + prop(q).label + "), and " + prop(q).label + " has no named inverse";
+          break;
+        }
+        steps.push_back(prop(q).inverses.front());
+        continue;
+      }
+      const int q = propertyFor(item);
+      if (q < 0) {
+        why = "the step " + entityName(item) + ", which is not an object property";
+        break;
+      }
+      steps.push_back(q);
+    }
+    if (!why.empty()) {
+      note(OntologyNote::Kind::Unsupported, prop(p).label, "owl:propertyChainAxiom with " + why + " is not used", t);
+      continue;
+    }
+    if (std::find(prop(p).chains.begin(), prop(p).chains.end(), steps) == prop(p).chains.end()) prop(p).chains.push_back(std::move(steps));
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/util/text.h"
@@ -20,6 +21,8 @@ const char* violationKindName(Violation::Kind kind) {
     case Violation::Kind::DisjointTyping: return "disjoint typing";
     case Violation::Kind::UnknownPredicate: return "unknown predicate";
     case Violation::Kind::UnknownClass: return "unknown class";
+    case Violation::Kind::Restriction: return "class restriction";
+    case Violation::Kind::AtMostOne: return "at most one";
   }
   return "?";
 }
@@ -27,10 +30,11 @@ const char* violationKindName(Violation::Kind kind) {
 // Facts with provenance and the two indices the transitive rule needs.
 struct Reasoner::FactSet {
   // Why a fact holds, kept small (the text is made only for closure()'s output).
-  enum class Rule : uint8_t { Asserted, Symmetric, InverseOf, SubPropertyOf, Transitive };
+  enum class Rule : uint8_t { Asserted, Symmetric, InverseOf, SubPropertyOf, Transitive, Chain };
   struct Why {
     Rule rule = Rule::Asserted;
-    int property = -1;  // InverseOf: the fact's own property's inverse source; SubPropertyOf: the super property
+    int property = -1;  // InverseOf: the fact's own property's inverse source; SubPropertyOf: the super property; Chain: the chain's property
+    int chain = -1;     // Chain: which of its chains
   };
   std::vector<Fact> facts;
   std::vector<Why> why;    // per fact
@@ -39,6 +43,9 @@ struct Reasoner::FactSet {
   std::map<int, std::vector<int>> byProperty;  // transitive properties: their facts
   std::map<int, size_t> closedCount;           // transitive properties: facts they had when last closed
   std::vector<bool> transitive;                // per ontology property
+  std::vector<std::vector<int>> ofProperty;    // properties in a chain: their facts (empty for the others)
+  std::vector<bool> inChain;
+  size_t chainedCount = 0;                     // facts there were when the chains last ran
 
   static uint64_t key(int s, int p, int o) {
     return (static_cast<uint64_t>(static_cast<uint32_t>(p)) << 42) ^ (static_cast<uint64_t>(static_cast<uint32_t>(s)) << 21) ^
@@ -50,6 +57,8 @@ struct Reasoner::FactSet {
   size_t objects = 0, properties = 0;
   FactSet(const Ontology& onto, size_t objectCount, size_t expected) : objects(objectCount), properties(static_cast<size_t>(onto.propertyCount())) {
     for (int p = 0; p < onto.propertyCount(); ++p) transitive.push_back(onto.property(p).has(Characteristic::Transitive));
+    inChain.assign(properties, false);
+    ofProperty.resize(properties);
     if (objects * objects * properties <= (size_t{1} << 24)) dense.assign(objects * objects * properties, -1);
     else index.reserve(expected * 4);
     facts.reserve(expected * 2);
@@ -73,6 +82,7 @@ struct Reasoner::FactSet {
       return false;
     }
     if (transitive[static_cast<size_t>(f.property)]) byProperty[f.property].push_back(static_cast<int>(facts.size()));
+    if (inChain[static_cast<size_t>(f.property)]) ofProperty[static_cast<size_t>(f.property)].push_back(static_cast<int>(facts.size()));
     facts.push_back(f);
     why.push_back(reason);
     from.push_back(source);
@@ -85,6 +95,7 @@ struct Reasoner::FactSet {
       case Rule::InverseOf: return ImplicationRule::InverseOf;
       case Rule::SubPropertyOf: return ImplicationRule::SubPropertyOf;
       case Rule::Transitive: return ImplicationRule::Transitive;
+      case Rule::Chain: return ImplicationRule::Chain;
     }
     return ImplicationRule::Symmetric;
   }
@@ -95,6 +106,7 @@ struct Reasoner::FactSet {
       case Rule::InverseOf: return "inverse of " + onto.property(why[i].property).label;
       case Rule::SubPropertyOf: return "subproperty of " + onto.property(why[i].property).label;
       case Rule::Transitive: return "transitive";
+      case Rule::Chain: return "chain " + onto.describeChain(why[i].property, static_cast<size_t>(why[i].chain));
     }
     return "";
   }
@@ -106,18 +118,28 @@ const char* implicationRuleName(ImplicationRule rule) {
     case ImplicationRule::InverseOf: return "inverse";
     case ImplicationRule::SubPropertyOf: return "subproperty";
     case ImplicationRule::Transitive: return "transitive";
+    case ImplicationRule::Chain: return "chain";
   }
   return "?";
 }
 
-Reasoner::Reasoner(const Ontology& ontology, SceneBinding binding) : m_onto(ontology), m_binding(std::move(binding)) {
+Reasoner::Reasoner(const Ontology& ontology, SceneBinding binding, Semantics semantics)
+    : m_onto(ontology), m_binding(std::move(binding)), m_semantics(semantics) {
   const int n = ontology.propertyCount();
   m_checked.assign(static_cast<size_t>(n), false);
+  if (semantics == Semantics::Restrictions) {
+    for (int p = 0; p < n; ++p)
+      if (!ontology.property(p).chains.empty()) m_chained.push_back(p);
+    // A restriction sees the closure of every predicate it reaches.
+    for (const RestrictionRule& rule : ontology.restrictionRules())
+      for (int p = 0; p < n; ++p)
+        if (RestrictionRule::has(rule.forward, p) || RestrictionRule::has(rule.backward, p)) m_checked[static_cast<size_t>(p)] = true;
+  }
   for (int start = 0; start < n; ++start) {
     std::vector<int> todo{start};
     std::vector<bool> seen(static_cast<size_t>(n), false);
     seen[static_cast<size_t>(start)] = true;
-    while (!todo.empty() && !m_checked[static_cast<size_t>(start)]) {
+    while (!todo.empty() && !m_checked[static_cast<size_t>(start)]) {  // (already true: a restriction reaches it)
       const ObjectProperty& p = ontology.property(todo.back());
       todo.pop_back();
       if (p.has(Characteristic::Functional) || p.has(Characteristic::InverseFunctional) || p.has(Characteristic::Asymmetric) ||
@@ -154,9 +176,9 @@ void Reasoner::saturate(FactSet& set, bool checkedOnly) const {
       const Fact f = set.facts[next];
       const ObjectProperty& p = m_onto.property(f.property);
       const int src = static_cast<int>(next);
-      if (p.has(Characteristic::Symmetric)) set.add({f.o, f.property, f.s, false}, {Rule::Symmetric, -1}, src);
-      for (int q : p.inverses) set.add({f.o, q, f.s, false}, {Rule::InverseOf, f.property}, src);
-      for (int q : p.superProperties) set.add({f.s, q, f.o, false}, {Rule::SubPropertyOf, q}, src);
+      if (p.has(Characteristic::Symmetric)) set.add({f.o, f.property, f.s, false}, {Rule::Symmetric, -1, -1}, src);
+      for (int q : p.inverses) set.add({f.o, q, f.s, false}, {Rule::InverseOf, f.property, -1}, src);
+      for (int q : p.superProperties) set.add({f.s, q, f.o, false}, {Rule::SubPropertyOf, q, -1}, src);
     }
     // Transitive properties: every path a → … → c gives p(a, c), found by a search from each subject
     // (linear in the property's facts per subject, instead of joining each new fact with its neighbours).
@@ -185,12 +207,61 @@ void Reasoner::saturate(FactSet& set, bool checkedOnly) const {
           const int first = via[static_cast<size_t>(queue[q])];
           for (const auto& [o, i] : out[static_cast<size_t>(queue[q])]) reach(o, first);
         }
-        for (int c : queue) added |= set.add({start, p, c, false}, {Rule::Transitive, -1}, via[static_cast<size_t>(c)]);
+        for (int c : queue) added |= set.add({start, p, c, false}, {Rule::Transitive, -1, -1}, via[static_cast<size_t>(c)]);
       }
       set.closedCount[p] = facts.size();
     }
+    added |= applyChains(set);
     if (!added) return;
   }
+}
+
+// p ⊑ q1 ∘ … ∘ qn: each fact of q1 starts a walk along facts of q2 … qn; every end c gives p(a, c) (never
+// p(a, a): closure() drops self-loops unless asked). Runs only when facts arrived since it last ran.
+bool Reasoner::applyChains(FactSet& set) const {
+  if (m_chained.empty() || set.facts.size() == set.chainedCount) return false;
+  if (set.chainedCount == 0) {
+    bool first = false;
+    for (int p : m_chained)
+      for (const std::vector<int>& chain : m_onto.property(p).chains)
+        for (int q : chain)
+          if (!set.inChain[static_cast<size_t>(q)]) {
+            set.inChain[static_cast<size_t>(q)] = true;
+            first = true;
+          }
+    if (first) {  // index the facts that came before
+      for (auto& v : set.ofProperty) v.clear();
+      for (size_t i = 0; i < set.facts.size(); ++i)
+        if (set.inChain[static_cast<size_t>(set.facts[i].property)]) set.ofProperty[static_cast<size_t>(set.facts[i].property)].push_back(static_cast<int>(i));
+    }
+  }
+  set.chainedCount = set.facts.size();
+  bool added = false;
+  std::vector<std::tuple<int, int, int>> walk, next;  // (start a, reached node, first fact)
+  std::set<std::pair<int, int>> seen;
+  for (int p : m_chained) {
+    const std::vector<std::vector<int>>& chains = m_onto.property(p).chains;
+    for (size_t k = 0; k < chains.size(); ++k) {
+      const std::vector<int>& chain = chains[k];
+      walk.clear();
+      for (int i : set.ofProperty[static_cast<size_t>(chain[0])]) walk.emplace_back(set.facts[static_cast<size_t>(i)].s, set.facts[static_cast<size_t>(i)].o, i);
+      for (size_t step = 1; step < chain.size() && !walk.empty(); ++step) {
+        std::unordered_map<int, std::vector<int>> out;  // subject -> objects of this step's facts
+        for (int i : set.ofProperty[static_cast<size_t>(chain[step])]) out[set.facts[static_cast<size_t>(i)].s].push_back(set.facts[static_cast<size_t>(i)].o);
+        next.clear();
+        seen.clear();
+        for (const auto& [a, node, first] : walk) {
+          auto it = out.find(node);
+          if (it == out.end()) continue;
+          for (int c : it->second)
+            if (seen.insert({a, c}).second) next.emplace_back(a, c, first);
+        }
+        walk.swap(next);
+      }
+      for (const auto& [a, c, first] : walk) added |= set.add({a, p, c, false}, {FactSet::Rule::Chain, p, static_cast<int>(k)}, first);
+    }
+  }
+  return added;
 }
 
 SceneGraph Reasoner::closure(const SceneGraph& scene, const ClosureOptions& options, std::vector<Implication>* implied) const {
@@ -291,6 +362,11 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
   auto factText = [&](const Fact& f) {
     return name(f.s) + " " + label(f.property) + " " + name(f.o) + (f.asserted ? "" : " (implied)");
   };
+  if (m_semantics == Semantics::Restrictions && !m_onto.restrictionRules().empty()) {
+    std::vector<int> classOf(scene.objects.size());
+    for (size_t i = 0; i < scene.objects.size(); ++i) classOf[i] = m_binding.ontologyClass(scene.objects[i].cls);
+    restrictionViolations(set, classOf, name, out);
+  }
   // Characteristic checks over the closure, so that e.g. a transitive cycle that reaches a→a is caught.
   // Conflicts over the same objects found through an inverse are reported once.
   std::set<std::vector<int>> reported;
@@ -366,6 +442,57 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
     }
   }
   return out;
+}
+
+// The ∀ / ≤ 0 and ≤ 1 class restrictions over the closure (a restriction reaches implied facts too: a transitive
+// or chained one can break it). A Values rule is reported once per (rule, anchor, other end), an AtMostOne rule
+// once per (rule, anchor), with the facts involved, asserted ones first.
+void Reasoner::restrictionViolations(const FactSet& set, const std::vector<int>& classOf, const std::function<std::string(int)>& name,
+                                     std::vector<Violation>& out) const {
+  const std::vector<RestrictionRule>& rules = m_onto.restrictionRules();
+  std::set<std::tuple<size_t, int, int>> reported;
+  std::map<std::pair<size_t, int>, std::vector<std::pair<int, Fact>>> atMost;  // (rule, anchor) -> (other end, fact)
+  for (const Fact& f : set.facts) {
+    if (f.s == f.o) continue;
+    for (size_t k = 0; k < rules.size(); ++k) {
+      const RestrictionRule& rule = rules[k];
+      for (int dir = 0; dir < 2; ++dir) {
+        if (!RestrictionRule::has(dir == 0 ? rule.forward : rule.backward, f.property)) continue;
+        const int anchor = dir == 0 ? f.s : f.o, other = dir == 0 ? f.o : f.s;
+        const int anchorClass = classOf[static_cast<size_t>(anchor)], otherClass = classOf[static_cast<size_t>(other)];
+        if (anchorClass < 0 || !m_onto.isSubClassOf(anchorClass, rule.cls)) continue;
+        if (rule.kind == RestrictionRule::Kind::AtMostOne) {
+          if (otherClass >= 0 && m_onto.ruleAdmits(rule, otherClass)) atMost[{k, anchor}].push_back({other, f});
+          continue;
+        }
+        if (m_onto.ruleAdmits(rule, otherClass) || !reported.insert({k, anchor, other}).second) continue;
+        Violation v{Violation::Kind::Restriction, f.property, {f.s, f.o}, {f}, m_onto.describe(rule), ""};
+        v.explanation = name(f.s) + " " + m_onto.property(f.property).label + " " + name(f.o) + (f.asserted ? "" : " (implied)") + ": " +
+                        m_onto.cls(rule.cls).label + " says " + m_onto.describe(m_onto.restrictionOf(rule)) + "; " + name(other) + " is a " + m_onto.hierarchyPath(otherClass);
+        out.push_back(std::move(v));
+      }
+    }
+  }
+  for (auto& [key, ends] : atMost) {
+    std::vector<int> others;
+    std::vector<Fact> facts;
+    for (const auto& [other, f] : ends)
+      if (std::find(others.begin(), others.end(), other) == others.end()) {
+        others.push_back(other);
+        facts.push_back(f);
+      }
+    if (others.size() < 2) continue;
+    const RestrictionRule& rule = rules[key.first];
+    Violation v{Violation::Kind::AtMostOne, facts.front().property, {key.second}, facts, m_onto.describe(rule), ""};
+    std::vector<std::string> names;
+    for (int o : others) {
+      v.objects.push_back(o);
+      names.push_back(name(o));
+    }
+    v.explanation = name(key.second) + " has " + std::to_string(others.size()) + " (" + join(names, ", ") + ") where " + m_onto.cls(rule.cls).label +
+                    " says " + m_onto.describe(m_onto.restrictionOf(rule)) + ": at most one";
+    out.push_back(std::move(v));
+  }
 }
 
 }  // namespace ogsgg
