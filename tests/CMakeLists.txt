@@ -14,6 +14,7 @@ ogsgg_add_test(ontology constraint_tensor SOURCES ontology/constraint_tensor_tes
 ogsgg_add_test(ontology reasoner SOURCES ontology/reasoner_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology pair_predicates SOURCES ontology/pair_predicates_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology class_restrictions SOURCES ontology/class_restriction_test.cpp LIBS ogsgg_ontology)
+ogsgg_add_test(ontology restriction_semantics SOURCES ontology/restriction_semantics_test.cpp LIBS ogsgg_ontology ogsgg_eval)
 ogsgg_add_test(ontology bad_input SOURCES ontology/bad_input_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology name_matching SOURCES ontology/name_matching_test.cpp LIBS ogsgg_ontology)
 ogsgg_add_test(ontology syntax_equivalence SOURCES ontology/syntax_equivalence_test.cpp LIBS ogsgg_ontology)

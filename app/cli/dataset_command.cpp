@@ -1,6 +1,7 @@
 #include "app/cli/dataset_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/semantics_option.h"
 #include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
@@ -34,6 +35,8 @@ struct Options {
   std::string ambiguous = "all";
   bool enforce = false;
   bool noAugment = false;
+  std::string semantics = "restrictions";
+  Semantics semanticsValue() const { return semantics == "paper" ? Semantics::Paper : Semantics::Restrictions; }  // CLI11 checked the name
   double ratio = 0.1;
   unsigned seed = 3135134162u;
   int threads = 0;
@@ -115,6 +118,7 @@ MappingOptions mappingOptions(const Options& o) {
   MappingOptions m;
   m.ambiguous = o.ambiguous == "first" ? AmbiguousPolicy::First : o.ambiguous == "drop" ? AmbiguousPolicy::Drop : AmbiguousPolicy::All;
   m.enforceConstraints = o.enforce;
+  m.semantics = o.semanticsValue();
   return m;
 }
 
@@ -158,7 +162,7 @@ int runAugment(const Options& o) {
   if (!ds) return fail(ds.error());
   auto onto = loadOntology(o);
   if (!onto) return fail(onto.error());
-  Reasoner reasoner(*onto, SceneBinding::bind(*onto, ds->classes, ds->predicates));
+  Reasoner reasoner(*onto, SceneBinding::bind(*onto, ds->classes, ds->predicates), o.semanticsValue());
   for (const std::string& p : reasoner.binding().problems) std::cerr << "ogsgg: vocabulary: " << p << "\n";
   AugmentReport report;
   const Dataset out = augmentDataset(reasoner, *ds, {o.threads, progressBar("augment")}, &report);
@@ -214,6 +218,7 @@ int runPrepare(const Options& o) {
   if (!filter) return fail(filter.error());
   p.filter = *filter;
   p.mapping = mappingOptions(o);
+  p.semantics = o.semanticsValue();
   p.augment = !o.noAugment;
   p.validationRatio = o.ratio;
   p.seed = o.seed;
@@ -262,6 +267,7 @@ void addDatasetCommand(CLI::App& app, int& exitCode) {
     sub->add_option("--ambiguous", o->ambiguous, "a source predicate under several ontology predicates, classes undecided: all, first or drop")
         ->check(CLI::IsMember({"all", "first", "drop"}));
     sub->add_flag("--enforce-constraints", o->enforce, "drop triplets whose classes are outside the domain/range tensor C");
+    addSemanticsOption(sub, o->semantics);
     sub->add_option("--tag", o->tags, "keep images whose tag has this value, NAME=VALUE (repeatable)");
     sub->add_option("--with-classes", o->withClasses, "keep images with at least one of these classes")->delimiter(',');
     sub->add_option("--without-classes", o->withoutClasses, "drop images with any of these classes")->delimiter(',');
@@ -282,6 +288,7 @@ void addDatasetCommand(CLI::App& app, int& exitCode) {
   reading(augment, false);
   writing(augment);
   augment->add_option("--ontology", o->ontology, "OWL ontology")->required();
+  addSemanticsOption(augment, o->semantics);
   augment->callback([o, &exitCode] { exitCode = runAugment(*o); });
 
   CLI::App* split = cmd->add_subcommand("split", "Stratified train/validation split (writes OUT-train.json.xz and OUT-val.json.xz)");

@@ -1,6 +1,7 @@
 #include "app/cli/evaluate_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/semantics_option.h"
 #include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
@@ -35,6 +36,7 @@ struct Options {
   std::string Ks = "20,50,100", ks = "1,P";
   std::string divisor = "min";
   std::string implied = "free";
+  std::string semantics = "restrictions";
   std::string variant;
   std::string output;
   std::string detections, detectionNames;
@@ -111,6 +113,7 @@ Result<DetectionRecallReport> detectionRecall(const Options& o, const Evaluation
   d.k = evaluation.ks.front();
   d.iou = o.iou;
   d.implied = evaluation.implied;
+  d.semantics = evaluation.semantics;
   auto report = evaluateDetections(test, *detections, *scores, onto, d);
   if (report) {
     report->maxDetections = o.maxDetections;
@@ -159,6 +162,7 @@ int run(const Options& o) {
   auto implied = parseImplied(o.implied);
   if (!implied) return fail(implied.error());
   options.implied = *implied;
+  options.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;  // CLI11 checked the name
   options.run = {o.threads, progressBar("evaluate")};
 
   auto onto = Ontology::load(o.ontology);
@@ -252,6 +256,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                   "axioms level: the implied inverse / symmetric triplets are matched without taking a place in the top K "
                   "(free, the default, as the paper's figures), take a place like any triplet (count), or are not added (none)")
       ->check(CLI::IsMember({"free", "count", "none"}));
+  addSemanticsOption(cmd, o->semantics);
   cmd->add_option("--train", o->train, "training set, for zR@K (triplet class combinations never seen in training)");
   cmd->add_option("--train-names", o->trainNames, "names file of the training set (default: beside it)");
   cmd->add_option("--K", o->Ks, "top-K values (default 20,50,100)");

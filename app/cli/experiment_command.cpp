@@ -4,6 +4,7 @@
 #include "app/cli/command_list.h"
 #include "app/cli/distributed_flags.h"
 #include "app/cli/model_commands.h"
+#include "app/cli/semantics_option.h"
 #include "core/experiment/experiment.h"
 
 namespace ogsgg::cli {
@@ -32,6 +33,8 @@ void addExperimentCommand(CLI::App& app, int& exitCode) {
                   "axioms level of the main rows: implied triplets count towards K (count, the default), or free, or none; "
                   "an 'axioms (implied free)' row is added beside each model's count row")
       ->check(CLI::IsMember({"free", "count", "none"}));
+  auto semantics = std::make_shared<std::string>("restrictions");
+  addSemanticsOption(cmd, *semantics);
   cmd->add_option("--bootstrap", o->bootstrapResamples, "paired bootstrap resamples of the test images per contrast (default 2000)");
   cmd->add_option("--bootstrap-seed", o->bootstrapSeed, "seed of the bootstrap (default 1)");
   cmd->add_option("--vrd-rans-seeds", o->imageSeeds, "train VRD-RANS on the first N seeds only (default: all; it trains ~10x slower)");
@@ -44,7 +47,8 @@ void addExperimentCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--out", o->outDir, "report folder")->required();
   auto dist = std::make_shared<DistributedFlags>();
   addDistributedFlags(cmd, *dist);
-  cmd->callback([o, seeds, dist, implied, &exitCode] {
+  cmd->callback([o, seeds, dist, implied, semantics, &exitCode] {
+    o->semantics = *semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;
     o->seeds = *seeds;
     if (auto mode = parseImplied(*implied)) o->implied = *mode;  // CLI11 checked the name
     // Data-parallel: every rank prepares the same sets and trains its shard; rank 0 writes the report.

@@ -1,6 +1,7 @@
 #include "app/cli/ontology_command.h"
 
 #include "app/cli/command_error.h"
+#include "app/cli/semantics_option.h"
 #include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 
@@ -32,6 +33,8 @@ struct Options {
   std::string imports = "follow";
   std::vector<std::string> importPaths;
   bool strictImports = false;
+  std::string semantics = "restrictions";
+  Semantics semanticsValue() const { return semantics == "paper" ? Semantics::Paper : Semantics::Restrictions; }  // CLI11 checked the name
 };
 
 Result<Ontology> loadOntology(const Options& o) {
@@ -74,7 +77,7 @@ int runConstraints(const Options& o) {
   if (!onto) return fail(onto.error());
   auto selection = classSelection(o.classes);
   if (!selection) return fail(selection.error());
-  auto tensor = ConstraintTensor::build(*onto, *selection);
+  auto tensor = ConstraintTensor::build(*onto, *selection, o.semanticsValue());
   if (!tensor) {
     Error e = tensor.error();
     if (e.file.empty() && selection->kind == ClassSelection::Kind::Names) e.file = o.classes;  // the names came from this file
@@ -109,7 +112,7 @@ int runCheck(const Options& o) {
   if (!onto) return fail(onto.error());
   auto scene = loadScene(o);
   if (!scene) return fail(scene.error());
-  Reasoner reasoner(*onto, SceneBinding::bind(*onto, scene->classes, scene->predicates));
+  Reasoner reasoner(*onto, SceneBinding::bind(*onto, scene->classes, scene->predicates), o.semanticsValue());
   std::cout << violationsText(checkDataset(reasoner, *scene), reasoner.binding());
   return 0;
 }
@@ -119,7 +122,7 @@ int runClosure(const Options& o) {
   if (!onto) return fail(onto.error());
   auto scene = loadScene(o);
   if (!scene) return fail(scene.error());
-  Reasoner reasoner(*onto, SceneBinding::bind(*onto, scene->classes, scene->predicates));
+  Reasoner reasoner(*onto, SceneBinding::bind(*onto, scene->classes, scene->predicates), o.semanticsValue());
   for (const std::string& p : reasoner.binding().problems) std::cerr << "ogsgg: vocabulary: " << p << "\n";
   ClosureOptions options;
   options.reflexiveLoops = o.reflexive;
@@ -166,6 +169,7 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
   constraints->add_flag("--packbits", opts->packBits,
                         ".npy as uint8 [classes, classes, ceil(P/8)], bits packed along the predicate axis like np.packbits(C, axis=-1); "
                         "np.unpackbits(a, axis=-1, count=P) restores the paper's bool array");
+  addSemanticsOption(constraints, opts->semantics);
   constraints->callback([opts, &exitCode] { exitCode = runConstraints(*opts); });
 
   for (const char* name : {"check", "closure"}) {
@@ -175,6 +179,7 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
     common(sub);
     sub->add_option("SCENE", opts->scene, "og-sgg JSON dataset (.json or .json.xz)")->required();
     sub->add_option("--names", opts->names, "names file (default: <SCENE stem>-names.json or names.json beside it)");
+    addSemanticsOption(sub, opts->semantics);
     if (isCheck) {
       sub->callback([opts, &exitCode] { exitCode = runCheck(*opts); });
     } else {

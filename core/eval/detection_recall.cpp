@@ -98,7 +98,7 @@ Result<DetectionRecallReport> evaluateDetections(const Dataset& test, const Data
   const PostBinding pb{binding.predicates, binding.classes, binding.predicateOf};
   const int maxK = report.Ks.back();
   for (PostLevel level : options.levels) {
-    const PostProcessor post(ontology, pb, level, options.implied);
+    const PostProcessor post(ontology, pb, level, options.implied, options.semantics);
     DetectionRecallRow row;
     row.level = level;
     std::map<int, double> recallSum;

@@ -32,6 +32,7 @@ struct DetectionRecallOptions {
   int k = 1;          // graph constraint
   double iou = 0.5;
   ImpliedTriplets implied = ImpliedTriplets::Free;
+  Semantics semantics = Semantics::Restrictions;
   Status check() const;
 };
 

@@ -19,6 +19,7 @@ struct EvaluationOptions {
   std::vector<int> ks;  // graph constraints; empty: {1, P}
   RecallDivisor divisor = RecallDivisor::MinKGt;
   ImpliedTriplets implied = ImpliedTriplets::Free;  // the axioms level's implied triplets
+  Semantics semantics = Semantics::Restrictions;    // which axioms the constraints and axioms levels use
   RunOptions run;
   Status check() const;
 };

@@ -15,6 +15,7 @@ struct IncrementalEvaluation::Setup {
   std::vector<int> Ks, ks;
   RecallDivisor divisor = RecallDivisor::MinKGt;
   ImpliedTriplets implied = ImpliedTriplets::Free;
+  Semantics semantics = Semantics::Restrictions;
   std::vector<std::unique_ptr<PostProcessor>> posts;  // per level
   bool readsClasses = false;  // a level other than "none", or zR@K: the images' class ids are looked at
 };
@@ -35,6 +36,7 @@ Result<IncrementalEvaluation> IncrementalEvaluation::make(std::shared_ptr<const 
   setup->ks.erase(std::unique(setup->ks.begin(), setup->ks.end()), setup->ks.end());
   setup->divisor = options.divisor;
   setup->implied = options.implied;
+  setup->semantics = options.semantics;
   const bool needsOntology = std::any_of(options.levels.begin(), options.levels.end(), [](PostLevel l) { return l != PostLevel::None; });
   if (needsOntology && !ontology) return makeError("the constraints and axioms levels need an ontology");
   // Level "none" never reads the ontology: without one, an empty ontology stands in (it lives as long as the setup).
@@ -43,7 +45,7 @@ Result<IncrementalEvaluation> IncrementalEvaluation::make(std::shared_ptr<const 
   if (!binding && needsOntology) binding = &bound.emplace(SceneBinding::bind(*setup->ontology, classes, predicates));
   const PostBinding pb = binding ? PostBinding{binding->predicates, binding->classes, binding->predicateOf} : PostBinding{};
   setup->readsClasses = needsOntology || train;
-  for (PostLevel level : setup->levels) setup->posts.push_back(std::make_unique<PostProcessor>(*setup->ontology, pb, level, setup->implied));
+  for (PostLevel level : setup->levels) setup->posts.push_back(std::make_unique<PostProcessor>(*setup->ontology, pb, level, setup->implied, setup->semantics));
   return IncrementalEvaluation(std::move(setup));
 }
 

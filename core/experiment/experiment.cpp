@@ -141,6 +141,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
     const ClassBinding classes = ClassBinding::byLabel(*onto, source->classes);
     PrepareOptions p;
     p.seed = seed;
+    p.semantics = o.semantics;
     p.run = {o.threads, {}};
     const PrepareResult augmented = prepareDataset(*source, *onto, *map, &classes, p);
     p.augment = false;
@@ -156,6 +157,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
     EvaluationOptions eval;
     eval.ks = {1, test->predicates.size()};
     eval.implied = o.implied;
+    eval.semantics = o.semantics;
     EvaluationOptions freeImplied = eval;  // the paper's figures' way, beside it
     freeImplied.levels = {PostLevel::Axioms};
     freeImplied.implied = ImpliedTriplets::Free;

@@ -29,6 +29,7 @@ struct ExperimentOptions {
   /** The axioms level of the main table: implied triplets counted towards K (honest); a second axioms row
    *  per model gives them free, as the paper's figures do. */
   ImpliedTriplets implied = ImpliedTriplets::Count;
+  Semantics semantics = Semantics::Restrictions;  // augmentation and post-processing (paper: the paper's axioms only)
   int bootstrapResamples = 2000;  // paired bootstrap over test images, per contrast
   unsigned bootstrapSeed = 1;
   size_t imageSeeds = 0;       // VRD-RANS runs on the first this many seeds only (0: all): it trains ~10x slower

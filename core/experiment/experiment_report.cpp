@@ -134,7 +134,10 @@ Result<ExperimentReport> buildExperimentReport(const ExperimentReportInput& in) 
            "64×64 96-128-64 branch would not fit this machine's time. Run time: "
         << fmt(in.seconds / 60.0) << " min. Values in %, mean ± standard deviation over the seeds where there are several. At the axioms level "
         << "the implied inverse / symmetric triplets are " << (o.implied == ImpliedTriplets::Count ? "counted towards K" : impliedName(o.implied))
-        << "; the \"axioms (implied free)\" rows let them in without taking a place, as the paper's figures do.\n\n";
+        << "; the \"axioms (implied free)\" rows let them in without taking a place, as the paper's figures do. Semantics: "
+        << (o.semantics == Semantics::Paper ? "paper (domain, range and the characteristics only)"
+                                            : "restrictions (also the ontology's ∀ / ≤ 0 / ≤ 1 class restrictions and property chains)")
+        << ".\n\n";
   md += setup.str() + "## Datasets (as the paper's Table 2; first seed)\n\n```\n" + in.statsTable + "```\n\n";
   md += "## Predicate detection (as the paper's Table 3)\n\n";
   md += "| Model / training set | Post | R@20 k=1 | R@50 k=1 | R@100 k=1 | R@20 k=P | R@50 k=P | R@100 k=P | mR@20 k=1 | mR@50 k=1 | mR@100 k=1 | "

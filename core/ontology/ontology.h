@@ -46,6 +46,9 @@ struct ClassRestriction {
 const char* restrictionKindName(ClassRestriction::Kind kind);
 /** ∃, ≥ n (n ≥ 1), = n (n ≥ 1) and owl:hasValue: relations a member is expected to have; they never prune. */
 bool isExpectedRelation(const ClassRestriction& r);
+/** What a restriction does under Semantics::Restrictions: "prunes" (∀, ≤ 0, = 0), "at most one" (≤ 1), "at most one,
+ *  expected" (= 1), "expected" (∃, ≥ n, = n for n > 1, hasValue), "listed" (nothing: ≤ n for n > 1, ≥ 0). */
+const char* restrictionUseName(const ClassRestriction& r);
 
 /** Which axioms prune and reason: the paper's (domain/range, the characteristics, inverses, sub-properties), or
  *  those and the class restrictions and property chains of DESIGN.md "Class-local restrictions and property chains". */

@@ -644,6 +644,10 @@ void OntologyBuilder::readPropertyAxioms() {
           why = "a step that is neither a named object property nor [owl:inverseOf p]";
           break;
         }
+        if (prop(q).has(Characteristic::Symmetric)) {  // its own inverse
+          steps.push_back(q);
+          continue;
+        }
         if (prop(q).inverses.empty()) {
           why = "the step inverse(" + prop(q).label + "), and " + prop(q).label + " has no named inverse";
           break;

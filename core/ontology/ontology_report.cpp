@@ -78,15 +78,24 @@ std::string ontologyInfoText(const Ontology& onto) {
     if (rs.empty()) continue;
     std::string line = "  " + onto.cls(c).label + ":";
     for (const auto& [from, r] : rs) {
-      line += "\n    " + onto.describe(*r);
+      line += "\n    " + onto.describe(*r) + "  — " + restrictionUseName(*r);
       if (from != c) line += "  (from " + onto.cls(from).label + ")";
       if (!r->file.empty()) line += "  [" + std::filesystem::path(r->file).filename().string() + (r->line > 0 ? ":" + std::to_string(r->line) : "") + "]";
     }
     restricted.push_back(line);
   }
   if (!restricted.empty()) {
-    out << "\nClass restrictions (" << restricted.size() << " classes; listed, not used by pruning or reasoning):\n";
+    out << "\nClass restrictions (" << restricted.size()
+        << " classes, own and inherited; with --semantics restrictions, \"prunes\" clears cells of C, \"at most one\" is functional "
+           "for the class's members, \"expected\" never prunes):\n";
     for (const std::string& l : restricted) out << l << "\n";
+  }
+  std::vector<std::string> chains;
+  for (int p = 0; p < onto.propertyCount(); ++p)
+    for (size_t k = 0; k < onto.property(p).chains.size(); ++k) chains.push_back("  " + onto.describeChain(p, k));
+  if (!chains.empty()) {
+    out << "\nProperty chains (" << chains.size() << ", in the closure with --semantics restrictions):\n";
+    for (const std::string& l : chains) out << l << "\n";
   }
   std::set<std::pair<int, int>> disjoint;
   for (int c : declared)

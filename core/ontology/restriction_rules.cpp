@@ -31,6 +31,14 @@ bool isExpectedRelation(const ClassRestriction& r) {
   return false;
 }
 
+const char* restrictionUseName(const ClassRestriction& r) {
+  const bool bound = r.kind == ClassRestriction::Kind::Max || r.kind == ClassRestriction::Kind::Exactly;
+  if (r.kind == ClassRestriction::Kind::All || (bound && r.cardinality == 0)) return "prunes";
+  if (bound && r.cardinality == 1) return r.kind == ClassRestriction::Kind::Exactly ? "at most one, expected" : "at most one";
+  if (isExpectedRelation(r)) return "expected";
+  return "listed";
+}
+
 void Ontology::buildRestrictionRules() {
   m_rules.clear();
   const int n = propertyCount();

@@ -57,7 +57,7 @@ Dataset mapPredicates(const Dataset& dataset, const PredicateMap& map, const Ont
     std::vector<int> bound;
     for (int c : classes->ontologyClass)
       if (c >= 0 && std::find(bound.begin(), bound.end(), c) == bound.end()) bound.push_back(c);
-    tensor = ConstraintTensor::build(*ontology, bound);
+    tensor = ConstraintTensor::build(*ontology, bound, options.semantics);
     tensorPos.assign(static_cast<size_t>(ontology->classCount()), -1);
     for (size_t i = 0; i < bound.size(); ++i) tensorPos[static_cast<size_t>(bound[i])] = static_cast<int>(i);
   }

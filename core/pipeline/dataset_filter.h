@@ -27,6 +27,7 @@ enum class AmbiguousPolicy { All, First, Drop };
 struct MappingOptions {
   AmbiguousPolicy ambiguous = AmbiguousPolicy::All;
   bool enforceConstraints = false;  // drop triplets whose classes are known and outside C (beyond the paper)
+  Semantics semantics = Semantics::Restrictions;  // the C that enforceConstraints asks
 };
 
 struct FilterReport {

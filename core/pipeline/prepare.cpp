@@ -14,10 +14,12 @@ PrepareResult prepareDataset(const Dataset& source, const Ontology& ontology, co
   PrepareResult r;
   r.base = computeStats(source);
   const Dataset images = options.filter.empty() ? source : filterImages(source, options.filter, &r.imageFilter);
-  r.filtered = mapPredicates(images, map, &ontology, classes, options.mapping, options.run, &r.mapping);
+  MappingOptions mapping = options.mapping;
+  mapping.semantics = options.semantics;
+  r.filtered = mapPredicates(images, map, &ontology, classes, mapping, options.run, &r.mapping);
   r.afterFilter = computeStats(r.filtered);
   if (options.augment) {
-    Reasoner reasoner(ontology, SceneBinding::bind(ontology, r.filtered.classes, r.filtered.predicates));
+    Reasoner reasoner(ontology, SceneBinding::bind(ontology, r.filtered.classes, r.filtered.predicates), options.semantics);
     r.augmented = augmentDataset(reasoner, r.filtered, options.run, &r.augmentation);
   } else {
     r.augmented = r.filtered;

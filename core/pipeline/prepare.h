@@ -15,6 +15,7 @@ struct PrepareOptions {
   ImageFilter filter;
   MappingOptions mapping;
   bool augment = true;
+  Semantics semantics = Semantics::Restrictions;  // the augmentation's rules (chains under restrictions) and the mapping's C
   double validationRatio = 0.1;  // the paper's split_size
   unsigned seed = 3135134162u;   // the paper's random_seed
   RunOptions run;

@@ -47,6 +47,7 @@ IntArray strictInts(const py::handle& value, const std::string& name) {
 
 PostLevel levelOf(const std::string& name) { return unwrap(parsePostLevel(name)); }
 ImpliedTriplets impliedOf(const std::string& name) { return unwrap(parseImplied(name)); }
+Semantics semanticsOf(const std::string& name) { return unwrap(parseSemantics(name)); }
 
 /** A score array [n(n-1), P] copied into a table (NaN: not allowed). */
 ScoreTable tableOf(const FloatArray& scores, int objects, int predicates, const std::string& what) {
@@ -69,15 +70,15 @@ int objectsForRows(py::ssize_t rows, const std::string& what) {
 /** The ontology bound to a class and a predicate vocabulary, and one PostProcessor per level. */
 class BoundPost {
  public:
-  BoundPost(std::shared_ptr<const Ontology> onto, const Vocabulary& classes, const Vocabulary& predicates, ImpliedTriplets implied = ImpliedTriplets::Free)
-      : m_onto(std::move(onto)), m_implied(implied) {
+  BoundPost(std::shared_ptr<const Ontology> onto, const Vocabulary& classes, const Vocabulary& predicates, ImpliedTriplets implied, Semantics semantics)
+      : m_onto(std::move(onto)), m_implied(implied), m_semantics(semantics) {
     const SceneBinding b = SceneBinding::bind(*m_onto, classes, predicates);
     m_binding = {b.predicates, b.classes, b.predicateOf};
     m_problems = b.problems;
   }
   const PostProcessor& at(PostLevel level) {
     auto it = m_post.find(level);
-    if (it == m_post.end()) it = m_post.emplace(level, std::make_unique<PostProcessor>(*m_onto, m_binding, level, m_implied)).first;
+    if (it == m_post.end()) it = m_post.emplace(level, std::make_unique<PostProcessor>(*m_onto, m_binding, level, m_implied, m_semantics)).first;
     return *it->second;
   }
   const std::vector<std::string>& problems() const { return m_problems; }
@@ -85,6 +86,7 @@ class BoundPost {
  private:
   std::shared_ptr<const Ontology> m_onto;
   ImpliedTriplets m_implied;
+  Semantics m_semantics;
   PostBinding m_binding;
   std::vector<std::string> m_problems;
   std::map<PostLevel, std::unique_ptr<PostProcessor>> m_post;
@@ -125,11 +127,11 @@ py::dict resultDict(const PostResult& r, const std::vector<std::string>& predica
 class PyPostProcessor {
  public:
   PyPostProcessor(std::shared_ptr<const Ontology> onto, std::vector<std::string> classes, std::optional<std::vector<std::string>> predicates,
-                  const std::string& level, const std::string& implied)
+                  const std::string& level, const std::string& implied, const std::string& semantics)
       : m_classes(std::move(classes)),
         m_predicates(predicates ? std::move(*predicates) : predicateLabels(*onto)),
         m_level(levelOf(level)),
-        m_post(std::move(onto), m_classes, m_predicates, impliedOf(implied)) {}
+        m_post(std::move(onto), m_classes, m_predicates, impliedOf(implied), semanticsOf(semantics)) {}
 
   py::dict run(const FloatArray& scores, const IntArray& objectClasses, std::optional<int> k, int limit, bool explain) {
     SceneGraph image;
@@ -175,11 +177,11 @@ class PyPostProcessor {
 
 py::dict postProcess(const py::object& ontology, const FloatArray& scores, const std::vector<std::string>& classes,
                      const std::string& level, std::optional<std::vector<std::string>> predicates, std::optional<int> k, int limit, bool explain,
-                     const std::string& implied) {
+                     const std::string& implied, const std::string& semantics) {
   std::vector<std::string> unique;
   for (const std::string& c : classes)
     if (std::find(unique.begin(), unique.end(), c) == unique.end()) unique.push_back(c);
-  PyPostProcessor post(ontologyArg(ontology, "ontology"), unique, std::move(predicates), level, implied);
+  PyPostProcessor post(ontologyArg(ontology, "ontology"), unique, std::move(predicates), level, implied, semantics);
   const std::vector<int> ids = post.idsOf(classes);
   return post.run(scores, IntArray(static_cast<py::ssize_t>(ids.size()), ids.data()), k, limit, explain);
 }
@@ -191,7 +193,7 @@ class Evaluator {
   Evaluator(const py::object& predicates, std::vector<int> Ks, const std::vector<py::object>& ks, const std::string& divisor,
             const py::object& ontology, std::optional<std::vector<std::string>> classes,
             std::optional<std::vector<std::string>> levels, const std::optional<std::vector<std::vector<std::string>>>& train,
-            const std::string& implied) {
+            const std::string& implied, const std::string& semantics) {
     std::shared_ptr<const Ontology> onto = ontologyArg(ontology, "ontology", true);
     Vocabulary names;
     if (py::isinstance<py::int_>(predicates)) {
@@ -227,6 +229,7 @@ class Evaluator {
     else if (divisor == "gt") o.divisor = RecallDivisor::Gt;
     else raise("divisor must be \"min\" (min(K, |GT|), the paper's) or \"gt\" (|GT|)");
     o.implied = impliedOf(implied);
+    o.semantics = semanticsOf(semantics);
     o.levels.clear();
     for (const std::string& l : levels.value_or(onto ? std::vector<std::string>{"none", "constraints", "axioms"} : std::vector<std::string>{"none"}))
       o.levels.push_back(levelOf(l));
@@ -322,10 +325,12 @@ void bindEvaluation(py::module_& m) {
   // pointer would be null; a reference makes it pybind11's TypeError instead.
   py::class_<PyPostProcessor>(m, "PostProcessor", "The ontology bound to a class vocabulary and score columns at one level, for a loop over images")
       .def(py::init([](const py::object& ontology, std::vector<std::string> classes, std::optional<std::vector<std::string>> predicates,
-                       const std::string& level, const std::string& implied) {
-             return std::make_unique<PyPostProcessor>(ontologyArg(ontology, "ontology"), std::move(classes), std::move(predicates), level, implied);
+                       const std::string& level, const std::string& implied, const std::string& semantics) {
+             return std::make_unique<PyPostProcessor>(ontologyArg(ontology, "ontology"), std::move(classes), std::move(predicates), level, implied,
+                                                      semantics);
            }),
-           py::arg("ontology"), py::arg("classes"), py::arg("predicates") = py::none(), py::arg("level") = "axioms", py::arg("implied") = "free")
+           py::arg("ontology"), py::arg("classes"), py::arg("predicates") = py::none(), py::arg("level") = "axioms", py::arg("implied") = "free",
+           py::arg("semantics") = "restrictions")
       .def("__call__", [](PyPostProcessor& p, const FloatArray& scores, const py::object& classes, std::optional<int> k, int limit, bool explain) {
              return p.run(scores, strictInts(classes, "classes"), k, limit, explain);
            },
@@ -336,16 +341,18 @@ void bindEvaluation(py::module_& m) {
       .def_property_readonly("predicates", [](const PyPostProcessor& p) { return p.predicates(); });
   m.def("post_process", &postProcess, py::arg("ontology"), py::arg("scores"), py::arg("classes"), py::arg("level") = "axioms",
         py::arg("predicates") = py::none(), py::arg("k") = py::none(), py::arg("limit") = 0, py::arg("explain") = true, py::arg("implied") = "free",
+        py::arg("semantics") = "restrictions",
         "OG-SGG §3.3 on one image: scores float [n(n-1), P] (pairs (0,1), (0,2), ..., (1,0), ...), classes: the n objects' class names, "
         "predicates: the column names (default: the ontology's). Returns {triplets [m, 3] (s, p, o) best first, scores [m], implied [m], "
         "pruned [{s, p, o, predicate, score, axiom, conflict}]}");
   py::class_<Evaluator>(m, "Evaluator", "R@K, mR@K and zR@K (OG-SGG §4.4), both per-image means and dataset-global, as ogsgg evaluate")
       .def(py::init<const py::object&, std::vector<int>, const std::vector<py::object>&, const std::string&, const py::object&,
                     std::optional<std::vector<std::string>>, std::optional<std::vector<std::string>>,
-                    const std::optional<std::vector<std::vector<std::string>>>&, const std::string&>(),
+                    const std::optional<std::vector<std::vector<std::string>>>&, const std::string&, const std::string&>(),
            py::arg("predicates"), py::arg("K") = std::vector<int>{20, 50, 100},
            py::arg("k") = std::vector<py::object>{py::int_(1), py::str("P")}, py::arg("divisor") = "min", py::arg("ontology") = py::none(),
-           py::arg("classes") = py::none(), py::arg("levels") = py::none(), py::arg("train") = py::none(), py::arg("implied") = "free")
+           py::arg("classes") = py::none(), py::arg("levels") = py::none(), py::arg("train") = py::none(), py::arg("implied") = "free",
+           py::arg("semantics") = "restrictions")
       .def("add", [](Evaluator& e, const FloatArray& scores, const py::object& gt, const py::object& classes) { e.add(scores, gt, classes); },
            py::arg("scores"), py::arg("gt"), py::arg("classes") = py::none(),
            "One image: scores float [n(n-1), P]; gt an og-sgg image dict, or an int array [m, 3] of (s, p, o) with classes (the n class ids)")

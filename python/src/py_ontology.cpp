@@ -48,17 +48,41 @@ ClassSelection selectionOf(const py::object& classes) {
   }
 }
 
-ConstraintTensor tensorOf(const Ontology& onto, const py::object& classes) {
+Semantics semanticsOf(const std::string& name) { return unwrap(parseSemantics(name)); }
+
+ConstraintTensor tensorOf(const Ontology& onto, const py::object& classes, const std::string& semanticsName = "restrictions") {
   const ClassSelection selection = selectionOf(classes);
+  const Semantics semantics = semanticsOf(semanticsName);
   py::gil_scoped_release unlocked;
-  return unwrap(ConstraintTensor::build(onto, selection));
+  return unwrap(ConstraintTensor::build(onto, selection, semantics));
+}
+
+/** Class c's restrictions, own and inherited, with what each does. */
+py::list restrictionsOf(const Ontology& onto, int c) {
+  py::list out;
+  for (const auto& [from, r] : onto.restrictionsOf(c)) {
+    py::dict d;
+    d["text"] = onto.describe(*r);
+    d["kind"] = restrictionKindName(r->kind);
+    d["class"] = onto.cls(from).label;
+    d["inherited"] = from != c;
+    d["property"] = onto.property(r->property).label;
+    d["inverse"] = r->inverse;
+    d["cardinality"] = r->cardinality >= 0 ? py::object(py::int_(r->cardinality)) : py::object(py::none());
+    d["filler"] = r->filler >= 0 ? py::object(py::str(onto.describe(r->filler))) : py::object(py::none());
+    d["use"] = restrictionUseName(*r);
+    d["file"] = r->file;
+    d["line"] = r->line;
+    out.append(d);
+  }
+  return out;
 }
 
 /** The paper's boolean array [S, O, P], written straight into a numpy.empty buffer: numpy puts big arrays
  *  on huge pages, so filling 200 M cells costs ~20 ms where a calloc'd (numpy.zeros) buffer written
  *  sparsely faults 4 KiB pages for ~0.7 s on this machine. */
-py::array constraintsArray(const Ontology& onto, const py::object& classes) {
-  const ConstraintTensor tensor = tensorOf(onto, classes);
+py::array constraintsArray(const Ontology& onto, const py::object& classes, const std::string& semantics) {
+  const ConstraintTensor tensor = tensorOf(onto, classes, semantics);
   const auto n = static_cast<py::ssize_t>(tensor.classCount()), P = static_cast<py::ssize_t>(tensor.predicateCount());
   py::array out = py::module_::import("numpy").attr("empty")(py::make_tuple(n, n, P), py::dtype("bool"));
   auto* data = static_cast<uint8_t*>(out.mutable_data());
@@ -111,9 +135,10 @@ py::list reportOf(const Ontology& onto) {
   return out;
 }
 
-py::object closureOf(const Ontology& onto, const py::handle& scene, const py::handle& names, bool reflexiveLoops, bool explain) {
+py::object closureOf(const Ontology& onto, const py::handle& scene, const py::handle& names, bool reflexiveLoops, bool explain,
+                     const std::string& semantics) {
   const Dataset d = sceneFromPython(scene, names);
-  const Reasoner reasoner(onto, SceneBinding::bind(onto, d.classes, d.predicates));
+  const Reasoner reasoner(onto, SceneBinding::bind(onto, d.classes, d.predicates), semanticsOf(semantics));
   std::vector<Implication> implied;
   Dataset closed{d.classes, d.predicates, {}};
   {
@@ -134,9 +159,9 @@ py::object closureOf(const Ontology& onto, const py::handle& scene, const py::ha
   return py::make_tuple(image, rules);
 }
 
-py::list violationsOf(const Ontology& onto, const py::handle& scene, const py::handle& names) {
+py::list violationsOf(const Ontology& onto, const py::handle& scene, const py::handle& names, const std::string& semantics) {
   const Dataset d = sceneFromPython(scene, names);
-  const Reasoner reasoner(onto, SceneBinding::bind(onto, d.classes, d.predicates));
+  const Reasoner reasoner(onto, SceneBinding::bind(onto, d.classes, d.predicates), semanticsOf(semantics));
   std::vector<Violation> found;
   {
     py::gil_scoped_release unlocked;
@@ -185,10 +210,34 @@ void bindOntology(py::module_& m) {
       .def_property_readonly("predicates", [](const py::object& self) { return predicateLabels(*ontologyArg(self, "self")); }, "labels of the object properties, in the order of the constraint tensor's last axis")
       .def_property_readonly("axioms", [](const py::object& self) { return axiomsOf(*ontologyArg(self, "self")); }, "per predicate: characteristics, inverses, super-properties, domain and range")
       .def_property_readonly("report", [](const py::object& self) { return reportOf(*ontologyArg(self, "self")); }, "constructs the engine could not use as written, and likely mistakes")
-      .def("constraints", [](const py::object& self, const py::object& classes) { return constraintsArray(*ontologyArg(self, "self"), classes); },
-           py::arg("classes") = "all",
+      .def("constraints", [](const py::object& self, const py::object& classes, const std::string& semantics) {
+             return constraintsArray(*ontologyArg(self, "self"), classes, semantics);
+           },
+           py::arg("classes") = "all", py::arg("semantics") = "restrictions",
            "The domain/range tensor C (OG-SGG §3.3) as a numpy bool array [S, O, P]: classes \"all\" (the main file's), \"all-loaded\", "
-           "\"leaves\" or a list of names; the same array as `ogsgg ontology constraints -o C.npy`")
+           "\"leaves\" or a list of names; semantics \"restrictions\" (∀ / ≤ 0 class restrictions clear cells) or \"paper\"; the same "
+           "array as `ogsgg ontology constraints -o C.npy`")
+      .def("restrictions", [](const py::object& self, const std::string& cls) {
+             const Ontology& o = *ontologyArg(self, "self");
+             const NameMatch m = o.matchClass(cls);
+             if (!m.ok()) raise("no single class is named \"" + cls + "\"");
+             return restrictionsOf(o, m.index);
+           },
+           py::arg("cls"),
+           "The class's restrictions, own and inherited: [{text, kind, class, inherited, property, inverse, cardinality, filler, use "
+           "(prunes, at most one, expected, listed), file, line}]")
+      .def("chains", [](const py::object& self) {
+             const Ontology& o = *ontologyArg(self, "self");
+             py::list out;
+             for (int p = 0; p < o.propertyCount(); ++p)
+               for (size_t k = 0; k < o.property(p).chains.size(); ++k) {
+                 py::list steps;
+                 for (int q : o.property(p).chains[k]) steps.append(o.property(q).label);
+                 out.append(py::dict(py::arg("predicate") = o.property(p).label, py::arg("steps") = steps, py::arg("text") = o.describeChain(p, k)));
+               }
+             return out;
+           },
+           "The property chains the closure uses: [{predicate, steps, text}]")
       .def("constraint_classes", [](const py::object& self, const py::object& classes) {
              const auto o = ontologyArg(self, "self");
              return labelsOf(*o, tensorOf(*o, classes).ontologyClasses());
@@ -209,15 +258,15 @@ void bindOntology(py::module_& m) {
         return o.isSubClassOf(a.index, b.index);
       }, py::arg("sub"), py::arg("super"));
 
-  m.def("closure", [](const py::object& ontology, const py::handle& scene, const py::handle& names, bool loops, bool explain) {
-          return closureOf(*ontologyArg(ontology, "ontology"), scene, names, loops, explain);
+  m.def("closure", [](const py::object& ontology, const py::handle& scene, const py::handle& names, bool loops, bool explain, const std::string& semantics) {
+          return closureOf(*ontologyArg(ontology, "ontology"), scene, names, loops, explain, semantics);
         }, py::arg("ontology"), py::arg("scene"), py::arg("names"), py::arg("reflexive_loops") = false,
-        py::arg("explain") = false,
+        py::arg("explain") = false, py::arg("semantics") = "restrictions",
         "The scene (an og-sgg JSON image dict) with every implied triplet added (OG-SGG §3.2); explain=True also returns the "
         "implications with their rules");
-  m.def("violations", [](const py::object& ontology, const py::handle& scene, const py::handle& names) {
-          return violationsOf(*ontologyArg(ontology, "ontology"), scene, names);
-        }, py::arg("ontology"), py::arg("scene"), py::arg("names"),
+  m.def("violations", [](const py::object& ontology, const py::handle& scene, const py::handle& names, const std::string& semantics) {
+          return violationsOf(*ontologyArg(ontology, "ontology"), scene, names, semantics);
+        }, py::arg("ontology"), py::arg("scene"), py::arg("names"), py::arg("semantics") = "restrictions",
         "Every axiom violation of the scene: kind, axiom, explanation, objects, predicate, facts (s, predicate, o, asserted)");
 }
 

@@ -106,10 +106,11 @@ TEST_F(ClassRestrictions, WhatCannotBeReadIsReportedWithItsReason) {
   EXPECT_THAT(odd[1], HasSubstr("whose number is \"many\""));
   EXPECT_THAT(odd[2], HasSubstr("a qualified cardinality restriction without owl:onClass"));
   EXPECT_THAT(odd[3], HasSubstr("a restriction whose filler is owl:someValuesFrom restriction on"));
-  // The ones read are listed too, as not used by pruning or reasoning.
+  // The ones read and used leave no note; an upper bound above one is used by nothing, and says so.
+  for (const OntologyNote& n : onto->report()) EXPECT_NE(n.entity, "Cup") << n.message;
   bool listed = false;
   for (const OntologyNote& n : onto->report())
-    listed = listed || (n.entity == "Cup" && n.message == "superclass restriction \u2200 hasPart.Handle is listed, but pruning and reasoning do not use class restrictions");
+    listed = listed || (n.entity == "Table" && n.message.find("= 4 hasPart.Leg is used as an expected relation; its upper bound is not used") != std::string::npos);
   EXPECT_TRUE(listed);
 }
 

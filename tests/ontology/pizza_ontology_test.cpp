@@ -59,25 +59,37 @@ TEST_F(Pizza, Hierarchy) {
   EXPECT_EQ(onto->cls(margherita).label, "Margherita");  // its only rdfs:label is Portuguese
 }
 
-TEST_F(Pizza, RestrictionsAreReportedNotDropped) {
+TEST_F(Pizza, RestrictionsAreUsedAndTheRestReportedNotDropped) {
   int restrictions = 0, oneOf = 0;
-  bool margherita = false;
   for (const OntologyNote& n : onto->report()) {
     if (n.kind != OntologyNote::Kind::Unsupported) continue;
     if (n.message.find("restriction") != std::string::npos) ++restrictions;
     if (n.message.find("oneOf") != std::string::npos) ++oneOf;
-    if (n.entity == "Margherita" && n.message.find("restriction \u2203 hasTopping.") != std::string::npos) margherita = true;
     EXPECT_FALSE(n.file.empty());
     EXPECT_GT(n.line, 0) << n.text();
   }
-  EXPECT_GT(restrictions, 50);
   EXPECT_GE(oneOf, 1);
-  EXPECT_TRUE(margherita);
-  // And read: Margherita's own restrictions name hasTopping; NamedPizza's are inherited below it.
-  bool some = false;
-  for (const auto& [from, r] : onto->restrictionsOf(cls("Margherita")))
-    some = some || (from == cls("Margherita") && r->kind == ClassRestriction::Kind::Some && r->property == prop("hasTopping"));
-  EXPECT_TRUE(some);
+  // Read: Margherita's own ∃ hasTopping (expected relations) and its closure axiom ∀ hasTopping.(Mozzarella ⊔ Tomato).
+  int some = 0, all = 0;
+  for (const auto& [from, r] : onto->restrictionsOf(cls("Margherita"))) {
+    if (from != cls("Margherita") || r->property != prop("hasTopping")) continue;
+    some += r->kind == ClassRestriction::Kind::Some;
+    all += r->kind == ClassRestriction::Kind::All;
+  }
+  EXPECT_EQ(some, 2);
+  EXPECT_EQ(all, 1);
+  size_t values = 0;
+  for (const RestrictionRule& rule : onto->restrictionRules()) values += rule.kind == RestrictionRule::Kind::Values;
+  EXPECT_GT(values, 20u);
+  EXPECT_LT(restrictions, 10) << "restrictions the engine reads are no longer reported as unsupported";
+  // The closure axiom prunes: no ham on a Margherita, under the restrictions semantics only.
+  const std::vector<int> classes{cls("Margherita"), cls("HamTopping"), cls("MozzarellaTopping")};
+  const ConstraintTensor with = ConstraintTensor::build(*onto, classes, Semantics::Restrictions);
+  const ConstraintTensor paper = ConstraintTensor::build(*onto, classes, Semantics::Paper);
+  EXPECT_FALSE(with.allowed(0, 1, prop("hasTopping")));
+  EXPECT_TRUE(with.allowed(0, 2, prop("hasTopping")));
+  EXPECT_TRUE(paper.allowed(0, 1, prop("hasTopping")));
+  EXPECT_FALSE(with.allowed(1, 0, prop("isToppingOf")));  // the same cell said backwards
 }
 
 TEST_F(Pizza, PropertyCharacteristics) {

@@ -143,3 +143,28 @@ TEST(TeresaOntology, LoadsWithoutReferenceFiles) {
 
 }  // namespace
 }  // namespace ogsgg
+
+namespace ogsgg {
+namespace {
+
+// Why --semantics restrictions can be the default: on the paper's ontology (TeleportaOnto.owl) and on ours the two
+// semantics give the same tensor, and nothing for the closure or the axioms level to add (no restriction, no chain).
+void expectSemanticsAgree(const Ontology& onto) {
+  EXPECT_TRUE(onto.restrictionRules().empty());
+  for (const ObjectProperty& p : onto.properties()) EXPECT_TRUE(p.chains.empty()) << p.label;
+  const ConstraintTensor paper = ConstraintTensor::build(onto, onto.declaredClasses(), Semantics::Paper);
+  const ConstraintTensor restrictions = ConstraintTensor::build(onto, onto.declaredClasses(), Semantics::Restrictions);
+  EXPECT_EQ(paper.toBytes(), restrictions.toBytes());
+  EXPECT_EQ(paper.countAllowed(), restrictions.countAllowed());
+}
+
+TEST(TeresaOntology, BothSemanticsAgreeOnIt) {
+  auto onto = Ontology::load(test::repoPath("ontologies/teresa.owl"));
+  ASSERT_TRUE(onto) << onto.error().what();
+  expectSemanticsAgree(*onto);
+}
+
+TEST_F(Teleporta, BothSemanticsAgreeOnIt) { expectSemanticsAgree(*onto); }
+
+}  // namespace
+}  // namespace ogsgg
