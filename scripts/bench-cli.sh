@@ -14,6 +14,7 @@ done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$gen" "$work/generated.ttl"  # 2,000 classes x 50 predicates, as tests/bench/ontology_bench.cpp
+"$gen" "$work/restricted.ttl" 2000 6 50 7 300  # the same with 300 class restrictions and 30 property chains
 teleporta=../shared/reference/TeleportaOnto.owl
 out=docs/cli-benchmark.md
 
@@ -26,6 +27,8 @@ cases=(
   "generated 2,000 x 50 ontology to .npy|$bin ontology constraints $work/generated.ttl -o $work/g.npy"
   "generated 2,000 x 50 ontology to packed .npy|$bin ontology constraints $work/generated.ttl -o $work/g.npy --packbits"
   "generated 2,000 x 50 ontology, JSON on stdout|$bin ontology constraints $work/generated.ttl"
+  "generated 2,000 x 50 + 300 restrictions, 30 chains, to .npy|$bin ontology constraints $work/restricted.ttl -o $work/r.npy"
+  "the same, --semantics paper|$bin ontology constraints $work/restricted.ttl -o $work/r.npy --semantics paper"
 )
 if [ -f "$teleporta" ]; then
   cases+=("TeleportaOnto check of the sample scene|$bin ontology check $teleporta sample_data/teresa-like/teresa-like.json")

@@ -1,6 +1,6 @@
-// bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED]: writes the benchmarks' generated
-// ontology (default 2,000 classes, depth 6, 50 predicates, seed 7, as bench_ontology uses) for
-// the whole-process benchmark (scripts/bench-cli.sh).
+// bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED [RESTRICTIONS]]: writes the benchmarks'
+// generated ontology (default 2,000 classes, depth 6, 50 predicates, seed 7, no class restrictions, as
+// bench_ontology uses) for the whole-process benchmark (scripts/bench-cli.sh).
 
 #include <cstdio>
 #include <cstdlib>
@@ -11,14 +11,15 @@
 
 int main(int argc, char** argv) {
   // An option where the output goes (--help) is no file name: it would have been written as one.
-  if ((argc != 2 && argc != 6) || argv[1][0] == '-') {
-    std::fprintf(stderr, "usage: bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED]\n");
+  if ((argc != 2 && argc != 6 && argc != 7) || argv[1][0] == '-') {
+    std::fprintf(stderr, "usage: bench_generate_ontology OUT.ttl [CLASSES DEPTH PREDICATES SEED [RESTRICTIONS]]\n");
     return 1;
   }
-  const int classes = argc == 6 ? std::atoi(argv[2]) : 2000, depth = argc == 6 ? std::atoi(argv[3]) : 6,
-            predicates = argc == 6 ? std::atoi(argv[4]) : 50;
-  const unsigned seed = argc == 6 ? static_cast<unsigned>(std::strtoul(argv[5], nullptr, 10)) : 7u;
-  if (auto s = ogsgg::writeFileAtomic(argv[1], ogsgg::bench::generatedOntologyTurtle(classes, depth, predicates, seed)); !s) {
+  const bool sized = argc >= 6;
+  const int classes = sized ? std::atoi(argv[2]) : 2000, depth = sized ? std::atoi(argv[3]) : 6, predicates = sized ? std::atoi(argv[4]) : 50;
+  const unsigned seed = sized ? static_cast<unsigned>(std::strtoul(argv[5], nullptr, 10)) : 7u;
+  const int restrictions = argc == 7 ? std::atoi(argv[6]) : 0;
+  if (auto s = ogsgg::writeFileAtomic(argv[1], ogsgg::bench::generatedOntologyTurtle(classes, depth, predicates, seed, restrictions)); !s) {
     std::fprintf(stderr, "bench_generate_ontology: %s\n", s.error().what().c_str());
     return 1;
   }

@@ -1,11 +1,12 @@
 #include "tests/bench/generated_ontology.h"
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
 namespace ogsgg::bench {
 
-std::string generatedOntologyTurtle(int classes, int depth, int predicates, unsigned seed) {
+std::string generatedOntologyTurtle(int classes, int depth, int predicates, unsigned seed, int restrictions) {
   std::mt19937 rng(seed);
   std::string ttl =
       "@prefix : <http://example.org/gen#> .\n@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
@@ -48,6 +49,20 @@ std::string generatedOntologyTurtle(int classes, int depth, int predicates, unsi
         ttl += "  owl:inverseOf :p" + std::to_string(p - 1) + " .\n";
         break;
     }
+  }
+  std::uniform_int_distribution<int> pickP(0, std::max(predicates - 1, 0));
+  for (int k = 0; k < restrictions && predicates > 0; ++k) {
+    const std::string p = ":p" + std::to_string(pickP(rng));
+    const std::string on = k % 5 == 4 ? "[ owl:inverseOf " + p + " ]" : p;
+    std::string r;
+    switch (k % 4) {
+      case 0: r = "owl:allValuesFrom [ owl:unionOf ( " + c() + " " + c() + " ) ]"; break;
+      case 1: r = "owl:maxCardinality \"1\"^^<http://www.w3.org/2001/XMLSchema#nonNegativeInteger>"; break;
+      case 2: r = "owl:someValuesFrom " + c(); break;
+      default: r = "owl:maxQualifiedCardinality \"0\"^^<http://www.w3.org/2001/XMLSchema#nonNegativeInteger> ; owl:onClass " + c(); break;
+    }
+    ttl += c() + " rdfs:subClassOf [ a owl:Restriction ; owl:onProperty " + on + " ; " + r + " ] .\n";
+    if (k % 10 == 9) ttl += ":p" + std::to_string(pickP(rng)) + " owl:propertyChainAxiom ( :p" + std::to_string(pickP(rng)) + " :p" + std::to_string(pickP(rng)) + " ) .\n";
   }
   return ttl;
 }
