@@ -25,6 +25,7 @@ add_library(ogsgg_widgets
   ontology/import_tree_widget.cpp
   ontology/ontology_panel.cpp
   ontology/predicate_table_model.cpp
+  ontology/restriction_list_widget.cpp
   ontology/rotated_header_view.cpp
   shell/key_sheet.cpp
   shell/main_window.cpp)

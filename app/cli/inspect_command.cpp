@@ -10,6 +10,7 @@
 #include "app/cli/command_list.h"
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
+#include "app/cli/semantics_option.h"
 #include "core/inspect/image_comparison.h"
 #include "core/inspect/loaded_model.h"
 #include "core/scene/formats/dataset_format.h"
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 struct Options {
   std::string ontology, test, names, model, scores, vectors = defaultVectorsPath(), images, image, post = "axioms", out;
   int K = 16, k = 1;
+  std::string semantics = "restrictions";
 };
 
 Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGraph& g) {
@@ -77,7 +79,8 @@ int run(const Options& o) {
   auto scores = scoresOf(o, *ds, *g);
   if (!scores) return fail(scores.error());
 
-  const ImageComparison c = compareImage(*onto, *ds, *g, *scores, o.K, o.k, *level);
+  const ImageComparison c =
+      compareImage(*onto, *ds, *g, *scores, o.K, o.k, *level, o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions);  // CLI11 checked it
   const auto [baseline, ogsgg] = layoutComparison(*ds, *g, c);
   std::error_code ec;
   fs::create_directories(o.out, ec);
@@ -113,6 +116,7 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--K", o->K, "triplets shown (top K, at most 500; default 16, as the studio)");
   cmd->add_option("--k", o->k, "graph constraint: predicates per pair (default 1)");
   cmd->add_option("--post", o->post, "post-processing level: none, constraints, axioms (default)");
+  addSemanticsOption(cmd, o->semantics);
   cmd->add_option("-o,--output", o->out, "folder for the files")->required();
   cmd->callback([o, &exitCode] { exitCode = run(*o); });
 }

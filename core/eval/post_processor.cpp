@@ -91,17 +91,7 @@ bool PostProcessor::allowed(int sClass, int oClass, int column) const {
 }
 
 std::string PostProcessor::constraintReason(int sClass, int oClass, int column) const {
-  const int property = m_binding.columnProperty[static_cast<size_t>(column)];
-  const ObjectProperty& p = m_onto.property(property);
-  if (!m_onto.satisfiesAll(sClass, p.domains))
-    return "the domain of " + p.label + " is " + m_onto.describe(p.domains) + "; the subject is a " + m_onto.cls(sClass).label;
-  if (!m_onto.satisfiesAll(oClass, p.ranges))
-    return "the range of " + p.label + " is " + m_onto.describe(p.ranges) + "; the object is a " + m_onto.cls(oClass).label;
-  const std::vector<int> rules = m_tensor.clearedBy(sClass, oClass, property);
-  if (rules.empty()) return "not allowed by C";
-  const RestrictionRule& rule = m_onto.restrictionRules()[static_cast<size_t>(rules.front())];
-  const bool anchorSubject = m_onto.isSubClassOf(sClass, rule.cls) && RestrictionRule::has(rule.forward, property);
-  return "the class restriction " + m_onto.describe(rule) + "; the " + (anchorSubject ? "object is a " + m_onto.cls(oClass).label : "subject is a " + m_onto.cls(sClass).label);
+  return m_tensor.explain(m_onto, sClass, oClass, m_binding.columnProperty[static_cast<size_t>(column)]);  // over every class: positions are classes
 }
 
 void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k, int limit, PostResult& out, bool explain) const {

@@ -199,7 +199,7 @@ Result<ExperimentResult> runExperiment(const ExperimentOptions& o, const std::fu
           for (int i = 0; i < o.qualitativeImages && i < static_cast<int>(test->images.size()); ++i) {
             const SceneGraph& g = test->images[static_cast<size_t>(i)];
             // What the studio's predict view shows for the image (the same comparison and renderer).
-            const ImageComparison c = compareImage(*onto, *test, g, scores->images.at(g.id), 16, 1, PostLevel::Axioms);
+            const ImageComparison c = compareImage(*onto, *test, g, scores->images.at(g.id), 16, 1, PostLevel::Axioms, o.semantics);
             const std::string stem = arch + "-" + g.id;
             const ComparisonLayouts layouts = layoutComparison(*test, g, c);
             for (const auto& [which, layout] : {std::pair{"baseline", &layouts.baseline}, std::pair{"ogsgg", &layouts.ogsgg}}) {

@@ -17,9 +17,9 @@ namespace ogsgg {
 /** run.progress sees (done, total) of each phase (the images predicted, then chunks evaluated); returning false
  *  cancels, with a cancelled error. */
 Result<EvaluationReport> evaluateModelOn(const Dataset& test, const Ontology& ontology, const LoadedModel& model, const std::string& imagesDir,
-                                         const std::string& variant, const RunOptions& run = {});
+                                         const std::string& variant, const RunOptions& run = {}, Semantics semantics = Semantics::Restrictions);
 /** Scores whose named columns are aligned to the test set's predicates; an image the file lacks is an error naming it. */
 Result<EvaluationReport> evaluateScoresOn(const Dataset& test, const Ontology& ontology, ScoreSet scores, const std::string& scoresFile,
-                                          const std::string& variant, const RunOptions& run = {});
+                                          const std::string& variant, const RunOptions& run = {}, Semantics semantics = Semantics::Restrictions);
 
 }  // namespace ogsgg

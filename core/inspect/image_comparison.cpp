@@ -58,10 +58,10 @@ double recallOf(const SceneGraph& image, const PostResult& ranked, int P, int K,
 }  // namespace
 
 ImageComparison compareImage(const Ontology& ontology, const Dataset& dataset, const SceneGraph& image, const ScoreTable& scores, int K, int k,
-                             PostLevel level) {
+                             PostLevel level, Semantics semantics) {
   const SceneBinding binding = SceneBinding::bind(ontology, dataset.classes, dataset.predicates);
   const PostBinding pb{binding.predicates, binding.classes, binding.predicateOf};
-  const PostProcessor none(ontology, pb, PostLevel::None), post(ontology, pb, level);
+  const PostProcessor none(ontology, pb, PostLevel::None), post(ontology, pb, level, ImpliedTriplets::Free, semantics);
   ImageComparison c;
   PostResult base, pruned;
   none.run(image, scores, k, K, base);

@@ -32,7 +32,7 @@ struct ImageComparison {
 
 /** Baseline vs OG-SGG for one image: top-K under graph constraint k; metrics at k = 1 and k = P. */
 ImageComparison compareImage(const Ontology& ontology, const Dataset& dataset, const SceneGraph& image, const ScoreTable& scores, int K, int k,
-                             PostLevel level);
+                             PostLevel level, Semantics semantics = Semantics::Restrictions);
 
 /** One sentence per person of the graph ("Person 1 is sitting on chair 2. Person 1 is holding cup 1."). */
 std::string captions(const Dataset& dataset, const SceneGraph& image, const std::vector<GraphTriplet>& graph);

@@ -213,6 +213,26 @@ std::vector<int> ConstraintTensor::clearedBy(int s, int o, int p) const {
   return out;
 }
 
+std::string ConstraintTensor::explain(const Ontology& onto, int s, int o, int p) const {
+  if (allowed(s, o, p)) return "";
+  const ObjectProperty& prop = onto.property(p);
+  const int sc = ontologyClass(s), oc = ontologyClass(o);
+  if (!onto.satisfiesAll(sc, prop.domains))
+    return "the domain of " + prop.label + " is " + onto.describe(prop.domains) + "; the subject is a " + onto.cls(sc).label;
+  if (!onto.satisfiesAll(oc, prop.ranges))
+    return "the range of " + prop.label + " is " + onto.describe(prop.ranges) + "; the object is a " + onto.cls(oc).label;
+  const std::vector<int> rules = clearedBy(s, o, p);
+  if (rules.empty()) return "not allowed";
+  std::vector<std::string> why;
+  for (int k : rules) {
+    const RestrictionRule& rule = onto.restrictionRules()[static_cast<size_t>(k)];
+    const bool subjectAnchor = RestrictionRule::has(rule.forward, p) && onto.isSubClassOf(sc, rule.cls);
+    why.push_back("the class restriction " + onto.describe(rule) + "; the " +
+                  (subjectAnchor ? "object is a " + onto.cls(oc).label : "subject is a " + onto.cls(sc).label));
+  }
+  return join(why, "; and ");
+}
+
 uint64_t ConstraintTensor::countCleared() const {
   if (m_rules.empty()) return 0;
   // Only a pair with an end under a restricted class can lose cells.

@@ -41,6 +41,9 @@ class ConstraintTensor {
   /** The ontology's restriction rules (indices into Ontology::restrictionRules()) that clear cell (s, o, p), with
    *  domain and range allowing it; empty when the cell is allowed or refused by domain or range. */
   std::vector<int> clearedBy(int s, int o, int p) const;
+  /** Why cell (s, o, p) is false, for people: "the domain of sitting on is person; the subject is a cup", or "the
+   *  class restriction ∀ hasPart.handle on drawer (kitchen.owl:12); the object is a knob"; "" when it is true. */
+  std::string explain(const Ontology& ontology, int s, int o, int p) const;
   /** Number of cells that domain and range allow and a restriction clears. */
   uint64_t countCleared() const;
 

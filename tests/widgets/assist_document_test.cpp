@@ -42,6 +42,32 @@ class AssistDocumentTest : public QObject {
     QCOMPARE(doc.image(32769).objects[0].box, (Box{1, 1, 10, 10}));
   }
 
+  // Live validation follows the studio's semantics: a person sitting on two chairs breaks person ⊑ ≤ 1 sitting on
+  // (restrictions), and nothing under the paper's axioms; an edit that adds the second chair is reported at once.
+  void validationFollowsTheSemantics() {
+    QTemporaryDir tmp;
+    Dataset ds;
+    for (const char* c : {"person", "chair"}) ds.classes.add(c);
+    ds.predicates.add("sitting on");
+    ds.images.push_back({"1", 64, 64, {{0, {1, 1, 10, 20}}, {1, {20, 1, 10, 10}}, {1, {40, 1, 10, 10}}}, {{0, 0, 1}}, {}});
+    const QString path = tmp.filePath(QStringLiteral("k.json"));
+    QVERIFY(writeOgsggJson(ds, path.toStdString(), tmp.filePath(QStringLiteral("k-names.json")).toStdString()));
+    auto onto = Ontology::load(test::repoFile("tests/data/ontology/kitchen-restrictions.ttl").toStdString());
+    QVERIFY(onto);
+    AnnotationDocument doc;
+    QVERIFY(doc.open(path, tmp.path(), nullptr));
+    doc.setOntology(std::make_shared<const Ontology>(std::move(onto).value()));
+    QVERIFY(doc.violations(0).empty());
+    QVERIFY(doc.addTriplet(0, 0, QStringLiteral("sitting on"), 2));
+    QCOMPARE(doc.violations(0).size(), size_t(1));
+    QCOMPARE(doc.violations(0)[0].kind, Violation::Kind::AtMostOne);
+    QVERIFY(QString::fromStdString(doc.violations(0)[0].explanation).contains(QStringLiteral("person 1 has 2 (chair 1, chair 2)")));
+    doc.setSemantics(Semantics::Paper);
+    QVERIFY(doc.violations(0).empty());
+    doc.setSemantics(Semantics::Restrictions);
+    QCOMPARE(doc.violations(0).size(), size_t(1));
+  }
+
   void proposalsAcceptRejectUndo() {
     QTemporaryDir tmp;
     AnnotationDocument doc;

@@ -14,6 +14,8 @@
 #include "widgets/ontology/import_tree_widget.h"
 #include "widgets/ontology/ontology_panel.h"
 #include "widgets/ontology/predicate_table_model.h"
+#include "widgets/ontology/restriction_list_widget.h"
+#include "widgets/annotate/annotation_document.h"
 #include "widgets/shell/main_window.h"
 
 using namespace ogsgg;
@@ -95,6 +97,64 @@ class OntologyWindowTest : public QObject {
     auto* box = w.findChild<QComboBox*>(QStringLiteral("matrixPredicate"));
     box->setCurrentIndex(rowOf(table->model(), QStringLiteral("next to")));
     QCOMPARE(matrix->allowedCount(), 18 * 18);
+  }
+
+  void restrictionsAreListedAndClearCellsUntilThePapersSemanticsIsChosen() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.openOntology(repo("tests/data/ontology/kitchen-restrictions.ttl")), qPrintable(w.lastError()));
+    OntologyPanel* panel = w.ontologyPanel();
+    // The Restrictions tab: drawer (∀ and ∃ hasPart.handle) and person (≤ 1 sitting on), then the chain.
+    RestrictionListWidget* list = panel->restrictionList();
+    QCOMPARE(list->classCount(), 2);
+    QCOMPARE(list->chainCount(), 1);
+    QList<QTreeWidgetItem*> drawer = list->findItems(QStringLiteral("drawer"), Qt::MatchExactly);
+    QCOMPARE(drawer.size(), 1);
+    QCOMPARE(drawer[0]->childCount(), 2);
+    QCOMPARE(drawer[0]->child(0)->text(RestrictionListWidget::Restriction), QStringLiteral("\u2200 has part.handle"));
+    QCOMPARE(drawer[0]->child(0)->text(RestrictionListWidget::Use), QStringLiteral("prunes"));
+    QCOMPARE(drawer[0]->child(1)->text(RestrictionListWidget::Use), QStringLiteral("expected"));
+    QVERIFY(drawer[0]->child(0)->text(RestrictionListWidget::Where).startsWith(QStringLiteral("kitchen-restrictions.ttl:")));
+    QList<QTreeWidgetItem*> chains = list->findItems(QStringLiteral("Property chains"), Qt::MatchExactly);
+    QCOMPARE(chains.size(), 1);
+    QCOMPARE(chains[0]->child(0)->text(0), QStringLiteral("on \u2218 in \u2291 in"));
+    QVERIFY(w.findChild<QListWidget*>(QStringLiteral("ontologyNotes"))->count() == 0);  // everything was used
+
+    // The matrix of "has part": drawer → knob cleared by the ∀, with the restriction and its line in the tooltip.
+    auto* box = w.findChild<QComboBox*>(QStringLiteral("matrixPredicate"));
+    box->setCurrentIndex(box->findText(QStringLiteral("has part")));
+    ConstraintMatrixModel* matrix = panel->matrixModel();
+    int drawerRow = -1, knobCol = -1, handleCol = -1;
+    for (int i = 0; i < matrix->rowCount(); ++i) {
+      const QString label = matrix->headerData(i, Qt::Vertical).toString();
+      if (label == QStringLiteral("drawer")) drawerRow = i;
+      if (label == QStringLiteral("knob")) knobCol = i;
+      if (label == QStringLiteral("handle")) handleCol = i;
+    }
+    QVERIFY(drawerRow >= 0 && knobCol >= 0 && handleCol >= 0);
+    const int n = matrix->rowCount();
+    QCOMPARE(matrix->clearedCount(), n - 1);  // drawer → everything but a handle
+    QCOMPARE(matrix->allowedCount(), n * n - (n - 1));
+    const QString tip = matrix->index(drawerRow, knobCol).data(Qt::ToolTipRole).toString();
+    QVERIFY2(tip.contains(QStringLiteral("the class restriction \u2200 has part.handle on drawer (")) && tip.contains(QStringLiteral("the object is a knob")),
+             qPrintable(tip));
+    QCOMPARE(matrix->index(drawerRow, handleCol).data().toString(), QStringLiteral("\u2713"));
+
+    // Choose "paper" with the keyboard in the Semantics box: the studio's document follows, the cell is allowed again.
+    auto* semantics = w.findChild<QComboBox*>(QStringLiteral("semantics"));
+    QVERIFY(semantics);
+    semantics->setFocus();
+    QTest::keyClick(semantics, Qt::Key_Down);
+    QCOMPARE(semantics->currentText(), QStringLiteral("paper"));
+    QCOMPARE(w.document()->semantics(), Semantics::Paper);
+    QCOMPARE(panel->semantics(), Semantics::Paper);
+    QCOMPARE(matrix->clearedCount(), 0);
+    QCOMPARE(matrix->index(drawerRow, knobCol).data().toString(), QStringLiteral("\u2713"));
+    QCOMPARE(matrix->predicate(), box->currentIndex());  // the chosen predicate stays
+    QTest::keyClick(semantics, Qt::Key_Up);
+    QCOMPARE(w.document()->semantics(), Semantics::Restrictions);
+    QCOMPARE(matrix->clearedCount(), n - 1);
   }
 
   void badFileShowsAnErrorAndKeepsTheOntology() {

@@ -127,6 +127,14 @@ void AnnotationDocument::setOntology(std::shared_ptr<const Ontology> ontology) {
   emit reset();
 }
 
+void AnnotationDocument::setSemantics(Semantics semantics) {
+  if (semantics == m_semantics) return;
+  m_semantics = semantics;
+  rebind();
+  revalidateAll();
+  emit semanticsChanged();
+}
+
 int AnnotationDocument::missingImageFiles() const {
   int missing = 0;
   for (int i = 0; i < imageCount(); ++i)
@@ -144,7 +152,7 @@ void AnnotationDocument::rebind() {
     m_reasoner.reset();
     return;
   }
-  m_reasoner = std::make_unique<Reasoner>(*m_ontology, SceneBinding::bind(*m_ontology, m_dataset.classes, m_dataset.predicates));
+  m_reasoner = std::make_unique<Reasoner>(*m_ontology, SceneBinding::bind(*m_ontology, m_dataset.classes, m_dataset.predicates), m_semantics);
 }
 
 void AnnotationDocument::revalidate(int i) {

@@ -34,6 +34,9 @@ class AnnotationDocument : public QObject {
    *  with the reason; false only when no image is left. */
   bool openImageFolder(const QString& dir, QString* error, QStringList* skipped = nullptr);
   void setOntology(std::shared_ptr<const Ontology> ontology);
+  /** Which axioms validate, prune and reason (the ontology view's setting): revalidates every image when it changes. */
+  void setSemantics(Semantics semantics);
+  Semantics semantics() const { return m_semantics; }
 
   const Dataset& dataset() const { return m_dataset; }
   int imageCount() const { return static_cast<int>(m_dataset.images.size()); }
@@ -109,6 +112,7 @@ class AnnotationDocument : public QObject {
   void reset();               // a new dataset or ontology: everything changes
   void imageEdited(int image);
   void violationsChanged();
+  void semanticsChanged();    // the predict view redraws its OG-SGG graph, the ontology view its tensor
   void autosaveChanged();  // an autosave failed, or succeeded after failing
 
  private:
@@ -132,6 +136,7 @@ class AnnotationDocument : public QObject {
   Dataset m_dataset;
   std::shared_ptr<const Ontology> m_ontology;
   std::unique_ptr<Reasoner> m_reasoner;
+  Semantics m_semantics = Semantics::Restrictions;
   std::vector<std::vector<Violation>> m_violations;
   std::vector<ImageAssist> m_assist;  // per image
   std::vector<int> m_revisions;       // per image, see revision()

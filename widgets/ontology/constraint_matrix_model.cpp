@@ -22,6 +22,13 @@ void ConstraintMatrixModel::setPredicate(int predicate) {
   emit headerDataChanged(Qt::Horizontal, 0, columnCount() - 1);
 }
 
+int ConstraintMatrixModel::clearedCount() const {
+  int n = 0;
+  for (int s = 0; s < rowCount(); ++s)
+    for (int o = 0; o < columnCount(); ++o) n += m_tensor->clearedBy(s, o, m_predicate).empty() ? 0 : 1;
+  return n;
+}
+
 int ConstraintMatrixModel::allowedCount() const {
   int n = 0;
   for (int s = 0; s < rowCount(); ++s)
@@ -38,15 +45,18 @@ int ConstraintMatrixModel::columnCount(const QModelIndex& parent) const { return
 QVariant ConstraintMatrixModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || m_predicate < 0) return {};
   const bool ok = m_tensor->allowed(index.row(), index.column(), m_predicate);
+  // A cell that domain and range allow and a class restriction clears is drawn apart, in amber.
+  auto cleared = [&] { return !ok && !m_tensor->clearedBy(index.row(), index.column(), m_predicate).empty(); };
   switch (role) {
-    case Qt::DisplayRole: return ok ? QStringLiteral("\u2713") : QString();
-    case Qt::BackgroundRole: return QBrush(ok ? QColor(0x9b, 0xd7, 0x9b) : QColor(0xf4, 0xf4, 0xf4));
+    case Qt::DisplayRole: return ok ? QStringLiteral("\u2713") : cleared() ? QStringLiteral("\u2205") : QString();
+    case Qt::BackgroundRole: return QBrush(ok ? QColor(0x9b, 0xd7, 0x9b) : cleared() ? QColor(0xf3, 0xc9, 0x7a) : QColor(0xf4, 0xf4, 0xf4));
     case Qt::TextAlignmentRole: return int(Qt::AlignCenter);
     case Qt::ToolTipRole: {
       const auto& s = m_ontology->cls(m_tensor->ontologyClass(index.row())).label;
       const auto& o = m_ontology->cls(m_tensor->ontologyClass(index.column())).label;
-      return QString::fromStdString("(" + s + ", " + m_ontology->property(m_predicate).label + ", " + o + ") is " +
-                                    (ok ? "allowed" : "not allowed"));
+      const std::string cell = "(" + s + ", " + m_ontology->property(m_predicate).label + ", " + o + ")";
+      return QString::fromStdString(ok ? cell + " is allowed"
+                                       : cell + " is not allowed: " + m_tensor->explain(*m_ontology, index.row(), index.column(), m_predicate));
     }
     default: return {};
   }

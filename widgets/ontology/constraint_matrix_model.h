@@ -19,6 +19,8 @@ class ConstraintMatrixModel : public QAbstractTableModel {
   int predicate() const { return m_predicate; }
   /** Allowed cells of the current slice. */
   int allowedCount() const;
+  /** Cells of the slice that domain and range allow and a class restriction clears. */
+  int clearedCount() const;
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;

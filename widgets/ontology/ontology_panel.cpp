@@ -16,6 +16,7 @@
 #include "widgets/ontology/constraint_matrix_model.h"
 #include "widgets/ontology/import_tree_widget.h"
 #include "widgets/ontology/predicate_table_model.h"
+#include "widgets/ontology/restriction_list_widget.h"
 #include "widgets/ontology/rotated_header_view.h"
 
 namespace ogsgg {
@@ -32,7 +33,15 @@ OntologyPanel::OntologyPanel(QWidget* parent)
       m_matrixSummary(new QLabel),
       m_notes(new QListWidget),
       m_imports(new ImportTreeWidget),
+      m_restrictions(new RestrictionListWidget),
+      m_semanticsBox(new QComboBox),
       m_tabs(new QTabWidget) {
+  m_semanticsBox->setObjectName(QStringLiteral("semantics"));
+  m_semanticsBox->addItem(tr("restrictions"), static_cast<int>(Semantics::Restrictions));
+  m_semanticsBox->addItem(tr("paper"), static_cast<int>(Semantics::Paper));
+  m_semanticsBox->setToolTip(tr("restrictions: domain, range and characteristics as the paper, plus the class restrictions (\u2200 and \u2264 0 clear "
+                                "cells of C, \u2264 1 is functional for the class's members) and property chains.\npaper: the paper's axioms only.\n"
+                                "Validation, the predict view and dataset evaluation follow this choice."));
   m_classView->setObjectName(QStringLiteral("classTree"));
   m_classView->setModel(m_classModel);
   m_classView->setColumnHidden(ClassTreeModel::Iri, true);
@@ -62,6 +71,8 @@ OntologyPanel::OntologyPanel(QWidget* parent)
   pickRow->addWidget(new QLabel(tr("Constraint tensor C for")));
   pickRow->addWidget(m_predicateBox);
   pickRow->addWidget(m_matrixSummary, 1);
+  pickRow->addWidget(new QLabel(tr("Semantics")));
+  pickRow->addWidget(m_semanticsBox);
   matrixLayout->addLayout(pickRow);
   matrixLayout->addWidget(m_matrixView, 1);
   matrixLayout->setContentsMargins(0, 0, 0, 0);
@@ -73,6 +84,7 @@ OntologyPanel::OntologyPanel(QWidget* parent)
   m_tabs->addTab(predicatesSplit, tr("Predicates"));
   m_tabs->addTab(m_notes, tr("Notes"));
   m_tabs->addTab(m_imports, tr("Imports"));
+  m_tabs->addTab(m_restrictions, tr("Restrictions"));
 
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(m_classView);
@@ -83,19 +95,43 @@ OntologyPanel::OntologyPanel(QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
 
   connect(m_predicateBox, &QComboBox::currentIndexChanged, this, &OntologyPanel::selectPredicate);
+  connect(m_semanticsBox, &QComboBox::currentIndexChanged, this, [this] {
+    const auto chosen = static_cast<Semantics>(m_semanticsBox->currentData().toInt());
+    setSemantics(chosen);
+    emit semanticsChosen(chosen);
+  });
   connect(m_predicateView->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& current) { selectPredicate(current.row()); });
 }
 
+void OntologyPanel::rebuildTensor() {
+  auto tensor = m_ontology ? std::make_shared<const ConstraintTensor>(ConstraintTensor::build(*m_ontology, m_ontology->ownClasses(), m_semantics))
+                           : std::shared_ptr<const ConstraintTensor>();
+  const int predicate = m_matrixModel->predicate();
+  m_matrixModel->setTensor(m_ontology, tensor);
+  m_matrixModel->setPredicate(predicate);
+}
+
+void OntologyPanel::setSemantics(Semantics semantics) {
+  {
+    const QSignalBlocker block(m_semanticsBox);
+    m_semanticsBox->setCurrentIndex(m_semanticsBox->findData(static_cast<int>(semantics)));
+  }
+  if (semantics == m_semantics) return;
+  m_semantics = semantics;
+  const int predicate = m_matrixModel->predicate();
+  rebuildTensor();
+  selectPredicate(predicate);
+}
+
 void OntologyPanel::setOntology(std::shared_ptr<const Ontology> ontology) {
-  auto tensor = ontology ? std::make_shared<const ConstraintTensor>(ConstraintTensor::build(*ontology, ontology->ownClasses()))
-                         : std::shared_ptr<const ConstraintTensor>();
+  m_ontology = ontology;
   m_classModel->setOntology(ontology);
   m_classView->expandAll();
   m_classView->resizeColumnToContents(ClassTreeModel::Label);
   m_predicateModel->setOntology(ontology);
   m_predicateView->resizeColumnsToContents();
-  m_matrixModel->setTensor(ontology, tensor);
+  rebuildTensor();
   m_matrixView->horizontalHeader()->updateGeometry();
   {
     const QSignalBlocker block(m_predicateBox);
@@ -115,6 +151,8 @@ void OntologyPanel::setOntology(std::shared_ptr<const Ontology> ontology) {
   const int importCount = ontology ? static_cast<int>(ontology->imports().size()) - 1 : 0;
   m_tabs->setTabText(2, m_imports->unresolvedCount() > 0 ? tr("Imports (%1, %2 unresolved)").arg(importCount).arg(m_imports->unresolvedCount())
                                                          : tr("Imports (%1)").arg(importCount));
+  m_restrictions->setOntology(ontology.get());
+  m_tabs->setTabText(3, tr("Restrictions (%1 classes, %2 chains)").arg(m_restrictions->classCount()).arg(m_restrictions->chainCount()));
   selectPredicate(ontology && ontology->propertyCount() > 0 ? 0 : -1);
 }
 
@@ -127,7 +165,12 @@ void OntologyPanel::selectPredicate(int predicate) {
   if (m_predicateBox->currentIndex() != predicate) m_predicateBox->setCurrentIndex(predicate);
   if (m_predicateView->currentIndex().row() != predicate) m_predicateView->selectRow(predicate);
   const int n = m_matrixModel->rowCount();
-  m_matrixSummary->setText(tr("%1 of %2 subject-object pairs allowed").arg(m_matrixModel->allowedCount()).arg(n * n));
+  const int cleared = m_matrixModel->clearedCount();
+  m_matrixSummary->setText(cleared > 0 ? tr("%1 of %2 subject-object pairs allowed; %3 more cleared by class restrictions (amber)")
+                                             .arg(m_matrixModel->allowedCount())
+                                             .arg(n * n)
+                                             .arg(cleared)
+                                       : tr("%1 of %2 subject-object pairs allowed").arg(m_matrixModel->allowedCount()).arg(n * n));
 }
 
 }  // namespace ogsgg

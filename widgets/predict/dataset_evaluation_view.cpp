@@ -91,7 +91,7 @@ void DatasetEvaluationView::evaluate() {
   m_evaluation = QtConcurrent::run([dataset = m_document->dataset(), onto = m_document->ontologyPtr(), images = m_document->imagesDir().toStdString(),
                                     model, weights = m_runner->weightsPath().toStdString(), vectors = m_runner->vectorsPath().toStdString(),
                                     imported = m_runner->imported(), importedFile = m_runner->importedFile().toStdString(),
-                                    variant = m_variant.toStdString(), run] {
+                                    variant = m_variant.toStdString(), run, semantics = m_document->semantics()] {
     Outcome out;
     std::shared_ptr<const LoadedModel> net = model;
     if (!imported && !net) {
@@ -102,8 +102,8 @@ void DatasetEvaluationView::evaluate() {
       }
       net = *loaded;
     }
-    auto report = imported ? evaluateScoresOn(dataset, *onto, *imported, importedFile, variant, run)
-                           : evaluateModelOn(dataset, *onto, *net, images, variant, run);
+    auto report = imported ? evaluateScoresOn(dataset, *onto, *imported, importedFile, variant, run, semantics)
+                           : evaluateModelOn(dataset, *onto, *net, images, variant, run, semantics);
     if (!report) {
       out.cancelled = report.error().cancelled;
       out.error = QString::fromStdString(report.error().what());

@@ -55,6 +55,7 @@ PredictPanel::PredictPanel(AnnotationDocument* document, QWidget* parent)
   });
   connect(m_evaluation, &DatasetEvaluationView::failed, this, &PredictPanel::failed);
   connect(m_evaluation, &DatasetEvaluationView::cancelled, this, [this] { m_status->setText(tr("Dataset evaluation cancelled")); });
+  connect(document, &AnnotationDocument::semanticsChanged, this, &PredictPanel::refresh);
   connect(document, &AnnotationDocument::reset, this, [this] {
     m_gcSpin->setRange(1, std::max(1, m_document->dataset().predicates.size()));
     if (m_image >= m_document->imageCount()) m_image = -1;  // (the workspace's reset sets the image)
@@ -99,7 +100,7 @@ void PredictPanel::refresh() {
     return;
   }
   const SceneGraph& g = m_document->image(m_image);
-  m_comparison = compareImage(*m_document->ontology(), m_document->dataset(), g, *scores, m_K, m_k, m_level);
+  m_comparison = compareImage(*m_document->ontology(), m_document->dataset(), g, *scores, m_K, m_k, m_level, m_document->semantics());
   m_status->setText(tr("%1 on image %2").arg(m_runner->modelName(), QString::fromStdString(g.id)));
   m_view->showComparison(m_document->dataset(), g, *m_comparison);
 }

@@ -79,6 +79,13 @@ MainWindow::MainWindow(QWidget* parent)
           [this](const QString& name) { statusBar()->showMessage(tr("Model %1 loaded: F5 runs it on this image").arg(name), 8000); });
   buildMenus();
   connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  // The ontology view's semantics is the studio's: validation, the predict view and dataset evaluation follow it.
+  connect(m_ontologyPanel, &OntologyPanel::semanticsChosen, m_document, &AnnotationDocument::setSemantics);
+  connect(m_document, &AnnotationDocument::semanticsChanged, this, [this] {
+    m_ontologyPanel->setSemantics(m_document->semantics());
+    statusBar()->showMessage(m_document->semantics() == Semantics::Paper ? tr("Semantics: the paper's axioms only")
+                                                                         : tr("Semantics: with class restrictions and property chains"));
+  });
   connect(m_workspace, &AnnotateWorkspace::imageChanged, this, [this](int i) {
     if (i >= 0) statusBar()->showMessage(tr("Image %1 of %2: %3").arg(i + 1).arg(m_document->imageCount()).arg(QString::fromStdString(m_document->image(i).id)));
   });
