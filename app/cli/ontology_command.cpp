@@ -29,6 +29,7 @@ struct Options {
   std::string scene;
   std::string names;
   bool reflexive = false;
+  bool explain = false;
   bool packBits = false;
   std::string imports = "follow";
   std::vector<std::string> importPaths;
@@ -127,7 +128,9 @@ int runClosure(const Options& o) {
   ClosureOptions options;
   options.reflexiveLoops = o.reflexive;
   ClosureStats stats;
-  const Dataset closed = closeDataset(reasoner, *scene, options, &stats);
+  std::string explained;
+  const Dataset closed = closeDataset(reasoner, *scene, options, &stats, o.explain ? &explained : nullptr);
+  std::cerr << explained;
   if (o.output.empty()) {
     auto out = BufferedOutput::toStdout();
     writeOgsggJsonImages(closed, *out);
@@ -137,7 +140,9 @@ int runClosure(const Options& o) {
     if (auto s = writeOgsggJson(closed, o.output, names); !s) return fail(s.error());
     std::cerr << "wrote " << o.output << " and " << names << "\n";
   }
-  std::cerr << stats.asserted << " asserted triplets, " << stats.implied << " implied added\n";
+  std::cerr << stats.asserted << " asserted triplets, " << stats.implied << " implied added";
+  for (const auto& [rule, n] : stats.byRule) std::cerr << (rule == stats.byRule.begin()->first ? ": " : ", ") << rule << " " << n;
+  std::cerr << "\n";
   return 0;
 }
 
@@ -185,6 +190,7 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
     } else {
       sub->add_option("-o,--output", opts->output, "write the augmented dataset here (and its names file beside it)");
       sub->add_flag("--reflexive-loops", opts->reflexive, "emit p(a,a) for reflexive predicates when implied");
+      sub->add_flag("--explain", opts->explain, "list each implied triplet with the rule that gave it and the fact it came from (on stderr)");
       sub->callback([opts, &exitCode] { exitCode = runClosure(*opts); });
     }
   }

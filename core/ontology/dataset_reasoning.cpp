@@ -28,17 +28,29 @@ std::string violationsText(const std::vector<ImageViolations>& found, const Scen
   return out.str();
 }
 
-Dataset closeDataset(const Reasoner& reasoner, const Dataset& dataset, const ClosureOptions& options, ClosureStats* stats) {
+Dataset closeDataset(const Reasoner& reasoner, const Dataset& dataset, const ClosureOptions& options, ClosureStats* stats, std::string* explain) {
   Dataset out;
   out.classes = dataset.classes;
   out.predicates = dataset.predicates;
   out.images.reserve(dataset.images.size());
+  std::vector<Implication> implied;
   for (const SceneGraph& g : dataset.images) {
-    out.images.push_back(reasoner.closure(g, options));
+    implied.clear();
+    out.images.push_back(reasoner.closure(g, options, &implied));
     if (stats) {
       stats->asserted += g.triplets.size();
       stats->implied += out.images.back().triplets.size() - g.triplets.size();
+      for (const Implication& i : implied) ++stats->byRule[implicationRuleName(i.kind)];
     }
+    if (explain)
+      for (const Implication& i : implied) {
+        const std::string p = i.triplet.p >= 0 && i.triplet.p < dataset.predicates.size() ? dataset.predicates.name(i.triplet.p) : "?";
+        const std::string from = i.from.property >= 0 ? reasoner.objectName(g, i.from.s) + " " + reasoner.ontology().property(i.from.property).label + " " +
+                                                            reasoner.objectName(g, i.from.o)
+                                                      : "";
+        *explain += "image " + g.id + ": " + reasoner.objectName(g, i.triplet.s) + " " + p + " " + reasoner.objectName(g, i.triplet.o) + ": " +
+                    i.rule + (from.empty() ? "" : ", from " + from) + "\n";
+      }
   }
   return out;
 }

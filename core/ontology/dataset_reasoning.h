@@ -1,6 +1,7 @@
 #pragma once
 // The reasoner applied to every image of a dataset: what `ogsgg ontology check` and `closure` run.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ std::string violationsText(const std::vector<ImageViolations>& found, const Scen
 struct ClosureStats {
   size_t asserted = 0;
   size_t implied = 0;
+  std::map<std::string, size_t> byRule;  // implicationRuleName -> implied triplets
 };
-/** The dataset with each image replaced by its closure. */
-Dataset closeDataset(const Reasoner& reasoner, const Dataset& dataset, const ClosureOptions& options, ClosureStats* stats = nullptr);
+/** The dataset with each image replaced by its closure; `explain` gets one line per implied triplet,
+ *  "image <id>: <s> <p> <o>: <rule>, from <s> <p> <o>". */
+Dataset closeDataset(const Reasoner& reasoner, const Dataset& dataset, const ClosureOptions& options, ClosureStats* stats = nullptr,
+                     std::string* explain = nullptr);
 
 }  // namespace ogsgg

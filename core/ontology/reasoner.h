@@ -62,6 +62,7 @@ class Reasoner {
   Reasoner(const Ontology& ontology, SceneBinding binding, Semantics semantics = Semantics::Restrictions);
 
   const SceneBinding& binding() const { return m_binding; }
+  const Ontology& ontology() const { return m_onto; }
   Semantics semantics() const { return m_semantics; }
 
   /** The scene with every implied triplet added (predicates of the vocabulary only; asserted ones kept as they are). */

@@ -196,3 +196,69 @@ TEST(Cli, CommandsLoadOnlyTheLibrariesTheyUse) {
 
 }  // namespace
 }  // namespace ogsgg
+
+namespace ogsgg {
+namespace {
+
+// Issue 29: class restrictions and chains from the command line, on a small kitchen that has them.
+class RestrictionsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = test::scratchDir("cli-restrictions");
+    Dataset ds;
+    for (const char* c : {"person", "chair", "cup", "table", "room", "drawer", "knob"}) ds.classes.add(c);
+    for (const char* p : {"sitting on", "on", "in", "has part"}) ds.predicates.add(p);
+    // person 1 on chairs 1 and 2 (≤ 1 sitting on), cup on table in room (on ∘ in ⊑ in), drawer has part knob (∀ has part.handle).
+    ds.images.push_back({"k1", 100, 100,
+                         {{0, {0, 0, 10, 10}}, {1, {10, 0, 10, 10}}, {1, {20, 0, 10, 10}}, {2, {30, 0, 5, 5}}, {3, {30, 5, 20, 10}},
+                          {4, {0, 0, 100, 100}}, {5, {60, 60, 20, 20}}, {6, {65, 65, 3, 3}}},
+                         {{0, 0, 1}, {0, 0, 2}, {3, 1, 4}, {4, 2, 5}, {6, 3, 7}}, {}});
+    ASSERT_TRUE(writeOgsggJson(ds, dir + "/k.json", dir + "/k-names.json"));
+  }
+  std::string dir;
+  const std::string kitchen = test::repoPath("tests/data/ontology/kitchen-restrictions.ttl");
+};
+
+TEST_F(RestrictionsCli, InfoSaysWhatEachRestrictionDoesAndListsTheChains) {
+  const CliRun r = ogsgg("ontology info " + kitchen);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("\u2200 has part.handle  \u2014 prunes  [kitchen-restrictions.ttl:"));
+  EXPECT_THAT(r.out, HasSubstr("\u2203 has part.handle  \u2014 expected"));
+  EXPECT_THAT(r.out, HasSubstr("\u2264 1 sitting on  \u2014 at most one"));
+  EXPECT_THAT(r.out, HasSubstr("Property chains (1, in the closure with --semantics restrictions):\n  on \u2218 in \u2291 in\n"));
+  EXPECT_THAT(r.out, HasSubstr("Unsupported constructs (0"));
+}
+
+TEST_F(RestrictionsCli, ConstraintsUnderBothSemantics) {
+  CliRun r = ogsgg("ontology constraints " + kitchen + " -o " + dir + "/c.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  // 7 classes, 5 predicates; sitting on needs a person subject: 7·7·5 − 6·7 = 203 cells (the paper's); ∀ has part.handle
+  // on drawer clears drawer has part x and x part of drawer for the 6 classes that are not handles: 191.
+  EXPECT_THAT(r.out, HasSubstr("191 allowed cells"));
+  r = ogsgg("ontology constraints " + kitchen + " -o " + dir + "/c.json --semantics paper");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("203 allowed cells"));
+  r = ogsgg("ontology constraints " + kitchen + " --semantics owl");
+  EXPECT_NE(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("--semantics"));
+}
+
+TEST_F(RestrictionsCli, CheckAndClosureWithTheRuleOfEachImpliedTriplet) {
+  CliRun r = ogsgg("ontology check " + kitchen + " " + dir + "/k.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("image k1: at most one: person 1 has 2 (chair 1, chair 2) where person says \u2264 1 sitting on"));
+  EXPECT_THAT(r.out, HasSubstr("image k1: class restriction: drawer 1 has part knob 1: drawer says \u2200 has part.handle; knob 1 is a knob"));
+  r = ogsgg("ontology check " + kitchen + " " + dir + "/k.json --semantics paper");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("at most one")));
+  r = ogsgg("ontology closure " + kitchen + " " + dir + "/k.json -o " + dir + "/closed.json --explain");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("image k1: cup 1 in room 1: chain on \u2218 in \u2291 in, from cup 1 on table 1"));
+  EXPECT_THAT(r.out, HasSubstr(": chain 1"));
+  r = ogsgg("ontology closure " + kitchen + " " + dir + "/k.json -o " + dir + "/closed.json --semantics paper --explain");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("chain")));
+}
+
+}  // namespace
+}  // namespace ogsgg

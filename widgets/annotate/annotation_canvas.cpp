@@ -243,7 +243,7 @@ void AnnotationCanvas::rebuild() {
     }
     m_objects.push_back(items);
   }
-  auto arrow = [&](int from, int to, const QString& text, bool dashed) {
+  auto arrow = [&](int from, int to, const QString& text, bool dashed, const QString& rule = {}) {
     const QLineF line = arrowLine(boxRect(from), boxRect(to));
     const QPointF a = line.p1(), b = line.p2();
     if (line.length() < 1) return;
@@ -251,7 +251,8 @@ void AnnotationCanvas::rebuild() {
     ArrowItems items{from, to, dashed, nullptr, nullptr, nullptr};
     items.line = s->addLine(line, cosmetic(c, 2.0, dashed ? Qt::DashLine : Qt::SolidLine));
     items.line->setZValue(3);
-    items.line->setToolTip(m_document->objectName(m_image, from) + QLatin1Char(' ') + text + QLatin1Char(' ') + m_document->objectName(m_image, to));
+    items.line->setToolTip(m_document->objectName(m_image, from) + QLatin1Char(' ') + text + QLatin1Char(' ') + m_document->objectName(m_image, to) +
+                           (rule.isEmpty() ? QString() : tr(" (implied: %1)").arg(rule)));
     items.head = arrowHead(s, cosmetic(c, 2.0), line);
     items.head->setZValue(3);
     items.label = label(s, text, dashed ? QColor(230, 230, 230) : QColor(255, 255, 255), (a + b) / 2);
@@ -263,7 +264,8 @@ void AnnotationCanvas::rebuild() {
     if (t.s >= 0 && t.o >= 0 && t.s < static_cast<int>(g.objects.size()) && t.o < static_cast<int>(g.objects.size()))
       arrow(t.s, t.o, m_document->predicateName(t.p), false);
   if (m_showImplied)
-    for (const Implication& imp : m_document->implied(m_image)) arrow(imp.triplet.s, imp.triplet.o, m_document->predicateName(imp.triplet.p), true);
+    for (const Implication& imp : m_document->implied(m_image))
+      arrow(imp.triplet.s, imp.triplet.o, m_document->predicateName(imp.triplet.p), true, QString::fromStdString(imp.rule));
   m_denseArrows = g.triplets.size() > 10;
   applyStyles();
   drawReview();  // (it lays the labels out, the review's with them)
