@@ -117,3 +117,55 @@ def test_bad_scene_is_an_error_naming_the_field(ontology):
         ogsgg.violations(ontology, broken, NAMES)
     with pytest.raises(ogsgg.Error, match="JSON"):
         ogsgg.closure(ontology, {"objs": [object()]}, NAMES)
+
+
+KITCHEN = ONTOLOGY.parents[1] / "tests" / "data" / "ontology" / "kitchen-restrictions.ttl"
+KITCHEN_NAMES = {"objs": ["person", "chair", "drawer", "knob", "room"], "rels": ["sitting on", "has part", "on", "in"]}
+
+
+def kitchen_scene(*rels):
+    classes = [0, 1, 1, 2, 3, 4]  # person, chair 1, chair 2, drawer, knob, room
+    objs = [{"v": c, "bb": [10 * i, 0, 10, 10]} for i, c in enumerate(classes)]
+    return {"id": 1, "w": 100, "h": 100, "objs": objs,
+            "rels": [{"si": s, "sv": classes[s], "di": o, "dv": classes[o], "v": [p]} for s, p, o in rels]}
+
+
+def test_the_semantics_switch_reaches_constraints_closure_violations_and_post_processing(tmp_path):
+    kitchen = ogsgg.Ontology(str(KITCHEN))
+    c = kitchen.constraints("all")
+    paper = kitchen.constraints("all", semantics="paper")
+    assert c.sum() == 191 and paper.sum() == 203  # as the CLI test computes by hand
+    out = tmp_path / "c.npy"
+    run_cli("ontology", "constraints", KITCHEN, "-o", out)
+    assert np.array_equal(np.load(out), c)
+    run_cli("ontology", "constraints", KITCHEN, "-o", out, "--semantics", "paper")
+    assert np.array_equal(np.load(out), paper)
+    with pytest.raises(ogsgg.Error, match="unknown semantics \"owl\""):
+        kitchen.constraints("all", semantics="owl")
+
+    drawer = kitchen.restrictions("drawer")
+    assert [(r["text"], r["use"]) for r in drawer] == [("\u2200 has part.handle", "prunes"), ("\u2203 has part.handle", "expected")]
+    assert drawer[0]["file"].endswith("kitchen-restrictions.ttl") and drawer[0]["line"] > 0 and not drawer[0]["inherited"]
+    assert kitchen.chains() == [{"predicate": "in", "steps": ["on", "in"], "text": "on \u2218 in \u2291 in"}]
+
+    # knob 1 on drawer 1, drawer 1 in room 1: the chain gives knob 1 in room 1, under restrictions only.
+    s = kitchen_scene((4, 2, 3), (3, 3, 5))
+    closed, implied = ogsgg.closure(kitchen, s, KITCHEN_NAMES, explain=True)
+    assert (4, 3, 5) in triplets(closed)
+    assert [i["rule"] for i in implied] == ["chain on \u2218 in \u2291 in"]
+    assert (4, 3, 5) not in triplets(ogsgg.closure(kitchen, s, KITCHEN_NAMES, semantics="paper"))
+
+    two_chairs = kitchen_scene((0, 0, 1), (0, 0, 2), (3, 1, 4))
+    kinds = [v["kind"] for v in ogsgg.violations(kitchen, two_chairs, KITCHEN_NAMES)]
+    assert sorted(kinds) == ["at most one", "class restriction"]
+    assert ogsgg.violations(kitchen, two_chairs, KITCHEN_NAMES, semantics="paper") == []
+
+    # The axioms level keeps the person's best chair only; the paper's keeps both.
+    classes = ["person", "chair", "chair"]
+    scores = np.full((6, 5), np.nan, dtype=np.float32)
+    sitting = kitchen.predicates.index("sitting on")
+    scores[0, sitting], scores[1, sitting] = 0.9, 0.8  # rows (0, 1) and (0, 2)
+    kept = ogsgg.post_process(kitchen, scores, classes, level="axioms")
+    assert kept["triplets"].tolist() == [[0, sitting, 1]]
+    assert "at most one" in kept["pruned"][0]["axiom"]
+    assert len(ogsgg.post_process(kitchen, scores, classes, level="axioms", semantics="paper")["triplets"]) == 2
