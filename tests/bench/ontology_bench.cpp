@@ -167,7 +167,36 @@ void BM_RevalidateLargeImage(benchmark::State& state) {
   state.counters["violations"] = static_cast<double>(found);
 }
 
+// The closure of a large image where a property chain applies (kitchen-restrictions.ttl: on ∘ in ⊑ in), under
+// both semantics (arg 1: restrictions, 0: paper, where the chain is not used): 200 objects, 1,000 random
+// "on" and 1,000 random "in" triplets. The chain may add up to 200² facts.
+void BM_ClosureWithAChain(benchmark::State& state) {
+  auto onto = Ontology::load(OGSGG_SOURCE_DIR "/tests/data/ontology/kitchen-restrictions.ttl");
+  if (!onto) std::abort();
+  std::vector<std::string> classNames, predicateNames;
+  for (int c : onto->declaredClasses()) classNames.push_back(onto->classes()[static_cast<size_t>(c)].label);
+  for (const auto& p : onto->properties()) predicateNames.push_back(p.label);
+  const Vocabulary classes(classNames), predicates(predicateNames);
+  const Reasoner reasoner(*onto, SceneBinding::bind(*onto, classes, predicates), state.range(0) ? Semantics::Restrictions : Semantics::Paper);
+  SceneGraph g;
+  unsigned x = 777;
+  auto next = [&x](unsigned n) { x = x * 1103515245u + 12345u; return static_cast<int>((x >> 8) % n); };
+  for (int i = 0; i < 200; ++i) g.objects.push_back({next(static_cast<unsigned>(classes.size())), {1.0 * next(600), 1.0 * next(440), 30, 30}});
+  const int on = *predicates.find("on"), in = *predicates.find("in");
+  for (int k = 0; g.triplets.size() < 2000; ++k) {
+    const int s = next(200), o = next(200);
+    if (s != o) g.addTriplet({s, k % 2 ? on : in, o});
+  }
+  size_t triplets = 0;
+  for (auto _ : state) {
+    triplets = reasoner.closure(g).triplets.size();
+    benchmark::DoNotOptimize(triplets);
+  }
+  state.counters["triplets"] = static_cast<double>(triplets);
+}
+
 BENCHMARK(BM_RevalidateLargeImage)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosureWithAChain)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TeresaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TeleportaLoadAndTensor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PizzaLoadAndTensor)->Unit(benchmark::kMillisecond);
