@@ -55,7 +55,7 @@ join_parts() {  # join_parts OUT FILE...: the files separated by "\n----\n" line
   done
 }
 seed rdfxml tests/data/ontology/kitchen.owl ../shared/reference/pizza.owl ../shared/reference/TeleportaOnto.owl
-seed turtle ontologies/teresa.owl tests/data/ontology/kitchen.ttl tests/data/ontology/flawed.ttl tests/data/ontology/modular-combined.ttl
+seed turtle ontologies/teresa.owl tests/data/ontology/kitchen-restrictions.ttl tests/data/ontology/kitchen.ttl tests/data/ontology/flawed.ttl tests/data/ontology/modular-combined.ttl
 seed ntriples tests/data/ontology/kitchen.nt
 seed catalog $(find tests/data/ontology -name catalog-v001.xml)
 mkdir -p "$corpus/ogsgg_json" "$corpus/teresa" "$corpus/npy" "$corpus/scores" "$corpus/gqa_tags" "$corpus/vgsgg" "$corpus/vectors"
