@@ -8,13 +8,13 @@
 namespace ogsgg {
 
 std::vector<PairPredicate> pairPredicates(const Ontology& ontology, const Vocabulary& classes, const Vocabulary& datasetPredicates,
-                                          const SceneGraph& image, int subject, int object) {
+                                          const SceneGraph& image, int subject, int object, Semantics semantics) {
   std::vector<PairPredicate> allowed, warned, refused;
   // The image's triplets keep their ids; the ontology's names are added to a copy of the vocabulary.
   Vocabulary predicates = datasetPredicates;
   std::vector<int> offered;
   for (const ObjectProperty& p : ontology.properties()) offered.push_back(predicates.add(p.label));
-  const Reasoner check(ontology, SceneBinding::bind(ontology, classes, predicates));
+  const Reasoner check(ontology, SceneBinding::bind(ontology, classes, predicates), semantics);
   SceneGraph g = image;
   std::multiset<std::string> before;
   for (const Violation& v : check.violations(g)) before.insert(v.explanation);
@@ -36,10 +36,12 @@ std::vector<PairPredicate> pairPredicates(const Ontology& ontology, const Vocabu
       }
       switch (v.kind) {
         case Violation::Kind::Domain:
-        case Violation::Kind::Range: reasons.push_back(v.explanation); break;
+        case Violation::Kind::Range:
+        case Violation::Kind::Restriction: reasons.push_back(v.explanation); break;
         case Violation::Kind::Functional:
         case Violation::Kind::InverseFunctional:
-        case Violation::Kind::Asymmetric: warnings.push_back(v.explanation); break;
+        case Violation::Kind::Asymmetric:
+        case Violation::Kind::AtMostOne: warnings.push_back(v.explanation); break;
         default: break;
       }
     }
@@ -61,7 +63,7 @@ std::optional<Triplet> otherStatement(const Ontology& ontology, const Vocabulary
                                       const Triplet& t) {
   SceneGraph alone = image;
   alone.triplets = {t};
-  const Reasoner reasoner(ontology, SceneBinding::bind(ontology, classes, predicates));
+  const Reasoner reasoner(ontology, SceneBinding::bind(ontology, classes, predicates), Semantics::Paper);  // (inverse and symmetry only)
   std::vector<Implication> implied;
   reasoner.closure(alone, {}, &implied);
   for (const Implication& i : implied)

@@ -13,8 +13,9 @@
 
 namespace ogsgg {
 
-/** A predicate offered for a (subject, object) pair: allowed by the ontology, or why not; and, when allowed,
- *  the conflict it would make with the image's other triplets (functional, inverse-functional, asymmetric). */
+/** A predicate offered for a (subject, object) pair: allowed by the ontology (domain, range and, under the restrictions
+ *  semantics, ∀ / ≤ 0 class restrictions), or why not; and, when allowed, the conflict it would make with the image's
+ *  other triplets (functional, inverse-functional, asymmetric, and a ≤ 1 class restriction). */
 struct PairPredicate {
   std::string name;
   bool allowed = true;
@@ -26,7 +27,7 @@ struct PairPredicate {
  *  allowed ones first, then those that clash with a triplet already there, then the refused ones. Triplets use
  *  ids of `predicates`; the ontology's predicates are added to a copy of it as needed. */
 std::vector<PairPredicate> pairPredicates(const Ontology& ontology, const Vocabulary& classes, const Vocabulary& predicates, const SceneGraph& image,
-                                          int subject, int object);
+                                          int subject, int object, Semantics semantics = Semantics::Restrictions);
 
 /** The same fact stated the other way round, if the ontology gives one: a symmetric predicate with subject and
  *  object swapped, or the inverse predicate (on top of → below), in `predicates`' ids. */

@@ -405,11 +405,7 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
   auto factText = [&](const Fact& f) {
     return name(f.s) + " " + label(f.property) + " " + name(f.o) + (f.asserted ? "" : " (implied)");
   };
-  if (m_semantics == Semantics::Restrictions && !m_onto.restrictionRules().empty()) {
-    std::vector<int> classOf(scene.objects.size());
-    for (size_t i = 0; i < scene.objects.size(); ++i) classOf[i] = m_binding.ontologyClass(scene.objects[i].cls);
-    restrictionViolations(set, classOf, name, out);
-  }
+
   // Characteristic checks over the closure, so that e.g. a transitive cycle that reaches a→a is caught.
   // Conflicts over the same objects found through an inverse are reported once.
   std::set<std::vector<int>> reported;
@@ -483,6 +479,12 @@ std::vector<Violation> Reasoner::violations(const SceneGraph& scene) const {
       report({Violation::Kind::Asymmetric, f.property, {f.s, f.o}, {f, back}, p.label + " is asymmetric",
               factText(f) + " and " + factText(back) + ", but " + p.label + " is asymmetric"});
     }
+  }
+  // The class restrictions last: the passes above read `out` for the characteristics' echoes.
+  if (m_semantics == Semantics::Restrictions && !m_onto.restrictionRules().empty()) {
+    std::vector<int> classOf(scene.objects.size());
+    for (size_t i = 0; i < scene.objects.size(); ++i) classOf[i] = m_binding.ontologyClass(scene.objects[i].cls);
+    restrictionViolations(set, classOf, name, out);
   }
   return out;
 }

@@ -101,3 +101,28 @@ TEST(ExperimentCli, VrdRansTrainsOnRenderedImagesOfASyntheticTestSet) {
 
 }  // namespace
 }  // namespace ogsgg
+
+namespace ogsgg {
+namespace {
+
+// Issue 29: the experiment under both semantics. teresa.owl has no class restriction and no chain, so the two runs
+// (seeded, one thread) give the same numbers; the report says which semantics it used.
+TEST(ExperimentCli, BothSemanticsGiveTheSameTableOnTeresa) {
+  const std::string dir = test::scratchDir("experiment-semantics");
+  std::string csv[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::string semantics = i == 0 ? "restrictions" : "paper";
+    const test::CliRun r = test::ogsgg("experiment --synth 120 --arch simple-semantic --epochs 1 --threads 1 --bootstrap 50 --semantics " +
+                                       semantics + " --ontology " + test::repoPath("ontologies/teresa.owl") + " --predicate-map " +
+                                       test::repoPath("resources/maps/vg-teresa.toml") + " --test " +
+                                       test::repoPath("sample_data/teresa-like/teresa-like.json") + " --out " + dir + "/" + semantics);
+    ASSERT_EQ(r.code, 0) << r.out;
+    csv[i] = slurp(dir + "/" + semantics + "/results.csv");
+    EXPECT_THAT(slurp(dir + "/" + semantics + "/results.md"), HasSubstr("Semantics: " + semantics));
+  }
+  EXPECT_FALSE(csv[0].empty());
+  EXPECT_EQ(csv[0], csv[1]);
+}
+
+}  // namespace
+}  // namespace ogsgg

@@ -59,5 +59,24 @@ TEST(PairPredicates, TheOtherStatementOfAFact) {
   EXPECT_EQ(*next, (Triplet{1, 2, 0}));  // symmetric: swapped
 }
 
+// Issue 29: a ∀ class restriction refuses a predicate as a domain would, a ≤ 1 one warns as a functional one; the
+// paper's semantics offers both plainly.
+TEST(PairPredicates, ClassRestrictionsRefuseAndWarn) {
+  auto onto = Ontology::load(test::repoPath("tests/data/ontology/kitchen-restrictions.ttl"));
+  ASSERT_TRUE(onto) << onto.error().what();
+  const Vocabulary classes({"person", "chair", "drawer", "knob"}), predicates({"sitting on"});
+  SceneGraph g;
+  g.objects = {{0, {0, 0, 10, 10}}, {1, {20, 0, 10, 10}}, {1, {40, 0, 10, 10}}, {2, {60, 0, 20, 20}}, {3, {65, 5, 3, 3}}};
+  g.triplets = {{0, 0, 1}};  // person 1 sitting on chair 1
+  const PairPredicate part = find(pairPredicates(*onto, classes, predicates, g, 3, 4), "has part");
+  EXPECT_FALSE(part.allowed);
+  EXPECT_THAT(part.reason, HasSubstr("drawer 1 has part knob 1: drawer says \u2200 has part.handle; knob 1 is a knob"));
+  const PairPredicate second = find(pairPredicates(*onto, classes, predicates, g, 0, 2), "sitting on");
+  EXPECT_TRUE(second.allowed);
+  EXPECT_THAT(second.warning, HasSubstr("person 1 has 2 (chair 1, chair 2) where person says \u2264 1 sitting on"));
+  EXPECT_TRUE(find(pairPredicates(*onto, classes, predicates, g, 3, 4, Semantics::Paper), "has part").allowed);
+  EXPECT_TRUE(find(pairPredicates(*onto, classes, predicates, g, 0, 2, Semantics::Paper), "sitting on").warning.empty());
+}
+
 }  // namespace
 }  // namespace ogsgg

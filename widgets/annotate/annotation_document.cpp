@@ -359,7 +359,7 @@ std::vector<Implication> AnnotationDocument::implied(int i) const {
 }
 
 std::vector<PairPredicate> AnnotationDocument::predicateOptions(int i, int subject, int object) const {
-  if (m_ontology) return pairPredicates(*m_ontology, m_dataset.classes, m_dataset.predicates, image(i), subject, object);
+  if (m_ontology) return pairPredicates(*m_ontology, m_dataset.classes, m_dataset.predicates, image(i), subject, object, m_semantics);
   std::vector<PairPredicate> out;
   for (const std::string& p : m_dataset.predicates.names()) out.push_back({p, true, {}, {}});
   return out;
