@@ -152,7 +152,12 @@ void OntologyPanel::setOntology(std::shared_ptr<const Ontology> ontology) {
   m_tabs->setTabText(2, m_imports->unresolvedCount() > 0 ? tr("Imports (%1, %2 unresolved)").arg(importCount).arg(m_imports->unresolvedCount())
                                                          : tr("Imports (%1)").arg(importCount));
   m_restrictions->setOntology(ontology.get());
-  m_tabs->setTabText(3, tr("Restrictions (%1 classes, %2 chains)").arg(m_restrictions->classCount()).arg(m_restrictions->chainCount()));
+  const int classes = m_restrictions->classCount(), chains = m_restrictions->chainCount();
+  m_tabs->setTabText(3, tr("Restrictions (%1 %2, %3 %4)")
+                            .arg(classes)
+                            .arg(classes == 1 ? tr("class") : tr("classes"))
+                            .arg(chains)
+                            .arg(chains == 1 ? tr("chain") : tr("chains")));
   selectPredicate(ontology && ontology->propertyCount() > 0 ? 0 : -1);
 }
 
