@@ -138,15 +138,20 @@ void BM_ImportChain5x1000LoadAndMainTensor(benchmark::State& state) {
   }
 }
 
+// The ontology's declared classes and its predicates, by label, as a dataset would name them.
+std::pair<Vocabulary, Vocabulary> vocabulariesOf(const Ontology& onto) {
+  std::vector<std::string> classNames, predicateNames;
+  for (int c : onto.declaredClasses()) classNames.push_back(onto.classes()[static_cast<size_t>(c)].label);
+  for (const auto& p : onto.properties()) predicateNames.push_back(p.label);
+  return {Vocabulary(classNames), Vocabulary(predicateNames)};
+}
+
 // The studio's live validation: an image of 200 boxes and 2,000 triplets (teresa.owl's classes and
 // predicates, drawn at random, so many violate something) re-validated after one edit. Goal: < 5 ms.
 void BM_RevalidateLargeImage(benchmark::State& state) {
   auto onto = Ontology::load(OGSGG_SOURCE_DIR "/ontologies/teresa.owl");
   if (!onto) std::abort();
-  std::vector<std::string> classNames, predicateNames;
-  for (int c : onto->declaredClasses()) classNames.push_back(onto->classes()[static_cast<size_t>(c)].label);
-  for (const auto& p : onto->properties()) predicateNames.push_back(p.label);
-  const Vocabulary classes(classNames), predicates(predicateNames);
+  const auto [classes, predicates] = vocabulariesOf(*onto);
   const Reasoner reasoner(*onto, SceneBinding::bind(*onto, classes, predicates));
   SceneGraph g;
   g.width = 640;
@@ -173,10 +178,7 @@ void BM_RevalidateLargeImage(benchmark::State& state) {
 void BM_ClosureWithAChain(benchmark::State& state) {
   auto onto = Ontology::load(OGSGG_SOURCE_DIR "/tests/data/ontology/kitchen-restrictions.ttl");
   if (!onto) std::abort();
-  std::vector<std::string> classNames, predicateNames;
-  for (int c : onto->declaredClasses()) classNames.push_back(onto->classes()[static_cast<size_t>(c)].label);
-  for (const auto& p : onto->properties()) predicateNames.push_back(p.label);
-  const Vocabulary classes(classNames), predicates(predicateNames);
+  const auto [classes, predicates] = vocabulariesOf(*onto);
   const Reasoner reasoner(*onto, SceneBinding::bind(*onto, classes, predicates), state.range(0) ? Semantics::Restrictions : Semantics::Paper);
   SceneGraph g;
   unsigned x = 777;
