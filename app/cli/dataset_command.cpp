@@ -252,8 +252,11 @@ void addDatasetCommand(CLI::App& app, int& exitCode) {
   };
   auto writing = [o](CLI::App* sub) {
     sub->add_option("-o,--output", o->output, "output dataset")->required();
-    sub->add_option("--to", o->to, "output format: ogsgg-json or teresa (default: by the output path)")
-        ->check(CLI::IsMember({"ogsgg-json", "teresa"}));
+    std::vector<std::string> writable;
+    for (const DatasetFormat* f : datasetFormats())
+      if (f->canWrite()) writable.push_back(f->name());
+    sub->add_option("--to", o->to, "output format: " + join(writable, ", ") + " (default: by the output path, a folder is teresa, else ogsgg-json)")
+        ->check(CLI::IsMember(writable));
   };
   auto mappingOpts = [o](CLI::App* sub, bool required) {
     auto* onto = sub->add_option("--ontology", o->ontology, "OWL ontology");

@@ -2,8 +2,10 @@ add_library(ogsgg_scene
   image_files.cpp
   scene_graph.cpp
   vocabulary.cpp
+  formats/coco_relations.cpp
   formats/dataset_format.cpp
   formats/gqa_tags.cpp
+  formats/json_support.cpp
   formats/ogsgg_json.cpp
   formats/teresa_format.cpp
   formats/vgsgg_h5.cpp)

@@ -88,11 +88,12 @@ TEST_P(FormatRoundTrip, ReadWriteReadIsEqual) {
 INSTANTIATE_TEST_SUITE_P(Writable, FormatRoundTrip,
                          ::testing::Values(RoundTripCase{"OgsggJson", "ogsgg-json", "set.json"},
                                            RoundTripCase{"OgsggJsonXz", "ogsgg-json", "set.json.xz"},
-                                           RoundTripCase{"Teresa", "teresa", "teresa"}),
+                                           RoundTripCase{"Teresa", "teresa", "teresa"},
+                                           RoundTripCase{"SggCoco", "sgg-coco", "set.json"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(FormatRegistry, FiltersAndReadOnlyFormats) {
-  EXPECT_EQ(datasetFileFilters(true), "og-sgg JSON (*.json *.json.xz);;TERESA folder (labels.txt)");
+  EXPECT_EQ(datasetFileFilters(true), "og-sgg JSON (*.json *.json.xz);;SGG-Benchmark COCO with relations (*.json);;TERESA folder (labels.txt)");
   EXPECT_NE(datasetFileFilters(false).find("VG-SGG"), std::string::npos);
   const DatasetFormat* vg = datasetFormatByName("vg-sgg");
   ASSERT_NE(vg, nullptr);

@@ -53,6 +53,8 @@ bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesD
   m_undo.clear();
   m_assist.clear();
   m_dataset = std::move(ds).value();
+  const DatasetFormat* format = datasetFormatFor(ss(datasetPath));
+  m_format = format && (format->name() == "ogsgg-json" || format->name() == "sgg-coco") ? format->name() : "";
   m_path = datasetPath;
   m_namesPath = qs(defaultNamesPath(ss(datasetPath)));
   m_imagesDir = imagesDir;
@@ -108,6 +110,7 @@ bool AnnotationDocument::openImageFolder(const QString& dir, QString* error, QSt
   m_assist.clear();
   m_dataset = std::move(ds);
   m_path = QDir(dir).filePath(QStringLiteral("annotations.json"));
+  m_format = "ogsgg-json";
   m_namesPath.clear();
   m_imagesDir = dir;
   rebind();
@@ -377,12 +380,20 @@ std::vector<std::pair<QString, QString>> AnnotationDocument::classOptions() cons
 bool AnnotationDocument::save(QString* error) { return saveAs(m_path, error); }
 
 bool AnnotationDocument::saveAs(const QString& path, QString* error) {
-  // og-sgg JSON, written atomically (a temporary file renamed over the old one).
+  // In the format the dataset came in when that is one Save writes (og-sgg JSON, SGG-Benchmark COCO), else og-sgg
+  // JSON; never over a file of another format (an .h5, a TERESA labels.txt). Written atomically (a temporary file
+  // renamed over the old one).
+  if (m_format.empty() && path == m_path) {
+    if (error) *error = tr("%1 was read from a format this studio does not write over; save it with Save As (og-sgg JSON)").arg(path);
+    return false;
+  }
+  const bool coco = m_format == "sgg-coco" && path.endsWith(QStringLiteral(".json"));
   const QString names = path == m_path && !m_namesPath.isEmpty() ? m_namesPath : qs(namesPathFor(ss(path)));
-  if (auto st = writeOgsggJson(m_dataset, ss(path), ss(names)); !st) {
+  if (auto st = coco ? writeDataset(m_dataset, ss(path), "sgg-coco") : writeOgsggJson(m_dataset, ss(path), ss(names)); !st) {
     if (error) *error = qs(st.error().what());
     return false;
   }
+  if (!coco) m_format = "ogsgg-json";
   discardAutosave();
   m_path = path;
   m_namesPath = names;

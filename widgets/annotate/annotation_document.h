@@ -50,6 +50,8 @@ class AnnotationDocument : public QObject {
   /** Counts new datasets and ontologies (reset()). */
   int generation() const { return m_generation; }
   QString datasetPath() const { return m_path; }
+  /** The format Save writes ("ogsgg-json", "sgg-coco"; "" when the dataset came from one Save does not write). */
+  const std::string& saveFormat() const { return m_format; }
   QString imagesDir() const { return m_imagesDir; }
   const Ontology* ontology() const { return m_ontology.get(); }
   std::shared_ptr<const Ontology> ontologyPtr() const { return m_ontology; }
@@ -142,6 +144,9 @@ class AnnotationDocument : public QObject {
   std::vector<int> m_revisions;       // per image, see revision()
   int m_generation = 0;
   QString m_path, m_namesPath, m_imagesDir;
+  // The format the dataset came in, when Save may write it in place ("ogsgg-json", "sgg-coco"); "" when it came
+  // from a format Save does not write over (VG-SGG .h5, a TERESA folder): Save As then writes og-sgg JSON.
+  std::string m_format = "ogsgg-json";
   QUndoStack m_undo;
   QTimer m_autosaveTimer;
   int m_autosaveDelay = 2000;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/scene/formats/coco_relations.h"
 #include "core/scene/formats/gqa_tags.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/scene/formats/teresa_format.h"
@@ -13,7 +14,8 @@ const std::vector<const DatasetFormat*>& datasetFormats() {
   static const OgsggJsonFormat ogsgg;
   static const TeresaFormat teresa;
   static const VgSggFormat vgsgg;
-  static const std::vector<const DatasetFormat*> formats{&ogsgg, &teresa, &vgsgg};
+  static const CocoRelationsFormat coco;
+  static const std::vector<const DatasetFormat*> formats{&ogsgg, &coco, &teresa, &vgsgg};
   return formats;
 }
 
@@ -24,8 +26,11 @@ const DatasetFormat* datasetFormatByName(const std::string& name) {
 }
 
 const DatasetFormat* datasetFormatFor(const std::string& path) {
+  // The formats told apart by content first: og-sgg JSON takes any other .json.
   for (const DatasetFormat* f : datasetFormats())
-    if (f->canRead(path)) return f;
+    if (f->detectsByContent() && f->canRead(path)) return f;
+  for (const DatasetFormat* f : datasetFormats())
+    if (!f->detectsByContent() && f->canRead(path)) return f;
   return nullptr;
 }
 
@@ -54,7 +59,12 @@ Status writeDataset(const Dataset& dataset, const std::string& path, const std::
   const DatasetFormat* format = nullptr;
   if (!formatName.empty()) {
     format = datasetFormatByName(formatName);
-    if (!format) return makeError("unknown dataset format \"" + formatName + "\" (ogsgg-json, teresa)");
+    if (!format) {
+      std::string names;
+      for (const DatasetFormat* f : datasetFormats())
+        if (f->canWrite()) names += (names.empty() ? "" : ", ") + f->name();
+      return makeError("unknown dataset format \"" + formatName + "\" (" + names + ")");
+    }
   } else {
     const bool folder = std::filesystem::is_directory(path) || path.ends_with("/") || !std::filesystem::path(path).has_extension();
     format = datasetFormatByName(folder ? "teresa" : "ogsgg-json");

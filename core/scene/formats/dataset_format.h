@@ -28,6 +28,8 @@ class DatasetFormat {
   virtual std::string fileFilter() const = 0;    // "*.json *.json.xz"
   virtual bool canRead(const std::string& path) const = 0;
   virtual bool canWrite() const { return false; }
+  /** Told apart from other files of its extension by what the file holds (tried before the others). */
+  virtual bool detectsByContent() const { return false; }
   virtual Result<Dataset> read(const std::string& path, const DatasetReadOptions& options) const = 0;
   /** Writes atomically (each file written whole, then renamed into place). */
   // Inline on purpose: an out-of-line virtual would anchor this class's vtable in the registry's
@@ -37,7 +39,7 @@ class DatasetFormat {
   }
 };
 
-/** Every format, in the order readers are tried. */
+/** Every format, in the order file dialogs list them (datasetFormatFor tries those detected by content first). */
 const std::vector<const DatasetFormat*>& datasetFormats();
 const DatasetFormat* datasetFormatByName(const std::string& name);
 /** The first format that can read `path`, or nullptr. */

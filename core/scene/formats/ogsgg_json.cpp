@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <simdjson.h>
 
+#include "core/scene/formats/json_support.h"
 #include "core/util/atomic_file.h"
 #include "core/util/buffered_output.h"
 #include "core/util/json_document.h"
@@ -21,33 +22,6 @@ namespace ogsgg {
 namespace {
 
 namespace fs = std::filesystem;
-
-Result<std::string> readMaybeXz(const std::string& path) {
-  std::string bytes;
-  if (!fs::exists(path)) return makeFileError(path, "no such file");
-  // .xz is binary; plain JSON is text, and a NUL near its start refuses it before it is read whole.
-  const bool xz = hasXzMagic(readHead(path, 6));
-  if (!(xz ? readFile(path, bytes) : readTextFile(path, bytes))) return makeFileError(path, readProblem(path));
-  if (xz) {
-    auto plain = decompressXz(bytes);
-    if (!plain) return makeFileError(path, plain.error().message);
-    bytes = std::move(plain).value();
-  }
-  bytes.reserve(bytes.size() + simdjson::SIMDJSON_PADDING);  // lets the parser read it in place
-  return bytes;
-}
-
-Error fieldError(const std::string& file, const std::string& field, const std::string& message) {
-  Error e = makeFileError(file, message);
-  e.field = field;
-  return e;
-}
-
-// simdjson says what is wrong but not where; nlohmann finds the place (only on this error path).
-Error syntaxError(const std::string& text, const std::string& file) {
-  auto parsed = parseJsonDocument(text, file);
-  return parsed ? makeFileError(file, "is not valid JSON") : parsed.error();
-}
 
 std::string stemOf(const std::string& datasetPath) {
   return withoutDatasetExtension(fs::path(datasetPath).filename().string());
@@ -234,27 +208,6 @@ struct ImageReader {
   }
 };
 
-// JSON has no NaN or infinity: such a value (readers refuse them) is written as null, never as "nan".
-void appendNumber(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, end);
-}
-
-void appendInt(std::string& out, long long v) {
-  char buf[24];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, end);
-}
-
-void appendJsonString(std::string& out, const std::string& s) {
-  out += nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
 }  // namespace
 
 std::string withoutDatasetExtension(const std::string& path) {
@@ -340,16 +293,16 @@ Result<Dataset> parseOgsggJson(const std::string& datasetText, const std::string
   };
   if (auto s = walk(); !s) {
     // On-demand parsing meets syntax errors lazily: tell a malformed file from a wrong value.
-    if (!nlohmann::json::accept(datasetText)) return syntaxError(datasetText, datasetName);
+    if (!nlohmann::json::accept(datasetText)) return jsonSyntaxError(datasetText, datasetName);
     return s.error();
   }
   return ds;
 }
 
 Result<Dataset> readOgsggJson(const std::string& datasetPath, const std::string& namesPath) {
-  auto names = readMaybeXz(namesPath);
+  auto names = readJsonText(namesPath);
   if (!names) return names.error();
-  auto data = readMaybeXz(datasetPath);
+  auto data = readJsonText(datasetPath);
   if (!data) return data.error();
   return parseOgsggJson(*data, *names, datasetPath, namesPath);
 }
