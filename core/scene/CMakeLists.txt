@@ -7,6 +7,7 @@ add_library(ogsgg_scene
   formats/gqa_tags.cpp
   formats/json_support.cpp
   formats/ogsgg_json.cpp
+  formats/psg_json.cpp
   formats/teresa_format.cpp
   formats/vgsgg_h5.cpp)
 target_link_libraries(ogsgg_scene PUBLIC ogsgg_util

@@ -5,12 +5,12 @@
 #include "core/scene/formats/coco_relations.h"
 
 #include <fstream>
-#include <random>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/scene/formats/ogsgg_json.h"
+#include "tests/support/generated_dataset.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -57,37 +57,10 @@ TEST(CocoRelations, ReadsWhatSggAnnotateWrites) {
   EXPECT_TRUE(ds->images[1].triplets.empty());
 }
 
-// A generated dataset of `n` images: numeric and other ids, boxes with fractions, detector scores, tags.
-Dataset generated(size_t n, bool numericIds) {
-  std::mt19937 rng(29);
-  Dataset ds;
-  for (int c = 0; c < 40; ++c) ds.classes.add("class " + std::to_string(c));
-  for (int p = 0; p < 12; ++p) ds.predicates.add("predicate " + std::to_string(p));
-  for (size_t i = 0; i < n; ++i) {
-    SceneGraph g;
-    g.id = numericIds ? std::to_string(1000 + i) : "scene_" + std::to_string(i);
-    g.width = 640;
-    g.height = 480;
-    const int objects = static_cast<int>(rng() % 12);
-    for (int k = 0; k < objects; ++k) {
-      SceneObject o{static_cast<int>(rng() % 40), {rng() % 600 + 0.25, rng() % 400 + 0.5, rng() % 200 + 1.0, rng() % 200 + 1.75}, std::nullopt};
-      if (k % 3 == 0) o.score = static_cast<float>(rng() % 1000) / 1000.0f;
-      g.objects.push_back(o);
-    }
-    for (int t = 0; objects > 1 && t < objects * 2; ++t) {
-      const int s = static_cast<int>(rng() % objects), o = static_cast<int>(rng() % objects);
-      if (s != o) g.addTriplet({s, static_cast<int>(rng() % 12), o});
-    }
-    if (i % 7 == 0) g.tags["location"] = "indoors";
-    ds.images.push_back(std::move(g));
-  }
-  return ds;
-}
-
 TEST(CocoRelations, RoundTripsTheSampleAndAGeneratedSetExactly) {
   auto sample = readDataset(test::repoPath("sample_data/teresa-like/teresa-like.json"));
   ASSERT_TRUE(sample) << sample.error().what();
-  for (const Dataset& ds : {*sample, generated(1000, true), generated(1000, false)}) {
+  for (const Dataset& ds : {*sample, test::generatedDataset(1000, true), test::generatedDataset(1000, false)}) {
     const std::string path = test::scratchDir("coco-roundtrip") + "/set.json";
     ASSERT_TRUE(writeDataset(ds, path, "sgg-coco"));
     ASSERT_EQ(datasetFormatFor(path)->name(), "sgg-coco");

@@ -5,6 +5,7 @@
 #include "core/scene/formats/coco_relations.h"
 #include "core/scene/formats/gqa_tags.h"
 #include "core/scene/formats/ogsgg_json.h"
+#include "core/scene/formats/psg_json.h"
 #include "core/scene/formats/teresa_format.h"
 #include "core/scene/formats/vgsgg_h5.h"
 
@@ -15,7 +16,8 @@ const std::vector<const DatasetFormat*>& datasetFormats() {
   static const TeresaFormat teresa;
   static const VgSggFormat vgsgg;
   static const CocoRelationsFormat coco;
-  static const std::vector<const DatasetFormat*> formats{&ogsgg, &coco, &teresa, &vgsgg};
+  static const PsgJsonFormat psg;
+  static const std::vector<const DatasetFormat*> formats{&ogsgg, &coco, &psg, &teresa, &vgsgg};
   return formats;
 }
 
