@@ -14,6 +14,8 @@ ogsgg_add_fuzzer(turtle SOURCES fuzz_rdf.cpp LIBS ogsgg_ontology DEFINES OGSGG_F
 ogsgg_add_fuzzer(ntriples SOURCES fuzz_rdf.cpp LIBS ogsgg_ontology DEFINES OGSGG_FUZZ_SYNTAX=2)
 ogsgg_add_fuzzer(catalog SOURCES fuzz_catalog.cpp LIBS ogsgg_ontology)
 ogsgg_add_fuzzer(ogsgg_json SOURCES fuzz_ogsgg_json.cpp LIBS ogsgg_scene)
+ogsgg_add_fuzzer(sgg_coco SOURCES fuzz_sgg_coco.cpp LIBS ogsgg_scene)
+ogsgg_add_fuzzer(psg SOURCES fuzz_psg.cpp LIBS ogsgg_scene)
 ogsgg_add_fuzzer(teresa SOURCES fuzz_teresa.cpp LIBS ogsgg_scene)
 ogsgg_add_fuzzer(vgsgg SOURCES fuzz_vgsgg.cpp LIBS ogsgg_scene)
 ogsgg_add_fuzzer(gqa_tags SOURCES fuzz_gqa_tags.cpp LIBS ogsgg_scene)

@@ -188,9 +188,10 @@ Result<Dataset> readPsgJson(const std::string& path, DatasetSplit split) {
   return parsePsgJson(*text, path, split);
 }
 
-Status writePsgJson(const Dataset& ds, const std::string& path) {
-  auto out = BufferedOutput::toFile(path);
-  if (!out) return out.error();
+namespace {
+
+template <typename Sink>
+void writePsgText(const Dataset& ds, Sink& out) {
   std::string s = "{\"thing_classes\": ";
   appendNames(s, ds.classes);
   s += ",\n \"stuff_classes\": [],\n \"predicate_classes\": ";
@@ -246,14 +247,35 @@ Status writePsgJson(const Dataset& ds, const std::string& path) {
     }
     s += "]}";
     if (s.size() > (1 << 16)) {
-      (*out)->write(s);
+      out.write(s);
       s.clear();
     }
   }
   s += "]}\n";
-  (*out)->write(s);
+  out.write(s);
+}
+
+struct StringSink {
+  std::string& text;
+  void write(std::string_view bytes) { text.append(bytes); }
+};
+
+}  // namespace
+
+std::string psgJsonText(const Dataset& dataset) {
+  std::string text;
+  StringSink sink{text};
+  writePsgText(dataset, sink);
+  return text;
+}
+
+Status writePsgJson(const Dataset& dataset, const std::string& path) {
+  auto out = BufferedOutput::toFile(path);
+  if (!out) return out.error();
+  writePsgText(dataset, **out);
   return (*out)->finish();
 }
+
 
 bool looksLikePsgJson(const std::string& path) {
   if (!path.ends_with(".json")) return false;

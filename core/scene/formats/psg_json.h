@@ -17,6 +17,8 @@ namespace ogsgg {
 Result<Dataset> parsePsgJson(const std::string& text, const std::string& name, DatasetSplit split = DatasetSplit::All);
 Result<Dataset> readPsgJson(const std::string& path, DatasetSplit split);
 Status writePsgJson(const Dataset& dataset, const std::string& path);
+/** The text writePsgJson writes (for tests and the fuzz target). */
+std::string psgJsonText(const Dataset& dataset);
 /** A JSON object with "thing_classes" or "predicate_classes" near its start. */
 bool looksLikePsgJson(const std::string& path);
 

@@ -1,0 +1,83 @@
+"""The field's formats as other tools read them: what ogsgg writes in SGG-Benchmark's COCO with relations and
+OpenPSG's psg.json, read back by readers written here from the formats' published descriptions (plain `json`),
+every field checked against the og-sgg dataset it came from; and both read back by ogsgg as they were."""
+
+import json
+import os
+
+import pytest
+
+import ogsgg
+from conftest import SAMPLE
+
+
+def og_boxes(image, names):
+    """(class name, [x, y, w, h]) per object, and (s, predicate name, o) per triplet, of an og-sgg image dict."""
+    boxes = [(names["objs"][o["v"]], o["bb"]) for o in image["objs"]]
+    triplets = sorted((r["si"], names["rels"][p], r["di"]) for r in image["rels"] for p in r["v"])
+    return boxes, triplets
+
+
+def read_sgg_coco(path):
+    """SGG-Benchmark's RelationDataset layout: COCO images / categories / annotations (bbox x, y, w, h; global box
+    ids), plus rel_categories and rel_annotations {subject_id, predicate_id, object_id, image_id}."""
+    doc = json.load(open(path))
+    classes = {c["id"]: c["name"] for c in doc["categories"]}
+    predicates = {c["id"]: c["name"] for c in doc["rel_categories"]}
+    images = {}
+    for img in doc["images"]:
+        assert isinstance(img["id"], int) and isinstance(img["width"], int) and isinstance(img["height"], int)
+        images[img["id"]] = {"name": os.path.splitext(os.path.basename(img["file_name"]))[0], "w": img["width"], "h": img["height"],
+                             "boxes": [], "rels": []}
+    where = {}
+    for a in doc["annotations"]:
+        assert set(a) >= {"id", "image_id", "category_id", "bbox", "area", "iscrowd"}
+        x, y, w, h = a["bbox"]
+        assert a["area"] == pytest.approx(w * h)
+        im = images[a["image_id"]]
+        where[a["id"]] = (a["image_id"], len(im["boxes"]))
+        im["boxes"].append((classes[a["category_id"]], [x, y, w, h]))
+    for r in doc["rel_annotations"]:
+        (si, s), (oi, o) = where[r["subject_id"]], where[r["object_id"]]
+        assert si == oi == r["image_id"]
+        images[si]["rels"].append((s, predicates[r["predicate_id"]], o))
+    return [images[i["id"]] for i in doc["images"]]
+
+
+def read_psg(path):
+    """OpenPSG's psg.json: thing + stuff classes, data[] with annotations (bbox x1, y1, x2, y2, bbox_mode 0,
+    category_id into things + stuff) and relations [s, o, p]; test_image_ids."""
+    doc = json.load(open(path))
+    classes = doc["thing_classes"] + doc["stuff_classes"]
+    out = []
+    for d in doc["data"]:
+        assert set(d) >= {"file_name", "image_id", "width", "height", "annotations", "relations"}
+        boxes = []
+        for a in d["annotations"]:
+            assert a["bbox_mode"] == 0
+            x1, y1, x2, y2 = a["bbox"]
+            boxes.append((classes[a["category_id"]], [x1, y1, x2 - x1, y2 - y1]))
+        rels = [(s, doc["predicate_classes"][p], o) for s, o, p in d["relations"]]
+        out.append({"name": os.path.splitext(os.path.basename(d["file_name"]))[0], "w": d["width"], "h": d["height"], "boxes": boxes, "rels": rels})
+    assert doc["test_image_ids"] == []
+    return out
+
+
+@pytest.mark.parametrize("fmt,reader", [("sgg-coco", read_sgg_coco), ("psg", read_psg)])
+def test_written_files_are_what_the_formats_describe(tmp_path, fmt, reader):
+    images, names = ogsgg.read_dataset(str(SAMPLE))
+    out = tmp_path / "set.json"
+    ogsgg.write_dataset(str(out), images, names, format=fmt)
+    theirs = reader(out)
+    assert len(theirs) == len(images)
+    for mine, got in zip(images, theirs):
+        boxes, triplets = og_boxes(mine, names)
+        assert got["name"] == str(mine["id"]) and got["w"] == mine["w"] and got["h"] == mine["h"]
+        assert got["boxes"] == boxes
+        assert sorted(got["rels"]) == triplets
+    # And ogsgg reads it back as it was, telling the format by content.
+    assert ogsgg.read_dataset(str(out), split="all") == (images, names)
+
+
+def test_formats_are_listed():
+    assert {"ogsgg-json", "sgg-coco", "psg", "teresa", "vg-sgg"} <= set(ogsgg.dataset_formats())
