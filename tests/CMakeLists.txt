@@ -25,6 +25,7 @@ ogsgg_add_test(scene ogsgg_json SOURCES scene/ogsgg_json_test.cpp LIBS ogsgg_sce
 ogsgg_add_test(scene format_roundtrip SOURCES scene/format_roundtrip_test.cpp LIBS ogsgg_scene)
 ogsgg_add_test(scene coco_relations SOURCES scene/coco_relations_test.cpp LIBS ogsgg_scene)
 ogsgg_add_test(scene psg_json SOURCES scene/psg_json_test.cpp LIBS ogsgg_scene)
+ogsgg_add_test(scene label_studio SOURCES scene/label_studio_test.cpp LIBS ogsgg_scene)
 ogsgg_add_test(scene teresa_format SOURCES scene/teresa_format_test.cpp LIBS ogsgg_scene)
 ogsgg_add_test(scene image_files SOURCES scene/image_files_test.cpp LIBS ogsgg_scene)
 ogsgg_add_test(scene vgsgg SOURCES scene/vgsgg_test.cpp LIBS ogsgg_scene PkgConfig::HDF5)

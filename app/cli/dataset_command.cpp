@@ -29,6 +29,7 @@ struct Options {
   std::string to;
   std::string names;
   std::string split = "train";
+  std::string annotator;
   std::string dicts, imageData, gqa;
   std::string ontology, predicateMap, mapName = "teresa", classMap;
   std::vector<std::string> tags, withClasses, withoutClasses;
@@ -46,6 +47,7 @@ Result<Dataset> load(const Options& o, const std::string& input) {
   DatasetReadOptions r;
   r.namesPath = o.names;
   r.split = o.split == "test" ? DatasetSplit::Test : o.split == "all" ? DatasetSplit::All : DatasetSplit::Train;
+  r.annotator = o.annotator;
   r.dictsPath = o.dicts;
   r.imageDataPath = o.imageData;
   VgSggReport vg;
@@ -244,7 +246,9 @@ void addDatasetCommand(CLI::App& app, int& exitCode) {
     auto* in = sub->add_option("INPUT", o->inputs, "og-sgg JSON (.json/.json.xz), TERESA folder, or VG-SGG.h5")->required();
     if (!many) in->expected(1);
     sub->add_option("--names", o->names, "names file of an og-sgg JSON input (default: beside it)");
-    sub->add_option("--split", o->split, "VG-SGG rows to read: train, test or all")->check(CLI::IsMember({"train", "test", "all"}));
+    sub->add_option("--split", o->split, "VG-SGG rows, or psg.json images by its test_image_ids, to read: train, test or all")
+        ->check(CLI::IsMember({"train", "test", "all"}));
+    sub->add_option("--annotator", o->annotator, "Label Studio export with several annotators: whose annotations (completed_by: a user id or email)");
     sub->add_option("--dicts", o->dicts, "VG-SGG-dicts.json (default: beside the h5)");
     sub->add_option("--image-data", o->imageData, "image_data.json (default: beside the h5)");
     sub->add_option("--gqa", o->gqa, "GQA scene graph JSON whose per-image tags (location, ...) to attach");

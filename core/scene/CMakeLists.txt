@@ -6,6 +6,7 @@ add_library(ogsgg_scene
   formats/dataset_format.cpp
   formats/gqa_tags.cpp
   formats/json_support.cpp
+  formats/label_studio.cpp
   formats/ogsgg_json.cpp
   formats/psg_json.cpp
   formats/teresa_format.cpp

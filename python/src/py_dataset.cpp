@@ -23,12 +23,13 @@ DatasetSplit splitOf(const std::string& name) {
   raise("split must be \"train\", \"test\" or \"all\", got \"" + name + "\"");
 }
 
-py::tuple readDatasetPy(const std::string& path, const std::string& names, const std::string& split) {
+py::tuple readDatasetPy(const std::string& path, const std::string& names, const std::string& split, const std::string& annotator) {
   pathArg(path, "path");
   pathArg(names, "names");
   DatasetReadOptions options;
   options.namesPath = names;
   options.split = splitOf(split);
+  options.annotator = annotator;
   Result<Dataset> read = [&] {
     py::gil_scoped_release unlocked;
     return readDataset(path, options);
@@ -91,11 +92,13 @@ void writeScoresPy(const std::string& path, const py::dict& tables, const std::v
 }  // namespace
 
 void bindDatasets(py::module_& m) {
-  m.def("read_dataset", &readDatasetPy, py::arg("path"), py::arg("names") = "", py::arg("split") = "train",
-        "Reads og-sgg JSON (.json, .json.xz), a TERESA folder, VG-SGG (.h5 with its dicts) or GQA: returns (images, names), "
+  m.def("read_dataset", &readDatasetPy, py::arg("path"), py::arg("names") = "", py::arg("split") = "train", py::arg("annotator") = "",
+        "Reads og-sgg JSON (.json, .json.xz), SGG-Benchmark COCO with relations, OpenPSG psg.json (split by test_image_ids), a Label "
+        "Studio export (annotator: whose, when it holds several), a TERESA folder, VG-SGG (.h5 with its dicts) or GQA: returns (images, names), "
         "images as og-sgg JSON dicts, names as {\"objs\", \"attrs\", \"rels\"}");
   m.def("write_dataset", &writeDatasetPy, py::arg("path"), py::arg("images"), py::arg("names"), py::arg("format") = "",
-        "Writes atomically: og-sgg JSON (and <stem>-names.json beside it) or, for a folder or format=\"teresa\", TERESA");
+        "Writes atomically: og-sgg JSON (and <stem>-names.json beside it) or, for a folder or format=\"teresa\", TERESA; format "
+        "\"sgg-coco\", \"psg\" or \"label-studio\" (with <stem>-config.xml beside it) writes those");
   m.def("dataset_formats", [] {
     std::vector<std::string> out;
     for (const DatasetFormat* f : datasetFormats()) out.push_back(f->name());

@@ -90,11 +90,12 @@ INSTANTIATE_TEST_SUITE_P(Writable, FormatRoundTrip,
                                            RoundTripCase{"OgsggJsonXz", "ogsgg-json", "set.json.xz"},
                                            RoundTripCase{"Teresa", "teresa", "teresa"},
                                            RoundTripCase{"SggCoco", "sgg-coco", "set.json"},
-                                           RoundTripCase{"Psg", "psg", "psg.json"}),
+                                           RoundTripCase{"Psg", "psg", "psg.json"},
+                                           RoundTripCase{"LabelStudio", "label-studio", "tasks.json"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(FormatRegistry, FiltersAndReadOnlyFormats) {
-  EXPECT_EQ(datasetFileFilters(true), "og-sgg JSON (*.json *.json.xz);;SGG-Benchmark COCO with relations (*.json);;OpenPSG psg.json (*.json);;TERESA folder (labels.txt)");
+  EXPECT_EQ(datasetFileFilters(true), "og-sgg JSON (*.json *.json.xz);;SGG-Benchmark COCO with relations (*.json);;OpenPSG psg.json (*.json);;Label Studio JSON export (*.json);;TERESA folder (labels.txt)");
   EXPECT_NE(datasetFileFilters(false).find("VG-SGG"), std::string::npos);
   const DatasetFormat* vg = datasetFormatByName("vg-sgg");
   ASSERT_NE(vg, nullptr);

@@ -4,6 +4,7 @@
 
 #include "core/scene/formats/coco_relations.h"
 #include "core/scene/formats/gqa_tags.h"
+#include "core/scene/formats/label_studio.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/scene/formats/psg_json.h"
 #include "core/scene/formats/teresa_format.h"
@@ -17,7 +18,8 @@ const std::vector<const DatasetFormat*>& datasetFormats() {
   static const VgSggFormat vgsgg;
   static const CocoRelationsFormat coco;
   static const PsgJsonFormat psg;
-  static const std::vector<const DatasetFormat*> formats{&ogsgg, &coco, &psg, &teresa, &vgsgg};
+  static const LabelStudioFormat labelStudio;
+  static const std::vector<const DatasetFormat*> formats{&ogsgg, &coco, &psg, &labelStudio, &teresa, &vgsgg};
   return formats;
 }
 

@@ -18,6 +18,7 @@ struct DatasetReadOptions {
   DatasetSplit split = DatasetSplit::Train;  // VG-SGG: which rows of the h5 `split` array
   std::string dictsPath;       // VG-SGG: VG-SGG-dicts.json (default: beside the h5)
   std::string imageDataPath;   // VG-SGG: image_data.json (default: beside the h5)
+  std::string annotator;       // Label Studio: whose annotations (completed_by); "" when the export has one annotator
 };
 
 class DatasetFormat {
