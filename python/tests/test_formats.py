@@ -81,3 +81,65 @@ def test_written_files_are_what_the_formats_describe(tmp_path, fmt, reader):
 
 def test_formats_are_listed():
     assert {"ogsgg-json", "sgg-coco", "psg", "teresa", "vg-sgg"} <= set(ogsgg.dataset_formats())
+
+
+def read_label_studio(path):
+    """Label Studio's JSON export: tasks with data.image and annotations[].result of rectanglelabels (percent of
+    original_width / original_height) and relation results {from_id, to_id, direction, labels}."""
+    out = []
+    for task in json.load(open(path)):
+        (ann,) = task["annotations"]
+        boxes, rels, index = [], [], {}
+        for r in ann["result"]:
+            if r["type"] == "rectanglelabels":
+                v, w, h = r["value"], r["original_width"], r["original_height"]
+                assert v["rotation"] == 0 and len(v["rectanglelabels"]) == 1
+                index[r["id"]] = len(boxes)
+                boxes.append((v["rectanglelabels"][0], [v["x"] * w / 100, v["y"] * h / 100, v["width"] * w / 100, v["height"] * h / 100], w, h))
+        for r in ann["result"]:
+            if r["type"] == "relation":
+                assert r["direction"] == "right" and len(r["labels"]) == 1
+                rels.append((index[r["from_id"]], r["labels"][0], index[r["to_id"]]))
+        out.append({"name": os.path.splitext(os.path.basename(task["data"]["image"]))[0], "boxes": boxes, "rels": rels,
+                    "annotator": ann["completed_by"]})
+    return out
+
+
+def test_label_studio_export_and_config_are_what_label_studio_reads(tmp_path):
+    images, names = ogsgg.read_dataset(str(SAMPLE))
+    out = tmp_path / "tasks.json"
+    ogsgg.write_dataset(str(out), images, names, format="label-studio")
+    theirs = read_label_studio(out)
+    for mine, got in zip(images, theirs):
+        boxes, triplets = og_boxes(mine, names)
+        assert got["name"] == str(mine["id"])
+        assert [b[0] for b in got["boxes"]] == [b[0] for b in boxes]
+        for (_, xywh, w, h), (_, bb) in zip(got["boxes"], boxes):
+            assert (w, h) == (mine["w"], mine["h"]) and xywh == pytest.approx(bb, abs=1e-9)
+        assert sorted(got["rels"]) == triplets
+    config = (tmp_path / "tasks-config.xml").read_text()
+    import xml.etree.ElementTree as ET
+    view = ET.fromstring(config)
+    assert [l.get("value") for l in view.find("RectangleLabels")] == names["objs"]
+    assert [r.get("value") for r in view.find("Relations")] == names["rels"]
+    assert view.find("RectangleLabels").get("toName") == view.find("Image").get("name")
+
+
+def test_label_studio_with_two_annotators_asks_whose(tmp_path):
+    images, names = ogsgg.read_dataset(str(SAMPLE))
+    one = tmp_path / "one.json"
+    ogsgg.write_dataset(str(one), images[:2], names, format="label-studio")
+    tasks = json.load(open(one))
+    for t in tasks:  # a second annotator, who left out the triplets
+        second = json.loads(json.dumps(t["annotations"][0]))
+        second["completed_by"] = {"id": 4, "email": "b@example.org"}
+        second["result"] = [r for r in second["result"] if r["type"] != "relation"]
+        t["annotations"].append(second)
+    both = tmp_path / "both.json"
+    both.write_text(json.dumps(tasks))
+    with pytest.raises(ogsgg.Error, match=r"2 annotators \(1, b@example.org\)"):
+        ogsgg.read_dataset(str(both))
+    a, _ = ogsgg.read_dataset(str(both), annotator="1")
+    b, _ = ogsgg.read_dataset(str(both), annotator="b@example.org")
+    assert [len(i["rels"]) > 0 for i in a] == [len(i["rels"]) > 0 for i in images[:2]]
+    assert all(i["rels"] == [] for i in b)
