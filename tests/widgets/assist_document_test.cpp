@@ -2,9 +2,11 @@
 // accepting all above a threshold and accepting suggestions are each one undo step; a rejected suggestion
 // follows its objects when an earlier object is deleted.
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "tests/widgets/gui_test_support.h"
 #include "widgets/annotate/annotation_document.h"
@@ -66,6 +68,40 @@ class AssistDocumentTest : public QObject {
     QVERIFY(doc.violations(0).empty());
     doc.setSemantics(Semantics::Restrictions);
     QCOMPARE(doc.violations(0).size(), size_t(1));
+  }
+
+  // A dataset opened from SGG-Benchmark COCO is saved as COCO (not replaced by og-sgg JSON); one opened from a
+  // format Save does not write over (a Label Studio export, whose other annotators Save would drop) is not saved
+  // over, and Export Dataset As writes any writable format.
+  void saveKeepsTheFormatOrRefuses() {
+    QTemporaryDir tmp;
+    const QString coco = tmp.filePath(QStringLiteral("set.json"));
+    QVERIFY(QFile::copy(test::repoFile("tests/data/scenes/kitchen-coco.json"), coco));
+    AnnotationDocument doc;
+    QVERIFY(doc.open(coco, tmp.path(), nullptr));
+    QCOMPARE(doc.saveFormat(), std::string("sgg-coco"));
+    doc.setBox(0, 0, {12, 20, 100, 300}, false);
+    QString error;
+    QVERIFY2(doc.save(&error), qPrintable(error));
+    QCOMPARE(datasetFormatFor(coco.toStdString())->name(), std::string("sgg-coco"));
+    auto back = readDataset(coco.toStdString());
+    QVERIFY(back);
+    QCOMPARE(back->images[0].objects[0].box, (Box{12, 20, 100, 300}));
+
+    const QString ls = tmp.filePath(QStringLiteral("export.json"));
+    QVERIFY(QFile::copy(test::repoFile("tests/data/scenes/kitchen-label-studio.json"), ls));
+    AnnotationDocument lead;
+    QVERIFY(!lead.open(ls, tmp.path(), &error));  // two annotators: whose?
+    QVERIFY(error.contains(QStringLiteral("--annotator")));
+    QVERIFY2(lead.open(ls, tmp.path(), &error, false, QStringLiteral("lead@example.org")), qPrintable(error));
+    QCOMPARE(lead.imageCount(), 1);
+    QVERIFY(lead.saveFormat().empty());
+    QVERIFY(!lead.save(&error));
+    QVERIFY(error.contains(QStringLiteral("Save As")));
+    const QString psg = tmp.filePath(QStringLiteral("psg.json"));
+    QVERIFY2(lead.exportDataset(psg, "psg", &error), qPrintable(error));
+    QCOMPARE(datasetFormatFor(psg.toStdString())->name(), std::string("psg"));
+    QCOMPARE(lead.datasetPath(), ls);  // the document keeps its own file
   }
 
   void proposalsAcceptRejectUndo() {

@@ -157,6 +157,24 @@ class OntologyWindowTest : public QObject {
     QCOMPARE(matrix->clearedCount(), n - 1);
   }
 
+  // Open Dataset on a Label Studio export of two annotators asks whose annotations to open.
+  void aLabelStudioExportOfTwoAnnotatorsAsksWhose() {
+    MainWindow w;
+    w.show();
+    QStringList asked;
+    w.setAnnotatorAnswer([&](const QStringList& names) {
+      asked = names;
+      return names.back();
+    });
+    QVERIFY2(w.openProject({{}, repo("tests/data/scenes/kitchen-label-studio.json"), {}}), qPrintable(w.lastError()));
+    QCOMPARE(asked, (QStringList{QStringLiteral("1"), QStringLiteral("lead@example.org")}));
+    QCOMPARE(w.document()->imageCount(), 1);
+    QCOMPARE(w.document()->image(0).triplets.size(), size_t(3));
+    w.setAnnotatorAnswer([](const QStringList&) { return QString(); });  // cancelled: nothing opens, nothing changes
+    QVERIFY(!w.openProject({{}, repo("tests/data/scenes/kitchen-label-studio.json"), {}}));
+    QCOMPARE(w.document()->imageCount(), 1);
+  }
+
   void badFileShowsAnErrorAndKeepsTheOntology() {
     MainWindow w;
     w.show();

@@ -38,13 +38,15 @@ AnnotationDocument::~AnnotationDocument() {
   QObject::disconnect(&m_undo, nullptr, nullptr, nullptr);
 }
 
-bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave) {
+bool AnnotationDocument::open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave, const QString& annotator) {
   Result<Dataset> ds = makeError("");
   const bool recover = useAutosave && QFileInfo::exists(autosavePath(datasetPath));
   if (recover) {
     ds = readOgsggJson(ss(autosavePath(datasetPath)), ss(autosaveNames(datasetPath)));
   } else {
-    ds = readDataset(ss(datasetPath));
+    DatasetReadOptions options;
+    options.annotator = ss(annotator);
+    ds = readDataset(ss(datasetPath), options);
   }
   if (!ds) {
     if (error) *error = qs(ds.error().what());
@@ -403,6 +405,14 @@ bool AnnotationDocument::saveAs(const QString& path, QString* error) {
   if (!m_autosaveError.isEmpty()) {
     m_autosaveError.clear();
     emit autosaveChanged();
+  }
+  return true;
+}
+
+bool AnnotationDocument::exportDataset(const QString& path, const std::string& format, QString* error) const {
+  if (auto st = writeDataset(m_dataset, ss(path), format); !st) {
+    if (error) *error = qs(st.error().what());
+    return false;
   }
   return true;
 }

@@ -28,7 +28,8 @@ class AnnotationDocument : public QObject {
   ~AnnotationDocument() override;
 
   /** An og-sgg JSON (or any readable) dataset; images are looked up in imagesDir by id. */
-  bool open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave = false);
+  /** `annotator`: whose annotations of a Label Studio export with several ("" when it has one). */
+  bool open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave = false, const QString& annotator = {});
   /** A new dataset of every readable image in a folder, in natural order (no annotations yet); it saves to
    *  <folder>/annotations.json. Files that cannot be read as images are left out, each listed in `skipped`
    *  with the reason; false only when no image is left. */
@@ -97,6 +98,9 @@ class AnnotationDocument : public QObject {
   bool save(QString* error);
   bool saveAs(const QString& path, QString* error);
   bool exportTeresa(const QString& dir, QString* error) const;
+  /** Writes the dataset in a writable format by name ("sgg-coco", "psg", "label-studio", "teresa", "ogsgg-json"); the
+   *  document keeps its own file. */
+  bool exportDataset(const QString& path, const std::string& format, QString* error) const;
   bool isModified() const { return !m_undo.isClean(); }
   /** The side file autosaves go to, and whether one newer than the dataset is waiting. */
   static QString autosavePath(const QString& datasetPath);

@@ -8,6 +8,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -18,6 +19,7 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include "core/scene/formats/label_studio.h"
 #include "core/scene/image_files.h"
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_canvas.h"
@@ -126,8 +128,9 @@ void MainWindow::buildMenus() {
     const QString p = QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("OG-SGG projects (*.ogsgg-project)"));
     if (!p.isEmpty()) openProjectFile(p);
   });
-  add(file, tr("Open &Dataset..."), QKeySequence(), tr("Open an og-sgg JSON or TERESA dataset with the current ontology"), [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open Dataset"), {}, tr("Datasets (*.json *.json.xz *.txt);;All files (*)"));
+  add(file, tr("Open &Dataset..."), QKeySequence(),
+      tr("Open a dataset with the current ontology: og-sgg JSON, SGG-Benchmark COCO, OpenPSG, Label Studio, TERESA, VG-SGG"), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open Dataset"), {}, tr("Datasets (*.json *.json.xz *.txt *.h5);;All files (*)"));
     if (!p.isEmpty()) openProject({m_project.ontology, p, {}});
   });
   add(file, tr("Open &Image Folder..."), QKeySequence(), tr("Start a new dataset from every image in a folder"), [this] {
@@ -141,12 +144,32 @@ void MainWindow::buildMenus() {
   m_recentMenu = file->addMenu(tr("&Recent Projects"));
   refreshRecentMenu();
   file->addSeparator();
-  add(file, tr("&Save"), QKeySequence::Save, tr("Write the dataset (og-sgg JSON) atomically"), [this] { save(); });
+  add(file, tr("&Save"), QKeySequence::Save, tr("Write the dataset atomically, in the format it came in (og-sgg JSON, SGG-Benchmark COCO); others need Save As"), [this] { save(); });
   add(file, tr("Save Project &As..."), QKeySequence(), tr("Write a project file that remembers ontology, dataset and images"), [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Save Project"), {}, tr("OG-SGG projects (*.ogsgg-project)"));
     QString error;
     if (!p.isEmpty() && !m_project.write(p, &error)) showError(error);
   });
+  add(file, tr("&Export Dataset As..."), QKeySequence(),
+      tr("Write the annotations for another tool: SGG-Benchmark COCO with relations, OpenPSG psg.json, Label Studio (with its labelling "
+         "config), og-sgg JSON"),
+      [this] {
+        // The writable JSON formats, their file-dialog filters in the registry's words; the chosen filter is the format.
+        QStringList filters;
+        std::vector<std::string> names;
+        for (const DatasetFormat* f : datasetFormats())
+          if (f->canWrite() && f->name() != "teresa") {
+            filters << QString::fromStdString(f->description() + " (" + f->fileFilter() + ")");
+            names.push_back(f->name());
+          }
+        QString chosen;
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export Dataset As"), {}, filters.join(QStringLiteral(";;")), &chosen);
+        if (p.isEmpty()) return;
+        const qsizetype at = filters.indexOf(chosen);
+        QString error;
+        if (!m_document->exportDataset(p, names[static_cast<size_t>(at < 0 ? 0 : at)], &error)) showError(error);
+        else statusBar()->showMessage(tr("Wrote %1").arg(p));
+      });
   add(file, tr("Export &TERESA..."), QKeySequence(), tr("Write the annotations as a TERESA folder (labels.txt, YOLO boxes, relations.txt)"), [this] {
     const QString d = QFileDialog::getExistingDirectory(this, tr("Export TERESA into"));
     QString error;
@@ -309,8 +332,22 @@ bool MainWindow::openProject(const Project& project) {
                                                            .arg(project.dataset)) == QMessageBox::Yes;
     if (!recover) m_document->discardAutosave();
   }
+  // A Label Studio export with several annotators: whose annotations to open (never merged, never guessed).
+  QString annotator;
+  if (const DatasetFormat* format = datasetFormatFor(project.dataset.toStdString()); format && format->name() == "label-studio" && !recover) {
+    auto all = readLabelStudioAnnotators(project.dataset.toStdString());
+    if (all && all->size() > 1) {
+      QStringList names;
+      for (const AnnotatorDataset& a : *all) names << QString::fromStdString(a.annotator);
+      annotator = m_annotatorAnswer ? m_annotatorAnswer(names)
+                                    : QInputDialog::getItem(this, tr("Whose annotations?"),
+                                                            tr("%1 holds the annotations of %2 annotators. Open whose?").arg(project.dataset).arg(names.size()),
+                                                            names, 0, false);
+      if (annotator.isEmpty()) return false;
+    }
+  }
   QString error;
-  if (!m_document->open(project.dataset, images, &error, recover)) {
+  if (!m_document->open(project.dataset, images, &error, recover, annotator)) {
     showError(tr("Could not open the dataset: %1").arg(error));
     return false;
   }

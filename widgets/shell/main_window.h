@@ -51,6 +51,8 @@ class MainWindow : public QMainWindow {
   /** Tests and scripts: answer the "recover the autosave?" and "save changes?" questions without a dialog. */
   void setRecoveryAnswer(std::function<bool(const QString& dataset)> answer) { m_recoveryAnswer = std::move(answer); }
   void setCloseAnswer(std::function<int()> answer) { m_closeAnswer = std::move(answer); }
+  /** Which annotator of a Label Studio export with several to open (tests answer without a dialog); "" cancels. */
+  void setAnnotatorAnswer(std::function<QString(const QStringList& annotators)> answer) { m_annotatorAnswer = std::move(answer); }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -80,6 +82,7 @@ class MainWindow : public QMainWindow {
   Project m_project;
   std::function<bool(const QString&)> m_recoveryAnswer;
   std::function<int()> m_closeAnswer;
+  std::function<QString(const QStringList&)> m_annotatorAnswer;
 };
 
 }  // namespace ogsgg
