@@ -11,6 +11,7 @@
 
 #include "core/scene/formats/ogsgg_json.h"
 #include "tests/support/generated_dataset.h"
+#include "tests/support/field_case.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -72,23 +73,14 @@ TEST(CocoRelations, RoundTripsTheSampleAndAGeneratedSetExactly) {
   }
 }
 
-struct BadCase {
-  const char* name;
-  const char* from;  // replaced in kAnnotated
-  const char* to;
-  const char* field;
-  const char* message;
-};
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+using BadCase = test::FieldCase;
 
 class CocoBad : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CocoBad, RefusedWithTheFieldAndTheReason) {
   const BadCase& c = GetParam();
-  std::string text = kAnnotated;
-  const size_t at = text.find(c.from);
-  ASSERT_NE(at, std::string::npos) << c.from;
-  text.replace(at, std::string(c.from).size(), c.to);
+  const std::string text = test::withCase(kAnnotated, c);
+  ASSERT_FALSE(text.empty()) << c.from;
   auto ds = parseCocoRelations(text, "bad.json");
   ASSERT_FALSE(ds);
   EXPECT_EQ(ds.error().field, c.field) << ds.error().what();

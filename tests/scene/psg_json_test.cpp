@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/generated_dataset.h"
+#include "tests/support/field_case.h"
 #include "tests/support/test_paths.h"
 
 namespace ogsgg {
@@ -86,23 +87,14 @@ TEST(PsgJson, RoundTripsEverythingButScores) {
     for (const SceneObject& o : g.objects) EXPECT_FALSE(o.score);
 }
 
-struct BadCase {
-  const char* name;
-  const char* from;
-  const char* to;
-  const char* field;
-  const char* message;
-};
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+using BadCase = test::FieldCase;
 
 class PsgBad : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(PsgBad, RefusedWithTheFieldAndTheReason) {
   const BadCase& c = GetParam();
-  std::string text = kPsg;
-  const size_t at = text.find(c.from);
-  ASSERT_NE(at, std::string::npos) << c.from;
-  text.replace(at, std::string(c.from).size(), c.to);
+  const std::string text = test::withCase(kPsg, c);
+  ASSERT_FALSE(text.empty()) << c.from;
   auto ds = parsePsgJson(text, "psg.json");
   ASSERT_FALSE(ds);
   EXPECT_EQ(ds.error().field, c.field) << ds.error().what();

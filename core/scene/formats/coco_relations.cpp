@@ -37,15 +37,6 @@ class CocoReader {
  private:
   Error error(const std::string& field, const std::string& message) const { return fieldError(m_file, field, message); }
 
-  static bool integer(element e, int64_t& out) {
-    if (e.get_int64().get(out) == simdjson::SUCCESS) return true;
-    double d;
-    if (e.get_double().get(d) == simdjson::SUCCESS && std::abs(d) < 9.0e18 && d == std::floor(d)) {
-      out = static_cast<int64_t>(d);
-      return true;
-    }
-    return false;
-  }
 
   Status categories(object top, const char* key, Vocabulary& names, std::unordered_map<int64_t, int>& byId, bool required) {
     array list;
@@ -61,7 +52,7 @@ class CocoReader {
       int64_t id;
       std::string_view name;
       element v;
-      if (c["id"].get(v) || !integer(v, id)) return error(field + ".id", "missing or not an integer");
+      if (c["id"].get(v) || !jsonInteger(v, id)) return error(field + ".id", "missing or not an integer");
       if (c["name"].get(v) || v.get_string().get(name)) return error(field + ".name", "missing or not a string");
       if (byId.count(id)) return error(field + ".id", "repeats the id " + std::to_string(id));
       if (names.find(std::string(name))) return error(field + ".name", "repeats the name \"" + std::string(name) + "\"");
@@ -80,11 +71,11 @@ class CocoReader {
       const std::string field = "images[" + std::to_string(i++) + "]";
       int64_t id, w = 0, h = 0;
       element v;
-      if (img["id"].get(v) || !integer(v, id)) return error(field + ".id", "missing or not an integer");
+      if (img["id"].get(v) || !jsonInteger(v, id)) return error(field + ".id", "missing or not an integer");
       if (m_imageOf.count(id)) return error(field + ".id", "repeats the image id " + std::to_string(id));
-      if (!img["width"].get(v) && (!integer(v, w) || w < 0 || w > kMaxImageSide))
+      if (!img["width"].get(v) && (!jsonInteger(v, w) || w < 0 || w > kMaxImageSide))
         return error(field + ".width", "is not a whole number of pixels from 0 to 1,000,000");
-      if (!img["height"].get(v) && (!integer(v, h) || h < 0 || h > kMaxImageSide))
+      if (!img["height"].get(v) && (!jsonInteger(v, h) || h < 0 || h > kMaxImageSide))
         return error(field + ".height", "is not a whole number of pixels from 0 to 1,000,000");
       SceneGraph g;
       std::string_view fileName;
@@ -95,12 +86,7 @@ class CocoReader {
       if (g.id.empty()) g.id = std::to_string(id);
       g.width = static_cast<int>(w);
       g.height = static_cast<int>(h);
-      object tags;
-      if (!img["tags"].get(v) && !v.get_object().get(tags))
-        for (auto [k, tv] : tags) {
-          std::string_view text;
-          if (!tv.get_string().get(text)) g.tags[std::string(k)] = std::string(text);
-        }
+      readJsonTags(img, g.tags);
       m_imageOf[id] = ds.images.size();
       ds.images.push_back(std::move(g));
     }
@@ -117,9 +103,9 @@ class CocoReader {
       const std::string field = "annotations[" + std::to_string(i++) + "]";
       int64_t id, imageId, category;
       element v;
-      if (a["id"].get(v) || !integer(v, id)) return error(field + ".id", "missing or not an integer");
-      if (a["image_id"].get(v) || !integer(v, imageId)) return error(field + ".image_id", "missing or not an integer");
-      if (a["category_id"].get(v) || !integer(v, category)) return error(field + ".category_id", "missing or not an integer");
+      if (a["id"].get(v) || !jsonInteger(v, id)) return error(field + ".id", "missing or not an integer");
+      if (a["image_id"].get(v) || !jsonInteger(v, imageId)) return error(field + ".image_id", "missing or not an integer");
+      if (a["category_id"].get(v) || !jsonInteger(v, category)) return error(field + ".category_id", "missing or not an integer");
       auto img = m_imageOf.find(imageId);
       if (img == m_imageOf.end()) return error(field + ".image_id", "names no image of \"images\" (" + std::to_string(imageId) + ")");
       auto cls = m_classOf.find(category);
@@ -156,15 +142,15 @@ class CocoReader {
       const std::string field = "rel_annotations[" + std::to_string(i++) + "]";
       int64_t s, p, o, imageId;
       element v;
-      if (r["subject_id"].get(v) || !integer(v, s)) return error(field + ".subject_id", "missing or not an integer");
-      if (r["object_id"].get(v) || !integer(v, o)) return error(field + ".object_id", "missing or not an integer");
-      if (r["predicate_id"].get(v) || !integer(v, p)) return error(field + ".predicate_id", "missing or not an integer");
+      if (r["subject_id"].get(v) || !jsonInteger(v, s)) return error(field + ".subject_id", "missing or not an integer");
+      if (r["object_id"].get(v) || !jsonInteger(v, o)) return error(field + ".object_id", "missing or not an integer");
+      if (r["predicate_id"].get(v) || !jsonInteger(v, p)) return error(field + ".predicate_id", "missing or not an integer");
       auto sb = m_boxOf.find(s), ob = m_boxOf.find(o);
       if (sb == m_boxOf.end()) return error(field + ".subject_id", "names no box of \"annotations\" (" + std::to_string(s) + ")");
       if (ob == m_boxOf.end()) return error(field + ".object_id", "names no box of \"annotations\" (" + std::to_string(o) + ")");
       if (sb->second.first != ob->second.first) return error(field, "relates boxes of two different images");
       if (!r["image_id"].get(v)) {
-        auto img = integer(v, imageId) ? m_imageOf.find(imageId) : m_imageOf.end();
+        auto img = jsonInteger(v, imageId) ? m_imageOf.find(imageId) : m_imageOf.end();
         if (img == m_imageOf.end() || img->second != sb->second.first) return error(field + ".image_id", "is not the image of its boxes");
       }
       auto pred = m_predicateOf.find(p);
@@ -226,18 +212,7 @@ void writeText(const Dataset& ds, Sink& out) {
     appendInt(s, g.width);
     s += ", \"height\": ";
     appendInt(s, g.height);
-    if (!g.tags.empty()) {
-      s += ", \"tags\": {";
-      bool first = true;
-      for (const auto& [k, v] : g.tags) {
-        if (!first) s += ", ";
-        first = false;
-        appendJsonString(s, k);
-        s += ": ";
-        appendJsonString(s, v);
-      }
-      s += "}";
-    }
+    appendJsonTags(s, g.tags);
     s += "}";
     if (s.size() > (1 << 16)) flush();
   }
@@ -303,8 +278,7 @@ struct StringSink {
 Result<Dataset> parseCocoRelations(const std::string& text, const std::string& name) {
   simdjson::dom::parser parser;
   element root;
-  if (parser.parse(text.data(), text.size(), text.capacity() - text.size() < simdjson::SIMDJSON_PADDING).get(root))
-    return jsonSyntaxError(text, name);
+  if (auto s = parseJsonDom(parser, text, name, root); !s) return s.error();
   return CocoReader(name).read(root);
 }
 

@@ -42,6 +42,47 @@ Error jsonSyntaxError(const std::string& text, const std::string& file) {
   return parsed ? makeFileError(file, "is not valid JSON") : parsed.error();
 }
 
+Status parseJsonDom(simdjson::dom::parser& parser, const std::string& text, const std::string& name, simdjson::dom::element& root) {
+  const bool padded = text.capacity() - text.size() >= simdjson::SIMDJSON_PADDING;
+  if (parser.parse(text.data(), text.size(), !padded).get(root)) return jsonSyntaxError(text, name);
+  return okStatus();
+}
+
+bool jsonInteger(simdjson::dom::element e, int64_t& out) {
+  if (e.get_int64().get(out) == simdjson::SUCCESS) return true;
+  double d;
+  // Range first: converting a double outside int64's range is undefined behaviour.
+  if (e.get_double().get(d) == simdjson::SUCCESS && std::abs(d) < 9.0e18 && d == std::floor(d)) {
+    out = static_cast<int64_t>(d);
+    return true;
+  }
+  return false;
+}
+
+void readJsonTags(simdjson::dom::element image, std::map<std::string, std::string>& tags) {
+  simdjson::dom::element v;
+  simdjson::dom::object object;
+  if (image["tags"].get(v) || v.get_object().get(object)) return;
+  for (auto [k, tv] : object) {
+    std::string_view text;
+    if (!tv.get_string().get(text)) tags[std::string(k)] = std::string(text);
+  }
+}
+
+void appendJsonTags(std::string& out, const std::map<std::string, std::string>& tags) {
+  if (tags.empty()) return;
+  out += ", \"tags\": {";
+  bool first = true;
+  for (const auto& [k, v] : tags) {
+    if (!first) out += ", ";
+    first = false;
+    appendJsonString(out, k);
+    out += ": ";
+    appendJsonString(out, v);
+  }
+  out += "}";
+}
+
 void appendNumber(std::string& out, double v) {
   if (!std::isfinite(v)) {
     out += "null";

@@ -3,8 +3,11 @@
 // the file and the field, where a syntax error is (line and column), numbers and strings written as JSON, and a
 // look at the start of a file to tell the JSON formats apart by content.
 
+#include <map>
 #include <string>
 #include <string_view>
+
+#include <simdjson.h>
 
 #include "core/util/result.h"
 
@@ -16,6 +19,15 @@ Result<std::string> readJsonText(const std::string& path);
 Error fieldError(const std::string& file, const std::string& field, const std::string& message);
 /** Where `text` stops being JSON ("file:12:5: ..."), or "is not valid JSON". */
 Error jsonSyntaxError(const std::string& text, const std::string& file);
+
+/** Parses `text` (read by readJsonText, so padded) into `root` with `parser`; a syntax error says where. */
+Status parseJsonDom(simdjson::dom::parser& parser, const std::string& text, const std::string& name, simdjson::dom::element& root);
+/** An integer, also when written as a whole float ("3.0"); false for anything else or out of int64's range. */
+bool jsonInteger(simdjson::dom::element e, int64_t& out);
+/** An image's og-sgg tags from an extra "tags" object (string values; others are skipped). */
+void readJsonTags(simdjson::dom::element image, std::map<std::string, std::string>& tags);
+/** `, "tags": {...}` when there are tags. */
+void appendJsonTags(std::string& out, const std::map<std::string, std::string>& tags);
 
 /** JSON has no NaN or infinity: such a value is written as null. */
 void appendNumber(std::string& out, double v);

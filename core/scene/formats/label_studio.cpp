@@ -19,15 +19,6 @@ using simdjson::dom::array;
 using simdjson::dom::element;
 using simdjson::dom::object;
 
-bool integer(element e, int64_t& out) {
-  if (e.get_int64().get(out) == simdjson::SUCCESS) return true;
-  double d;
-  if (e.get_double().get(d) == simdjson::SUCCESS && std::abs(d) < 9.0e18 && d == std::floor(d)) {
-    out = static_cast<int64_t>(d);
-    return true;
-  }
-  return false;
-}
 
 // "/data/upload/3/2b3c4d5e-0007.jpg" -> "0007"; "images/0007.png" -> "0007"; "s3://b/x.jpg?X=1" -> "x".
 std::string imageIdOf(std::string path) {
@@ -87,11 +78,11 @@ class LabelStudioReader {
     element v;
     if (ann["completed_by"].get(v)) return std::string("unknown");
     int64_t id;
-    if (integer(v, id)) return std::to_string(id);
+    if (jsonInteger(v, id)) return std::to_string(id);
     std::string_view text;
     if (!v.get_string().get(text)) return std::string(text);
     if (!v["email"].get_string().get(text)) return std::string(text);
-    if (!v["id"].get(v) && integer(v, id)) return std::to_string(id);
+    if (!v["id"].get(v) && jsonInteger(v, id)) return std::to_string(id);
     return error(field + ".completed_by", "is neither a user id nor a user with an email");
   }
 
@@ -142,9 +133,9 @@ class LabelStudioReader {
       std::string_view rid;
       if (res["id"].get(v) || v.get_string().get(rid)) return error(rf + ".id", "missing or not a string");
       int64_t w, h;
-      if (res["original_width"].get(v) || !integer(v, w) || w <= 0 || w > kMaxImageSide)
+      if (res["original_width"].get(v) || !jsonInteger(v, w) || w <= 0 || w > kMaxImageSide)
         return error(rf + ".original_width", "missing or not a whole number of pixels from 1 to 1,000,000");
-      if (res["original_height"].get(v) || !integer(v, h) || h <= 0 || h > kMaxImageSide)
+      if (res["original_height"].get(v) || !jsonInteger(v, h) || h <= 0 || h > kMaxImageSide)
         return error(rf + ".original_height", "missing or not a whole number of pixels from 1 to 1,000,000");
       if ((g.width && g.width != w) || (g.height && g.height != h)) return error(rf, "gives another image size than the task's other regions");
       g.width = static_cast<int>(w);
@@ -243,8 +234,7 @@ std::string xmlEscape(const std::string& s) {
 Result<std::vector<AnnotatorDataset>> parseLabelStudio(const std::string& text, const std::string& name, const std::string& config) {
   simdjson::dom::parser parser;
   element root;
-  if (parser.parse(text.data(), text.size(), text.capacity() - text.size() < simdjson::SIMDJSON_PADDING).get(root))
-    return jsonSyntaxError(text, name);
+  if (auto s = parseJsonDom(parser, text, name, root); !s) return s.error();
   // The config's labels first, in its order (what a round trip keeps); labels only the export uses follow.
   Vocabulary classes, predicates;
   for (const std::string& c : configValues(config, "Label"))

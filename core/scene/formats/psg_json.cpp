@@ -16,22 +16,13 @@ using simdjson::dom::array;
 using simdjson::dom::element;
 using simdjson::dom::object;
 
-bool integer(element e, int64_t& out) {
-  if (e.get_int64().get(out) == simdjson::SUCCESS) return true;
-  double d;
-  if (e.get_double().get(d) == simdjson::SUCCESS && std::abs(d) < 9.0e18 && d == std::floor(d)) {
-    out = static_cast<int64_t>(d);
-    return true;
-  }
-  return false;
-}
 
 // An image id as PSG writes it: a string ("107900"), or a number.
 bool idText(element e, std::string& out) {
   std::string_view s;
   int64_t n;
   if (!e.get_string().get(s)) out = std::string(s);
-  else if (integer(e, n)) out = std::to_string(n);
+  else if (jsonInteger(e, n)) out = std::to_string(n);
   else return false;
   return true;
 }
@@ -98,9 +89,9 @@ class PsgReader {
     SceneGraph g;
     element v;
     int64_t w = 0, h = 0;
-    if (!img["width"].get(v) && (!integer(v, w) || w < 0 || w > kMaxImageSide))
+    if (!img["width"].get(v) && (!jsonInteger(v, w) || w < 0 || w > kMaxImageSide))
       return error(field + ".width", "is not a whole number of pixels from 0 to 1,000,000");
-    if (!img["height"].get(v) && (!integer(v, h) || h < 0 || h > kMaxImageSide))
+    if (!img["height"].get(v) && (!jsonInteger(v, h) || h < 0 || h > kMaxImageSide))
       return error(field + ".height", "is not a whole number of pixels from 0 to 1,000,000");
     g.width = static_cast<int>(w);
     g.height = static_cast<int>(h);
@@ -110,12 +101,7 @@ class PsgReader {
       g.id = std::filesystem::path(std::string(fileName)).stem().string();
     }
     if (g.id.empty()) g.id = imageId;
-    object tags;
-    if (!img["tags"].get(v) && !v.get_object().get(tags))
-      for (auto [k, tv] : tags) {
-        std::string_view text;
-        if (!tv.get_string().get(text)) g.tags[std::string(k)] = std::string(text);
-      }
+    readJsonTags(img, g.tags);
     array list;
     if (!img["annotations"].get(v)) {
       if (v.get_array().get(list)) return error(field + ".annotations", "is not a list");
@@ -123,10 +109,10 @@ class PsgReader {
       for (element a : list) {
         const std::string af = field + ".annotations[" + std::to_string(k++) + "]";
         int64_t category, mode = 0;
-        if (a["category_id"].get(v) || !integer(v, category)) return error(af + ".category_id", "missing or not an integer");
+        if (a["category_id"].get(v) || !jsonInteger(v, category)) return error(af + ".category_id", "missing or not an integer");
         if (category < 0 || category >= ds.classes.size())
           return error(af + ".category_id", "is outside the " + std::to_string(ds.classes.size()) + " thing and stuff classes");
-        if (!a["bbox_mode"].get(v) && (!integer(v, mode) || (mode != 0 && mode != 1)))
+        if (!a["bbox_mode"].get(v) && (!jsonInteger(v, mode) || (mode != 0 && mode != 1)))
           return error(af + ".bbox_mode", "is neither 0 ([x1, y1, x2, y2]) nor 1 ([x, y, w, h])");
         array bbox;
         if (a["bbox"].get(v) || v.get_array().get(bbox) || bbox.size() != 4) return error(af + ".bbox", "missing or not a list of four numbers");
@@ -150,7 +136,7 @@ class PsgReader {
         size_t m = 0;
         if (r.get_array().get(triple) || triple.size() != 3) return error(rf, "is not a list [subject, object, predicate]");
         for (element e : triple)
-          if (!integer(e, x[m++])) return error(rf, "holds something that is not an integer");
+          if (!jsonInteger(e, x[m++])) return error(rf, "holds something that is not an integer");
         if (x[0] < 0 || x[0] >= n || x[1] < 0 || x[1] >= n)
           return error(rf, "names an annotation outside the image's " + std::to_string(n) + " annotations");
         if (x[2] < 0 || x[2] >= ds.predicates.size()) return error(rf, "names a predicate outside the " + std::to_string(ds.predicates.size()) + " predicate_classes");
@@ -177,8 +163,7 @@ void appendNames(std::string& s, const Vocabulary& v) {
 Result<Dataset> parsePsgJson(const std::string& text, const std::string& name, DatasetSplit split) {
   simdjson::dom::parser parser;
   element root;
-  if (parser.parse(text.data(), text.size(), text.capacity() - text.size() < simdjson::SIMDJSON_PADDING).get(root))
-    return jsonSyntaxError(text, name);
+  if (auto s = parseJsonDom(parser, text, name, root); !s) return s.error();
   return PsgReader(name).read(root, split);
 }
 
@@ -207,18 +192,7 @@ void writePsgText(const Dataset& ds, Sink& out) {
     appendInt(s, g.width);
     s += ", \"height\": ";
     appendInt(s, g.height);
-    if (!g.tags.empty()) {
-      s += ", \"tags\": {";
-      bool first = true;
-      for (const auto& [k, v] : g.tags) {
-        if (!first) s += ", ";
-        first = false;
-        appendJsonString(s, k);
-        s += ": ";
-        appendJsonString(s, v);
-      }
-      s += "}";
-    }
+    appendJsonTags(s, g.tags);
     s += ", \"annotations\": [";
     for (size_t k = 0; k < g.objects.size(); ++k) {
       const SceneObject& o = g.objects[k];
