@@ -17,7 +17,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(rdfxml turtle ntriples catalog ogsgg_json sgg_coco psg label_studio teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg onnx_check project autosave)
+all=(rdfxml turtle ntriples catalog ogsgg_json sgg_coco psg label_studio sgb_predictions teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg onnx_check project autosave)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
@@ -64,6 +64,8 @@ for f in tests/data/scenes/*.json; do case "$f" in *-names.json|*-coco.json|*-ps
 seed sgg_coco tests/data/scenes/kitchen-coco.json
 seed psg tests/data/scenes/kitchen-psg.json
 seed label_studio tests/data/scenes/kitchen-label-studio.json
+mkdir -p "$corpus/sgb_predictions"
+join_parts "$corpus/sgb_predictions/kitchen" tests/data/scenes/kitchen-sgb/custom_prediction.json tests/data/scenes/kitchen-sgb/custom_data_info.json
 join_parts "$corpus/teresa/sample" sample_data/teresa-like/teresa/labels.txt sample_data/teresa-like/teresa/1.txt sample_data/teresa-like/teresa/relations.txt
 seed name_map resources/maps/synth-teresa.toml resources/maps/vg-teresa.toml tests/data/scenes/teresa-map.toml ../shared/reference/og-sgg-config.toml
 printf '\x93NUMPY\x01\x00\x76\x00{'"'"'descr'"'"': '"'"'<f4'"'"', '"'"'fortran_order'"'"': False, '"'"'shape'"'"': (2, 2), }%*s\n' 58 '' > "$corpus/npy/2x2"

@@ -23,6 +23,7 @@
 #include "core/eval/evaluation.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/formats/dataset_format.h"
+#include "core/scores/sgb_predictions.h"
 #include "core/util/atomic_file.h"
 #include "core/util/text.h"
 
@@ -40,6 +41,7 @@ struct Options {
   std::string variant;
   std::string output;
   std::string detections, detectionNames;
+  std::string predictions, predictionInfo;
   double iou = 0.5;
   int maxDetections = kDefaultMaxDetections, maxObjects = kDefaultMaxObjects;
   int threads = 0;
@@ -143,6 +145,41 @@ Status appendDetectionRecall(std::string& file, const DetectionRecallReport& r, 
   return okStatus();
 }
 
+// SGDet of a model's own output (Scene-Graph-Benchmark's custom_prediction.json): its boxes and pair scores,
+// matched to the annotation by IoU at every post-processing level.
+int runPredictions(const Options& o, const EvaluationOptions& evaluation, const Ontology& onto, const Dataset& test) {
+  if (!o.scores.empty() || !o.model.empty() || !o.detections.empty())
+    return fail(makeError("--predictions is a model's output with its own boxes: give it without --scores, --model or --detections"));
+  const std::string info = o.predictionInfo.empty() ? predictionInfoPathFor(o.predictions) : o.predictionInfo;
+  auto predictions = readSgbPredictions(o.predictions, info, test.predicates);
+  if (!predictions) return fail(predictions.error());
+  if (!predictions->unmatchedPredicates.empty())
+    std::cerr << "ogsgg: note: the model's predicates " << join(predictions->unmatchedPredicates, ", ") << " are not the test set's: not ranked\n";
+  DetectionRecallOptions d;
+  d.levels = evaluation.levels;
+  d.Ks = evaluation.Ks;
+  d.k = evaluation.ks.front() == kAllPredicates ? test.predicates.size() : evaluation.ks.front();
+  d.iou = o.iou;
+  d.implied = evaluation.implied;
+  d.semantics = evaluation.semantics;
+  auto report = evaluateDetections(test, predictions->detections, predictions->scores, onto, d);
+  if (!report) return fail(report.error());
+  std::cout << formatDetectionRecall(*report, ReportFormat::Text);
+  if (!o.output.empty()) {
+    std::string file;
+    const ReportFormat format = reportFormatFor(o.output);
+    if (format == ReportFormat::Json) {
+      file = "{}";
+      if (auto s = appendDetectionRecall(file, *report, format); !s) return fail(s.error());
+    } else {
+      file = formatDetectionRecall(*report, format);
+    }
+    if (auto s = writeFileAtomic(o.output, file); !s) return fail(s.error());
+    std::cerr << "wrote " << o.output << "\n";
+  }
+  return 0;
+}
+
 int run(const Options& o) {
   if (!o.detections.empty() && o.model.empty()) return fail(makeError("--detections needs --model: the model is run on the detected boxes"));
   EvaluationOptions options;
@@ -172,7 +209,8 @@ int run(const Options& o) {
   readOptions.split = DatasetSplit::Test;
   auto test = readDataset(o.test, readOptions);
   if (!test) return fail(test.error());
-  if (o.scores.empty() == o.model.empty()) return fail(makeError("give --scores or --model (one of them)"));
+  if (!o.predictions.empty()) return runPredictions(o, options, *onto, *test);
+  if (o.scores.empty() == o.model.empty()) return fail(makeError("give --scores, --model or --predictions (one of them)"));
   // The model and its vectors, loaded once: for the test set's boxes and, with --detections, the detected ones.
   std::optional<SceneGraphModel> model;
   std::optional<SemanticVectors> vectors;
@@ -264,6 +302,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--divisor", o->divisor, "recall divisor: min = min(K, |GT|) as the paper, gt = |GT|")->check(CLI::IsMember({"min", "gt"}));
   cmd->add_option("--variant", o->variant, "row name (default: the score file's name)");
   cmd->add_option("-o,--output", o->output, "also write the report: .md, .csv, .json or text");
+  cmd->add_option("--predictions", o->predictions,
+                  "SGDet of a model's own output: Scene-Graph-Benchmark's custom_prediction.json (boxes, labels, pair scores)");
+  cmd->add_option("--prediction-info", o->predictionInfo, "its custom_data_info.json (default: beside it)");
   cmd->add_option("--detections", o->detections, "also SGDet: run --model on these detected boxes (ogsgg detect's dataset) and match by IoU");
   cmd->add_option("--detection-names", o->detectionNames, "names file of the detections (default: beside them)");
   cmd->add_option("--iou", o->iou, "SGDet: box overlap for a match (default 0.5)");

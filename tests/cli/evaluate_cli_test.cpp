@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <gmock/gmock.h>
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include "core/scores/score_table.h"
@@ -88,6 +89,67 @@ TEST(EvaluateCli, WrongScoreShapeIsNamed) {
   r = ogsgg("evaluate --ontology " + kTeresa + " --test " + kTest + " --scores " + dir + "/s.zip --K 0");
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.out, HasSubstr("--K: \"0\" is not a positive integer"));
+}
+
+}  // namespace
+}  // namespace ogsgg
+
+namespace ogsgg {
+namespace {
+
+// Issue 30: SGDet of a model's own output, Scene-Graph-Benchmark's custom_prediction.json. One robot image: person 1
+// sitting on chair 1. The model found the person and chair 1 (boxes a pixel or two off) and a chair 2 elsewhere, and
+// scores three pairs for "sitting on": chair 1 → person 0.95, person → chair 2 0.93, person → chair 1 0.90.
+// By hand, at k = 1:
+//   none:        the ranking is those three: R@1 = 0, R@2 = 0, R@3 = 1 (third place matches);
+//   constraints: chair 1 → person is outside C (the domain of sitting on is person): R@1 = 0, R@2 = 1;
+//   axioms:      sitting on is functional: person → chair 2 is accepted first, person → chair 1 culled: R@K = 0.
+// mR@K: the recall of "sitting on" over the test set's 8 predicates.
+TEST(EvaluateCli, PredictionsWithTheirOwnBoxesGiveHandCheckedSgdet) {
+  const std::string dir = test::scratchDir("sgb-predictions");
+  Dataset ds;
+  ds.classes = Vocabulary({"person", "chair"});
+  ds.predicates = Vocabulary({"on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"});
+  SceneGraph g;
+  g.id = "a";
+  g.width = 640;
+  g.height = 480;
+  g.objects = {{0, {100, 100, 50, 150}}, {1, {110, 180, 60, 60}}};
+  g.triplets = {{0, 7, 1}};
+  ds.images = {g};
+  ASSERT_TRUE(writeOgsggJson(ds, dir + "/test.json", dir + "/test-names.json"));
+  std::ofstream(dir + "/custom_data_info.json")
+      << R"({"idx_to_files": ["robot/a.jpg"], "ind_to_classes": ["__background__", "person", "chair"],
+             "ind_to_predicates": ["__background__", "sitting on", "holding", "flying over"]})";
+  std::ofstream(dir + "/custom_prediction.json") << R"({"0": {
+      "bbox": [[102, 101, 152, 251], [111, 181, 171, 241], [400, 300, 460, 360]], "bbox_labels": [1, 2, 2], "bbox_scores": [0.9, 0.8, 0.7],
+      "rel_pairs": [[1, 0], [0, 2], [0, 1]], "rel_labels": [1, 1, 1], "rel_scores": [0.95, 0.93, 0.9],
+      "rel_all_scores": [[0.05, 0.95, 0.0, 0.0], [0.07, 0.93, 0.0, 0.0], [0.1, 0.9, 0.0, 0.0]]}})";
+  const test::CliRun r = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + dir + "/test.json --predictions " +
+                                     dir + "/custom_prediction.json --K 1,2,3 -o " + dir + "/sgdet.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("the model's predicates flying over are not the test set's"));
+  std::string text;
+  ASSERT_TRUE(readFile(dir + "/sgdet.json", text));
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const std::map<std::string, std::vector<double>> expected{{"none", {0, 0, 1}}, {"constraints", {0, 1, 1}}, {"axioms", {0, 0, 0}}};
+  ASSERT_EQ(j["sgdet"]["rows"].size(), 3u) << text;
+  for (const auto& row : j["sgdet"]["rows"]) {
+    const std::vector<double>& want = expected.at(row["post"].get<std::string>());
+    ASSERT_EQ(row["metrics"].size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(row["metrics"][i]["K"].get<int>(), static_cast<int>(i) + 1);
+      EXPECT_DOUBLE_EQ(row["metrics"][i]["R"].get<double>(), want[i]) << row["post"] << " K=" << i + 1;
+      EXPECT_DOUBLE_EQ(row["metrics"][i]["mR"].get<double>(), want[i] / 8) << row["post"] << " K=" << i + 1;
+    }
+  }
+  EXPECT_EQ(j["sgdet"]["images"].get<int>(), 1);
+  // What is wrong in such a file is named.
+  std::ofstream(dir + "/bad_prediction.json") << R"({"0": {"bbox": [[1, 2, 3, 4]], "bbox_labels": [7], "bbox_scores": [0.5], "rel_pairs": [], "rel_all_scores": []}})";
+  const test::CliRun bad = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + dir + "/test.json --predictions " +
+                                       dir + "/bad_prediction.json --prediction-info " + dir + "/custom_data_info.json");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_THAT(bad.out, ::testing::HasSubstr("bad_prediction.json (0.bbox_labels[0]): is not a class index of ind_to_classes"));
 }
 
 }  // namespace
