@@ -11,6 +11,7 @@
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "app/cli/semantics_option.h"
+#include "core/scores/sgb_predictions.h"
 #include "core/inspect/image_comparison.h"
 #include "core/inspect/loaded_model.h"
 #include "core/scene/formats/dataset_format.h"
@@ -27,6 +28,7 @@ struct Options {
   std::string ontology, test, names, model, scores, vectors = defaultVectorsPath(), images, image, post = "axioms", out;
   int K = 16, k = 1;
   std::string semantics = "restrictions";
+  std::string predictions, predictionInfo;
 };
 
 Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGraph& g) {
@@ -53,7 +55,7 @@ Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGrap
 }
 
 int run(const Options& o) {
-  if (o.model.empty() == o.scores.empty()) return fail(makeError("give --model or --scores (one of them)"));
+  if (o.model.empty() + o.scores.empty() + o.predictions.empty() != 2) return fail(makeError("give --model, --scores or --predictions (one of them)"));
   if (o.K < 1) return fail(makeError("--K must be at least 1"));
   // The graphs are laid out by Graphviz, whose time grows fast with the edges (--K 5000 on 200 objects ran past a
   // minute): a drawing of more triplets than this is no picture anyone reads; `ogsgg evaluate` reports any K.
@@ -76,12 +78,29 @@ int run(const Options& o) {
   if (!g) return fail(makeFileError(o.test, "has no image with the id " + printable(o.image, 80)));
   const int P = ds->predicates.size();
   if (o.k < 1 || o.k > P) return fail(makeError("--k must be from 1 to the number of predicates (" + std::to_string(P) + ")"));
-  auto scores = scoresOf(o, *ds, *g);
+  // A model's own output (--predictions): the graphs are drawn on its boxes and classes, not the annotated ones.
+  std::optional<PredictionsWithBoxes> predicted;
+  Result<ScoreTable> scores = makeError("");
+  if (!o.predictions.empty()) {
+    auto read = readSgbPredictions(o.predictions, o.predictionInfo.empty() ? predictionInfoPathFor(o.predictions) : o.predictionInfo, ds->predicates);
+    if (!read) return fail(read.error());
+    predicted.emplace(std::move(read).value());
+    g = nullptr;
+    for (const SceneGraph& image : predicted->detections.images)
+      if (image.id == o.image) g = &image;
+    auto table = g ? predicted->scores.images.find(g->id) : predicted->scores.images.end();
+    if (table == predicted->scores.images.end())
+      return fail(makeFileError(o.predictions, "has no image " + printable(o.image, 80) + " with two or more boxes"));
+    scores = table->second;
+  } else {
+    scores = scoresOf(o, *ds, *g);
+  }
   if (!scores) return fail(scores.error());
+  const Dataset& shown = predicted ? predicted->detections : *ds;
 
   const ImageComparison c =
-      compareImage(*onto, *ds, *g, *scores, o.K, o.k, *level, o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions);  // CLI11 checked it
-  const auto [baseline, ogsgg] = layoutComparison(*ds, *g, c);
+      compareImage(*onto, shown, *g, *scores, o.K, o.k, *level, o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions);  // CLI11 checked it
+  const auto [baseline, ogsgg] = layoutComparison(shown, *g, c);
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) return fail(makeFileError(o.out, "cannot create the folder: " + ec.message()));
@@ -90,10 +109,12 @@ int run(const Options& o) {
       {"baseline.dot", baseline.dot},
       {"ogsgg.svg", ogsgg.svg},
       {"ogsgg.dot", ogsgg.dot},
-      {"pruned.md", prunedMarkdown(*ds, *g, c, *level)},
-      {"metrics.md", metricsMarkdown(c, o.K)},
-      {"captions.txt", captions(*ds, *g, c.ogsgg) + "\n"},
-      {"ogsgg.ttl", sceneTurtle(*onto, *ds, *g, c.ogsgg)},
+      {"pruned.md", prunedMarkdown(shown, *g, c, *level)},
+      {"metrics.md", predicted ? std::string("The graphs are drawn on the model's own boxes: their recall against the annotation is SGDet's, "
+                                             "`ogsgg evaluate --predictions`.\n")
+                               : metricsMarkdown(c, o.K)},
+      {"captions.txt", captions(shown, *g, c.ogsgg) + "\n"},
+      {"ogsgg.ttl", sceneTurtle(*onto, shown, *g, c.ogsgg)},
   };
   for (const auto& [name, text] : files)
     if (auto s = writeFileAtomic((fs::path(o.out) / name).string(), text); !s) return fail(s.error());
@@ -110,6 +131,8 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");
   cmd->add_option("--model", o->model, "weights (.safetensors): run the model on the image's boxes");
   cmd->add_option("--scores", o->scores, "or a score file (.zip of <image id>.npy, or .json)");
+  cmd->add_option("--predictions", o->predictions, "or a model's own output: Scene-Graph-Benchmark's custom_prediction.json (its boxes are drawn)");
+  cmd->add_option("--prediction-info", o->predictionInfo, "its custom_data_info.json (default: beside it)");
   cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
   cmd->add_option("--images", o->images, "VRD-RANS: folder of the images (default: images/ beside the dataset)");
   cmd->add_option("--image", o->image, "the image's id")->required();

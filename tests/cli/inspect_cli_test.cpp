@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "core/ontology/rdf_graph.h"
+#include "core/scene/formats/ogsgg_json.h"
+#include "core/util/text.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/test_files.h"
 #include "tests/support/test_paths.h"
@@ -73,7 +75,7 @@ TEST(InspectCli, ClearErrors) {
   const fs::path d = scratch("errors");
   auto r = test::ogsgg(kCommon + "-o " + d.string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_THAT(r.out, HasSubstr("give --model or --scores"));
+  EXPECT_THAT(r.out, HasSubstr("give --model, --scores or --predictions"));
   r = test::ogsgg("inspect --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + test::repoPath("sample_data/teresa-like/teresa-like.json") +
                   " --image nope --model " + kModel + " -o " + d.string());
   EXPECT_EQ(r.code, 1);
@@ -93,6 +95,42 @@ TEST(InspectCli, ClearErrors) {
     EXPECT_THAT(r.out, HasSubstr(std::string("--K ") + K + ": at most 500 triplets are drawn"));
   }
   fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace ogsgg
+
+namespace ogsgg {
+namespace {
+
+// Issue 30: a model's own output drawn on its own boxes (tests/data/scenes/kitchen-sgb: person, chair 1, chair 2;
+// chair 1 → person 0.95, person → chair 2 0.93, person → chair 1 0.90 for "sitting on").
+TEST(InspectCli, PredictionsAreDrawnOnTheModelsBoxes) {
+  const std::string dir = test::scratchDir("inspect-predictions");
+  Dataset ds;
+  ds.classes = Vocabulary({"person", "chair"});
+  ds.predicates = Vocabulary({"on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"});
+  SceneGraph g;
+  g.id = "a";
+  g.width = 640;
+  g.height = 480;
+  g.objects = {{0, {100, 100, 50, 150}}, {1, {110, 180, 60, 60}}};
+  g.triplets = {{0, 7, 1}};
+  ds.images = {g};
+  ASSERT_TRUE(writeOgsggJson(ds, dir + "/test.json", dir + "/test-names.json"));
+  const test::CliRun r = test::ogsgg("inspect --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + dir + "/test.json --predictions " +
+                                     test::repoPath("tests/data/scenes/kitchen-sgb/custom_prediction.json") + " --image a --post constraints --K 3 -o " +
+                                     dir + "/out");
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Pruned by C: chair 1 sitting on person, and the three pairs' "holding" scores (0, but scores): a chair holds
+  // nothing, and a person holds no chair.
+  EXPECT_THAT(r.out, ::testing::HasSubstr("3 baseline and 2 OG-SGG triplets, 4 pruned"));
+  std::string pruned, captionsText;
+  ASSERT_TRUE(readFile(dir + "/out/pruned.md", pruned));
+  EXPECT_THAT(pruned, ::testing::HasSubstr("chair 1 sitting on person 1"));
+  EXPECT_THAT(pruned, ::testing::HasSubstr("the domain of sitting on is person"));
+  ASSERT_TRUE(readFile(dir + "/out/captions.txt", captionsText));
+  EXPECT_THAT(captionsText, ::testing::HasSubstr("Person 1 is sitting on chair 2"));
 }
 
 }  // namespace
