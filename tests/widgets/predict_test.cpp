@@ -23,6 +23,7 @@
 #include <QTableWidget>
 #include "core/ontology/rdf_graph.h"
 #include "core/ontology/scene_binding.h"
+#include "core/scene/formats/ogsgg_json.h"
 #include "widgets/annotate/annotate_workspace.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/predict/comparison_view.h"
@@ -135,6 +136,39 @@ class PredictTest : public QObject {
   }
 
   // What the studio shows for an image is what `ogsgg inspect` writes for it, byte for byte.
+  // File → Import Predictions: a model's own output, drawn on its boxes (tests/data/scenes/kitchen-sgb: a person, chair 1
+  // and chair 2 elsewhere); F5 shows it; the constraints level prunes chair 1 sitting on the person.
+  void importedPredictionsAreDrawnOnTheirBoxes() {
+    QTemporaryDir tmp;
+    Dataset ds;
+    ds.classes = Vocabulary({"person", "chair"});
+    ds.predicates = Vocabulary({"on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"});
+    SceneGraph g;
+    g.id = "a";
+    g.width = 640;
+    g.height = 480;
+    g.objects = {{0, {100, 100, 50, 150}}, {1, {110, 180, 60, 60}}};
+    g.triplets = {{0, 7, 1}};
+    ds.images = {g};
+    const QString path = tmp.filePath(QStringLiteral("a.json"));
+    QVERIFY(writeOgsggJson(ds, path.toStdString(), tmp.filePath(QStringLiteral("a-names.json")).toStdString()));
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), path, {}}));
+    w.workspace()->setImage(0);
+    PredictPanel* panel = w.predictPanel();
+    panel->setLevel(PostLevel::Constraints);
+    QString error;
+    QVERIFY2(panel->runner()->importPredictions(repo("tests/data/scenes/kitchen-sgb/custom_prediction.json"), &error), qPrintable(error));
+    predictAndWait(panel);
+    QVERIFY(panel->comparison().has_value());
+    QCOMPARE(panel->view()->ogsggView()->graph().nodes.size(), size_t(3));  // the model's three boxes, not the two annotated
+    bool prunedChair = false;
+    for (const PrunedTriplet& t : panel->comparison()->pruned) prunedChair = prunedChair || (t.s == 1 && t.o == 0 && t.p == 7);
+    QVERIFY(prunedChair);
+    QVERIFY(panel->runner()->modelName().contains(QStringLiteral("custom_prediction.json")));
+  }
+
   void exportsEqualOgsggInspect() {
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });

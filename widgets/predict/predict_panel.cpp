@@ -92,6 +92,18 @@ void PredictPanel::predict() {
 void PredictPanel::refresh() {
   m_view->setSettings(m_K, m_k, m_level);
   const bool valid = m_image >= 0 && m_image < m_document->imageCount();
+  // A model's own output: the graphs are drawn on its boxes and classes, not the annotated ones.
+  if (const SceneGraph* detected = valid && m_document->ontology() ? m_runner->predictedImage(m_image) : nullptr) {
+    const PredictionsWithBoxes& p = *m_runner->predictions();
+    const ScoreTable& table = p.scores.images.at(detected->id);
+    if (table.predicates() == m_document->dataset().predicates.size()) {
+      m_comparison = compareImage(*m_document->ontology(), p.detections, *detected, table, m_K, m_k, m_level, m_document->semantics());
+      m_status->setText(tr("%1 on image %2 (its own %3 boxes)").arg(m_runner->modelName(), QString::fromStdString(detected->id)).arg(detected->objects.size()));
+      m_view->showComparison(p.detections, *detected, *m_comparison);
+      return;
+    }
+    m_status->setText(tr("The predictions were read for another list of predicates: import them again"));
+  }
   const ScoreTable* scores = valid ? m_runner->scores(m_image) : nullptr;
   if (!scores || !m_document->ontology()) {
     m_comparison.reset();

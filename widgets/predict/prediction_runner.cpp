@@ -48,6 +48,7 @@ void PredictionRunner::setDefaultModel(const QString& weights, const QString& ve
 }
 
 QString PredictionRunner::modelName() const {
+  if (m_predictions) return tr("predictions of %1").arg(QFileInfo(m_importedFile).fileName());
   if (m_imported) return tr("imported scores");
   return QFileInfo(m_weights).completeBaseName();
 }
@@ -83,12 +84,37 @@ bool PredictionRunner::importScores(const QString& path, QString* error) {
     return false;
   }
   m_imported = std::move(s).value();
+  m_predictions.reset();
   m_importedFile = path;
   m_scores.clear();
   m_loader->cancel();  // a model still loading would replace the scores just imported
   m_waiting = -1;
   emit changed(-1);
   return true;
+}
+
+bool PredictionRunner::importPredictions(const QString& path, QString* error) {
+  auto read = readSgbPredictions(path.toStdString(), predictionInfoPathFor(path.toStdString()), m_document->dataset().predicates);
+  if (!read) {
+    if (error) *error = QString::fromStdString(read.error().what());
+    return false;
+  }
+  m_predictions = std::move(read).value();
+  m_imported.reset();
+  m_importedFile = path;
+  m_scores.clear();
+  m_loader->cancel();
+  m_waiting = -1;
+  emit changed(-1);
+  return true;
+}
+
+const SceneGraph* PredictionRunner::predictedImage(int image) const {
+  if (!m_predictions || image < 0 || image >= m_document->imageCount()) return nullptr;
+  const std::string& id = m_document->image(image).id;
+  for (const SceneGraph& g : m_predictions->detections.images)
+    if (g.id == id && m_predictions->scores.images.count(id)) return &g;
+  return nullptr;
 }
 
 const ScoreTable* PredictionRunner::scores(int image) {
@@ -109,6 +135,11 @@ void PredictionRunner::predict(int image) {
   };
   if (image < 0 || image >= m_document->imageCount()) return fail(tr("no image to predict"));
   const SceneGraph& g = m_document->image(image);
+  if (m_predictions) {  // nothing to run: the imported output has the image, or not
+    if (!predictedImage(image)) return fail(tr("the predictions have no image %1 with two or more boxes").arg(QString::fromStdString(printable(g.id, 80))));
+    QMetaObject::invokeMethod(this, [this, image] { emit predicted(image); }, Qt::QueuedConnection);
+    return;
+  }
   if (m_imported) {
     auto it = m_imported->images.find(g.id);
     if (it == m_imported->images.end() || it->second.rows() != static_cast<int>(g.objects.size() * (g.objects.size() - 1)))

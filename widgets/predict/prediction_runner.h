@@ -14,6 +14,7 @@
 
 #include "core/inspect/loaded_model.h"
 #include "core/scores/score_table.h"
+#include "core/scores/sgb_predictions.h"
 
 namespace ogsgg {
 
@@ -32,6 +33,12 @@ class PredictionRunner : public QObject {
   bool isLoading() const;
   /** Uses a score file's tables for the images it has, instead of a model. */
   bool importScores(const QString& path, QString* error);
+  /** Uses a model's own output with its boxes (Scene-Graph-Benchmark's custom_prediction.json, its
+   *  custom_data_info.json beside it): the predict view draws its graphs on those boxes. */
+  bool importPredictions(const QString& path, QString* error);
+  /** The imported predictions' boxes of the document's image `image` (by id), with their table; null when none. */
+  const SceneGraph* predictedImage(int image) const;
+  const PredictionsWithBoxes* predictions() const { return m_predictions ? &*m_predictions : nullptr; }
   /** Scores the document's image `image`: predicted(image) or failed(message) follows, queued. */
   void predict(int image);
   bool isPredicting() const { return m_running > 0; }
@@ -59,6 +66,7 @@ class PredictionRunner : public QObject {
   QString m_weights, m_vectors;
   std::shared_ptr<const LoadedModel> m_model;
   std::optional<ScoreSet> m_imported;  // columns named after the document's predicates when imported
+  std::optional<PredictionsWithBoxes> m_predictions;  // columns: the document's predicates when imported
   QString m_importedFile;
   std::map<int, ScoreTable> m_scores;  // per image of the document
   int m_running = 0;

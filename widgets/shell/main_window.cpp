@@ -187,6 +187,12 @@ void MainWindow::buildMenus() {
     QString error;
     if (!p.isEmpty() && !m_predict->runner()->importScores(p, &error)) showError(error);
   });
+  add(file, tr("Import &Predictions..."), QKeySequence(),
+      tr("Show a model's own output on its boxes: Scene-Graph-Benchmark's custom_prediction.json (custom_data_info.json beside it)"), [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Import Predictions"), {}, tr("Scene-Graph-Benchmark predictions (*.json)"));
+        QString error;
+        if (!p.isEmpty() && !m_predict->runner()->importPredictions(p, &error)) showError(error);
+      });
   QMenu* exports = file->addMenu(tr("E&xport Scene Graph"));
   exports->setToolTipsVisible(true);
   for (bool ogsgg : {false, true})
