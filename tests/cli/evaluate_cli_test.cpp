@@ -97,7 +97,8 @@ TEST(EvaluateCli, WrongScoreShapeIsNamed) {
 namespace ogsgg {
 namespace {
 
-// Issue 30: SGDet of a model's own output, Scene-Graph-Benchmark's custom_prediction.json. One robot image: person 1
+// Issue 30: SGDet of a model's own output, Scene-Graph-Benchmark's custom_prediction.json (tests/data/scenes/kitchen-sgb).
+// One robot image: person 1
 // sitting on chair 1. The model found the person and chair 1 (boxes a pixel or two off) and a chair 2 elsewhere, and
 // scores three pairs for "sitting on": chair 1 → person 0.95, person → chair 2 0.93, person → chair 1 0.90.
 // By hand, at k = 1:
@@ -107,26 +108,10 @@ namespace {
 // mR@K: the recall of "sitting on" over the test set's 8 predicates.
 TEST(EvaluateCli, PredictionsWithTheirOwnBoxesGiveHandCheckedSgdet) {
   const std::string dir = test::scratchDir("sgb-predictions");
-  Dataset ds;
-  ds.classes = Vocabulary({"person", "chair"});
-  ds.predicates = Vocabulary({"on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"});
-  SceneGraph g;
-  g.id = "a";
-  g.width = 640;
-  g.height = 480;
-  g.objects = {{0, {100, 100, 50, 150}}, {1, {110, 180, 60, 60}}};
-  g.triplets = {{0, 7, 1}};
-  ds.images = {g};
-  ASSERT_TRUE(writeOgsggJson(ds, dir + "/test.json", dir + "/test-names.json"));
-  std::ofstream(dir + "/custom_data_info.json")
-      << R"({"idx_to_files": ["robot/a.jpg"], "ind_to_classes": ["__background__", "person", "chair"],
-             "ind_to_predicates": ["__background__", "sitting on", "holding", "flying over"]})";
-  std::ofstream(dir + "/custom_prediction.json") << R"({"0": {
-      "bbox": [[102, 101, 152, 251], [111, 181, 171, 241], [400, 300, 460, 360]], "bbox_labels": [1, 2, 2], "bbox_scores": [0.9, 0.8, 0.7],
-      "rel_pairs": [[1, 0], [0, 2], [0, 1]], "rel_labels": [1, 1, 1], "rel_scores": [0.95, 0.93, 0.9],
-      "rel_all_scores": [[0.05, 0.95, 0.0, 0.0], [0.07, 0.93, 0.0, 0.0], [0.1, 0.9, 0.0, 0.0]]}})";
-  const test::CliRun r = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + dir + "/test.json --predictions " +
-                                     dir + "/custom_prediction.json --K 1,2,3 -o " + dir + "/sgdet.json");
+  const std::string testSet = test::repoPath("tests/data/scenes/kitchen-sgb/test.json");  // person 1 sitting on chair 1
+  const std::string predictions = test::repoPath("tests/data/scenes/kitchen-sgb/custom_prediction.json");  // custom_data_info.json beside
+  const test::CliRun r = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
+                                     predictions + " --K 1,2,3 -o " + dir + "/sgdet.json");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr("the model's predicates flying over are not the test set's"));
   std::string text;
@@ -146,8 +131,9 @@ TEST(EvaluateCli, PredictionsWithTheirOwnBoxesGiveHandCheckedSgdet) {
   EXPECT_EQ(j["sgdet"]["images"].get<int>(), 1);
   // What is wrong in such a file is named.
   std::ofstream(dir + "/bad_prediction.json") << R"({"0": {"bbox": [[1, 2, 3, 4]], "bbox_labels": [7], "bbox_scores": [0.5], "rel_pairs": [], "rel_all_scores": []}})";
-  const test::CliRun bad = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + dir + "/test.json --predictions " +
-                                       dir + "/bad_prediction.json --prediction-info " + dir + "/custom_data_info.json");
+  const test::CliRun bad = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
+                                       dir + "/bad_prediction.json --prediction-info " +
+                                       test::repoPath("tests/data/scenes/kitchen-sgb/custom_data_info.json"));
   EXPECT_NE(bad.code, 0);
   EXPECT_THAT(bad.out, ::testing::HasSubstr("bad_prediction.json (0.bbox_labels[0]): is not a class index of ind_to_classes"));
 }

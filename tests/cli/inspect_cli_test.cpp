@@ -107,18 +107,8 @@ namespace {
 // chair 1 → person 0.95, person → chair 2 0.93, person → chair 1 0.90 for "sitting on").
 TEST(InspectCli, PredictionsAreDrawnOnTheModelsBoxes) {
   const std::string dir = test::scratchDir("inspect-predictions");
-  Dataset ds;
-  ds.classes = Vocabulary({"person", "chair"});
-  ds.predicates = Vocabulary({"on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"});
-  SceneGraph g;
-  g.id = "a";
-  g.width = 640;
-  g.height = 480;
-  g.objects = {{0, {100, 100, 50, 150}}, {1, {110, 180, 60, 60}}};
-  g.triplets = {{0, 7, 1}};
-  ds.images = {g};
-  ASSERT_TRUE(writeOgsggJson(ds, dir + "/test.json", dir + "/test-names.json"));
-  const test::CliRun r = test::ogsgg("inspect --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + dir + "/test.json --predictions " +
+  const std::string testSet = test::repoPath("tests/data/scenes/kitchen-sgb/test.json");  // person 1 sitting on chair 1
+  const test::CliRun r = test::ogsgg("inspect --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
                                      test::repoPath("tests/data/scenes/kitchen-sgb/custom_prediction.json") + " --image a --post constraints --K 3 -o " +
                                      dir + "/out");
   ASSERT_EQ(r.code, 0) << r.out;

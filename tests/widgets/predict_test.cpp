@@ -140,18 +140,9 @@ class PredictTest : public QObject {
   // and chair 2 elsewhere); F5 shows it; the constraints level prunes chair 1 sitting on the person.
   void importedPredictionsAreDrawnOnTheirBoxes() {
     QTemporaryDir tmp;
-    Dataset ds;
-    ds.classes = Vocabulary({"person", "chair"});
-    ds.predicates = Vocabulary({"on top of", "below", "in front of", "behind", "next to", "holding", "sitting at", "sitting on"});
-    SceneGraph g;
-    g.id = "a";
-    g.width = 640;
-    g.height = 480;
-    g.objects = {{0, {100, 100, 50, 150}}, {1, {110, 180, 60, 60}}};
-    g.triplets = {{0, 7, 1}};
-    ds.images = {g};
-    const QString path = tmp.filePath(QStringLiteral("a.json"));
-    QVERIFY(writeOgsggJson(ds, path.toStdString(), tmp.filePath(QStringLiteral("a-names.json")).toStdString()));
+    const QString path = tmp.filePath(QStringLiteral("test.json"));  // person 1 sitting on chair 1
+    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test.json"), path));
+    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test-names.json"), tmp.filePath(QStringLiteral("test-names.json"))));
     MainWindow w;
     w.setCloseAnswer([] { return int(QMessageBox::Discard); });
     QVERIFY(w.openProject({repo("ontologies/teresa.owl"), path, {}}));
