@@ -41,7 +41,7 @@ struct Options {
   std::string variant;
   std::string output;
   std::string detections, detectionNames;
-  std::string predictions, predictionInfo;
+  std::string predictions, predictionInfo, classMap;
   double iou = 0.5;
   int maxDetections = kDefaultMaxDetections, maxObjects = kDefaultMaxObjects;
   int threads = 0;
@@ -151,8 +151,39 @@ int runPredictions(const Options& o, const EvaluationOptions& evaluation, const 
   if (!o.scores.empty() || !o.model.empty() || !o.detections.empty())
     return fail(makeError("--predictions is a model's output with its own boxes: give it without --scores, --model or --detections"));
   const std::string info = o.predictionInfo.empty() ? predictionInfoPathFor(o.predictions) : o.predictionInfo;
-  auto predictions = readSgbPredictions(o.predictions, info, test.predicates);
+  // The model's names, where they are not the test set's: its predicates through a predicate map (a column is the
+  // mean of its sources' scores), its classes through a class map (renamed to the ontology's labels).
+  std::optional<std::vector<std::vector<int>>> sources;
+  if (!o.predicateMap.empty()) {
+    auto names = readSgbPredicateNames(info);
+    if (!names) return fail(names.error());
+    auto table = readNameMap(o.predicateMap, o.mapName, "predicate_map");
+    if (!table) return fail(table.error());
+    auto map = PredicateMap::bind(*table, onto, Vocabulary(*names));
+    if (!map) return fail(map.error());
+    for (const std::string& w : map->warnings) std::cerr << "ogsgg: note: " << w << "\n";
+    sources = map->sourcesOf(test.predicates);
+  }
+  auto predictions = readSgbPredictions(o.predictions, info, test.predicates, sources ? &*sources : nullptr);
   if (!predictions) return fail(predictions.error());
+  if (!o.classMap.empty()) {
+    auto table = readNameMap(o.classMap, o.mapName, "class_map");
+    if (!table) return fail(table.error());
+    Vocabulary& classes = predictions->detections.classes;
+    auto binding = ClassBinding::fromMap(*table, onto, classes);
+    if (!binding) return fail(binding.error());
+    Vocabulary renamed;
+    std::vector<int> id(static_cast<size_t>(classes.size()));
+    for (int c = 0; c < classes.size(); ++c) {
+      const int k = binding->ontologyClass[static_cast<size_t>(c)];
+      const std::string name = k >= 0 ? onto.cls(k).label : classes.name(c);
+      const auto have = renamed.find(name);
+      id[static_cast<size_t>(c)] = have ? *have : renamed.add(name);
+    }
+    for (SceneGraph& g : predictions->detections.images)
+      for (SceneObject& obj : g.objects) obj.cls = id[static_cast<size_t>(obj.cls)];
+    classes = renamed;
+  }
   if (!predictions->unmatchedPredicates.empty())
     std::cerr << "ogsgg: note: the model's predicates " << join(predictions->unmatchedPredicates, ", ") << " are not the test set's: not ranked\n";
   DetectionRecallOptions d;
@@ -305,6 +336,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--predictions", o->predictions,
                   "SGDet of a model's own output: Scene-Graph-Benchmark's custom_prediction.json (boxes, labels, pair scores)");
   cmd->add_option("--prediction-info", o->predictionInfo, "its custom_data_info.json (default: beside it)");
+  cmd->add_option("--class-map", o->classMap, "--predictions: TOML with [<name>.class_map] (ontology class = [the model's classes])");
   cmd->add_option("--detections", o->detections, "also SGDet: run --model on these detected boxes (ogsgg detect's dataset) and match by IoU");
   cmd->add_option("--detection-names", o->detectionNames, "names file of the detections (default: beside them)");
   cmd->add_option("--iou", o->iou, "SGDet: box overlap for a match (default 0.5)");

@@ -45,7 +45,8 @@ std::string predictionInfoPathFor(const std::string& predictionsPath) {
 }
 
 Result<PredictionsWithBoxes> parseSgbPredictions(const std::string& predictionsText, const std::string& infoText, const std::string& file,
-                                                 const std::string& infoFile, const Vocabulary& testPredicates) {
+                                                 const std::string& infoFile, const Vocabulary& testPredicates,
+                                                 const std::vector<std::vector<int>>* sourcesOf) {
   simdjson::dom::parser infoParser, parser;
   element info, root;
   if (auto s = parseJsonDom(infoParser, infoText, infoFile, info); !s) return s.error();
@@ -60,12 +61,25 @@ Result<PredictionsWithBoxes> parseSgbPredictions(const std::string& predictionsT
   }
   out.detections.predicates = testPredicates;
   out.scores.predicates = testPredicates.names();
-  // Score column of each test predicate in rel_all_scores (0 is the background): -1 when the model has none.
-  std::vector<int> column(static_cast<size_t>(testPredicates.size()), -1);
-  for (size_t j = 1; j < predicates.size(); ++j) {
-    const auto p = testPredicates.find(predicates[j]);
-    if (p) column[static_cast<size_t>(*p)] = static_cast<int>(j);
-    else out.unmatchedPredicates.push_back(predicates[j]);
+  // The rel_all_scores columns (0 is the background) of each test predicate: by name, or a predicate map's sources.
+  std::vector<std::vector<int>> columns(static_cast<size_t>(testPredicates.size()));
+  if (sourcesOf) {
+    if (sourcesOf->size() != columns.size()) return makeError("internal: a predicate map for another list of predicates");
+    std::vector<bool> used(predicates.size(), false);
+    for (size_t p = 0; p < columns.size(); ++p)
+      for (int j : (*sourcesOf)[p])
+        if (j >= 0 && static_cast<size_t>(j) + 1 < predicates.size()) {
+          columns[p].push_back(j + 1);
+          used[static_cast<size_t>(j) + 1] = true;
+        }
+    for (size_t j = 1; j < predicates.size(); ++j)
+      if (!used[j]) out.unmatchedPredicates.push_back(predicates[j]);
+  } else {
+    for (size_t j = 1; j < predicates.size(); ++j) {
+      const auto p = testPredicates.find(predicates[j]);
+      if (p) columns[static_cast<size_t>(*p)].push_back(static_cast<int>(j));
+      else out.unmatchedPredicates.push_back(predicates[j]);
+    }
   }
   object images;
   if (root.get_object().get(images)) return makeFileError(file, "is not an object of image indices (Scene-Graph-Benchmark's custom_prediction.json)");
@@ -131,12 +145,16 @@ Result<PredictionsWithBoxes> parseSgbPredictions(const std::string& predictionsT
       const int at = ScoreTable::rowOf(static_cast<int>(s), static_cast<int>(o), n);
       const std::vector<element> cells = elements(row);
       for (int p = 0; p < testPredicates.size(); ++p) {
-        const int c = column[static_cast<size_t>(p)];
-        double x;
-        if (c < 0) continue;
-        if (cells[static_cast<size_t>(c)].get_double().get(x) || !std::isfinite(x))
-          return fieldError(file, where + ".rel_all_scores[" + std::to_string(r) + "]", "holds something that is not a finite number");
-        table.at(at, p) = static_cast<float>(x);
+        double sum = 0;
+        int finite = 0;
+        for (int c : columns[static_cast<size_t>(p)]) {
+          double x;
+          if (cells[static_cast<size_t>(c)].get_double().get(x) || !std::isfinite(x))
+            return fieldError(file, where + ".rel_all_scores[" + std::to_string(r) + "]", "holds something that is not a finite number");
+          sum += x;
+          ++finite;
+        }
+        if (finite) table.at(at, p) = static_cast<float>(sum / finite);
       }
       ++r;
     }
@@ -146,12 +164,25 @@ Result<PredictionsWithBoxes> parseSgbPredictions(const std::string& predictionsT
   return out;
 }
 
-Result<PredictionsWithBoxes> readSgbPredictions(const std::string& predictionsPath, const std::string& infoPath, const Vocabulary& testPredicates) {
+Result<PredictionsWithBoxes> readSgbPredictions(const std::string& predictionsPath, const std::string& infoPath, const Vocabulary& testPredicates,
+                                                const std::vector<std::vector<int>>* sourcesOf) {
   auto info = readJsonText(infoPath);
   if (!info) return info.error();
   auto text = readJsonText(predictionsPath);
   if (!text) return text.error();
-  return parseSgbPredictions(*text, *info, predictionsPath, infoPath, testPredicates);
+  return parseSgbPredictions(*text, *info, predictionsPath, infoPath, testPredicates, sourcesOf);
+}
+
+Result<std::vector<std::string>> readSgbPredicateNames(const std::string& infoPath) {
+  auto text = readJsonText(infoPath);
+  if (!text) return text.error();
+  simdjson::dom::parser parser;
+  element info;
+  if (auto s = parseJsonDom(parser, *text, infoPath, info); !s) return s.error();
+  std::vector<std::string> predicates;
+  if (auto s = names(info, "ind_to_predicates", predicates, infoPath); !s) return s.error();
+  if (!predicates.empty()) predicates.erase(predicates.begin());  // the background
+  return predicates;
 }
 
 }  // namespace ogsgg

@@ -22,9 +22,15 @@ struct PredictionsWithBoxes {
 
 /** "custom_data_info.json" beside the predictions file. */
 std::string predictionInfoPathFor(const std::string& predictionsPath);
-/** `testPredicates`: the score columns, each matched to ind_to_predicates by name (a predicate the model lacks is NaN). */
-Result<PredictionsWithBoxes> readSgbPredictions(const std::string& predictionsPath, const std::string& infoPath, const Vocabulary& testPredicates);
+/** The model's predicates (ind_to_predicates without the background), for a predicate map. */
+Result<std::vector<std::string>> readSgbPredicateNames(const std::string& infoPath);
+/** `testPredicates`: the score columns, each matched to ind_to_predicates by name (a predicate the model lacks is NaN);
+ *  or, with `sourcesOf` (per test predicate, indices into readSgbPredicateNames' list: a predicate map's), each column
+ *  the mean of its sources' finite scores (DESIGN.md "Adapting a model trained on source predicates"). */
+Result<PredictionsWithBoxes> readSgbPredictions(const std::string& predictionsPath, const std::string& infoPath, const Vocabulary& testPredicates,
+                                                const std::vector<std::vector<int>>* sourcesOf = nullptr);
 Result<PredictionsWithBoxes> parseSgbPredictions(const std::string& predictions, const std::string& info, const std::string& predictionsName,
-                                                 const std::string& infoName, const Vocabulary& testPredicates);
+                                                 const std::string& infoName, const Vocabulary& testPredicates,
+                                                 const std::vector<std::vector<int>>* sourcesOf = nullptr);
 
 }  // namespace ogsgg

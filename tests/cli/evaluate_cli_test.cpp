@@ -129,6 +129,26 @@ TEST(EvaluateCli, PredictionsWithTheirOwnBoxesGiveHandCheckedSgdet) {
     }
   }
   EXPECT_EQ(j["sgdet"]["images"].get<int>(), 1);
+  // The same output under other names (the model's "human", "seat", "sits on"): through a predicate and a class map,
+  // the same values; without them, nothing matches and the unknown predicates are named.
+  const std::string renamed = " --prediction-info " + test::repoPath("tests/data/scenes/kitchen-sgb/renamed_data_info.json");
+  const std::string maps = " --predicate-map " + test::repoPath("tests/data/scenes/kitchen-sgb/renamed-map.toml") + " --class-map " +
+                           test::repoPath("tests/data/scenes/kitchen-sgb/renamed-map.toml");
+  const test::CliRun mapped = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
+                                          predictions + renamed + maps + " --K 1,2,3 -o " + dir + "/mapped.json");
+  ASSERT_EQ(mapped.code, 0) << mapped.out;
+  std::string mappedText;
+  ASSERT_TRUE(readFile(dir + "/mapped.json", mappedText));
+  EXPECT_EQ(nlohmann::json::parse(mappedText)["sgdet"], j["sgdet"]);
+  EXPECT_THAT(mapped.out, ::testing::HasSubstr("the model's predicates flies over are not the test set's"));
+  const test::CliRun unmapped = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
+                                            predictions + renamed + " --K 1,2,3 -o " + dir + "/unmapped.json");
+  ASSERT_EQ(unmapped.code, 0) << unmapped.out;
+  EXPECT_THAT(unmapped.out, ::testing::HasSubstr("sits on, carries, flies over are not the test set's"));
+  std::string unmappedText;
+  ASSERT_TRUE(readFile(dir + "/unmapped.json", unmappedText));
+  for (const auto& row : nlohmann::json::parse(unmappedText)["sgdet"]["rows"])
+    for (const auto& m : row["metrics"]) EXPECT_EQ(m["R"].get<double>(), 0.0);
   // What is wrong in such a file is named.
   std::ofstream(dir + "/bad_prediction.json") << R"({"0": {"bbox": [[1, 2, 3, 4]], "bbox_labels": [7], "bbox_scores": [0.5], "rel_pairs": [], "rel_all_scores": []}})";
   const test::CliRun bad = test::ogsgg("evaluate --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
