@@ -147,7 +147,8 @@ TEST(EvaluateCli, PredictionsWithTheirOwnBoxesGiveHandCheckedSgdet) {
   EXPECT_THAT(unmapped.out, ::testing::HasSubstr("sits on, carries, flies over are not the test set's"));
   std::string unmappedText;
   ASSERT_TRUE(readFile(dir + "/unmapped.json", unmappedText));
-  for (const auto& row : nlohmann::json::parse(unmappedText)["sgdet"]["rows"])
+  const nlohmann::json unmappedReport = nlohmann::json::parse(unmappedText);  // (held: a loop over a temporary's member would dangle)
+  for (const auto& row : unmappedReport["sgdet"]["rows"])
     for (const auto& m : row["metrics"]) EXPECT_EQ(m["R"].get<double>(), 0.0);
   // What is wrong in such a file is named.
   std::ofstream(dir + "/bad_prediction.json") << R"({"0": {"bbox": [[1, 2, 3, 4]], "bbox_labels": [7], "bbox_scores": [0.5], "rel_pairs": [], "rel_all_scores": []}})";
