@@ -1,6 +1,7 @@
 #include "app/cli/distributed_flags.h"
 
 #include <chrono>
+#include <csignal>
 
 namespace ogsgg::cli {
 
@@ -25,6 +26,9 @@ Result<std::unique_ptr<ProcessGroup>> joinGroup(const DistributedFlags& f, const
   d.timeout = std::chrono::milliseconds(static_cast<long long>(f.timeoutSeconds * 1000));
   if (auto s = d.check(); !s) return s.error();
   if (!d.distributed()) return std::unique_ptr<ProcessGroup>();
+  // A peer that dies closes its sockets: a write to one must fail (and be reported as "lost rank N"), not raise
+  // SIGPIPE, which ended this rank silently (exit by signal 13, nothing in its log).
+  std::signal(SIGPIPE, SIG_IGN);
   return ProcessGroup::join(d);
 }
 
