@@ -84,12 +84,6 @@ PostProcessor::PostProcessor(const Ontology& ontology, PostBinding binding, Post
   }
 }
 
-bool PostProcessor::allowed(int sClass, int oClass, int column) const {
-  const int p = m_binding.columnProperty[static_cast<size_t>(column)];
-  if (p < 0 || sClass < 0 || oClass < 0) return true;
-  return m_tensor.allowed(sClass, oClass, p);
-}
-
 std::string PostProcessor::constraintReason(int sClass, int oClass, int column) const {
   return m_tensor.explain(m_onto, sClass, oClass, m_binding.columnProperty[static_cast<size_t>(column)]);  // over every class: positions are classes
 }
@@ -124,18 +118,20 @@ void PostProcessor::run(const SceneGraph& image, const ScoreTable& scores, int k
   const bool useC = m_level != PostLevel::None;
   const int perPair = std::max(k, 0);
   candidates.reserve(static_cast<size_t>(scores.rows()) * static_cast<size_t>(std::min(perPair, P)));
+  thread_local std::vector<uint64_t> rowBits;
+  rowBits.assign(m_tensor.rowWordCount(), 0);
   int row = 0;
   for (int s = 0; s < n; ++s) {
     for (int o = 0; o < n; ++o) {
       if (o == s) continue;
       const int sc = cls[static_cast<size_t>(s)], oc = cls[static_cast<size_t>(o)];
       const bool checkC = useC && sc >= 0 && oc >= 0;
-      uint64_t rowBits[4] = {0, 0, 0, 0};  // the pair's C row, computed once (restrictions make each cell a search)
+      // The pair's C row, computed once (restrictions make each cell a search); a column without a property is never pruned.
       if (checkC)
-        for (size_t w = 0; w < m_tensor.rowWordCount() && w < 4; ++w) rowBits[w] = m_tensor.rowWord(sc, oc, w);
+        for (size_t w = 0; w < rowBits.size(); ++w) rowBits[w] = m_tensor.rowWord(sc, oc, w);
       auto allowedHere = [&](int column) {
         const int q = m_binding.columnProperty[static_cast<size_t>(column)];
-        return q < 0 || static_cast<size_t>(q >> 6) >= 4 ? (q < 0 || allowed(sc, oc, column)) : ((rowBits[q >> 6] >> (q & 63)) & 1u) != 0;
+        return q < 0 || ((rowBits[static_cast<size_t>(q) >> 6] >> (q & 63)) & 1u) != 0;
       };
       const float* rowScores = &scores.data()[static_cast<size_t>(row) * static_cast<size_t>(P)];
       // Calls take(key) for each finite, allowed score of the pair; records the C-pruned ones.

@@ -80,7 +80,6 @@ class PostProcessor {
   void run(const SceneGraph& image, const ScoreTable& scores, int k, int limit, PostResult& out, bool explain = false) const;
 
  private:
-  bool allowed(int sClass, int oClass, int column) const;
   std::string constraintReason(int sClass, int oClass, int column) const;
 
   const Ontology& m_onto;

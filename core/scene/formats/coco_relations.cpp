@@ -267,11 +267,6 @@ void writeText(const Dataset& ds, Sink& out) {
   flush();
 }
 
-// Collects the text in memory (for cocoRelationsText).
-struct StringSink {
-  std::string& text;
-  void write(std::string_view bytes) { text.append(bytes); }
-};
 
 }  // namespace
 
@@ -297,7 +292,7 @@ Status writeCocoRelations(const Dataset& dataset, const std::string& path) {
 
 std::string cocoRelationsText(const Dataset& dataset) {
   std::string text;
-  StringSink sink{text};
+  JsonTextSink sink{text};
   writeText(dataset, sink);
   return text;
 }

@@ -29,6 +29,12 @@ void readJsonTags(simdjson::dom::element image, std::map<std::string, std::strin
 /** `, "tags": {...}` when there are tags. */
 void appendJsonTags(std::string& out, const std::map<std::string, std::string>& tags);
 
+/** A writer's output collected in memory (the `*Text()` forms of the streamed writers). */
+struct JsonTextSink {
+  std::string& text;
+  void write(std::string_view bytes) { text.append(bytes); }
+};
+
 /** JSON has no NaN or infinity: such a value is written as null. */
 void appendNumber(std::string& out, double v);
 void appendInt(std::string& out, long long v);

@@ -229,16 +229,12 @@ void writePsgText(const Dataset& ds, Sink& out) {
   out.write(s);
 }
 
-struct StringSink {
-  std::string& text;
-  void write(std::string_view bytes) { text.append(bytes); }
-};
 
 }  // namespace
 
 std::string psgJsonText(const Dataset& dataset) {
   std::string text;
-  StringSink sink{text};
+  JsonTextSink sink{text};
   writePsgText(dataset, sink);
   return text;
 }
