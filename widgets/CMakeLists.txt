@@ -17,6 +17,7 @@ add_library(ogsgg_widgets
   assist/assist_controller.cpp
   predict/comparison_view.cpp
   predict/dataset_evaluation_view.cpp
+  predict/import_predictions_dialog.cpp
   predict/predict_panel.cpp
   predict/prediction_runner.cpp
   predict/scene_graph_view.cpp
@@ -30,4 +31,4 @@ add_library(ogsgg_widgets
   shell/key_sheet.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_scene ogsgg_eval ogsgg_model ogsgg_inspect ogsgg_detect ogsgg_image Qt6::Widgets Qt6::Concurrent Qt6::Charts)
+target_link_libraries(ogsgg_widgets PUBLIC ogsgg_defaults ogsgg_document ogsgg_ontology ogsgg_pipeline ogsgg_scene ogsgg_eval ogsgg_model ogsgg_inspect ogsgg_detect ogsgg_image Qt6::Widgets Qt6::Concurrent Qt6::Charts)

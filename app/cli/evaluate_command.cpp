@@ -23,6 +23,7 @@
 #include "core/eval/evaluation.h"
 #include "core/pipeline/predicate_map.h"
 #include "core/scene/formats/dataset_format.h"
+#include "core/pipeline/model_predictions.h"
 #include "core/scores/sgb_predictions.h"
 #include "core/util/atomic_file.h"
 #include "core/util/text.h"
@@ -150,42 +151,11 @@ Status appendDetectionRecall(std::string& file, const DetectionRecallReport& r, 
 int runPredictions(const Options& o, const EvaluationOptions& evaluation, const Ontology& onto, const Dataset& test) {
   if (!o.scores.empty() || !o.model.empty() || !o.detections.empty())
     return fail(makeError("--predictions is a model's output with its own boxes: give it without --scores, --model or --detections"));
-  const std::string info = o.predictionInfo.empty() ? predictionInfoPathFor(o.predictions) : o.predictionInfo;
-  // The model's names, where they are not the test set's: its predicates through a predicate map (a column is the
-  // mean of its sources' scores), its classes through a class map (renamed to the ontology's labels).
-  std::optional<std::vector<std::vector<int>>> sources;
-  if (!o.predicateMap.empty()) {
-    auto names = readSgbPredicateNames(info);
-    if (!names) return fail(names.error());
-    auto table = readNameMap(o.predicateMap, o.mapName, "predicate_map");
-    if (!table) return fail(table.error());
-    auto map = PredicateMap::bind(*table, onto, Vocabulary(*names));
-    if (!map) return fail(map.error());
-    for (const std::string& w : map->warnings) std::cerr << "ogsgg: note: " << w << "\n";
-    sources = map->sourcesOf(test.predicates);
-  }
-  auto predictions = readSgbPredictions(o.predictions, info, test.predicates, sources ? &*sources : nullptr);
+  // The model's names, where they are not the test set's: through a predicate map and a class map.
+  std::vector<std::string> notes;
+  auto predictions = readModelPredictions({o.predictions, o.predictionInfo, o.predicateMap, o.classMap, o.mapName}, onto, test.predicates, &notes);
   if (!predictions) return fail(predictions.error());
-  if (!o.classMap.empty()) {
-    auto table = readNameMap(o.classMap, o.mapName, "class_map");
-    if (!table) return fail(table.error());
-    Vocabulary& classes = predictions->detections.classes;
-    auto binding = ClassBinding::fromMap(*table, onto, classes);
-    if (!binding) return fail(binding.error());
-    Vocabulary renamed;
-    std::vector<int> id(static_cast<size_t>(classes.size()));
-    for (int c = 0; c < classes.size(); ++c) {
-      const int k = binding->ontologyClass[static_cast<size_t>(c)];
-      const std::string name = k >= 0 ? onto.cls(k).label : classes.name(c);
-      const auto have = renamed.find(name);
-      id[static_cast<size_t>(c)] = have ? *have : renamed.add(name);
-    }
-    for (SceneGraph& g : predictions->detections.images)
-      for (SceneObject& obj : g.objects) obj.cls = id[static_cast<size_t>(obj.cls)];
-    classes = renamed;
-  }
-  if (!predictions->unmatchedPredicates.empty())
-    std::cerr << "ogsgg: note: the model's predicates " << join(predictions->unmatchedPredicates, ", ") << " are not the test set's: not ranked\n";
+  for (const std::string& n : notes) std::cerr << "ogsgg: note: " << n << "\n";
   DetectionRecallOptions d;
   d.levels = evaluation.levels;
   d.Ks = evaluation.Ks;

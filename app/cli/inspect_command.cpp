@@ -11,6 +11,7 @@
 #include "app/cli/command_module.h"
 #include "app/cli/model_commands.h"
 #include "app/cli/semantics_option.h"
+#include "core/pipeline/model_predictions.h"
 #include "core/scores/sgb_predictions.h"
 #include "core/inspect/image_comparison.h"
 #include "core/inspect/loaded_model.h"
@@ -28,7 +29,7 @@ struct Options {
   std::string ontology, test, names, model, scores, vectors = defaultVectorsPath(), images, image, post = "axioms", out;
   int K = 16, k = 1;
   std::string semantics = "restrictions";
-  std::string predictions, predictionInfo;
+  std::string predictions, predictionInfo, predicateMap, classMap, mapName = "teresa";
 };
 
 Result<ScoreTable> scoresOf(const Options& o, const Dataset& ds, const SceneGraph& g) {
@@ -82,8 +83,10 @@ int run(const Options& o) {
   std::optional<PredictionsWithBoxes> predicted;
   Result<ScoreTable> scores = makeError("");
   if (!o.predictions.empty()) {
-    auto read = readSgbPredictions(o.predictions, o.predictionInfo.empty() ? predictionInfoPathFor(o.predictions) : o.predictionInfo, ds->predicates);
+    std::vector<std::string> notes;
+    auto read = readModelPredictions({o.predictions, o.predictionInfo, o.predicateMap, o.classMap, o.mapName}, *onto, ds->predicates, &notes);
     if (!read) return fail(read.error());
+    for (const std::string& n : notes) std::cerr << "ogsgg: note: " << n << "\n";
     predicted.emplace(std::move(read).value());
     g = nullptr;
     for (const SceneGraph& image : predicted->detections.images)
@@ -133,6 +136,9 @@ void addInspectCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--scores", o->scores, "or a score file (.zip of <image id>.npy, or .json)");
   cmd->add_option("--predictions", o->predictions, "or a model's own output: Scene-Graph-Benchmark's custom_prediction.json (its boxes are drawn)");
   cmd->add_option("--prediction-info", o->predictionInfo, "its custom_data_info.json (default: beside it)");
+  cmd->add_option("--predicate-map", o->predicateMap, "--predictions: TOML with [<name>.predicate_map] where the model's predicates are not the test set's");
+  cmd->add_option("--class-map", o->classMap, "--predictions: TOML with [<name>.class_map] (ontology class = [the model's classes])");
+  cmd->add_option("--map-name", o->mapName, "which [<name>...] table of the maps (default: teresa)");
   cmd->add_option("--vectors", o->vectors, "word vectors for the class names (default: the shipped WordNet vectors)");
   cmd->add_option("--images", o->images, "VRD-RANS: folder of the images (default: images/ beside the dataset)");
   cmd->add_option("--image", o->image, "the image's id")->required();

@@ -3,6 +3,7 @@ add_library(ogsgg_pipeline
   dataset_filter.cpp
   dataset_stats.cpp
   prepare.cpp
+  model_predictions.cpp
   predicate_map.cpp
   stratifier.cpp)
-target_link_libraries(ogsgg_pipeline PUBLIC ogsgg_ontology ogsgg_scene PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
+target_link_libraries(ogsgg_pipeline PUBLIC ogsgg_ontology ogsgg_scene ogsgg_scores PRIVATE tomlplusplus::tomlplusplus Threads::Threads)

@@ -120,7 +120,21 @@ TEST(InspectCli, PredictionsAreDrawnOnTheModelsBoxes) {
   EXPECT_THAT(pruned, ::testing::HasSubstr("chair 1 sitting on person 1"));
   EXPECT_THAT(pruned, ::testing::HasSubstr("the domain of sitting on is person"));
   ASSERT_TRUE(readFile(dir + "/out/captions.txt", captionsText));
-  EXPECT_THAT(captionsText, ::testing::HasSubstr("Person 1 is sitting on chair 2"));
+  // The same output under the model's names (human, seat, sits on), through the maps: the same graphs and files.
+  const std::string map = test::repoPath("tests/data/scenes/kitchen-sgb/renamed-map.toml");
+  const test::CliRun mapped = test::ogsgg("inspect --ontology " + test::repoPath("ontologies/teresa.owl") + " --test " + testSet + " --predictions " +
+                                          test::repoPath("tests/data/scenes/kitchen-sgb/custom_prediction.json") + " --prediction-info " +
+                                          test::repoPath("tests/data/scenes/kitchen-sgb/renamed_data_info.json") + " --predicate-map " + map +
+                                          " --class-map " + map + " --image a --post constraints --K 3 -o " + dir + "/mapped");
+  ASSERT_EQ(mapped.code, 0) << mapped.out;
+  EXPECT_THAT(mapped.out, ::testing::HasSubstr("3 baseline and 2 OG-SGG triplets, 4 pruned"));
+  EXPECT_THAT(mapped.out, ::testing::HasSubstr("the model's predicates flies over are not the test set's"));
+  for (const char* name : {"pruned.md", "captions.txt", "ogsgg.dot", "baseline.dot"}) {
+    std::string a, b;
+    ASSERT_TRUE(readFile(dir + "/out/" + name, a)) << name;
+    ASSERT_TRUE(readFile(dir + "/mapped/" + name, b)) << name;
+    EXPECT_EQ(a, b) << name;
+  }
 }
 
 }  // namespace

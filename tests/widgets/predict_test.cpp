@@ -3,14 +3,18 @@
 // updating graphs and metrics, the dataset evaluation equal to `ogsgg evaluate`, the Turtle export
 // loading back through our RdfGraph with every individual typed by its class.
 
+#include <fstream>
 #include <map>
 #include <numeric>
 #include <set>
 #include <tuple>
 
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
+#include <QLineEdit>
 #include <QListWidget>
+#include <QPushButton>
 #include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
@@ -28,6 +32,7 @@
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/predict/comparison_view.h"
 #include "widgets/predict/dataset_evaluation_view.h"
+#include "widgets/predict/import_predictions_dialog.h"
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/predict/scene_graph_view.h"
@@ -158,6 +163,65 @@ class PredictTest : public QObject {
     for (const PrunedTriplet& t : panel->comparison()->pruned) prunedChair = prunedChair || (t.s == 1 && t.o == 0 && t.p == 7);
     QVERIFY(prunedChair);
     QVERIFY(panel->runner()->modelName().contains(QStringLiteral("custom_prediction.json")));
+  }
+
+  // The same output under the model's own names ("human", "seat", "sits on"): the Import Predictions dialog says
+  // which predicates the dataset lacks; through the maps the import shows the same graph, without them nothing of
+  // "sits on" is ranked and the import says so.
+  void importedPredictionsGoThroughTheMaps() {
+    QTemporaryDir tmp;
+    const QString path = tmp.filePath(QStringLiteral("test.json"));
+    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test.json"), path));
+    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test-names.json"), tmp.filePath(QStringLiteral("test-names.json"))));
+    MainWindow w;
+    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), path, {}}));
+    w.workspace()->setImage(0);
+    ImportPredictionsDialog dialog(w.document()->dataset().predicates, &w);
+    auto* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    QVERIFY(!ok->isEnabled());
+    dialog.findChild<QLineEdit*>(QStringLiteral("predictionsPath"))->setText(repo("tests/data/scenes/kitchen-sgb/custom_prediction.json"));
+    QVERIFY(ok->isEnabled());
+    QVERIFY2(dialog.hint().contains(QStringLiteral("flying over")) && !dialog.hint().contains(QStringLiteral("sitting on")), qPrintable(dialog.hint()));
+    dialog.findChild<QLineEdit*>(QStringLiteral("infoPath"))->setText(repo("tests/data/scenes/kitchen-sgb/renamed_data_info.json"));
+    QVERIFY2(dialog.hint().contains(QStringLiteral("sits on, carries, flies over")) && dialog.hint().contains(QStringLiteral("not ranked")),
+             qPrintable(dialog.hint()));
+    const QString map = repo("tests/data/scenes/kitchen-sgb/renamed-map.toml");
+    dialog.findChild<QLineEdit*>(QStringLiteral("predicateMapPath"))->setText(map);
+    dialog.findChild<QLineEdit*>(QStringLiteral("classMapPath"))->setText(map);
+    QVERIFY2(dialog.hint().contains(QStringLiteral("the predicate map says")), qPrintable(dialog.hint()));
+    const ModelPredictionsSource source = dialog.source();
+    QCOMPARE(QString::fromStdString(source.classMap), map);
+    QCOMPARE(QString::fromStdString(source.mapName), QStringLiteral("teresa"));
+    PredictPanel* panel = w.predictPanel();
+    panel->setLevel(PostLevel::Constraints);
+    QString error;
+    QStringList notes;
+    QVERIFY2(panel->runner()->importPredictions(source, &error, &notes), qPrintable(error));
+    QVERIFY2(notes.join(QStringLiteral(";")).contains(QStringLiteral("flies over")), qPrintable(notes.join(QStringLiteral(";"))));
+    const SceneGraph* g = panel->runner()->predictedImage(0);
+    QVERIFY(g);
+    const Vocabulary& classes = panel->runner()->predictions()->detections.classes;
+    QCOMPARE(QString::fromStdString(classes.name(g->objects[0].cls)), QStringLiteral("person"));
+    QCOMPARE(QString::fromStdString(classes.name(g->objects[1].cls)), QStringLiteral("chair"));
+    predictAndWait(panel);
+    QVERIFY(panel->comparison().has_value());
+    bool prunedChair = false;
+    for (const PrunedTriplet& t : panel->comparison()->pruned) prunedChair = prunedChair || (t.s == 1 && t.o == 0 && t.p == 7);
+    QVERIFY(prunedChair);  // the constraints level knows the seat for a chair, and "sits on" for sitting on
+    // Without the maps: the model's names are its own, nothing is ranked as "sitting on".
+    ModelPredictionsSource unmapped = source;
+    unmapped.predicateMap.clear();
+    unmapped.classMap.clear();
+    notes.clear();
+    QVERIFY2(panel->runner()->importPredictions(unmapped, &error, &notes), qPrintable(error));
+    QVERIFY2(notes.join(QStringLiteral(";")).contains(QStringLiteral("sits on, carries, flies over")), qPrintable(notes.join(QStringLiteral(";"))));
+    // A map that names no ontology predicate is refused with the map's file named.
+    std::ofstream(tmp.filePath(QStringLiteral("bad.toml")).toStdString()) << "[teresa.predicate_map]\n\"levitating\" = [\"sits on\"]\n";
+    ModelPredictionsSource bad = source;
+    bad.predicateMap = tmp.filePath(QStringLiteral("bad.toml")).toStdString();
+    QVERIFY(!panel->runner()->importPredictions(bad, &error));
+    QVERIFY2(error.contains(QStringLiteral("bad.toml")) && error.contains(QStringLiteral("levitating")), qPrintable(error));
   }
 
   void exportsEqualOgsggInspect() {

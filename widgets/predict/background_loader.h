@@ -25,10 +25,10 @@ class BackgroundLoader : public QObject {
   void load(std::function<Result<T>()> work, std::function<void(Result<T>)> done) {
     const int generation = ++m_generation;
     ++m_running;
-    using Box = std::shared_ptr<Result<T>>;  // (a Result has no empty state for QFuture to default to)
-    auto* watcher = new QFutureWatcher<Box>(this);
-    connect(watcher, &QFutureWatcher<Box>::finished, this, [this, watcher, generation, done = std::move(done)] {
-      Box result = watcher->result();
+    using Held = std::shared_ptr<Result<T>>;  // (a Result has no empty state for QFuture to default to)
+    auto* watcher = new QFutureWatcher<Held>(this);
+    connect(watcher, &QFutureWatcher<Held>::finished, this, [this, watcher, generation, done = std::move(done)] {
+      Held result = watcher->result();
       watcher->deleteLater();
       --m_running;
       if (generation == m_generation) done(std::move(*result));

@@ -93,12 +93,25 @@ bool PredictionRunner::importScores(const QString& path, QString* error) {
   return true;
 }
 
-bool PredictionRunner::importPredictions(const QString& path, QString* error) {
-  auto read = readSgbPredictions(path.toStdString(), predictionInfoPathFor(path.toStdString()), m_document->dataset().predicates);
+bool PredictionRunner::importPredictions(const ModelPredictionsSource& source, QString* error, QStringList* notes) {
+  const Ontology* ontology = m_document->ontology();
+  if (!ontology && (!source.predicateMap.empty() || !source.classMap.empty())) {
+    if (error) *error = tr("open an ontology first: the maps name its classes and predicates");
+    return false;
+  }
+  std::vector<std::string> said;
+  auto read = ontology ? readModelPredictions(source, *ontology, m_document->dataset().predicates, &said)
+                       : readSgbPredictions(source.predictions, source.info.empty() ? predictionInfoPathFor(source.predictions) : source.info,
+                                            m_document->dataset().predicates);
   if (!read) {
     if (error) *error = QString::fromStdString(read.error().what());
     return false;
   }
+  if (!ontology && !read->unmatchedPredicates.empty())
+    said.push_back("the model's predicates " + join(read->unmatchedPredicates, ", ") + " are not the test set's: not ranked");
+  if (notes)
+    for (const std::string& n : said) notes->push_back(QString::fromStdString(n));
+  const QString path = QString::fromStdString(source.predictions);
   m_predictions = std::move(read).value();
   m_imported.reset();
   m_importedFile = path;

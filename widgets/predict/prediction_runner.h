@@ -11,9 +11,11 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include "core/inspect/loaded_model.h"
 #include "core/scores/score_table.h"
+#include "core/pipeline/model_predictions.h"
 #include "core/scores/sgb_predictions.h"
 
 namespace ogsgg {
@@ -34,8 +36,11 @@ class PredictionRunner : public QObject {
   /** Uses a score file's tables for the images it has, instead of a model. */
   bool importScores(const QString& path, QString* error);
   /** Uses a model's own output with its boxes (Scene-Graph-Benchmark's custom_prediction.json, its
-   *  custom_data_info.json beside it): the predict view draws its graphs on those boxes. */
-  bool importPredictions(const QString& path, QString* error);
+   *  custom_data_info.json beside it or named): the predict view draws its graphs on those boxes. The model's
+   *  names go through the source's predicate and class maps when given (they need the document's ontology);
+   *  `notes` gets the maps' warnings and the model's predicates that no dataset predicate takes. */
+  bool importPredictions(const ModelPredictionsSource& source, QString* error, QStringList* notes = nullptr);
+  bool importPredictions(const QString& path, QString* error) { return importPredictions(ModelPredictionsSource{path.toStdString()}, error); }
   /** The imported predictions' boxes of the document's image `image` (by id), with their table; null when none. */
   const SceneGraph* predictedImage(int image) const;
   const PredictionsWithBoxes* predictions() const { return m_predictions ? &*m_predictions : nullptr; }

@@ -30,6 +30,7 @@
 #include "widgets/ontology/ontology_panel.h"
 #include "widgets/predict/comparison_view.h"
 #include "widgets/predict/dataset_evaluation_view.h"
+#include "widgets/predict/import_predictions_dialog.h"
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/predict/scene_graph_view.h"
@@ -189,9 +190,12 @@ void MainWindow::buildMenus() {
   });
   add(file, tr("Import &Predictions..."), QKeySequence(),
       tr("Show a model's own output on its boxes: Scene-Graph-Benchmark's custom_prediction.json (custom_data_info.json beside it)"), [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Import Predictions"), {}, tr("Scene-Graph-Benchmark predictions (*.json)"));
+        ImportPredictionsDialog dialog(m_document->dataset().predicates, this);
+        if (dialog.exec() != QDialog::Accepted) return;
         QString error;
-        if (!p.isEmpty() && !m_predict->runner()->importPredictions(p, &error)) showError(error);
+        QStringList notes;
+        if (!m_predict->runner()->importPredictions(dialog.source(), &error, &notes)) return showError(error);
+        statusBar()->showMessage(notes.isEmpty() ? tr("Predictions imported: F5 shows them on their boxes") : notes.join(QStringLiteral("; ")));
       });
   QMenu* exports = file->addMenu(tr("E&xport Scene Graph"));
   exports->setToolTipsVisible(true);
