@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "app/cli/progress_bar.h"
+#include "core/ontology/scene_binding.h"
 #include "core/pipeline/prepare.h"
 #include "core/scene/formats/gqa_tags.h"
 #include "core/scene/formats/ogsgg_json.h"
@@ -131,6 +132,12 @@ Status save(const Dataset& ds, const std::string& path, const std::string& forma
 int runConvert(const Options& o) {
   auto ds = load(o, o.inputs.front());
   if (!ds) return fail(ds.error());
+  if (!o.ontology.empty()) {  // the vocabularies (and so a Label Studio config) list the ontology's names too
+    auto onto = Ontology::load(o.ontology);
+    if (!onto) return fail(onto.error());
+    const size_t added = SceneBinding::addOntologyNames(*onto, ds->classes, ds->predicates);
+    std::cerr << o.ontology << ": " << added << " of its class and predicate names added to the vocabularies\n";
+  }
   if (auto s = save(*ds, o.output, o.to); !s) return fail(s.error());
   std::cerr << "wrote " << o.output << ": " << ds->images.size() << " images\n" << statsTable({{"converted", computeStats(*ds)}});
   return 0;
@@ -283,6 +290,8 @@ void addDatasetCommand(CLI::App& app, int& exitCode) {
   CLI::App* convert = cmd->add_subcommand("convert", "Read any supported format, write og-sgg JSON or TERESA");
   reading(convert, false);
   writing(convert);
+  convert->add_option("--ontology", o->ontology,
+                      "also list this ontology's classes and predicates in the written vocabularies (a Label Studio config offers them all)");
   convert->callback([o, &exitCode] { exitCode = runConvert(*o); });
 
   CLI::App* filter = cmd->add_subcommand("filter", "Ad-hoc image filters, then the predicate map (triplets that map to nothing dropped)");

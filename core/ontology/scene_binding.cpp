@@ -46,6 +46,27 @@ SceneBinding SceneBinding::bind(const Ontology& ontology, const Vocabulary& clas
   return b;
 }
 
+size_t SceneBinding::addOntologyNames(const Ontology& ontology, Vocabulary& classes, Vocabulary& predicates) {
+  const SceneBinding b = bind(ontology, classes, predicates);
+  size_t added = 0;
+  std::vector<char> named(static_cast<size_t>(ontology.classCount()), 0);
+  for (int k : b.classes)
+    if (k >= 0) named[static_cast<size_t>(k)] = 1;
+  for (int k : ontology.declaredClasses()) {
+    const std::string& label = ontology.cls(k).label;
+    if (named[static_cast<size_t>(k)] || label.empty() || classes.find(label)) continue;
+    classes.add(label);
+    ++added;
+  }
+  for (int p = 0; p < ontology.propertyCount(); ++p) {
+    const std::string& label = ontology.property(p).label;
+    if (b.predicateOf[static_cast<size_t>(p)] >= 0 || label.empty() || predicates.find(label)) continue;
+    predicates.add(label);
+    ++added;
+  }
+  return added;
+}
+
 int SceneBinding::ontologyClass(int vocabClass) const {
   return vocabClass >= 0 && vocabClass < static_cast<int>(classes.size()) ? classes[static_cast<size_t>(vocabClass)] : -1;
 }

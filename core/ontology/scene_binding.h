@@ -20,6 +20,10 @@ struct SceneBinding {
   std::vector<std::string> problems;        // one sentence per unmatched or ambiguous name
 
   static SceneBinding bind(const Ontology& ontology, const Vocabulary& classes, const Vocabulary& predicates);
+  /** Appends to the vocabularies, by label, the ontology's declared classes and its object properties that no name of
+   *  them matches (ids already given keep their meaning): what a labelling config written for the ontology lists.
+   *  Returns how many names were added. */
+  static size_t addOntologyNames(const Ontology& ontology, Vocabulary& classes, Vocabulary& predicates);
   int ontologyClass(int vocabClass) const;
   int ontologyProperty(int vocabPredicate) const;
 };

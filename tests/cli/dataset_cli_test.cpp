@@ -35,6 +35,44 @@ TEST(DatasetCli, ConvertToTeresaAndBack) {
   EXPECT_EQ(back->images.size(), 4u);
 }
 
+// A test set handed to Label Studio with --ontology: its labelling config offers every class and predicate of the
+// ontology (teresa.owl: 18 classes, 8 predicates), the dataset's own first, and the annotations read back unchanged.
+TEST(DatasetCli, LabelStudioConfigListsTheOntologysNames) {
+  const std::string dir = test::scratchDir("cli-label-studio-config");
+  const std::string check = test::repoPath("tests/data/scenes/teresa-check.json");
+  const CliRun r = ogsgg("dataset convert " + check + " --ontology " + kTeresa + " --to label-studio -o " + dir + "/ls.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto before = readDataset(check);
+  ASSERT_TRUE(before);
+  EXPECT_THAT(r.out, HasSubstr(std::to_string(18 - before->classes.size() + 8 - before->predicates.size()) + " of its class and predicate names added"));
+  std::string config;
+  ASSERT_TRUE(readFile(dir + "/ls-config.xml", config));
+  size_t labels = 0, relations = 0;
+  for (size_t at = 0; (at = config.find("<Label value=", at)) != std::string::npos; ++at) ++labels;
+  for (size_t at = 0; (at = config.find("<Relation value=", at)) != std::string::npos; ++at) ++relations;
+  EXPECT_EQ(labels, 18u) << config;
+  EXPECT_EQ(relations, 8u) << config;
+  for (const char* name : {"walking frame", "grabbable object", "whiteboard", "sitting at", "below"})
+    EXPECT_THAT(config, HasSubstr(std::string("value=\"") + name + "\"")) << name;
+  EXPECT_LT(config.find("value=\"" + before->classes.name(0) + "\""), config.find("value=\"walking frame\""));
+  auto back = readDataset(dir + "/ls.json");
+  ASSERT_TRUE(back) << back.error().what();
+  ASSERT_EQ(back->images.size(), before->images.size());
+  for (size_t i = 0; i < back->images.size(); ++i) {
+    ASSERT_EQ(back->images[i].triplets.size(), before->images[i].triplets.size());
+    for (size_t t = 0; t < back->images[i].triplets.size(); ++t) {
+      const Triplet &a = before->images[i].triplets[t], &b = back->images[i].triplets[t];
+      EXPECT_EQ(back->predicates.name(b.p), before->predicates.name(a.p));
+      EXPECT_EQ(back->classes.name(back->images[i].objects[static_cast<size_t>(b.s)].cls),
+                before->classes.name(before->images[i].objects[static_cast<size_t>(a.s)].cls));
+    }
+  }
+  // A bad ontology is named.
+  const CliRun bad = ogsgg("dataset convert " + check + " --ontology " + dir + "/missing.owl --to label-studio -o " + dir + "/x.json");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_THAT(bad.out, HasSubstr("missing.owl"));
+}
+
 TEST(DatasetCli, FilterMapsAndDrops) {
   const std::string dir = test::scratchDir("cli-filter");
   const CliRun r = ogsgg("dataset filter " + kVg + " --ontology " + kTeresa + " --predicate-map " + kMap + " -o " + dir + "/f.json");

@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/ontology/ontology.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "tests/widgets/gui_test_support.h"
@@ -102,6 +103,20 @@ class AssistDocumentTest : public QObject {
     QVERIFY2(lead.exportDataset(psg, "psg", &error), qPrintable(error));
     QCOMPARE(datasetFormatFor(psg.toStdString())->name(), std::string("psg"));
     QCOMPARE(lead.datasetPath(), ls);  // the document keeps its own file
+    // Exported for Label Studio with an ontology, its labelling config offers every class and predicate of it
+    // (teresa.owl: 18 and 8), while the document's vocabulary stays as it was.
+    auto onto = Ontology::load(test::repoFile("ontologies/teresa.owl").toStdString());
+    QVERIFY(onto);
+    lead.setOntology(std::make_shared<const Ontology>(std::move(onto).value()));
+    const int classesBefore = lead.dataset().classes.size();
+    const QString again = tmp.filePath(QStringLiteral("again.json"));
+    QVERIFY2(lead.exportDataset(again, "label-studio", &error), qPrintable(error));
+    QFile config(tmp.filePath(QStringLiteral("again-config.xml")));
+    QVERIFY(config.open(QIODevice::ReadOnly));
+    const QString xml = QString::fromUtf8(config.readAll());
+    QCOMPARE(xml.count(QStringLiteral("<Label value=")), 18);
+    QCOMPARE(xml.count(QStringLiteral("<Relation value=")), 8);
+    QCOMPARE(lead.dataset().classes.size(), classesBefore);
   }
 
   void proposalsAcceptRejectUndo() {

@@ -1,6 +1,7 @@
 #include "widgets/annotate/annotation_document.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include <QDateTime>
@@ -9,6 +10,7 @@
 #include <QImageReader>
 #include <QMap>
 
+#include "core/ontology/scene_binding.h"
 #include "core/scene/image_files.h"
 #include "core/util/text.h"
 #include "core/scene/formats/dataset_format.h"
@@ -410,7 +412,13 @@ bool AnnotationDocument::saveAs(const QString& path, QString* error) {
 }
 
 bool AnnotationDocument::exportDataset(const QString& path, const std::string& format, QString* error) const {
-  if (auto st = writeDataset(m_dataset, ss(path), format); !st) {
+  // A Label Studio labelling config offers the ontology's classes and predicates, not only those used so far.
+  std::optional<Dataset> widened;
+  if (m_ontology && format == "label-studio") {
+    widened = m_dataset;
+    SceneBinding::addOntologyNames(*m_ontology, widened->classes, widened->predicates);
+  }
+  if (auto st = writeDataset(widened ? *widened : m_dataset, ss(path), format); !st) {
     if (error) *error = qs(st.error().what());
     return false;
   }
