@@ -8,6 +8,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/ontology/scene_binding.h"
 #include "core/scene/formats/dataset_format.h"
 #include "core/scores/score_table.h"
 #include "python/src/py_common.h"
@@ -38,9 +39,12 @@ py::tuple readDatasetPy(const std::string& path, const std::string& names, const
   return py::make_tuple(imagesToPython(d), namesToPython(d));
 }
 
-void writeDatasetPy(const std::string& path, const py::handle& images, const py::handle& names, const std::string& format) {
+void writeDatasetPy(const std::string& path, const py::handle& images, const py::handle& names, const std::string& format,
+                    const py::object& ontology) {
   pathArg(path, "path");
-  const Dataset d = datasetFromPython(images, names, path);
+  Dataset d = datasetFromPython(images, names, path);
+  // The vocabularies (and so a Label Studio config) offer the ontology's classes and predicates too.
+  if (!ontology.is_none()) SceneBinding::addOntologyNames(ontology.cast<const Ontology&>(), d.classes, d.predicates);
   py::gil_scoped_release unlocked;
   check(writeDataset(d, path, format));
 }
@@ -97,8 +101,10 @@ void bindDatasets(py::module_& m) {
         "Studio export (annotator: whose, when it holds several), a TERESA folder, VG-SGG (.h5 with its dicts) or GQA: returns (images, names), "
         "images as og-sgg JSON dicts, names as {\"objs\", \"attrs\", \"rels\"}");
   m.def("write_dataset", &writeDatasetPy, py::arg("path"), py::arg("images"), py::arg("names"), py::arg("format") = "",
+        py::arg("ontology") = py::none(),
         "Writes atomically: og-sgg JSON (and <stem>-names.json beside it) or, for a folder or format=\"teresa\", TERESA; format "
-        "\"sgg-coco\", \"psg\" or \"label-studio\" (with <stem>-config.xml beside it) writes those");
+        "\"sgg-coco\", \"psg\" or \"label-studio\" (with <stem>-config.xml beside it) writes those. With an ontology, the written "
+        "vocabularies list its classes and predicates too (a Label Studio config then offers them all)");
   m.def("dataset_formats", [] {
     std::vector<std::string> out;
     for (const DatasetFormat* f : datasetFormats()) out.push_back(f->name());

@@ -125,6 +125,26 @@ def test_label_studio_export_and_config_are_what_label_studio_reads(tmp_path):
     assert view.find("RectangleLabels").get("toName") == view.find("Image").get("name")
 
 
+def test_label_studio_config_for_an_ontology_offers_all_its_names(tmp_path, ontology):
+    images, names = ogsgg.read_dataset(str(SAMPLE))
+    out = tmp_path / "tasks.json"
+    ogsgg.write_dataset(str(out), images[:3], names, format="label-studio", ontology=ontology)
+    import xml.etree.ElementTree as ET
+    view = ET.fromstring((tmp_path / "tasks-config.xml").read_text())
+    labels = [l.get("value") for l in view.find("RectangleLabels")]
+    relations = [r.get("value") for r in view.find("Relations")]
+    assert labels[:len(names["objs"])] == names["objs"]  # the dataset's own first, in their order
+    assert len(labels) == 18 and {"furniture", "grabbable object"} <= set(labels)
+    assert relations == names["rels"]  # the sample already uses all 8 predicates
+    assert [t["rels"] for t in read_label_studio(out)] == [t["rels"] for t in read_label_studio_written(images[:3], names, tmp_path)]
+
+
+def read_label_studio_written(images, names, tmp_path):
+    plain = tmp_path / "plain.json"
+    ogsgg.write_dataset(str(plain), images, names, format="label-studio")
+    return read_label_studio(plain)
+
+
 def test_label_studio_with_two_annotators_asks_whose(tmp_path):
     images, names = ogsgg.read_dataset(str(SAMPLE))
     one = tmp_path / "one.json"
