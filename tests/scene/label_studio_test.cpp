@@ -97,7 +97,7 @@ TEST(LabelStudio, WritesTheExportAndItsLabellingConfig) {
     ASSERT_EQ(datasetFormatFor(path)->name(), "label-studio");
     auto back = readDataset(path);
     ASSERT_TRUE(back) << back.error().what();
-    // Classes and predicates as first used, so compare by name; boxes through percent, to 1e-9 px.
+    // Classes and predicates as first used, so compare by name; boxes exactly.
     ASSERT_EQ(back->images.size(), ds.images.size());
     for (size_t i = 0; i < ds.images.size(); ++i) {
       const SceneGraph &a = ds.images[i], &b = back->images[i];
@@ -109,9 +109,7 @@ TEST(LabelStudio, WritesTheExportAndItsLabellingConfig) {
       }
       for (size_t k = 0; k < a.objects.size(); ++k) {
         EXPECT_EQ(back->classes.name(b.objects[k].cls), ds.classes.name(a.objects[k].cls));
-        EXPECT_NEAR(b.objects[k].box.x, a.objects[k].box.x, 1e-9);
-        EXPECT_NEAR(b.objects[k].box.w, a.objects[k].box.w, 1e-9);
-        EXPECT_NEAR(b.objects[k].box.h, a.objects[k].box.h, 1e-9);
+        EXPECT_EQ(b.objects[k].box, a.objects[k].box) << "image " << a.id << " object " << k;  // (quarter pixels too)
       }
       ASSERT_EQ(b.triplets.size(), a.triplets.size());
       for (size_t k = 0; k < a.triplets.size(); ++k) {

@@ -153,8 +153,13 @@ class LabelStudioReader {
       std::string_view label;
       if (value["rectanglelabels"].get(v) || v.get_array().get(labels) || labels.size() != 1 || labels.at(0).get_string().get(label))
         return error(rf + ".value.rectanglelabels", "a rectangle needs exactly one label (its class)");
-      const Box box{p[0] / 100.0 * static_cast<double>(w), p[1] / 100.0 * static_cast<double>(h), p[2] / 100.0 * static_cast<double>(w),
-                    p[3] / 100.0 * static_cast<double>(h)};
+      // Percent back to pixels. Through percent a value comes back a few ulps off; one that close to a value of at
+      // most 6 decimals (a whole, half, quarter pixel ...) is that value, so a box written here comes back as it was.
+      const auto pixels = [](double percent, int side) {
+        const double px = percent * static_cast<double>(side) / 100.0, decimal = std::round(px * 1e6) / 1e6;
+        return std::abs(px - decimal) <= 1e-12 * std::max(1.0, std::abs(px)) ? decimal : px;
+      };
+      const Box box{pixels(p[0], w), pixels(p[1], h), pixels(p[2], w), pixels(p[3], h)};
       if (const std::string why = boxProblem(box); !why.empty()) return error(rf + ".value", why);
       if (region.count(std::string(rid))) return error(rf + ".id", "repeats the region id \"" + printable(std::string(rid), 40) + "\"");
       region[std::string(rid)] = static_cast<int>(g.objects.size());
