@@ -1,0 +1,111 @@
+// `ogsgg review`: the review queue of likely annotation errors (core/curate/review.h), ranked, with evidence; with
+// --manifest, how well it finds the errors a synthetic annotation was given (`ogsgg synth --noise`).
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/command_error.h"
+#include "app/cli/command_list.h"
+#include "app/cli/command_module.h"
+#include "app/cli/model_commands.h"
+#include "app/cli/progress_bar.h"
+#include "app/cli/semantics_option.h"
+#include "core/curate/review.h"
+#include "core/curate/review_report.h"
+#include "core/curate/review_scoring.h"
+#include "core/model/model_scores.h"
+#include "core/scene/formats/dataset_format.h"
+#include "core/scene/image_files.h"
+
+namespace ogsgg::cli {
+
+namespace {
+
+struct Options {
+  std::string ontology, dataset, names, model, scores, vectors = defaultVectorsPath(), proposals, output, manifest, images;
+  std::string semantics = "restrictions";
+  ReviewOptions review;
+  size_t show = 20;
+  int threads = 0;
+};
+
+int run(Options o) {
+  if (!o.model.empty() && !o.scores.empty()) return fail(makeError("give --model or --scores, not both"));
+  const auto start = std::chrono::steady_clock::now();
+  auto onto = Ontology::load(o.ontology);
+  if (!onto) return fail(onto.error());
+  DatasetReadOptions r;
+  r.namesPath = o.names;
+  r.split = DatasetSplit::All;
+  auto ds = readDataset(o.dataset, r);
+  if (!ds) return fail(ds.error());
+  std::optional<ScoreSet> scores;
+  if (!o.model.empty()) {
+    auto model = SceneGraphModel::load(o.model);
+    if (!model) return fail(model.error());
+    auto vectors = SemanticVectors::load(o.vectors);
+    if (!vectors) return fail(vectors.error());
+    auto predicted = predictDataset(*model, *ds, *vectors, {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.dataset) : o.images});
+    if (!predicted) return fail(predicted.error());
+    scores = std::move(predicted).value();
+    if (auto s = fitScores(*scores, *ds, o.model, {MissingColumn::NaN, true}); !s) return fail(s.error());
+  } else if (!o.scores.empty()) {
+    auto read = readScoresFor(o.scores, *ds, {MissingColumn::NaN, true});
+    if (!read) return fail(read.error());
+    scores = std::move(read).value();
+  }
+  std::optional<Dataset> proposals;
+  if (!o.proposals.empty()) {
+    auto read = readDataset(o.proposals);
+    if (!read) return fail(read.error());
+    proposals = std::move(read).value();
+  }
+  o.review.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;  // CLI11 checked the name
+  o.review.run = {o.threads, progressBar("review")};
+  auto report = reviewDataset(*ds, *onto, scores ? &*scores : nullptr, proposals ? &*proposals : nullptr, o.review);
+  if (!report) return fail(report.error());
+  if (!o.output.empty())
+    if (auto s = writeReview(*report, *ds, o.output); !s) return fail(s.error());
+  std::cout << reviewMarkdown(*report, *ds, o.show);
+  if (!o.manifest.empty()) {
+    auto manifest = readManifest(o.manifest, *ds);
+    if (!manifest) return fail(manifest.error());
+    std::cout << "\n## Against the manifest (" << o.manifest << ")\n\n"
+              << manifestScoreMarkdown(scoreAgainstManifest(*report, *manifest, *ds, *onto, o.review.semantics));
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "reviewed " << ds->images.size() << " images: " << report->findings.size() << " findings in " << secs << " s"
+            << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addReviewCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("review", commandSummary("review"));
+  cmd->add_option("--ontology", o->ontology, "OWL ontology")->required();
+  cmd->add_option("--dataset", o->dataset, "the annotated dataset to review (any readable format)")->required();
+  cmd->add_option("--names", o->names, "names file of an og-sgg JSON dataset");
+  cmd->add_option("--model", o->model, "run this model (.safetensors) on the dataset's boxes");
+  cmd->add_option("--scores", o->scores, "or its scores (zip of <image id>.npy, or JSON); neither: violations, expected relations and duplicate boxes only");
+  cmd->add_option("--vectors", o->vectors, "word vectors for --model (default: the shipped WordNet vectors)");
+  cmd->add_option("--images", o->images, "VRD-RANS --model: folder of the images (default: images/ beside the dataset)");
+  cmd->add_option("--proposals", o->proposals, "a detector's boxes (ogsgg detect's dataset): box-class findings where it sees another class");
+  cmd->add_option("-o,--output", o->output, "the whole queue: .json, .csv or .md");
+  cmd->add_option("--manifest", o->manifest, "the noise manifest of `ogsgg synth --noise`: how well the review finds its errors (AP, recall)");
+  cmd->add_option("--show", o->show, "findings printed (default 20; the output file holds all)");
+  cmd->add_option("--missing-min", o->review.missingMinScore,
+                  "missing: the share of annotated triplets an unannotated one must score above (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--missing-per-image", o->review.missingPerImage, "missing: at most this many an image (default 10)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--duplicate-iou", o->review.duplicateIou, "duplicate-box: IoU of two boxes of a class (default 0.9)")->check(CLI::Range(0.0, 1.0));
+  addSemanticsOption(cmd, o->semantics);
+  cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
+  cmd->callback([o, &exitCode] { exitCode = run(*o); });
+}
+
+}  // namespace ogsgg::cli
+
+OGSGG_COMMAND_MODULE(ogsgg::cli::addReviewCommand)

@@ -1,0 +1,8 @@
+# Curation of a test set (DESIGN.md "Curation"): the review queue of likely annotation errors, and the errors a
+# synthetic annotation is given on purpose to measure it. Above eval and ontology; no model code (scores come in).
+add_library(ogsgg_curate
+  annotation_noise.cpp
+  review.cpp
+  review_report.cpp
+  review_scoring.cpp)
+target_link_libraries(ogsgg_curate PUBLIC ogsgg_ontology ogsgg_eval ogsgg_scene ogsgg_scores ogsgg_util PRIVATE nlohmann_json::nlohmann_json)

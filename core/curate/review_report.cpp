@@ -1,0 +1,120 @@
+#include "core/curate/review_report.h"
+
+#include <cstdio>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/atomic_file.h"
+#include "core/util/text.h"
+
+namespace ogsgg {
+
+namespace {
+
+std::string percent(double v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string tripletText(const Dataset& ds, const SceneGraph& g, const Triplet& t) {
+  return objectLabel(ds.classes, g, t.s) + " " + ds.predicates.name(t.p) + " " + objectLabel(ds.classes, g, t.o);
+}
+
+std::string fixText(const Dataset& ds, const SceneGraph& g, const FindingFix& fix) {
+  switch (fix.kind) {
+    case FindingFix::Kind::None: return "";
+    case FindingFix::Kind::SetPredicate: return "make it " + tripletText(ds, g, fix.triplet);
+    case FindingFix::Kind::Reverse: return "reverse it: " + tripletText(ds, g, fix.triplet);
+    case FindingFix::Kind::AddTriplet: return "add " + tripletText(ds, g, fix.triplet);
+    case FindingFix::Kind::DeleteObject: return "delete " + objectLabel(ds.classes, g, fix.object);
+    case FindingFix::Kind::SetClass: return "make " + objectLabel(ds.classes, g, fix.object) + " a " + fix.className;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string reviewJson(const ReviewReport& r, const Dataset& ds) {
+  nlohmann::json findings = nlohmann::json::array();
+  for (const Finding& f : r.findings) {
+    const SceneGraph& g = ds.images[f.image];
+    nlohmann::json j{{"kind", findingKindName(f.kind)}, {"image", g.id}, {"objects", f.objects}, {"score", f.score}, {"evidence", f.evidence}};
+    if (f.triplet) j["triplet"] = {f.triplet->s, ds.predicates.name(f.triplet->p), f.triplet->o};
+    nlohmann::json fix{{"kind", fixKindName(f.fix.kind)}};
+    if (f.fix.triplet.p >= 0) fix["triplet"] = {f.fix.triplet.s, ds.predicates.name(f.fix.triplet.p), f.fix.triplet.o};
+    if (f.fix.object >= 0) fix["object"] = f.fix.object;
+    if (!f.fix.className.empty()) fix["class"] = f.fix.className;
+    if (f.fix.kind != FindingFix::Kind::None) fix["text"] = fixText(ds, g, f.fix);
+    j["fix"] = std::move(fix);
+    findings.push_back(std::move(j));
+  }
+  nlohmann::json images = nlohmann::json::array();
+  for (const ImageReview& i : r.images) images.push_back({{"image", ds.images[i.image].id}, {"score", i.score}, {"findings", i.findings}});
+  nlohmann::json counts = nlohmann::json::object();
+  for (FindingKind k : kAllFindingKinds) counts[findingKindName(k)] = 0;
+  for (const Finding& f : r.findings) counts[findingKindName(f.kind)] = counts[findingKindName(f.kind)].get<size_t>() + 1;
+  return nlohmann::json{{"model", r.withModel}, {"proposals", r.withProposals}, {"counts", counts}, {"images", images}, {"findings", findings}}.dump(1) + "\n";
+}
+
+std::string reviewCsv(const ReviewReport& r, const Dataset& ds) {
+  std::string out = "rank,kind,image,score,objects,triplet,evidence,fix\n";
+  size_t rank = 0;
+  for (const Finding& f : r.findings) {
+    const SceneGraph& g = ds.images[f.image];
+    std::string objects;
+    for (int k : f.objects) {
+      if (!objects.empty()) objects += ' ';
+      objects += std::to_string(k);
+    }
+    out += std::to_string(++rank) + "," + findingKindName(f.kind) + "," + csvField(g.id) + "," + percent(f.score) + "," + objects + "," +
+           csvField(f.triplet ? tripletText(ds, g, *f.triplet) : "") + "," + csvField(f.evidence) + "," + csvField(fixText(ds, g, f.fix)) + "\n";
+  }
+  return out;
+}
+
+std::string reviewMarkdown(const ReviewReport& r, const Dataset& ds, size_t limit) {
+  std::map<FindingKind, size_t> counts;
+  for (const Finding& f : r.findings) ++counts[f.kind];
+  std::string out = "# Review: " + std::to_string(r.findings.size()) + " findings in " + std::to_string(ds.images.size()) + " images" +
+                    (r.withModel ? "" : " (no model: violations, expected relations, duplicate boxes only)") + "\n\n| kind | findings |\n|---|---:|\n";
+  for (FindingKind k : kAllFindingKinds) out += std::string("| ") + findingKindName(k) + " | " + std::to_string(counts[k]) + " |\n";
+  out += "\n## Images to look at first\n\n| image | score | findings |\n|---|---:|---:|\n";
+  size_t shown = 0;
+  for (const ImageReview& i : r.images) {
+    if (i.findings == 0 || ++shown > 20) break;
+    out += "| " + ds.images[i.image].id + " | " + percent(i.score) + " | " + std::to_string(i.findings) + " |\n";
+  }
+  out += "\n## Findings, best first\n\n| # | kind | image | score | evidence | fix |\n|---:|---|---|---:|---|---|\n";
+  size_t rank = 0;
+  for (const Finding& f : r.findings) {
+    if (limit && rank >= limit) break;
+    const SceneGraph& g = ds.images[f.image];
+    auto cell = [](std::string s) {
+      std::string o;
+      for (char c : s) o += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+      return o;
+    };
+    out += "| " + std::to_string(++rank) + " | " + findingKindName(f.kind) + " | " + cell(g.id) + " | " + percent(f.score) + " | " + cell(f.evidence) +
+           " | " + cell(fixText(ds, g, f.fix)) + " |\n";
+  }
+  if (limit && r.findings.size() > limit) out += "\n(" + std::to_string(r.findings.size() - limit) + " more in the JSON or CSV output)\n";
+  return out;
+}
+
+Status writeReview(const ReviewReport& report, const Dataset& dataset, const std::string& path) {
+  const std::string text = path.ends_with(".json")  ? reviewJson(report, dataset)
+                           : path.ends_with(".csv") ? reviewCsv(report, dataset)
+                                                    : reviewMarkdown(report, dataset, 0);
+  return writeFileAtomic(path, text);
+}
+
+}  // namespace ogsgg
