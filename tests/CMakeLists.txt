@@ -34,6 +34,8 @@ ogsgg_add_test(pipeline predicate_map SOURCES pipeline/predicate_map_test.cpp LI
 ogsgg_add_test(pipeline augment_golden SOURCES pipeline/augment_golden_test.cpp LIBS ogsgg_pipeline nlohmann_json::nlohmann_json)
 ogsgg_add_test(pipeline stratifier SOURCES pipeline/stratifier_test.cpp LIBS ogsgg_pipeline)
 
+ogsgg_add_test(curate annotation_noise SOURCES curate/annotation_noise_test.cpp LIBS ogsgg_curate)
+ogsgg_add_test(curate review SOURCES curate/review_test.cpp LIBS ogsgg_curate)
 ogsgg_add_test(eval metrics SOURCES eval/metrics_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval metric_properties SOURCES eval/metrics_property_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogsgg_eval)

@@ -185,6 +185,9 @@ Result<NoiseManifest> readManifest(const std::string& path, const Dataset& ds) {
   for (const SceneGraph& g : ds.images) images.emplace(g.id, &g);
   NoiseManifest m;
   if (j.contains("seed") && j["seed"].is_number_unsigned()) m.seed = j["seed"].get<unsigned>();
+  if (j.contains("rates") && j["rates"].is_object())
+    for (auto [name, slot] : {std::pair{"wrong", &m.rates.wrong}, {"reversed", &m.rates.reversed}, {"missing", &m.rates.missing}, {"duplicate", &m.rates.duplicate}})
+      if (j["rates"].contains(name) && j["rates"][name].is_number()) *slot = j["rates"][name].get<double>();
   for (size_t i = 0; i < j["errors"].size(); ++i) {
     const nlohmann::json& e = j["errors"][i];
     const std::string at = "errors[" + std::to_string(i) + "]";
