@@ -97,9 +97,9 @@ void addReviewCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--manifest", o->manifest, "the noise manifest of `ogsgg synth --noise`: how well the review finds its errors (AP, recall)");
   cmd->add_option("--show", o->show, "findings printed (default 20; the output file holds all)");
   cmd->add_option("--missing-min", o->review.missingMinScore,
-                  "missing: the share of annotated triplets an unannotated one must score above (default 0.5)")
+                  "missing: the share of annotated triplets an unannotated one must score above (default 0.25)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--missing-per-image", o->review.missingPerImage, "missing: at most this many an image (default 10)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--missing-per-image", o->review.missingPerImage, "missing: at most this many an image, the best (default 20; 0: no limit)")->check(CLI::Range(0, 100000));
   cmd->add_option("--duplicate-iou", o->review.duplicateIou, "duplicate-box: IoU of two boxes of a class (default 0.9)")->check(CLI::Range(0.0, 1.0));
   addSemanticsOption(cmd, o->semantics);
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)");

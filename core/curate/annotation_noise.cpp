@@ -93,8 +93,13 @@ NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const Nois
     return prop >= 0 && binding.ontologyClass(cs) >= 0 && binding.ontologyClass(co) >= 0 && C.allowed(cs, co, prop);
   };
   std::vector<bool> symmetric(static_cast<size_t>(P), false);
+  std::vector<int> inverse(static_cast<size_t>(P), -1);
   for (int p = 0; p < P; ++p)
-    if (const int prop = binding.ontologyProperty(p); prop >= 0) symmetric[static_cast<size_t>(p)] = ontology.property(prop).has(Characteristic::Symmetric);
+    if (const int prop = binding.ontologyProperty(p); prop >= 0) {
+      symmetric[static_cast<size_t>(p)] = ontology.property(prop).has(Characteristic::Symmetric);
+      for (int inv : ontology.property(prop).inverses)
+        if (binding.predicateOf[static_cast<size_t>(inv)] >= 0) inverse[static_cast<size_t>(p)] = binding.predicateOf[static_cast<size_t>(inv)];
+    }
   for (size_t i = 0; i < dataset.images.size(); ++i) {
     SceneGraph& g = dataset.images[i];
     Draw draw{(static_cast<uint64_t>(seed) << 32) ^ (0xA0761D6478BD642Full * (i + 1))};
@@ -109,7 +114,8 @@ NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const Nois
       if (u < rates.wrong) {
         std::vector<int> options;
         for (int q = 0; q < P; ++q)
-          if (q != t.p && allowed(cs, co, q) && !clean.count({t.s, q, t.o}) && !noisy.count({t.s, q, t.o})) options.push_back(q);
+          if (q != t.p && q != inverse[static_cast<size_t>(t.p)] && allowed(cs, co, q) && !clean.count({t.s, q, t.o}) && !noisy.count({t.s, q, t.o}))
+            options.push_back(q);
         if (!options.empty()) {
           const Triplet wrong{t.s, options[draw.below(options.size())], t.o};
           noisy.erase({t.s, t.p, t.o});

@@ -3,7 +3,8 @@
 // finds can be scored against the truth (issue: the review queue; `ogsgg synth --noise`). Per triplet, one of:
 //   wrong-predicate  the predicate replaced by another the ontology allows for the pair's classes (C) that the clean
 //                    annotation neither states nor implies for the pair (a refused one would be a violation, found
-//                    already by the reasoner);
+//                    already by the reasoner), and not the predicate's inverse ((s, inverse of p, o) states (o, p, s):
+//                    a reversal, not another predicate);
 //   reversed         subject and object swapped, only where C allows the swapped triplet, the predicate is not
 //                    symmetric and the clean annotation does not state or imply it;
 //   missing          dropped;

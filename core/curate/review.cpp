@@ -146,6 +146,7 @@ struct ImageResult {
   std::vector<Finding> findings;
   std::vector<MissingCandidate> missing;    // the image's best, raw
   std::vector<float> annotatedScores;        // the model's raw scores of its annotated triplets
+  std::vector<std::pair<float, float>> readOtherwise;  // per wrong-predicate / reversed finding, in order: (annotated, alternative) raw
   std::vector<std::pair<Finding, float>> expectedMissing;  // with the best candidate's raw score (NaN: none)
 };
 
@@ -178,28 +179,40 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
   if (T && n >= 2) {
     for (const Triplet& t : g.triplets) {
       if (t.s == t.o) continue;
-      const float a = T->score(t.s, t.o, t.p);
-      if (!std::isfinite(a)) continue;
-      out.annotatedScores.push_back(a);
+      // A statement's score: the mean of the model's scores of its forms, (s, p, o) and (o, inverse of p, s) (for a
+      // symmetric p, (o, p, s)): two views of one fact, less noisy than either (docs/curation.md).
+      auto stated = [&](int s, int p, int o) {
+        float sum = 0;
+        int count = 0;
+        if (cx.allowed(cls(s), cls(o), p))
+          if (const float v = T->score(s, o, p); std::isfinite(v)) sum += v, ++count;
+        const int ip = cx.symmetric[static_cast<size_t>(p)] ? p : cx.inverse[static_cast<size_t>(p)];
+        if (ip >= 0 && cx.allowed(cls(o), cls(s), ip))
+          if (const float v = T->score(o, s, ip); std::isfinite(v)) sum += v, ++count;
+        return count ? sum / static_cast<float>(count) : NAN;
+      };
+      const float raw = T->score(t.s, t.o, t.p);
+      if (!std::isfinite(raw)) continue;
+      out.annotatedScores.push_back(raw);
+      const float a = stated(t.s, t.p, t.o);
       const int inv = cx.inverse[static_cast<size_t>(t.p)];
       int bestQ = -1;
       float b = -INFINITY;
       for (int q = 0; q < P; ++q) {
         if (q == t.p || q == inv || !cx.allowed(cls(t.s), cls(t.o), q) || closure.count({t.s, q, t.o})) continue;
-        const float v = T->score(t.s, t.o, q);
+        const float v = stated(t.s, q, t.o);
         if (std::isfinite(v) && v > b) b = v, bestQ = q;
       }
       float r = -INFINITY;
       std::string rWhy;
       if (!cx.symmetric[static_cast<size_t>(t.p)] && cx.allowed(cls(t.o), cls(t.s), t.p) && !closure.count({t.o, t.p, t.s})) {
-        if (const float v = T->score(t.o, t.s, t.p); std::isfinite(v)) r = v, rWhy = name(t.o) + " " + pred(t.p) + " " + name(t.s);
-        if (inv >= 0 && cx.allowed(cls(t.s), cls(t.o), inv))
-          if (const float v = T->score(t.s, t.o, inv); std::isfinite(v) && v > r) r = v, rWhy = name(t.s) + " " + pred(inv) + " " + name(t.o);
+        if (const float v = stated(t.o, t.p, t.s); std::isfinite(v)) r = v, rWhy = name(t.o) + " " + pred(t.p) + " " + name(t.s);
       }
       const double wrongScore = bestQ >= 0 && b > a ? logistic(b - a) : 0, reversedScore = r > a ? logistic(r - a) : 0;
       if (wrongScore > 0 && wrongScore >= reversedScore) {
         const Triplet fixed{t.s, bestQ, t.o};
         suggested.insert({fixed.s, fixed.p, fixed.o});
+        out.readOtherwise.push_back({raw, b});
         out.findings.push_back({FindingKind::WrongPredicate, index, {t.s, t.o}, t, wrongScore,
                                 "the model ranks " + pred(bestQ) + " (" + number(b) + ") above the annotated " + pred(t.p) + " (" + number(a) + ")",
                                 {FindingFix::Kind::SetPredicate, fixed, -1, {}}});
@@ -207,6 +220,7 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
         const Triplet fixed{t.o, t.p, t.s};
         suggested.insert({fixed.s, fixed.p, fixed.o});
         if (inv >= 0) suggested.insert({t.s, inv, t.o});
+        out.readOtherwise.push_back({raw, r});
         out.findings.push_back({FindingKind::Reversed, index, {t.s, t.o}, t, reversedScore,
                                 "the model prefers " + rWhy + " (" + number(r) + ") to " + said(t) + " (" + number(a) + ")",
                                 {FindingFix::Kind::Reverse, fixed, -1, {}}});
@@ -232,7 +246,7 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
           candidates.push_back({{s, q, o}, v});
         }
       }
-    const size_t keep = std::min(candidates.size(), static_cast<size_t>(std::max(0, opt.missingPerImage)));
+    const size_t keep = opt.missingPerImage > 0 ? std::min(candidates.size(), static_cast<size_t>(opt.missingPerImage)) : candidates.size();
     std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end(),
                       [](const MissingCandidate& x, const MissingCandidate& y) {
                         return x.raw != y.raw ? x.raw > y.raw : std::make_tuple(x.t.s, x.t.p, x.t.o) < std::make_tuple(y.t.s, y.t.p, y.t.o);
@@ -354,7 +368,14 @@ Result<ReviewReport> reviewDataset(const Dataset& ds, const Ontology& ontology, 
   report.withModel = scores != nullptr;
   report.withProposals = proposals != nullptr;
   for (ImageResult& r : results) {
-    for (Finding& f : r.findings) report.findings.push_back(std::move(f));
+    // An annotated triplet the model scores high among the annotated ones is probably right even where it ranks
+    // another predicate (or direction) higher: a pair can hold several relations. The finding's score is the margin's
+    // logistic times the share of annotated triplets scoring above this one (docs/curation.md, measured).
+    size_t other = 0;
+    for (Finding& f : r.findings) {
+      if (f.kind == FindingKind::WrongPredicate || f.kind == FindingKind::Reversed) f.score *= 1 - shareBelow(r.readOtherwise[other++].first);
+      report.findings.push_back(std::move(f));
+    }
     for (const MissingCandidate& m : r.missing) {
       const double score = shareBelow(m.raw);
       if (score < options.missingMinScore || score <= 0) continue;

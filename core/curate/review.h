@@ -47,8 +47,8 @@ struct Finding {
 struct ReviewOptions {
   Semantics semantics = Semantics::Restrictions;
   /** missing: the share of the annotated triplets an unannotated triplet must score above (its finding's score). */
-  double missingMinScore = 0.5;
-  int missingPerImage = 10;      // missing: at most this many an image, the best
+  double missingMinScore = 0.25;
+  int missingPerImage = 20;      // missing: at most this many an image, the best (0: no limit)
   double duplicateIou = 0.9;     // duplicate-box: same class and at least this overlap
   double boxClassIou = 0.5;      // box-class: the proposal that overlaps an annotated box most, at least this much
   double boxClassMinScore = 0.5; // box-class: and at least this confident

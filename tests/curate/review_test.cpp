@@ -71,7 +71,7 @@ TEST_F(Review, EachKindWithItsScoreEvidenceAndFix) {
   const Finding* wrong = find(*r, FindingKind::WrongPredicate);
   ASSERT_TRUE(wrong);
   EXPECT_EQ(*wrong->triplet, (Triplet{0, p("next to"), 1}));
-  EXPECT_NEAR(wrong->score, logistic(2.0 - 0.1), 1e-6);
+  EXPECT_NEAR(wrong->score, logistic(2.0 - 0.1), 1e-6);  // × (1 − 0): no annotated triplet scores below 0.1
   EXPECT_EQ(wrong->fix.kind, FindingFix::Kind::SetPredicate);
   EXPECT_EQ(wrong->fix.triplet, (Triplet{0, p("sitting on"), 1}));
   EXPECT_THAT(wrong->evidence, HasSubstr("ranks sitting on (2.00) above the annotated next to (0.10)"));
@@ -79,7 +79,7 @@ TEST_F(Review, EachKindWithItsScoreEvidenceAndFix) {
   const Finding* reversed = find(*r, FindingKind::Reversed);
   ASSERT_TRUE(reversed);
   EXPECT_EQ(*reversed->triplet, (Triplet{4, p("behind"), 3}));
-  EXPECT_NEAR(reversed->score, logistic(1.8 - 0.3), 1e-6);
+  EXPECT_NEAR(reversed->score, logistic(1.8 - 0.3) * (2.0 / 3.0), 1e-6);  // 1 of the 3 annotated triplets scores below 0.3
   EXPECT_EQ(reversed->fix.triplet, (Triplet{3, p("behind"), 4}));
   EXPECT_THAT(reversed->evidence, HasSubstr("prefers table 1 behind cup 1"));
 
