@@ -21,6 +21,7 @@ inline constexpr Command kCommands[] = {
     {"predict", "predict", "Run a scene graph model on a dataset's annotated boxes (predicate detection); write a score file"},
     {"detect", "detect", "Propose object boxes with a YOLO detector (Darknet or ONNX via OpenCV dnn): a pre-annotated dataset"},
     {"review", "curate", "The review queue of a dataset: likely annotation errors, ranked, with evidence and the fix each suggests"},
+    {"rank", "curate", "Which images of a pool to annotate next: uncertainty, coverage, disagreement, combined or random"},
     {"inspect", "inspect", "What the studio's predict view shows for one image, as files: graphs, pruned triplets, metrics, captions, Turtle"},
     {"train", "train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)"},
     {"experiment", "train", "The paper's experiment end to end: prepare, train, evaluate, report (LibTorch)"},

@@ -1,5 +1,6 @@
-// `ogsgg review`: the review queue of likely annotation errors (core/curate/review.h), ranked, with evidence; with
-// --manifest, how well it finds the errors a synthetic annotation was given (`ogsgg synth --noise`).
+// `ogsgg review` and `ogsgg rank`: the review queue of likely annotation errors (core/curate/review.h), ranked, with evidence; with
+// --manifest, how well it finds the errors a synthetic annotation was given (`ogsgg synth --noise`); which image of a
+// pool to annotate next (core/curate/acquisition.h).
 
 #include <chrono>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "app/cli/model_commands.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/semantics_option.h"
+#include "core/curate/acquisition.h"
 #include "core/curate/review.h"
 #include "core/curate/review_report.h"
 #include "core/curate/review_scoring.h"
@@ -80,7 +82,84 @@ int run(Options o) {
   return 0;
 }
 
+struct RankOptions {
+  std::string ontology, pool, annotated, model, scores, vectors = defaultVectorsPath(), output, images, policy = "combined";
+  std::string semantics = "restrictions";
+  size_t count = 0;
+  int pairs = 20, threads = 0;
+  unsigned seed = 1;
+};
+
+int runRank(const RankOptions& o) {
+  if (o.model.empty() == o.scores.empty()) return fail(makeError("give --model or --scores (one of them)"));
+  const auto start = std::chrono::steady_clock::now();
+  auto policy = parseAcquisitionPolicy(o.policy);
+  if (!policy) return fail(policy.error());
+  auto onto = Ontology::load(o.ontology);
+  if (!onto) return fail(onto.error());
+  DatasetReadOptions r;
+  r.split = DatasetSplit::All;
+  auto pool = readDataset(o.pool, r);
+  if (!pool) return fail(pool.error());
+  auto annotated = readDataset(o.annotated, r);
+  if (!annotated) return fail(annotated.error());
+  ScoreSet scores;
+  if (!o.model.empty()) {
+    auto model = SceneGraphModel::load(o.model);
+    if (!model) return fail(model.error());
+    auto vectors = SemanticVectors::load(o.vectors);
+    if (!vectors) return fail(vectors.error());
+    auto predicted = predictDataset(*model, *pool, *vectors, {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.pool) : o.images});
+    if (!predicted) return fail(predicted.error());
+    scores = std::move(predicted).value();
+    if (auto s = fitScores(scores, *pool, o.model, {MissingColumn::NaN, true}); !s) return fail(s.error());
+  } else {
+    auto read = readScoresFor(o.scores, *pool, {MissingColumn::NaN, true});
+    if (!read) return fail(read.error());
+    scores = std::move(read).value();
+  }
+  AcquisitionOptions a;
+  a.policy = *policy;
+  a.pairs = o.pairs;
+  a.seed = o.seed;
+  a.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;
+  a.run = {o.threads, progressBar("rank")};
+  auto ranking = rankPool(*pool, scores, *annotated, *onto, a);
+  if (!ranking) return fail(ranking.error());
+  const size_t shown = o.count ? std::min(o.count, ranking->size()) : ranking->size();
+  if (!o.output.empty()) {
+    if (auto s = writeRanking(*ranking, *pool, o.output, o.count); !s) return fail(s.error());
+  } else {
+    for (size_t i = 0; i < shown; ++i) std::cout << pool->images[(*ranking)[i].image].id << "\n";
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "ranked " << pool->images.size() << " images by " << o.policy << " in " << secs << " s"
+            << (o.output.empty() ? "" : "; the first " + std::to_string(shown) + " written to " + o.output) << "\n";
+  return 0;
+}
+
 }  // namespace
+
+void addRankCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<RankOptions>();
+  CLI::App* cmd = app.add_subcommand("rank", commandSummary("rank"));
+  cmd->add_option("--ontology", o->ontology, "OWL ontology")->required();
+  cmd->add_option("--pool", o->pool, "the images to choose from, with their boxes (any readable format)")->required();
+  cmd->add_option("--annotated", o->annotated, "the set annotated so far (coverage counts its triplets)")->required();
+  cmd->add_option("--model", o->model, "run this model (.safetensors) on the pool's boxes");
+  cmd->add_option("--scores", o->scores, "or its scores on the pool (zip of <image id>.npy, or JSON)");
+  cmd->add_option("--vectors", o->vectors, "word vectors for --model (default: the shipped WordNet vectors)");
+  cmd->add_option("--images", o->images, "VRD-RANS --model: folder of the pool's images (default: images/ beside it)");
+  cmd->add_option("--policy", o->policy, "uncertainty, entropy, coverage, disagreement, combined (default) or random")
+      ->check(CLI::IsMember({"uncertainty", "entropy", "coverage", "disagreement", "combined", "random"}));
+  cmd->add_option("-n", o->count, "the first N (default: all)");
+  cmd->add_option("--pairs", o->pairs, "the most likely pairs of each image looked at (default 20)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->seed, "random: the shuffle's seed");
+  cmd->add_option("-o,--output", o->output, "order.txt (an image id a line) or .csv (with each policy's value); default: ids on stdout");
+  addSemanticsOption(cmd, o->semantics);
+  cmd->add_option("--threads", o->threads, "worker threads (default: every core)");
+  cmd->callback([o, &exitCode] { exitCode = runRank(*o); });
+}
 
 void addReviewCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
@@ -108,4 +187,4 @@ void addReviewCommand(CLI::App& app, int& exitCode) {
 
 }  // namespace ogsgg::cli
 
-OGSGG_COMMAND_MODULE(ogsgg::cli::addReviewCommand)
+OGSGG_COMMAND_MODULE(ogsgg::cli::addReviewCommand, ogsgg::cli::addRankCommand)

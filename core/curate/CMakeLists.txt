@@ -1,6 +1,7 @@
 # Curation of a test set (DESIGN.md "Curation"): the review queue of likely annotation errors, and the errors a
 # synthetic annotation is given on purpose to measure it. Above eval and ontology; no model code (scores come in).
 add_library(ogsgg_curate
+  acquisition.cpp
   annotation_noise.cpp
   review.cpp
   review_report.cpp

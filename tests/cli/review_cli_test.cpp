@@ -1,6 +1,8 @@
 // `ogsgg synth --noise` and `ogsgg review` as a user runs them: known errors put in, the queue written in each form,
 // scored against the manifest; and what is wrong in the arguments named.
 
+#include <set>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -50,6 +52,35 @@ TEST(ReviewCli, NoisySynthReviewedAgainstItsManifest) {
     ASSERT_TRUE(readFile(dir + "/review." + ext, written));
     EXPECT_THAT(written, HasSubstr(std::string(ext) == "csv" ? "rank,kind,image,score" : "# Review: "));
   }
+}
+
+TEST(RankCli, APoolRankedByEachPolicy) {
+  const std::string dir = test::scratchDir("cli-rank");
+  ASSERT_EQ(test::ogsgg("synth --profile teresa-like --images 30 --seed 8 --out " + dir + "/pool").code, 0);
+  ASSERT_EQ(test::ogsgg("synth --profile teresa-like --images 5 --seed 9 --out " + dir + "/ann").code, 0);
+  const std::string base = "rank --ontology " + test::repoPath("ontologies/teresa.owl") + " --pool " + dir + "/pool/teresa-like.json --annotated " +
+                           dir + "/ann/teresa-like.json --model " + test::repoPath("resources/models/embedded.safetensors");
+  std::set<std::string> firsts;
+  for (const char* policy : {"uncertainty", "entropy", "coverage", "disagreement", "combined", "random"}) {
+    const test::CliRun r = test::ogsgg(base + " --policy " + policy + " -n 7 -o " + dir + "/" + policy + ".txt");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr(std::string("ranked 30 images by ") + policy));
+    std::string text;
+    ASSERT_TRUE(readFile(dir + "/" + policy + ".txt", text));
+    const std::vector<std::string> ids = nameLines(text);
+    ASSERT_EQ(ids.size(), 7u);
+    EXPECT_EQ(std::set<std::string>(ids.begin(), ids.end()).size(), 7u);
+    firsts.insert(text);
+  }
+  EXPECT_GT(firsts.size(), 3u);  // the policies choose differently
+  const test::CliRun csv = test::ogsgg(base + " --policy combined -o " + dir + "/all.csv");
+  ASSERT_EQ(csv.code, 0) << csv.out;
+  std::string text;
+  ASSERT_TRUE(readFile(dir + "/all.csv", text));
+  EXPECT_EQ(nameLines(text).size(), 31u);
+  const test::CliRun both = test::ogsgg(base + " --scores x.zip");
+  EXPECT_NE(both.code, 0);
+  EXPECT_THAT(both.out, HasSubstr("give --model or --scores (one of them)"));
 }
 
 TEST(ReviewCli, ClearErrors) {
