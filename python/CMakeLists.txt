@@ -18,8 +18,8 @@ message(STATUS "Python module: ogsgg for Python ${Python3_VERSION} (pybind11 ${p
 set(OGSGG_PYTHON_DIR "${CMAKE_BINARY_DIR}/python")
 set(OGSGG_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "Where the ogsgg package is installed, relative to the prefix")
 # NO_EXTRAS: no link-time optimisation (minutes on two cores) and no stripping (the debug info stays usable).
-pybind11_add_module(ogsgg_python MODULE NO_EXTRAS src/module.cpp src/py_common.cpp src/py_dataset.cpp src/py_eval.cpp src/py_ontology.cpp)
-target_link_libraries(ogsgg_python PRIVATE ogsgg_defaults ogsgg_eval ogsgg_ontology ogsgg_scene ogsgg_scores ogsgg_util)
+pybind11_add_module(ogsgg_python MODULE NO_EXTRAS src/module.cpp src/py_common.cpp src/py_curate.cpp src/py_dataset.cpp src/py_eval.cpp src/py_ontology.cpp)
+target_link_libraries(ogsgg_python PRIVATE ogsgg_defaults ogsgg_curate ogsgg_eval ogsgg_ontology ogsgg_scene ogsgg_scores ogsgg_util)
 target_compile_definitions(ogsgg_python PRIVATE OGSGG_VERSION="${PROJECT_VERSION}")
 set_target_properties(ogsgg_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY "${OGSGG_PYTHON_DIR}/ogsgg"
                                               CXX_VISIBILITY_PRESET hidden)

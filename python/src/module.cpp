@@ -8,6 +8,7 @@ namespace ogsgg::python {
 void bindOntology(py::module_& m);
 void bindDatasets(py::module_& m);
 void bindEvaluation(py::module_& m);
+void bindCuration(py::module_& m);
 }  // namespace ogsgg::python
 
 PYBIND11_MODULE(_core, m) {
@@ -19,4 +20,5 @@ PYBIND11_MODULE(_core, m) {
   bindOntology(m);
   bindDatasets(m);
   bindEvaluation(m);
+  bindCuration(m);
 }
