@@ -5,7 +5,7 @@ add_library(ogsgg_document
   annotate/edit_command.cpp
   shell/project_file.cpp)
 set_target_properties(ogsgg_document PROPERTIES AUTOMOC ON)
-target_link_libraries(ogsgg_document PUBLIC ogsgg_defaults ogsgg_ontology ogsgg_scene ogsgg_model Qt6::Gui)
+target_link_libraries(ogsgg_document PUBLIC ogsgg_defaults ogsgg_curate ogsgg_ontology ogsgg_scene ogsgg_model Qt6::Gui)
 
 # Qt widgets by feature; the app's main window only assembles them.
 add_library(ogsgg_widgets
@@ -28,6 +28,9 @@ add_library(ogsgg_widgets
   ontology/predicate_table_model.cpp
   ontology/restriction_list_widget.cpp
   ontology/rotated_header_view.cpp
+  review/review_panel.cpp
+  review/review_runner.cpp
+  review/review_table_model.cpp
   shell/key_sheet.cpp
   shell/main_window.cpp)
 set_target_properties(ogsgg_widgets PROPERTIES AUTOMOC ON)

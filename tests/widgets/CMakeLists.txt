@@ -16,6 +16,7 @@ ogsgg_add_gui_test(project_file)
 ogsgg_add_gui_test(assist_document)
 ogsgg_add_gui_test(assisted_annotation)
 ogsgg_add_gui_test(first_hour)
+ogsgg_add_gui_test(review)
 target_link_libraries(test_widgets_assisted_annotation PRIVATE ogsgg_test_networks)
 # It measures the UI thread's longest pause: alone, so another test's threads do not take its cores.
 set_tests_properties(widgets/assisted_annotation PROPERTIES RUN_SERIAL TRUE)

@@ -198,10 +198,17 @@ void AnnotateWorkspace::setImage(int image) {
 }
 
 void AnnotateWorkspace::nextImage() {
+  if (m_imageModel->sortsByAnnotateNext()) return stepInList(1);
   if (m_image + 1 < m_document->imageCount()) setImage(m_image + 1);
 }
 void AnnotateWorkspace::previousImage() {
+  if (m_imageModel->sortsByAnnotateNext()) return stepInList(-1);
   if (m_image > 0) setImage(m_image - 1);
+}
+void AnnotateWorkspace::stepInList(int step) {  // the next image as the list shows them ("annotate next" order)
+  const QModelIndex at = m_imageProxy->mapFromSource(m_imageModel->index(m_image));
+  const int row = at.isValid() ? at.row() + step : 0;
+  if (row >= 0 && row < m_imageProxy->rowCount()) setImage(m_imageProxy->mapToSource(m_imageProxy->index(row, 0)).row());
 }
 
 void AnnotateWorkspace::showViolation(int row) {
@@ -268,6 +275,15 @@ void AnnotateWorkspace::showPredicatePicker(int subject, int object, const QPoin
     choices.push_back({QString::fromStdString(o.name), QString::fromStdString(o.reason), o.allowed, QString::fromStdString(o.warning)});
   m_predicatePicker->setChoices(choices);
   m_predicatePicker->showAt(m_canvas->mapTo(this, at));
+}
+
+void AnnotateWorkspace::setAnnotateNext(std::vector<int> place) {
+  const bool on = !place.empty();
+  m_imageModel->setAnnotateNext(std::move(place));
+  m_imageProxy->setSortRole(ImageListModel::SortRole);
+  m_imageProxy->sort(on ? 0 : -1);
+  if (!on) m_imageProxy->invalidate();  // back to the dataset's order
+  if (m_image >= 0) m_imageList->scrollTo(m_imageProxy->mapFromSource(m_imageModel->index(m_image)));
 }
 
 void AnnotateWorkspace::applyImageFilter(const QString& text) {

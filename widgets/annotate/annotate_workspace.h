@@ -42,6 +42,8 @@ class AnnotateWorkspace : public QWidget {
   void editTripletAt(int row) { editTriplet(row); }
   /** Selects a violation of the current image in the panel and highlights its objects, as a click does. */
   void showViolation(int row);
+  /** The image list in "annotate next" order (place per image, -1: not ranked), or, empty, in the dataset's. */
+  void setAnnotateNext(std::vector<int> place);
 
   AnnotationCanvas* canvas() const { return m_canvas; }
   /** The class picker for something other than a drawn box (relabelling a proposal as it is accepted). */
@@ -75,6 +77,7 @@ class AnnotateWorkspace : public QWidget {
   void editTriplet(int row);
   bool confirmRefused(const QString& predicate);
   void applyImageFilter(const QString& text);
+  void stepInList(int step);
 
   AnnotationDocument* m_document;
   int m_image = -1;

@@ -44,6 +44,7 @@ class AnnotationCanvas : public QGraphicsView {
   void selectObject(int object);
   /** Objects drawn emphasised (a violation's or a triplet's), without changing the selection. */
   void highlight(const std::vector<int>& objects);
+  const std::set<int>& highlighted() const { return m_highlighted; }
   void fit();
   /** Where an image pixel is in viewport coordinates (for tests and tooltips). */
   QPoint viewportPoint(const QPointF& imagePoint) const;

@@ -264,6 +264,58 @@ void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predic
   pushEdit(i, std::move(d), tr("Change predicate to %1").arg(predicate));
 }
 
+bool AnnotationDocument::applyFinding(const Finding& f, const Dataset& reviewed, QString* why) {
+  auto fail = [&](const QString& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  const int i = static_cast<int>(f.image);
+  if (i < 0 || i >= imageCount() || f.image >= reviewed.images.size() || image(i).id != reviewed.images[f.image].id)
+    return fail(tr("the dataset has changed since the review"));
+  const SceneGraph& was = reviewed.images[f.image];
+  const SceneGraph& now = image(i);
+  if (now.objects.size() != was.objects.size()) return fail(tr("the image's boxes have changed since the review"));
+  for (size_t k = 0; k < now.objects.size(); ++k)
+    if (className(now.objects[k].cls).toStdString() != reviewed.classes.name(was.objects[k].cls))
+      return fail(tr("the image's boxes have changed since the review"));
+  const auto name = [&](int p) { return qs(reviewed.predicates.name(p)); };
+  const FindingFix& fix = f.fix;
+  switch (fix.kind) {
+    case FindingFix::Kind::None: return fail(tr("this finding suggests no change"));
+    case FindingFix::Kind::SetPredicate:
+    case FindingFix::Kind::Reverse: {
+      if (!f.triplet) return fail(tr("this finding suggests no change"));
+      const auto at = std::find_if(now.triplets.begin(), now.triplets.end(), [&](const Triplet& t) {
+        return t.s == f.triplet->s && t.o == f.triplet->o && predicateName(t.p) == name(f.triplet->p);
+      });
+      if (at == now.triplets.end()) return fail(tr("the triplet is no longer annotated"));
+      Draft d = draft(i);
+      const Triplet fixed{fix.triplet.s, d.predicateId(name(fix.triplet.p)), fix.triplet.o};
+      if (std::find(d.image.triplets.begin(), d.image.triplets.end(), fixed) != d.image.triplets.end())
+        d.image.triplets.erase(d.image.triplets.begin() + (at - now.triplets.begin()));  // already there: the wrong one goes
+      else
+        d.image.triplets[static_cast<size_t>(at - now.triplets.begin())] = fixed;
+      pushEdit(i, std::move(d),
+               fix.kind == FindingFix::Kind::Reverse
+                   ? tr("Review: reverse to %1 %2 %3").arg(objectName(i, fixed.s), name(fix.triplet.p), objectName(i, fixed.o))
+                   : tr("Review: %1 %2 %3").arg(objectName(i, fixed.s), name(fix.triplet.p), objectName(i, fixed.o)));
+      return true;
+    }
+    case FindingFix::Kind::AddTriplet:
+      if (!addTriplet(i, fix.triplet.s, name(fix.triplet.p), fix.triplet.o)) return fail(tr("the triplet is annotated already"));
+      return true;
+    case FindingFix::Kind::DeleteObject:
+      if (fix.object < 0 || fix.object >= static_cast<int>(now.objects.size())) return fail(tr("the box is gone"));
+      removeObject(i, fix.object);
+      return true;
+    case FindingFix::Kind::SetClass:
+      if (fix.object < 0 || fix.object >= static_cast<int>(now.objects.size())) return fail(tr("the box is gone"));
+      setObjectClass(i, fix.object, qs(fix.className));
+      return true;
+  }
+  return fail(tr("this finding suggests no change"));
+}
+
 const ImageAssist& AnnotationDocument::assist(int i) const {
   static const ImageAssist none;
   return i >= 0 && static_cast<size_t>(i) < m_assist.size() ? m_assist[static_cast<size_t>(i)] : none;

@@ -14,6 +14,7 @@
 
 #include "core/ontology/ontology.h"
 #include "core/ontology/pair_predicates.h"
+#include "core/curate/review.h"
 #include "core/ontology/reasoner.h"
 #include "core/scene/dataset.h"
 #include "widgets/annotate/edit_command.h"
@@ -67,6 +68,10 @@ class AnnotationDocument : public QObject {
   bool addTriplet(int image, int subject, const QString& predicate, int object);
   void removeTriplet(int image, int triplet);
   void setTripletPredicate(int image, int triplet, const QString& predicate);
+  /** Applies what a review finding suggests (change the predicate, reverse, add the triplet, delete the duplicate,
+   *  change the class) as one undo step. `reviewed`: the dataset the review saw, for the names. False, with `why`,
+   *  when the image has changed since so that the finding no longer fits (or it suggests nothing). */
+  bool applyFinding(const Finding& finding, const Dataset& reviewed, QString* why = nullptr);
 
   // Model assistance (each step undoable): proposals to accept or reject, suggestions to accept or reject.
   const ImageAssist& assist(int image) const;

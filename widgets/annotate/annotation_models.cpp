@@ -12,9 +12,15 @@ QString counted(qsizetype n, const QString& one, const QString& many) { return Q
 ImageListModel::ImageListModel(AnnotationDocument* document, QObject* parent) : QAbstractListModel(parent), m_document(document) {
   connect(document, &AnnotationDocument::reset, this, [this] {
     beginResetModel();
+    m_place.clear();
     endResetModel();
   });
   connect(document, &AnnotationDocument::imageEdited, this, [this](int i) { emit dataChanged(index(i), index(i)); });
+}
+
+void ImageListModel::setAnnotateNext(std::vector<int> place) {
+  m_place = std::move(place);
+  if (rowCount() > 0) emit dataChanged(index(0), index(rowCount() - 1), {SortRole, Qt::ToolTipRole});
 }
 
 int ImageListModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : m_document->imageCount(); }
@@ -33,7 +39,14 @@ QVariant ImageListModel::data(const QModelIndex& index, int role) const {
                problems ? QStringLiteral(", ") + counted(static_cast<qsizetype>(problems), tr("violation"), tr("violations")) : QString(),
                proposals ? QStringLiteral(", ") + counted(static_cast<qsizetype>(proposals), tr("proposal"), tr("proposals")) : QString());
     case Qt::DecorationRole: return problems ? QColor(214, 39, 40) : !g.triplets.empty() ? QColor(44, 160, 44) : QColor(170, 170, 170);
-    case Qt::ToolTipRole: return tr("Image %1: %2").arg(QString::fromStdString(g.id), state);
+    case Qt::ToolTipRole: {
+      const int place = static_cast<size_t>(index.row()) < m_place.size() ? m_place[static_cast<size_t>(index.row())] : -1;
+      return tr("Image %1: %2").arg(QString::fromStdString(g.id), state) + (place >= 0 ? tr("; annotate next: #%1").arg(place + 1) : QString());
+    }
+    case SortRole: {
+      const int place = static_cast<size_t>(index.row()) < m_place.size() ? m_place[static_cast<size_t>(index.row())] : -1;
+      return place >= 0 ? place : static_cast<int>(m_place.size()) + index.row();
+    }
     case StateRole: return state;
     case FilterRole: return QString::fromStdString(g.id) + QLatin1Char('\n') + state + (proposals ? tr("\nhas proposals") : QString());
     default: return {};

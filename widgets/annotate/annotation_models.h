@@ -2,6 +2,8 @@
 // Item models over the annotation document: the image list (with each image's state), the current
 // image's triplets (with their validation status), its violations and its objects.
 
+#include <vector>
+
 #include <QAbstractListModel>
 #include <QAbstractTableModel>
 
@@ -18,13 +20,19 @@ class ImageListModel : public QAbstractListModel {
   enum Role {
     StateRole = Qt::UserRole + 1,  // "not started", "annotated", "has violations"
     FilterRole,                    // what the image filter matches: the id and the state words, never the counts
+    SortRole,                      // the list's order: the dataset's, or the "annotate next" ranking first
   };
   explicit ImageListModel(AnnotationDocument* document, QObject* parent = nullptr);
+  /** Per image its place in the "annotate next" ranking (0 = first), or -1 (not ranked: after the ranked ones, in the
+   *  dataset's order); empty: the dataset's order. */
+  void setAnnotateNext(std::vector<int> place);
+  bool sortsByAnnotateNext() const { return !m_place.empty(); }
   int rowCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
 
  private:
   AnnotationDocument* m_document;
+  std::vector<int> m_place;
 };
 
 /** What an item model over one image of the document shares: the image shown (setImage), and a reset when a

@@ -15,6 +15,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTableView>
 #include <QTabWidget>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -34,6 +35,8 @@
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/predict/scene_graph_view.h"
+#include "widgets/review/review_panel.h"
+#include "widgets/review/review_runner.h"
 #include "widgets/shell/key_sheet.h"
 
 namespace ogsgg {
@@ -72,6 +75,21 @@ MainWindow::MainWindow(QWidget* parent)
   addDockWidget(Qt::BottomDockWidgetArea, graphs);
   resizeDocks({graphs}, {470}, Qt::Vertical);
   resizeDocks({objects}, {150}, Qt::Horizontal);  // a narrow list beside the triplets; the canvas keeps the room
+  m_review = new ReviewPanel(m_document, m_predict->runner());
+  auto* review = new QDockWidget(tr("Review"), this);
+  review->setObjectName(QStringLiteral("reviewDock"));
+  review->setWidget(m_review);
+  addDockWidget(Qt::BottomDockWidgetArea, review);
+  tabifyDockWidget(graphs, review);
+  graphs->raise();
+  connect(m_review, &ReviewPanel::showFinding, this, [this](int image, const std::vector<int>& highlighted) {
+    if (image != m_workspace->currentImage()) m_workspace->setImage(image);
+    m_workspace->canvas()->highlight(highlighted);
+  });
+  connect(m_workspace, &AnnotateWorkspace::imageChanged, m_review, &ReviewPanel::setImageFilter);
+  connect(m_review, &ReviewPanel::annotateNextReady, this, [this] {
+    if (m_sortAnnotateNext && m_sortAnnotateNext->isChecked()) applyAnnotateNext();
+  });
   connect(m_workspace, &AnnotateWorkspace::imageChanged, m_predict, &PredictPanel::setImage);
   connect(m_workspace, &AnnotateWorkspace::imageChanged, m_assist, &AssistController::setImage);
   connect(m_predict->view(), &ComparisonView::hoveredPair, this, [this](int s, int o) {
@@ -256,6 +274,14 @@ void MainWindow::buildMenus() {
   add(tools, tr("&Evaluate Dataset"), QKeySequence(), tr("Predict every annotated image and report R@K / mR@K as ogsgg evaluate"),
       [this] { m_predict->datasetEvaluation()->evaluate(); });
   add(tools, tr("&Fit Image"), QKeySequence(Qt::Key_F), tr("Fit the image in the canvas"), [this] { m_workspace->canvas()->fit(); });
+  add(tools, tr("Re&view Dataset"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R),
+      tr("Likely annotation errors of every image, best first (the Review panel: A applies a fix, X dismisses it)"), [this] {
+        auto* dock = findChild<QDockWidget*>(QStringLiteral("reviewDock"));
+        dock->show();
+        dock->raise();
+        m_review->refresh();
+        m_review->table()->setFocus();
+      });
   file->addSeparator();
   addAssistActions(file, tools,
                    {m_assist, m_workspace, m_workspace->canvas(), m_document, this, [this](const QString& m) { showError(m); },
@@ -272,8 +298,27 @@ void MainWindow::buildMenus() {
   view->addAction(findChild<QDockWidget*>(QStringLiteral("undoDock"))->toggleViewAction());
   view->addAction(findChild<QDockWidget*>(QStringLiteral("predictDock"))->toggleViewAction());
   view->addAction(findChild<QDockWidget*>(QStringLiteral("objectDock"))->toggleViewAction());
+  view->addAction(findChild<QDockWidget*>(QStringLiteral("reviewDock"))->toggleViewAction());
+  view->addSeparator();
+  m_sortAnnotateNext = add(view, tr("Sort Images by &Annotate Next"), QKeySequence(),
+                           tr("The images without triplets first, those the model and the ontology say are most worth annotating next"),
+                           [this](bool on) {
+                             if (!on) return m_workspace->setAnnotateNext({});
+                             if (m_review->runner()->report()) applyAnnotateNext();
+                             m_review->refresh();  // the ranking comes with the review, off the UI thread
+                           });
+  m_sortAnnotateNext->setCheckable(true);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   add(help, tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1), tr("Every key of the studio"), [this] { showShortcuts(); });
+}
+
+void MainWindow::applyAnnotateNext() {
+  std::vector<int> place(static_cast<size_t>(m_document->imageCount()), -1);
+  const auto& next = m_review->runner()->annotateNext();
+  for (size_t r = 0; r < next.size(); ++r)
+    if (next[r].image < place.size()) place[next[r].image] = static_cast<int>(r);
+  m_workspace->setAnnotateNext(std::move(place));
+  statusBar()->showMessage(tr("Images sorted by annotate next: %1 without triplets ranked").arg(next.size()), 8000);
 }
 
 void MainWindow::showShortcuts() {

@@ -14,6 +14,8 @@
 class QLabel;
 class QTabWidget;
 
+class QAction;
+
 namespace ogsgg {
 
 class AnnotateWorkspace;
@@ -22,6 +24,7 @@ class AssistController;
 class KeySheet;
 class OntologyPanel;
 class PredictPanel;
+class ReviewPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -41,6 +44,7 @@ class MainWindow : public QMainWindow {
   AnnotateWorkspace* workspace() const { return m_workspace; }
   PredictPanel* predictPanel() const { return m_predict; }
   AssistController* assist() const { return m_assist; }
+  ReviewPanel* reviewPanel() const { return m_review; }
   AnnotationDocument* document() const { return m_document; }
   QTabWidget* tabs() const { return m_tabs; }
   std::shared_ptr<const Ontology> ontology() const { return m_ontology; }
@@ -66,6 +70,7 @@ class MainWindow : public QMainWindow {
   void refreshRecentMenu();
   void updateTitle();
   void showShortcuts();
+  void applyAnnotateNext();
   bool confirmDiscard();
 
   AnnotationDocument* m_document;
@@ -73,6 +78,8 @@ class MainWindow : public QMainWindow {
   AnnotateWorkspace* m_workspace;
   PredictPanel* m_predict;
   AssistController* m_assist;
+  ReviewPanel* m_review = nullptr;
+  QAction* m_sortAnnotateNext = nullptr;
   QTabWidget* m_tabs;
   QLabel* m_errorBanner;
   class QMenu* m_recentMenu = nullptr;
