@@ -11,6 +11,10 @@ add_executable(bench_detect detect_bench.cpp)
 target_link_libraries(bench_detect PRIVATE ogsgg_defaults ogsgg_detect ogsgg_test_networks benchmark::benchmark)
 target_compile_definitions(bench_detect PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_curate curate_bench.cpp)
+target_link_libraries(bench_curate PRIVATE ogsgg_defaults ogsgg_curate ogsgg_inspect ogsgg_synth benchmark::benchmark)
+target_compile_definitions(bench_curate PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(bench_eval eval_bench.cpp)
 target_link_libraries(bench_eval PRIVATE ogsgg_defaults ogsgg_eval benchmark::benchmark)
 target_compile_definitions(bench_eval PRIVATE OGSGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
