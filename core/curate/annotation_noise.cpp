@@ -184,6 +184,10 @@ std::string manifestJson(const NoiseManifest& m, const Dataset& ds) {
 Result<NoiseManifest> readManifest(const std::string& path, const Dataset& ds) {
   std::string text;
   if (!readFile(path, text)) return makeFileError(path, fileProblem(path));
+  return parseManifest(text, path, ds);
+}
+
+Result<NoiseManifest> parseManifest(const std::string& text, const std::string& path, const Dataset& ds) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) return jsonSyntaxError(text, path);
   if (!j.is_object() || !j.contains("errors") || !j["errors"].is_array()) return fieldError(path, "errors", "missing or not a list");
@@ -193,7 +197,11 @@ Result<NoiseManifest> readManifest(const std::string& path, const Dataset& ds) {
   if (j.contains("seed") && j["seed"].is_number_unsigned()) m.seed = j["seed"].get<unsigned>();
   if (j.contains("rates") && j["rates"].is_object())
     for (auto [name, slot] : {std::pair{"wrong", &m.rates.wrong}, {"reversed", &m.rates.reversed}, {"missing", &m.rates.missing}, {"duplicate", &m.rates.duplicate}})
-      if (j["rates"].contains(name) && j["rates"][name].is_number()) *slot = j["rates"][name].get<double>();
+      if (j["rates"].contains(name) && j["rates"][name].is_number()) {
+        const double v = j["rates"][name].get<double>();
+        if (!(v >= 0 && v <= 1)) return fieldError(path, std::string("rates.") + name, "is not a rate from 0 to 1");
+        *slot = v;
+      }
   for (size_t i = 0; i < j["errors"].size(); ++i) {
     const nlohmann::json& e = j["errors"][i];
     const std::string at = "errors[" + std::to_string(i) + "]";

@@ -54,5 +54,6 @@ NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const Nois
 std::string manifestJson(const NoiseManifest& manifest, const Dataset& dataset);
 /** Read back against the noisy dataset's vocabularies; an unknown image, predicate or index is an error naming the entry. */
 Result<NoiseManifest> readManifest(const std::string& path, const Dataset& dataset);
+Result<NoiseManifest> parseManifest(const std::string& text, const std::string& name, const Dataset& dataset);
 
 }  // namespace ogsgg
