@@ -24,6 +24,21 @@ namespace ogsgg::cli {
 
 namespace {
 
+// The model's scores on a dataset's boxes: the model run on them (--model), or a score file (--scores); columns in the
+// dataset's predicate order (a predicate the model lacks is NaN).
+Result<ScoreSet> scoresFor(const Dataset& ds, const std::string& datasetPath, const std::string& modelPath, const std::string& scoresPath,
+                           const std::string& vectorsPath, const std::string& images, int threads) {
+  if (modelPath.empty()) return readScoresFor(scoresPath, ds, {MissingColumn::NaN, true});
+  auto model = SceneGraphModel::load(modelPath);
+  if (!model) return model.error();
+  auto vectors = SemanticVectors::load(vectorsPath);
+  if (!vectors) return vectors.error();
+  auto predicted = predictDataset(*model, ds, *vectors, {{threads, progressBar("predict")}, images.empty() ? imagesDirBeside(datasetPath) : images});
+  if (!predicted) return predicted.error();
+  if (auto s = fitScores(*predicted, ds, modelPath, {MissingColumn::NaN, true}); !s) return s.error();
+  return predicted;
+}
+
 struct Options {
   std::string ontology, dataset, names, model, scores, vectors = defaultVectorsPath(), proposals, output, manifest, images;
   std::string semantics = "restrictions";
@@ -43,19 +58,10 @@ int run(Options o) {
   auto ds = readDataset(o.dataset, r);
   if (!ds) return fail(ds.error());
   std::optional<ScoreSet> scores;
-  if (!o.model.empty()) {
-    auto model = SceneGraphModel::load(o.model);
-    if (!model) return fail(model.error());
-    auto vectors = SemanticVectors::load(o.vectors);
-    if (!vectors) return fail(vectors.error());
-    auto predicted = predictDataset(*model, *ds, *vectors, {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.dataset) : o.images});
-    if (!predicted) return fail(predicted.error());
-    scores = std::move(predicted).value();
-    if (auto s = fitScores(*scores, *ds, o.model, {MissingColumn::NaN, true}); !s) return fail(s.error());
-  } else if (!o.scores.empty()) {
-    auto read = readScoresFor(o.scores, *ds, {MissingColumn::NaN, true});
-    if (!read) return fail(read.error());
-    scores = std::move(read).value();
+  if (!o.model.empty() || !o.scores.empty()) {
+    auto s = scoresFor(*ds, o.dataset, o.model, o.scores, o.vectors, o.images, o.threads);
+    if (!s) return fail(s.error());
+    scores = std::move(s).value();
   }
   std::optional<Dataset> proposals;
   if (!o.proposals.empty()) {
@@ -103,28 +109,15 @@ int runRank(const RankOptions& o) {
   if (!pool) return fail(pool.error());
   auto annotated = readDataset(o.annotated, r);
   if (!annotated) return fail(annotated.error());
-  ScoreSet scores;
-  if (!o.model.empty()) {
-    auto model = SceneGraphModel::load(o.model);
-    if (!model) return fail(model.error());
-    auto vectors = SemanticVectors::load(o.vectors);
-    if (!vectors) return fail(vectors.error());
-    auto predicted = predictDataset(*model, *pool, *vectors, {{o.threads, progressBar("predict")}, o.images.empty() ? imagesDirBeside(o.pool) : o.images});
-    if (!predicted) return fail(predicted.error());
-    scores = std::move(predicted).value();
-    if (auto s = fitScores(scores, *pool, o.model, {MissingColumn::NaN, true}); !s) return fail(s.error());
-  } else {
-    auto read = readScoresFor(o.scores, *pool, {MissingColumn::NaN, true});
-    if (!read) return fail(read.error());
-    scores = std::move(read).value();
-  }
+  auto scores = scoresFor(*pool, o.pool, o.model, o.scores, o.vectors, o.images, o.threads);
+  if (!scores) return fail(scores.error());
   AcquisitionOptions a;
   a.policy = *policy;
   a.pairs = o.pairs;
   a.seed = o.seed;
   a.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;
   a.run = {o.threads, progressBar("rank")};
-  auto ranking = rankPool(*pool, scores, *annotated, *onto, a);
+  auto ranking = rankPool(*pool, *scores, *annotated, *onto, a);
   if (!ranking) return fail(ranking.error());
   const size_t shown = o.count ? std::min(o.count, ranking->size()) : ranking->size();
   if (!o.output.empty()) {

@@ -53,6 +53,18 @@ void predictAndWait(PredictPanel* panel) {
 
 }  // namespace
 
+// tests/data/scenes/kitchen-sgb's test set (person 1 sitting on chair 1) copied into `tmp` and opened, image 0 shown.
+bool openKitchenSgb(MainWindow& w, const QTemporaryDir& tmp) {
+  const QString path = tmp.filePath(QStringLiteral("test.json"));
+  if (!QFile::copy(repo("tests/data/scenes/kitchen-sgb/test.json"), path) ||
+      !QFile::copy(repo("tests/data/scenes/kitchen-sgb/test-names.json"), tmp.filePath(QStringLiteral("test-names.json"))))
+    return false;
+  w.setCloseAnswer([] { return int(QMessageBox::Discard); });
+  if (!w.openProject({repo("ontologies/teresa.owl"), path, {}})) return false;
+  w.workspace()->setImage(0);
+  return true;
+}
+
 class PredictTest : public QObject {
   Q_OBJECT
  private slots:
@@ -145,13 +157,8 @@ class PredictTest : public QObject {
   // and chair 2 elsewhere); F5 shows it; the constraints level prunes chair 1 sitting on the person.
   void importedPredictionsAreDrawnOnTheirBoxes() {
     QTemporaryDir tmp;
-    const QString path = tmp.filePath(QStringLiteral("test.json"));  // person 1 sitting on chair 1
-    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test.json"), path));
-    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test-names.json"), tmp.filePath(QStringLiteral("test-names.json"))));
     MainWindow w;
-    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), path, {}}));
-    w.workspace()->setImage(0);
+    QVERIFY(openKitchenSgb(w, tmp));  // person 1 sitting on chair 1
     PredictPanel* panel = w.predictPanel();
     panel->setLevel(PostLevel::Constraints);
     QString error;
@@ -170,13 +177,8 @@ class PredictTest : public QObject {
   // "sits on" is ranked and the import says so.
   void importedPredictionsGoThroughTheMaps() {
     QTemporaryDir tmp;
-    const QString path = tmp.filePath(QStringLiteral("test.json"));
-    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test.json"), path));
-    QVERIFY(QFile::copy(repo("tests/data/scenes/kitchen-sgb/test-names.json"), tmp.filePath(QStringLiteral("test-names.json"))));
     MainWindow w;
-    w.setCloseAnswer([] { return int(QMessageBox::Discard); });
-    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), path, {}}));
-    w.workspace()->setImage(0);
+    QVERIFY(openKitchenSgb(w, tmp));  // person 1 sitting on chair 1
     ImportPredictionsDialog dialog(w.document()->dataset().predicates, &w);
     auto* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
     QVERIFY(!ok->isEnabled());
