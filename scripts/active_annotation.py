@@ -48,6 +48,7 @@ def main():
     ap.add_argument("--val", type=int, default=100)
     ap.add_argument("--policies", default="uncertainty,coverage,disagreement,combined,random")
     ap.add_argument("--epochs", type=int, default=8)
+    ap.add_argument("--arch", default="simple-semantic", help="the network retrained each round (simple-semantic, simple-semantic-positional)")
     ap.add_argument("--threads", type=int, default=0)
     args = ap.parse_args()
     here = os.path.dirname(os.path.abspath(args.ogsgg)) if os.sep in args.ogsgg else ""
@@ -65,8 +66,9 @@ def main():
         path = os.path.join(work, tag + ".json")
         ogsgg.write_dataset(path, images, names)
         model = os.path.join(work, tag + ".safetensors")
-        run([args.ogsgg, "train", "--arch", "simple-semantic", "--train", path, "--val", val, "--epochs", str(args.epochs), "--lr", "1e-3",
-             "--seed", str(seed), "-o", model] + threads, log)
+        small = ["--mask-size", "32", "--mask-channels", "32,64,32", "--mask-dense", "128", "--hidden", "512"] if args.arch != "simple-semantic" else []
+        run([args.ogsgg, "train", "--arch", args.arch, "--train", path, "--val", val, "--epochs", str(args.epochs), "--lr", "1e-3",
+             "--seed", str(seed), "-o", model] + small + threads, log)
         return model, path
 
     def evaluate(model, test, seed, policy, labelled):
@@ -148,6 +150,20 @@ def summarize(rows, policies, out, level="constraints"):
     if "random" in policies:
         final = counts[-1]
         target = statistics.mean(mr["random"][final].values())
+        start = statistics.mean(mr["random"][counts[0]].values())
+        if target <= start:
+            lines += ["", "Random's final mean mR@20 (%.1f at %d labelled) is not above the start's (%.1f at %d): the labels added did "
+                      "not make the model better, so how soon a policy reaches it says nothing about the policy. Per policy, the "
+                      "best seed mean after the start, and where:" % (100 * target, final, 100 * start, counts[0]), ""]
+            for p in policies:
+                after = {n: statistics.mean(v.values()) for n, v in mr[p].items() if n > counts[0]}
+                n = max(after, key=lambda k: (after[k], -k)) if after else None
+                lines.append("- %s: %s" % (p, "%.1f at %d" % (100 * after[n], n) if n is not None else "no rounds"))
+            open(os.path.join(out, "active.md"), "w").write("\n".join(lines) + "\n")
+            write_svg(mr, counts, policies, os.path.join(out, "active.svg"), level)
+            if shutil.which("rsvg-convert"):
+                subprocess.run(["rsvg-convert", "-o", os.path.join(out, "active.png"), os.path.join(out, "active.svg")])
+            return
         lines += ["", "Labelled images to reach random's final mean mR@20 (%.1f at %d labelled), per policy: the seed mean's "
                   "first round at or above it, and per seed (each against its own seed's random run):" % (100 * target, final), ""]
         for p in policies:
@@ -200,5 +216,19 @@ def write_svg(mr, counts, policies, path, level):
     open(path, "w").write("\n".join(s) + "\n")
 
 
+def resummarize(csv_path, out):
+    """Rewrites the table and the plot from an active.csv (python3 scripts/active_annotation.py --summarize CSV OUT)."""
+    rows = []
+    for r in csv.DictReader(open(csv_path)):
+        rows.append({"seed": int(r["seed"]), "policy": r["policy"], "labelled": int(r["labelled"]), "level": r["level"],
+                     "R@20": float(r["R@20"]), "mR@20": float(r["mR@20"])})
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
+    os.makedirs(out, exist_ok=True)
+    summarize(rows, policies, out)
+
+
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) == 4 and sys.argv[1] == "--summarize":
+        resummarize(sys.argv[2], sys.argv[3])
+    else:
+        main()
