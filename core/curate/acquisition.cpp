@@ -7,9 +7,9 @@
 #include <numeric>
 #include <tuple>
 
-#include "core/ontology/constraint_tensor.h"
-#include "core/ontology/scene_binding.h"
+#include "core/curate/vocabulary_axioms.h"
 #include "core/util/atomic_file.h"
+#include "core/util/splitmix.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
@@ -34,14 +34,6 @@ Result<AcquisitionPolicy> parseAcquisitionPolicy(const std::string& name) {
 }
 
 namespace {
-
-// splitmix64, for a shuffle that is the same on every machine.
-uint64_t mix(uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // Each value's percentile rank in [0, 1] (ties share the mean rank).
 std::vector<double> percentiles(const std::vector<double>& v) {
@@ -71,13 +63,8 @@ Result<std::vector<ImageAcquisition>> rankPool(const Dataset& pool, const ScoreS
       return makeError("image " + printable(g.id, 80) + ": no score table of " + std::to_string(g.objects.size()) + " objects x " + std::to_string(P) +
                        " predicates");
   }
-  const SceneBinding binding = SceneBinding::bind(ontology, pool.classes, pool.predicates);
-  const ConstraintTensor C = ConstraintTensor::build(ontology, binding.classes, options.semantics);
-  auto allowed = [&](int cs, int co, int p) {
-    const int prop = binding.ontologyProperty(p);
-    if (prop < 0 || binding.ontologyClass(cs) < 0 || binding.ontologyClass(co) < 0) return true;  // unknown to the ontology: never pruned
-    return C.allowed(cs, co, prop);
-  };
+  const VocabularyAxioms axioms(ontology, pool.classes, pool.predicates, options.semantics);
+  auto allowed = [&](int cs, int co, int p) { return !axioms.refuses(cs, co, p); };  // unknown to the ontology: never pruned
   // The annotated set's triplets by names, in the pool's ids (-1: a name the pool lacks, never predicted there).
   std::vector<int> classOf(static_cast<size_t>(annotated.classes.size()), -1), predicateOf(static_cast<size_t>(annotated.predicates.size()), -1);
   for (int c = 0; c < annotated.classes.size(); ++c)
@@ -168,7 +155,11 @@ Result<std::vector<ImageAcquisition>> rankPool(const Dataset& pool, const ScoreS
       case AcquisitionPolicy::Coverage: a.score = a.coverage; break;
       case AcquisitionPolicy::Disagreement: a.score = a.disagreement; break;
       case AcquisitionPolicy::Combined: a.score = (pu[i] + pc[i] + pd[i]) / 3; break;
-      case AcquisitionPolicy::Random: a.score = static_cast<double>(mix((static_cast<uint64_t>(options.seed) << 32) ^ i) >> 11) * 0x1.0p-53; break;
+      case AcquisitionPolicy::Random: {
+        uint64_t state = (static_cast<uint64_t>(options.seed) << 32) ^ i;
+        a.score = splitmixUnit(state);
+        break;
+      }
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const ImageAcquisition& x, const ImageAcquisition& y) { return x.score > y.score; });

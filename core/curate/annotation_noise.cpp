@@ -2,33 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <tuple>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
-#include "core/ontology/constraint_tensor.h"
+#include "core/curate/vocabulary_axioms.h"
 #include "core/ontology/reasoner.h"
-#include "core/ontology/scene_binding.h"
 #include "core/scene/formats/json_support.h"
+#include "core/util/splitmix.h"
 #include "core/util/text.h"
 
 namespace ogsgg {
 
 namespace {
 
-// splitmix64: the same numbers on every machine and standard library (std::uniform_*_distribution are not).
+// The draws of one image, the same on every machine.
 struct Draw {
   uint64_t state;
-  uint64_t next() {
-    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  size_t below(size_t n) { return static_cast<size_t>(next() % n); }
+  double unit() { return splitmixUnit(state); }
+  size_t below(size_t n) { return static_cast<size_t>(splitmix64(state) % n); }
 };
 
 using Key = std::tuple<int, int, int>;  // (s, p, o)
@@ -71,35 +66,34 @@ Result<NoiseRates> parseNoiseRates(const std::string& spec) {
     const std::string value = trim(part.substr(eq + 1));
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end || !(v >= 0 && v <= 1)) return makeError("--noise: " + name + "=" + printable(value, 40) + " is not a rate from 0 to 1");
+    if (value.empty() || *end) return makeError("--noise: " + name + "=" + printable(value, 40) + " is not a rate from 0 to 1");
     *slot = v;
   }
+  if (auto s = checkNoiseRates(r); !s) return s.error();
+  return r;
+}
+
+Status checkNoiseRates(const NoiseRates& r) {
+  for (auto [name, v] : {std::pair{"wrong", r.wrong}, {"reversed", r.reversed}, {"missing", r.missing}, {"duplicate", r.duplicate}})
+    if (!(v >= 0 && v <= 1)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s=%g", name, v);
+      return makeError(std::string("--noise: ") + buf + " is not a rate from 0 to 1");
+    }
   if (r.wrong + r.reversed + r.missing > 1 + 1e-12)
     return makeError("--noise: wrong + reversed + missing is more than 1 (each triplet takes at most one error)");
-  return r;
+  return okStatus();
 }
 
 NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const NoiseRates& rates, unsigned seed, Semantics semantics) {
   NoiseManifest manifest;
   manifest.seed = seed;
   manifest.rates = rates;
-  const SceneBinding binding = SceneBinding::bind(ontology, dataset.classes, dataset.predicates);
-  const ConstraintTensor C = ConstraintTensor::build(ontology, binding.classes, semantics);
-  const Reasoner reasoner(ontology, binding, semantics);
-  const int P = dataset.predicates.size();
   // C over the dataset's ids; a class or predicate the ontology lacks allows nothing here (no error is made of it).
-  auto allowed = [&](int cs, int co, int p) {
-    const int prop = binding.ontologyProperty(p);
-    return prop >= 0 && binding.ontologyClass(cs) >= 0 && binding.ontologyClass(co) >= 0 && C.allowed(cs, co, prop);
-  };
-  std::vector<bool> symmetric(static_cast<size_t>(P), false);
-  std::vector<int> inverse(static_cast<size_t>(P), -1);
-  for (int p = 0; p < P; ++p)
-    if (const int prop = binding.ontologyProperty(p); prop >= 0) {
-      symmetric[static_cast<size_t>(p)] = ontology.property(prop).has(Characteristic::Symmetric);
-      for (int inv : ontology.property(prop).inverses)
-        if (binding.predicateOf[static_cast<size_t>(inv)] >= 0) inverse[static_cast<size_t>(p)] = binding.predicateOf[static_cast<size_t>(inv)];
-    }
+  const VocabularyAxioms axioms(ontology, dataset.classes, dataset.predicates, semantics);
+  const Reasoner reasoner(ontology, axioms.binding, semantics);
+  const int P = dataset.predicates.size();
+  auto allowed = [&](int cs, int co, int p) { return axioms.allowed(cs, co, p); };
   for (size_t i = 0; i < dataset.images.size(); ++i) {
     SceneGraph& g = dataset.images[i];
     Draw draw{(static_cast<uint64_t>(seed) << 32) ^ (0xA0761D6478BD642Full * (i + 1))};
@@ -114,7 +108,7 @@ NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const Nois
       if (u < rates.wrong) {
         std::vector<int> options;
         for (int q = 0; q < P; ++q)
-          if (q != t.p && q != inverse[static_cast<size_t>(t.p)] && allowed(cs, co, q) && !clean.count({t.s, q, t.o}) && !noisy.count({t.s, q, t.o}))
+          if (q != t.p && q != axioms.inverse[static_cast<size_t>(t.p)] && allowed(cs, co, q) && !clean.count({t.s, q, t.o}) && !noisy.count({t.s, q, t.o}))
             options.push_back(q);
         if (!options.empty()) {
           const Triplet wrong{t.s, options[draw.below(options.size())], t.o};
@@ -125,7 +119,7 @@ NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const Nois
           continue;
         }
       } else if (u < rates.wrong + rates.reversed) {
-        if (!symmetric[static_cast<size_t>(t.p)] && allowed(co, cs, t.p) && !clean.count({t.o, t.p, t.s}) && !noisy.count({t.o, t.p, t.s})) {
+        if (!axioms.symmetric[static_cast<size_t>(t.p)] && allowed(co, cs, t.p) && !clean.count({t.o, t.p, t.s}) && !noisy.count({t.o, t.p, t.s})) {
           const Triplet reversed{t.o, t.p, t.s};
           noisy.erase({t.s, t.p, t.o});
           noisy.insert({reversed.s, reversed.p, reversed.o});

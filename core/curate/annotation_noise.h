@@ -27,6 +27,8 @@ struct NoiseRates {
 /** "wrong=0.05,reversed=0.03,missing=0.2,duplicate=0.01" (any subset; each in [0, 1], the triplet rates summing to at
  *  most 1). */
 Result<NoiseRates> parseNoiseRates(const std::string& spec);
+/** Each rate in [0, 1] and the triplet rates summing to at most 1 (what parseNoiseRates checks; for rates given as numbers). */
+Status checkNoiseRates(const NoiseRates& rates);
 
 struct InjectedError {
   enum class Kind { WrongPredicate, Reversed, Missing, DuplicateBox };

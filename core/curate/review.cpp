@@ -4,13 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <mutex>
 #include <set>
 #include <tuple>
 #include <unordered_map>
 
 #include "core/eval/detection_recall.h"
-#include "core/ontology/constraint_tensor.h"
+#include "core/curate/vocabulary_axioms.h"
 #include "core/ontology/reasoner.h"
 #include "core/ontology/scene_binding.h"
 #include "core/util/text.h"
@@ -65,11 +64,9 @@ using Key = std::tuple<int, int, int>;  // (s, p, o) in the dataset's ids
 struct ReviewContext {
   const Dataset& ds;
   const Ontology& onto;
-  SceneBinding binding;
-  ConstraintTensor C;
+  VocabularyAxioms axioms;
+  const SceneBinding& binding;
   Reasoner reasoner;
-  std::vector<int> inverse;     // dataset predicate -> the dataset predicate of its inverse, or -1
-  std::vector<bool> symmetric;  // dataset predicate
   // expected-missing: per dataset class, its ∃-like restrictions (stating class, restriction) and, per restriction,
   // the dataset predicates that state it forward (q ⊑ p) and backward (q ⊑ inverse of p, or p reversed).
   struct Expected {
@@ -82,19 +79,10 @@ struct ReviewContext {
   ReviewContext(const Dataset& d, const Ontology& o, Semantics semantics)
       : ds(d),
         onto(o),
-        binding(SceneBinding::bind(o, d.classes, d.predicates)),
-        C(ConstraintTensor::build(o, binding.classes, semantics)),
+        axioms(o, d.classes, d.predicates, semantics),
+        binding(axioms.binding),
         reasoner(o, binding, semantics) {
     const int P = ds.predicates.size();
-    inverse.assign(static_cast<size_t>(P), -1);
-    symmetric.assign(static_cast<size_t>(P), false);
-    for (int p = 0; p < P; ++p) {
-      const int prop = binding.ontologyProperty(p);
-      if (prop < 0) continue;
-      symmetric[static_cast<size_t>(p)] = onto.property(prop).has(Characteristic::Symmetric);
-      for (int inv : onto.property(prop).inverses)
-        if (binding.predicateOf[static_cast<size_t>(inv)] >= 0) inverse[static_cast<size_t>(p)] = binding.predicateOf[static_cast<size_t>(inv)];
-    }
     expected.resize(static_cast<size_t>(ds.classes.size()));
     for (int c = 0; c < ds.classes.size(); ++c) {
       const int k = binding.ontologyClass(c);
@@ -130,10 +118,7 @@ struct ReviewContext {
     return false;
   }
 
-  bool allowed(int cs, int co, int p) const {
-    const int prop = binding.ontologyProperty(p);
-    return prop >= 0 && binding.ontologyClass(cs) >= 0 && binding.ontologyClass(co) >= 0 && C.allowed(cs, co, prop);
-  }
+  bool allowed(int cs, int co, int p) const { return axioms.allowed(cs, co, p); }
 };
 
 // An unannotated triplet the model ranks high, before the dataset-wide calibration.
@@ -186,7 +171,7 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
         int count = 0;
         if (cx.allowed(cls(s), cls(o), p))
           if (const float v = T->score(s, o, p); std::isfinite(v)) sum += v, ++count;
-        const int ip = cx.symmetric[static_cast<size_t>(p)] ? p : cx.inverse[static_cast<size_t>(p)];
+        const int ip = cx.axioms.restated(p);
         if (ip >= 0 && cx.allowed(cls(o), cls(s), ip))
           if (const float v = T->score(o, s, ip); std::isfinite(v)) sum += v, ++count;
         return count ? sum / static_cast<float>(count) : NAN;
@@ -195,7 +180,7 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
       if (!std::isfinite(raw)) continue;
       out.annotatedScores.push_back(raw);
       const float a = stated(t.s, t.p, t.o);
-      const int inv = cx.inverse[static_cast<size_t>(t.p)];
+      const int inv = cx.axioms.inverse[static_cast<size_t>(t.p)];
       int bestQ = -1;
       float b = -INFINITY;
       for (int q = 0; q < P; ++q) {
@@ -205,7 +190,7 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
       }
       float r = -INFINITY;
       std::string rWhy;
-      if (!cx.symmetric[static_cast<size_t>(t.p)] && cx.allowed(cls(t.o), cls(t.s), t.p) && !closure.count({t.o, t.p, t.s})) {
+      if (!cx.axioms.symmetric[static_cast<size_t>(t.p)] && cx.allowed(cls(t.o), cls(t.s), t.p) && !closure.count({t.o, t.p, t.s})) {
         if (const float v = stated(t.o, t.p, t.s); std::isfinite(v)) r = v, rWhy = name(t.o) + " " + pred(t.p) + " " + name(t.s);
       }
       const double wrongScore = bestQ >= 0 && b > a ? logistic(b - a) : 0, reversedScore = r > a ? logistic(r - a) : 0;
@@ -234,7 +219,7 @@ ImageResult reviewImage(const ReviewContext& cx, size_t index, const ScoreTable*
         for (int q = 0; q < P; ++q) {
           if (!cx.allowed(cls(s), cls(o), q) || closure.count({s, q, o}) || suggested.count({s, q, o})) continue;
           // Stating it the other way round (inverse, symmetric) is the same triplet: only its better form is proposed.
-          const int iq = cx.symmetric[static_cast<size_t>(q)] ? q : cx.inverse[static_cast<size_t>(q)];
+          const int iq = cx.axioms.restated(q);
           const float v = T->score(s, o, q);
           if (!std::isfinite(v)) continue;
           if (iq >= 0) {

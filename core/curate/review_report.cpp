@@ -29,6 +29,8 @@ std::string tripletText(const Dataset& ds, const SceneGraph& g, const Triplet& t
   return objectLabel(ds.classes, g, t.s) + " " + ds.predicates.name(t.p) + " " + objectLabel(ds.classes, g, t.o);
 }
 
+}  // namespace
+
 std::string fixText(const Dataset& ds, const SceneGraph& g, const FindingFix& fix) {
   switch (fix.kind) {
     case FindingFix::Kind::None: return "";
@@ -40,8 +42,6 @@ std::string fixText(const Dataset& ds, const SceneGraph& g, const FindingFix& fi
   }
   return "";
 }
-
-}  // namespace
 
 std::string reviewJson(const ReviewReport& r, const Dataset& ds) {
   nlohmann::json findings = nlohmann::json::array();

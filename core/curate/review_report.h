@@ -8,6 +8,9 @@
 
 namespace ogsgg {
 
+/** What applying a fix does, for people: "make it person 1 sitting on chair 1", "delete cup 3", ... ("" for none). */
+std::string fixText(const Dataset& dataset, const SceneGraph& image, const FindingFix& fix);
+
 std::string reviewJson(const ReviewReport& report, const Dataset& dataset);
 std::string reviewCsv(const ReviewReport& report, const Dataset& dataset);
 /** `limit`: the findings listed (0: all). */

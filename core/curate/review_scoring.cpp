@@ -6,8 +6,8 @@
 #include <set>
 #include <tuple>
 
+#include "core/curate/vocabulary_axioms.h"
 #include "core/ontology/reasoner.h"
-#include "core/ontology/scene_binding.h"
 
 namespace ogsgg {
 
@@ -30,19 +30,10 @@ double averagePrecision(const std::vector<bool>& hits, size_t errors) {
 ManifestScore scoreAgainstManifest(const ReviewReport& report, const NoiseManifest& manifest, const Dataset& ds, const Ontology& ontology,
                                    Semantics semantics) {
   using K = InjectedError::Kind;
-  const SceneBinding binding = SceneBinding::bind(ontology, ds.classes, ds.predicates);
-  const Reasoner reasoner(ontology, binding, semantics);
+  const VocabularyAxioms axioms(ontology, ds.classes, ds.predicates, semantics);
+  const Reasoner reasoner(ontology, axioms.binding, semantics);
   std::map<std::string, const SceneGraph*> images;
   for (const SceneGraph& g : ds.images) images.emplace(g.id, &g);
-  // The other way of stating a triplet (inverse, symmetric), in the dataset's ids; -1 if none.
-  std::vector<int> restated(static_cast<size_t>(ds.predicates.size()), -1);
-  for (int p = 0; p < ds.predicates.size(); ++p) {
-    const int prop = binding.ontologyProperty(p);
-    if (prop < 0) continue;
-    if (ontology.property(prop).has(Characteristic::Symmetric)) restated[static_cast<size_t>(p)] = p;
-    for (int inv : ontology.property(prop).inverses)
-      if (binding.predicateOf[static_cast<size_t>(inv)] >= 0) restated[static_cast<size_t>(p)] = binding.predicateOf[static_cast<size_t>(inv)];
-  }
   std::map<Key, size_t> wrong, reversed, missing;  // -> error index
   std::map<std::tuple<std::string, int, int>, size_t> duplicates;
   std::map<std::string, std::set<std::tuple<int, int, int>>> closures;
@@ -62,7 +53,7 @@ ManifestScore scoreAgainstManifest(const ReviewReport& report, const NoiseManife
       if (closure.count({x.truth.s, x.truth.p, x.truth.o})) continue;  // still implied: not lost
       ++out.missingLost;
       missing[{x.image, x.truth.s, x.truth.p, x.truth.o}] = e;
-      if (const int r = restated[static_cast<size_t>(x.truth.p)]; r >= 0) missing[{x.image, x.truth.o, r, x.truth.s}] = e;
+      if (const int r = axioms.restated(x.truth.p); r >= 0) missing[{x.image, x.truth.o, r, x.truth.s}] = e;
     }
   }
   auto score = [&](const std::string& name, const std::vector<FindingKind>& kinds, const std::vector<const std::map<Key, size_t>*>& targets,

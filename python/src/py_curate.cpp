@@ -103,10 +103,8 @@ py::tuple injectNoisePy(const py::object& ontology, const py::handle& images, co
                         double duplicate, unsigned seed) {
   const auto onto = ontologyArg(ontology, "ontology");
   Dataset ds = datasetFromPython(images, names, "images");
-  NoiseRates rates{wrong, reversed, missing, duplicate};
-  // The same checks as --noise.
-  unwrap(parseNoiseRates("wrong=" + std::to_string(wrong) + ",reversed=" + std::to_string(reversed) + ",missing=" + std::to_string(missing) +
-                         ",duplicate=" + std::to_string(duplicate)));
+  const NoiseRates rates{wrong, reversed, missing, duplicate};
+  check(checkNoiseRates(rates));  // the same checks as --noise
   const NoiseManifest m = injectNoise(ds, *onto, rates, seed);
   return py::make_tuple(imagesToPython(ds), parseJson(manifestJson(m, ds)));
 }

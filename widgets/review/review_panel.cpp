@@ -83,6 +83,7 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, PredictionRunner* predict
   });
   connect(m_document, &AnnotationDocument::reset, this, [this] {
     m_runner->cancel();
+    m_runner->clearCache();
     m_refreshTimer.stop();
     m_dismissed.clear();
     m_model->setFindings({}, nullptr);

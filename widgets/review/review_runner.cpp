@@ -13,6 +13,7 @@ namespace ogsgg {
 namespace {
 
 struct Outcome {
+  std::shared_ptr<const ReviewPredictionCache> cache;
   ReviewReport report;
   Dataset reviewed;
   std::vector<ImageAcquisition> next;
@@ -50,6 +51,9 @@ void ReviewRunner::start() {
   const std::string vectors = m_predictions ? m_predictions->vectorsPath().toStdString() : std::string();
   const std::string imagesDir = m_document->imagesDir().toStdString();
   const Semantics semantics = m_document->semantics();
+  std::vector<int> revisions(static_cast<size_t>(m_document->imageCount()));
+  for (int i = 0; i < m_document->imageCount(); ++i) revisions[static_cast<size_t>(i)] = m_document->revision(i);
+  std::shared_ptr<const ReviewPredictionCache> cache = m_cache;
   m_loader->load<Outcome>(
       [=, snapshot = std::move(snapshot)]() mutable -> Result<Outcome> {
         RunOptions run;
@@ -60,22 +64,54 @@ void ReviewRunner::start() {
           model = *loaded;
         }
         std::optional<ScoreSet> scores;
+        auto kept = std::make_shared<ReviewPredictionCache>();
         if (model) {
-          PredictOptions p;
-          p.run = run;
-          p.imagesDir = imagesDir;
-          p.backbone = model->backbone.get();
-          auto predicted = predictDataset(*model->model, snapshot, *model->vectors, p);
-          if (!predicted) return predicted.error();
-          scores = std::move(predicted).value();
-          if (auto s = fitScores(*scores, snapshot, model->path, {MissingColumn::NaN, true}); !s) return s.error();
+          // Only the images edited since the last run (or new, or of another shape) are predicted again.
+          const int P = snapshot.predicates.size();
+          const bool sameModel = cache && cache->model == model->path;
+          Dataset todo;
+          todo.classes = snapshot.classes;
+          todo.predicates = snapshot.predicates;
+          for (size_t i = 0; i < snapshot.images.size(); ++i) {
+            const SceneGraph& g = snapshot.images[i];
+            if (g.objects.size() < 2) continue;
+            if (sameModel) {
+              auto it = cache->tables.find(g.id);
+              if (it != cache->tables.end() && it->second.first == revisions[i] && it->second.second.objects() == static_cast<int>(g.objects.size()) &&
+                  it->second.second.predicates() == P)
+                continue;
+            }
+            todo.images.push_back(g);
+          }
+          ScoreSet predicted;
+          if (!todo.images.empty()) {
+            PredictOptions p;
+            p.run = run;
+            p.imagesDir = imagesDir;
+            p.backbone = model->backbone.get();
+            auto fresh = predictDataset(*model->model, todo, *model->vectors, p);
+            if (!fresh) return fresh.error();
+            if (auto s = fitScores(*fresh, todo, model->path, {MissingColumn::NaN, true}); !s) return s.error();
+            predicted = std::move(fresh).value();
+          }
+          scores.emplace();
+          scores->predicates = snapshot.predicates.names();
+          kept->model = model->path;
+          for (size_t i = 0; i < snapshot.images.size(); ++i) {
+            const SceneGraph& g = snapshot.images[i];
+            if (g.objects.size() < 2) continue;
+            auto fresh = predicted.images.find(g.id);
+            const ScoreTable& table = fresh != predicted.images.end() ? fresh->second : cache->tables.at(g.id).second;
+            scores->images[g.id] = table;
+            kept->tables[g.id] = {revisions[i], table};
+          }
         }
         ReviewOptions o;
         o.semantics = semantics;
         o.run = run;
         auto report = reviewDataset(snapshot, *ontology, scores ? &*scores : nullptr, nullptr, o);
         if (!report) return report.error();
-        Outcome out{std::move(report).value(), {}, {}, model ? QFileInfo(QString::fromStdString(model->path)).fileName() : QString()};
+        Outcome out{kept, std::move(report).value(), {}, {}, model ? QFileInfo(QString::fromStdString(model->path)).fileName() : QString()};
         if (scores) {  // the images without triplets, ranked to annotate next against those with
           Dataset pool, annotated;
           pool.classes = annotated.classes = snapshot.classes;
@@ -110,6 +146,7 @@ void ReviewRunner::start() {
         m_reviewed = std::move(r->reviewed);
         m_next = std::move(r->next);
         m_model = r->model;
+        m_cache = r->cache;
         emit finished();
       });
 }

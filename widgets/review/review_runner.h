@@ -1,9 +1,12 @@
 #pragma once
 // Runs the review (core/curate/review.h) and the "annotate next" ranking (core/curate/acquisition.h) of the
 // document off the UI thread: on a snapshot of the dataset, with the predict view's model (loaded in the worker if it
-// is not yet), cancellable; the newest run wins and a cancelled or superseded one is dropped when it ends.
+// is not yet), cancellable; the newest run wins and a cancelled or superseded one is dropped when it ends. The model's
+// tables of the images not edited since the last run (same revision, same model) are kept, so a refresh after an
+// edit predicts only the edited images again.
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -19,6 +22,12 @@ class AnnotationDocument;
 class BackgroundLoader;
 class PredictionRunner;
 
+/** The model's tables of the last run: image id -> (its revision then, the table). */
+struct ReviewPredictionCache {
+  std::string model;
+  std::map<std::string, std::pair<int, ScoreTable>> tables;
+};
+
 class ReviewRunner : public QObject {
   Q_OBJECT
  public:
@@ -28,6 +37,8 @@ class ReviewRunner : public QObject {
   /** A new run on the document as it is now (one in progress is cancelled). */
   void start();
   void cancel();
+  /** Forgets the kept tables (a new dataset: its revisions start again). */
+  void clearCache() { m_cache.reset(); }
   bool isRunning() const { return m_running; }
   /** The last finished run: its findings, the dataset it saw, and the images without triplets ranked to annotate next. */
   const ReviewReport* report() const { return m_report ? &*m_report : nullptr; }
@@ -51,6 +62,7 @@ class ReviewRunner : public QObject {
   Dataset m_reviewed;
   std::vector<ImageAcquisition> m_next;
   QString m_model;
+  std::shared_ptr<const ReviewPredictionCache> m_cache;
 };
 
 }  // namespace ogsgg

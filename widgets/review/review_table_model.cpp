@@ -2,28 +2,9 @@
 
 #include <QColor>
 
+#include "core/curate/review_report.h"
+
 namespace ogsgg {
-
-namespace {
-
-QString objectText(const Dataset& ds, const SceneGraph& g, int k) { return QString::fromStdString(objectLabel(ds.classes, g, k)); }
-
-QString fixText(const Dataset& ds, const SceneGraph& g, const FindingFix& fix) {
-  auto triplet = [&](const Triplet& t) {
-    return objectText(ds, g, t.s) + QLatin1Char(' ') + QString::fromStdString(ds.predicates.name(t.p)) + QLatin1Char(' ') + objectText(ds, g, t.o);
-  };
-  switch (fix.kind) {
-    case FindingFix::Kind::None: return {};
-    case FindingFix::Kind::SetPredicate: return ReviewTableModel::tr("make it %1").arg(triplet(fix.triplet));
-    case FindingFix::Kind::Reverse: return ReviewTableModel::tr("reverse: %1").arg(triplet(fix.triplet));
-    case FindingFix::Kind::AddTriplet: return ReviewTableModel::tr("add %1").arg(triplet(fix.triplet));
-    case FindingFix::Kind::DeleteObject: return ReviewTableModel::tr("delete %1").arg(objectText(ds, g, fix.object));
-    case FindingFix::Kind::SetClass: return ReviewTableModel::tr("make %1 a %2").arg(objectText(ds, g, fix.object), QString::fromStdString(fix.className));
-  }
-  return {};
-}
-
-}  // namespace
 
 void ReviewTableModel::setFindings(std::vector<const Finding*> findings, const Dataset* reviewed) {
   beginResetModel();
@@ -42,7 +23,7 @@ QVariant ReviewTableModel::data(const QModelIndex& index, int role) const {
       case Kind: return QString::fromLatin1(findingKindName(f->kind));
       case Image: return QString::fromStdString(g.id);
       case Evidence: return QString::fromStdString(f->evidence);
-      case Fix: return fixText(*m_reviewed, g, f->fix);
+      case Fix: return QString::fromStdString(fixText(*m_reviewed, g, f->fix));
     }
   }
   if (role == Qt::ToolTipRole) return QString::fromStdString(f->evidence);
