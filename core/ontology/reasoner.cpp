@@ -513,7 +513,8 @@ void Reasoner::restrictionViolations(const FactSet& set, const std::vector<int>&
         if (m_onto.ruleAdmits(rule, otherClass) || !reported.insert({k, anchor, other}).second) continue;
         Violation v{Violation::Kind::Restriction, f.property, {f.s, f.o}, {f}, m_onto.describe(rule), ""};
         v.explanation = name(f.s) + " " + m_onto.property(f.property).label + " " + name(f.o) + (f.asserted ? "" : " (implied)") + ": " +
-                        m_onto.cls(rule.cls).label + " says " + m_onto.describe(m_onto.restrictionOf(rule)) + "; " + name(other) + " is a " + m_onto.hierarchyPath(otherClass);
+                        m_onto.cls(rule.cls).label + " says " + m_onto.describe(m_onto.restrictionOf(rule)) + "; " + name(other) +
+                        (otherClass >= 0 ? " is a " + m_onto.hierarchyPath(otherClass) : " is of a class the ontology does not know");
         out.push_back(std::move(v));
       }
     }

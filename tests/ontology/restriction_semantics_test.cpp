@@ -181,6 +181,19 @@ TEST_F(RestrictionSemantics, ViolationsOfAllValuesAndAtMostZero) {
   EXPECT_TRUE(ofKind(g, Violation::Kind::Restriction, Semantics::Paper).empty());
 }
 
+// ≤ 0 contains on person: nothing may be contained, an object of a class the ontology does not know either (found by
+// fuzzing: the explanation looked that class up).
+TEST_F(RestrictionSemantics, AtMostZeroWithAnObjectOfAnUnknownClass) {
+  SceneGraph g;
+  const int person = object(g, "person");
+  classes.add("spaceship");
+  const int unknown = object(g, "spaceship");
+  g.triplets = {t(person, "contains", unknown)};
+  const auto found = ofKind(g, Violation::Kind::Restriction);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_THAT(found[0].explanation, HasSubstr("person says \u2264 0 contains; spaceship 1 is of a class the ontology does not know"));
+}
+
 TEST_F(RestrictionSemantics, AtMostOneIsAClassLocalFunctionalPredicate) {
   SceneGraph g;
   const int person = object(g, "person"), chair = object(g, "chair"), chair2 = object(g, "chair"), seat = object(g, "seat"),
