@@ -50,6 +50,8 @@ ogsgg_add_test(model semantic_vectors SOURCES model/semantic_vectors_test.cpp LI
 ogsgg_add_test(model model_scores SOURCES model/model_scores_test.cpp LIBS ogsgg_model ogsgg_scene)
 ogsgg_add_test(model safetensors SOURCES model/safetensors_test.cpp LIBS ogsgg_model ogsgg_scene)
 ogsgg_add_test(model reference SOURCES model/reference_test.cpp LIBS ogsgg_model)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+ogsgg_add_test(model mask_branch SOURCES model/mask_branch_test.cpp LIBS ogsgg_model Eigen3::Eigen)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 ogsgg_add_test(model feature_backbone SOURCES model/feature_backbone_test.cpp LIBS ogsgg_model ogsgg_image opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(test_model_feature_backbone PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -26,6 +26,16 @@ void im2col(const float* in, int C, int H, int W, int k, int s, int p, Mat& out,
   for (int oy = 0; oy < Ho; ++oy)
     for (int ox = 0; ox < Wo; ++ox) {
       float* col = out.col(at + oy * Wo + ox).data();
+      if (C == 1) {  // one channel (the box masks): a call to memcpy per value would cost more than the copy
+        for (int ky = 0; ky < k; ++ky) {
+          const int y = oy * s - p + ky;
+          for (int kx = 0; kx < k; ++kx) {
+            const int x = ox * s - p + kx;
+            *col++ = y >= 0 && y < H && x >= 0 && x < W ? in[y * W + x] : 0.f;
+          }
+        }
+        continue;
+      }
       for (int ky = 0; ky < k; ++ky) {
         const int y = oy * s - p + ky;
         for (int kx = 0; kx < k; ++kx, col += C) {

@@ -14,8 +14,6 @@ namespace ogsgg {
 using layers::Mat;
 using layers::Vec;
 
-constexpr int kMaskPiece = 8;
-
 struct SceneGraphModel::Impl {
   // Simple models: the fused dense split by input (subject vector, object vector, mask vector), then
   // the output dense with the BatchNorm folded in.
@@ -100,17 +98,19 @@ ScoreTable SceneGraphModel::predict(const std::vector<std::vector<float>>& vecto
   const RansHead::PerImage image = I.rans ? I.rans->perImage(*features) : RansHead::PerImage{};
 
   const int rows = n * (n - 1);
-  const int chunk = m_spec.rans() ? 24 : m_spec.hasMask() ? 8 : 256;  // measured best on this 2-core machine
+  // Pairs per task and per mask-branch piece, measured best on this 2-core machine. With M > 32 the branch's im2col
+  // buffers grow with the piece (tens of MB at full size: larger pieces fall out of the caches); at M = 32 it has none.
+  const int maskPiece = m_spec.hasMask() && m_spec.maskFeature() == 1 ? 32 : 8;
+  const int chunk = m_spec.rans() ? 24 : m_spec.hasMask() ? maskPiece : 256;
   const size_t chunks = static_cast<size_t>((rows + chunk - 1) / chunk);
   parallelFor(chunks, run, [&](size_t c) {
     const int r0 = static_cast<int>(c) * chunk, r1 = std::min(rows, r0 + chunk), count = r1 - r0;
     thread_local Mat H, maskVec, piece, Y;
     if (I.mask) {
-      // The mask branch in pieces of 8 pairs (its im2col buffers grow with the piece: at full size
-      // larger pieces fall out of the caches), the rest of VRD-RANS on the whole chunk.
+      // The mask branch in pieces, the rest of VRD-RANS on the whole chunk.
       maskVec.resize(m_spec.maskDense, count);
-      for (int p0 = 0; p0 < count; p0 += kMaskPiece) {
-        const int len = std::min(kMaskPiece, count - p0);
+      for (int p0 = 0; p0 < count; p0 += maskPiece) {
+        const int len = std::min(maskPiece, count - p0);
         I.mask->forward(masks, n, r0 + p0, len, piece);
         maskVec.middleCols(p0, len) = piece;
       }
