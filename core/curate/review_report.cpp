@@ -44,8 +44,20 @@ std::string fixText(const Dataset& ds, const SceneGraph& g, const FindingFix& fi
 }
 
 std::string reviewJson(const ReviewReport& r, const Dataset& ds) {
-  nlohmann::json findings = nlohmann::json::array();
-  for (const Finding& f : r.findings) {
+  // One image and one finding a line: a review of thousands of images stays readable and diffable, and is written
+  // without building the whole document first.
+  nlohmann::json counts = nlohmann::json::object();
+  for (FindingKind k : kAllFindingKinds) counts[findingKindName(k)] = 0;
+  for (const Finding& f : r.findings) counts[findingKindName(f.kind)] = counts[findingKindName(f.kind)].get<size_t>() + 1;
+  std::string out = "{\n \"model\": " + nlohmann::json(r.withModel).dump() + ",\n \"proposals\": " + nlohmann::json(r.withProposals).dump() +
+                    ",\n \"counts\": " + counts.dump() + ",\n \"images\": [";
+  for (size_t k = 0; k < r.images.size(); ++k) {
+    const ImageReview& i = r.images[k];
+    out += (k ? ",\n  " : "\n  ") + nlohmann::json{{"image", ds.images[i.image].id}, {"score", i.score}, {"findings", i.findings}}.dump();
+  }
+  out += r.images.empty() ? "],\n \"findings\": [" : "\n ],\n \"findings\": [";
+  for (size_t k = 0; k < r.findings.size(); ++k) {
+    const Finding& f = r.findings[k];
     const SceneGraph& g = ds.images[f.image];
     nlohmann::json j{{"kind", findingKindName(f.kind)}, {"image", g.id}, {"objects", f.objects}, {"score", f.score}, {"evidence", f.evidence}};
     if (f.triplet) j["triplet"] = {f.triplet->s, ds.predicates.name(f.triplet->p), f.triplet->o};
@@ -55,14 +67,10 @@ std::string reviewJson(const ReviewReport& r, const Dataset& ds) {
     if (!f.fix.className.empty()) fix["class"] = f.fix.className;
     if (f.fix.kind != FindingFix::Kind::None) fix["text"] = fixText(ds, g, f.fix);
     j["fix"] = std::move(fix);
-    findings.push_back(std::move(j));
+    out += (k ? ",\n  " : "\n  ") + j.dump();
   }
-  nlohmann::json images = nlohmann::json::array();
-  for (const ImageReview& i : r.images) images.push_back({{"image", ds.images[i.image].id}, {"score", i.score}, {"findings", i.findings}});
-  nlohmann::json counts = nlohmann::json::object();
-  for (FindingKind k : kAllFindingKinds) counts[findingKindName(k)] = 0;
-  for (const Finding& f : r.findings) counts[findingKindName(f.kind)] = counts[findingKindName(f.kind)].get<size_t>() + 1;
-  return nlohmann::json{{"model", r.withModel}, {"proposals", r.withProposals}, {"counts", counts}, {"images", images}, {"findings", findings}}.dump(1) + "\n";
+  out += r.findings.empty() ? "]\n}\n" : "\n ]\n}\n";
+  return out;
 }
 
 std::string reviewCsv(const ReviewReport& r, const Dataset& ds) {

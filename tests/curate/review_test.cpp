@@ -6,6 +6,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/curate/review.h"
 #include "core/curate/review_report.h"
@@ -140,7 +141,23 @@ TEST_F(Review, TheSameQueueOnAnyNumberOfThreadsAndItsFiles) {
   auto a = reviewDataset(ds, *onto, &scores, &proposals, one), b = reviewDataset(ds, *onto, &scores, &proposals, two);
   ASSERT_TRUE(a && b);
   EXPECT_EQ(reviewJson(*a, ds), reviewJson(*b, ds));
-  EXPECT_THAT(reviewJson(*a, ds), HasSubstr("\"text\": \"make it person 1 sitting on chair 1\""));
+  // The JSON file is one document (written a line per image and per finding): every finding in it, in order.
+  const nlohmann::json doc = nlohmann::json::parse(reviewJson(*a, ds));
+  ASSERT_EQ(doc["findings"].size(), a->findings.size());
+  ASSERT_EQ(doc["images"].size(), a->images.size());
+  size_t counted = 0;
+  for (const auto& [kind, n] : doc["counts"].items()) counted += n.get<size_t>();
+  EXPECT_EQ(counted, a->findings.size());
+  bool fixText = false;
+  for (size_t i = 0; i < a->findings.size(); ++i) {
+    EXPECT_EQ(doc["findings"][i]["kind"], findingKindName(a->findings[i].kind));
+    EXPECT_DOUBLE_EQ(doc["findings"][i]["score"].get<double>(), a->findings[i].score);
+    fixText = fixText || doc["findings"][i]["fix"].value("text", "") == "make it person 1 sitting on chair 1";
+  }
+  EXPECT_TRUE(fixText);
+  ReviewReport empty;
+  const nlohmann::json none = nlohmann::json::parse(reviewJson(empty, ds));
+  EXPECT_TRUE(none["findings"].empty() && none["images"].empty());
   EXPECT_THAT(reviewCsv(*a, ds), HasSubstr("wrong-predicate,a,0.870,0 1,person 1 next to chair 1,"));
   EXPECT_THAT(reviewMarkdown(*a, ds), HasSubstr("| wrong-predicate | 1 |"));
   // A score table of the wrong shape is named.
