@@ -17,7 +17,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(rdfxml turtle ntriples catalog ogsgg_json sgg_coco psg label_studio noise_manifest sgb_predictions teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg onnx_check project autosave)
+all=(rdfxml turtle ntriples catalog ogsgg_json sgg_coco psg label_studio noise_manifest dismissed_findings sgb_predictions teresa vgsgg gqa_tags name_map npy scores safetensors vectors detector darknet_cfg onnx_check project autosave)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ is missing (apt-get install clang libclang-rt-14-dev)"; exit 1; }
@@ -81,6 +81,8 @@ printf '\x01person\nchair\ncouch\n\x00[teresa.class_map]\nperson = ["person"]\nf
 printf '\x02\x01\x01\x06\x10\x0c' > "$corpus/detector/v5"; head -c 168 /dev/zero >> "$corpus/detector/v5"
 mkdir -p "$corpus/noise_manifest"
 printf '{"seed": 3, "rates": {"wrong": 0.1}, "errors": [{"image": "1", "kind": "wrong-predicate", "s": 0, "p": "behind", "o": 1, "truth": [0, "next to", 1]}, {"image": "2", "kind": "missing", "truth": [0, "sitting on", 2]}, {"image": "2", "kind": "duplicate-box", "object": 2, "of": 1}, {"image": "1", "kind": "reversed", "s": 1, "p": "behind", "o": 0, "truth": [0, "behind", 1]}]}' > "$corpus/noise_manifest/manifest"
+mkdir -p "$corpus/dismissed_findings"
+printf '{"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [{"image": "12", "kind": "wrong-predicate", "objects": [0, 1], "triplet": [0, "on", 1]}, {"image": "3", "kind": "violation", "objects": [2], "triplet": [2, "holding", 0], "axiom": "domain"}, {"image": "3", "kind": "duplicate-box", "objects": [4, 5]}]}' > "$corpus/dismissed_findings/dismissed"
 mkdir -p "$corpus/project" "$corpus/autosave"
 printf '{"ontology": "../ontologies/teresa.owl", "dataset": "teresa-like.json", "images": "images"}' > "$corpus/project/project"
 join_parts "$corpus/autosave/teresa-check" tests/data/scenes/teresa-check.json tests/data/scenes/teresa-check-names.json

@@ -13,6 +13,7 @@
 #include "app/cli/progress_bar.h"
 #include "app/cli/semantics_option.h"
 #include "core/curate/acquisition.h"
+#include "core/curate/dismissed_findings.h"
 #include "core/curate/review.h"
 #include "core/curate/review_report.h"
 #include "core/curate/review_scoring.h"
@@ -40,7 +41,7 @@ Result<ScoreSet> scoresFor(const Dataset& ds, const std::string& datasetPath, co
 }
 
 struct Options {
-  std::string ontology, dataset, names, model, scores, vectors = defaultVectorsPath(), proposals, output, manifest, images;
+  std::string ontology, dataset, names, model, scores, vectors = defaultVectorsPath(), proposals, output, manifest, images, dismissed;
   std::string semantics = "restrictions";
   ReviewOptions review;
   size_t show = 20;
@@ -71,11 +72,19 @@ int run(Options o) {
   }
   o.review.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;  // CLI11 checked the name
   o.review.run = {o.threads, progressBar("review")};
+  std::optional<DismissedFindings> dismissed;
+  if (!o.dismissed.empty()) {
+    auto read = DismissedFindings::read(o.dismissed);
+    if (!read) return fail(read.error());
+    dismissed = std::move(read).value();
+  }
   auto report = reviewDataset(*ds, *onto, scores ? &*scores : nullptr, proposals ? &*proposals : nullptr, o.review);
   if (!report) return fail(report.error());
+  size_t left = 0;
+  const ReviewReport shown = dismissed ? dismissed->without(*report, *ds, &left) : *report;
   if (!o.output.empty())
-    if (auto s = writeReview(*report, *ds, o.output); !s) return fail(s.error());
-  std::cout << reviewMarkdown(*report, *ds, o.show);
+    if (auto s = writeReview(shown, *ds, o.output); !s) return fail(s.error());
+  std::cout << reviewMarkdown(shown, *ds, o.show);
   if (!o.manifest.empty()) {
     auto manifest = readManifest(o.manifest, *ds);
     if (!manifest) return fail(manifest.error());
@@ -83,7 +92,8 @@ int run(Options o) {
               << manifestScoreMarkdown(scoreAgainstManifest(*report, *manifest, *ds, *onto, o.review.semantics));
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "reviewed " << ds->images.size() << " images: " << report->findings.size() << " findings in " << secs << " s"
+  std::cerr << "reviewed " << ds->images.size() << " images: " << shown.findings.size() << " findings"
+            << (dismissed ? " (" + std::to_string(left) + " dismissed left out)" : std::string()) << " in " << secs << " s"
             << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
   return 0;
 }
@@ -166,6 +176,8 @@ void addReviewCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--images", o->images, "VRD-RANS --model: folder of the images (default: images/ beside the dataset)");
   cmd->add_option("--proposals", o->proposals, "a detector's boxes (ogsgg detect's dataset): box-class findings where it sees another class");
   cmd->add_option("-o,--output", o->output, "the whole queue: .json, .csv or .md");
+  cmd->add_option("--dismissed", o->dismissed,
+                  "leave out the findings this file lists (the studio keeps a dataset's dismissals in DATASET.dismissed.json)");
   cmd->add_option("--manifest", o->manifest, "the noise manifest of `ogsgg synth --noise`: how well the review finds its errors (AP, recall)");
   cmd->add_option("--show", o->show, "findings printed (default 20; the output file holds all)");
   cmd->add_option("--missing-min", o->review.missingMinScore,

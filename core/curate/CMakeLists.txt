@@ -3,6 +3,7 @@
 add_library(ogsgg_curate
   acquisition.cpp
   annotation_noise.cpp
+  dismissed_findings.cpp
   vocabulary_axioms.cpp
   review.cpp
   review_report.cpp

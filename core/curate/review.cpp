@@ -383,15 +383,20 @@ Result<ReviewReport> reviewDataset(const Dataset& ds, const Ontology& ontology, 
     if (a.kind != b.kind) return a.kind < b.kind;
     return a.objects < b.objects;
   });
-  std::vector<double> keep(ds.images.size(), 1.0);
-  std::vector<size_t> count(ds.images.size(), 0);
+  poolImageScores(report, ds.images.size());
+  return report;
+}
+
+void poolImageScores(ReviewReport& report, size_t imageCount) {
+  std::vector<double> keep(imageCount, 1.0);
+  std::vector<size_t> count(imageCount, 0);
   for (const Finding& f : report.findings) {
     keep[f.image] *= 1.0 - std::clamp(f.score, 0.0, 1.0);
     ++count[f.image];
   }
-  for (size_t i = 0; i < ds.images.size(); ++i) report.images.push_back({i, 1.0 - keep[i], count[i]});
+  report.images.clear();
+  for (size_t i = 0; i < imageCount; ++i) report.images.push_back({i, 1.0 - keep[i], count[i]});
   std::stable_sort(report.images.begin(), report.images.end(), [](const ImageReview& a, const ImageReview& b) { return a.score > b.score; });
-  return report;
 }
 
 std::vector<const Finding*> findingsOf(const ReviewReport& report, size_t image) {

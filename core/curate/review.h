@@ -77,6 +77,8 @@ Result<ReviewReport> reviewDataset(const Dataset& dataset, const Ontology& ontol
                                    const ReviewOptions& options = {});
 
 /** The findings of one image, best first (the studio's panel filters the report, this is for one-image refreshes). */
+/** report.images made from report.findings: each image's score 1 − Π(1 − s) and count, best first. */
+void poolImageScores(ReviewReport& report, size_t imageCount);
 std::vector<const Finding*> findingsOf(const ReviewReport& report, size_t image);
 
 }  // namespace ogsgg

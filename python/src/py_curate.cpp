@@ -8,6 +8,7 @@
 
 #include "core/curate/acquisition.h"
 #include "core/curate/annotation_noise.h"
+#include "core/curate/dismissed_findings.h"
 #include "core/curate/review.h"
 #include "core/curate/review_report.h"
 #include "python/src/py_common.h"
@@ -44,7 +45,8 @@ ScoreSet scoresOf(const py::handle& value, const Dataset& ds, const char* name) 
 }
 
 py::object review(const py::object& ontology, const py::handle& images, const py::handle& names, const py::object& scores,
-                  const py::object& proposals, const std::string& semantics, double missingMin, int missingPerImage, double duplicateIou) {
+                  const py::object& proposals, const std::string& semantics, double missingMin, int missingPerImage, double duplicateIou,
+                  const std::string& dismissedPath) {
   const auto onto = ontologyArg(ontology, "ontology");
   const Dataset ds = datasetFromPython(images, names, "images");
   std::optional<ScoreSet> set;
@@ -55,6 +57,8 @@ py::object review(const py::object& ontology, const py::handle& images, const py
     if (t.size() != 2) throw py::type_error("proposals: expected (images, names), as read_dataset returns them");
     proposed = datasetFromPython(t[0], t[1], "proposals");
   }
+  std::optional<DismissedFindings> dismissed;
+  if (!dismissedPath.empty()) dismissed = unwrap(DismissedFindings::read(dismissedPath));
   ReviewOptions o;
   o.semantics = unwrap(parseSemantics(semantics));
   o.missingMinScore = missingMin;
@@ -68,7 +72,7 @@ py::object review(const py::object& ontology, const py::handle& images, const py
       py::gil_scoped_acquire locked;
       raise(report.error());
     }
-    text = reviewJson(*report, ds);
+    text = reviewJson(dismissed ? dismissed->without(*report, ds) : *report, ds);
   }
   return parseJson(text);
 }
@@ -114,10 +118,11 @@ py::tuple injectNoisePy(const py::object& ontology, const py::handle& images, co
 void bindCuration(py::module_& m) {
   m.def("review", &review, py::arg("ontology"), py::arg("images"), py::arg("names"), py::arg("scores") = py::none(), py::arg("proposals") = py::none(),
         py::arg("semantics") = "restrictions", py::arg("missing_min") = 0.25, py::arg("missing_per_image") = 20, py::arg("duplicate_iou") = 0.9,
+        py::arg("dismissed") = "",
         "The review queue of likely annotation errors, as `ogsgg review -o review.json` writes it: {model, proposals, counts, images "
         "[{image, score, findings}], findings [{kind, image, objects, score, evidence, triplet?, fix}]}, best first. scores: {image id: "
         "float32 [n(n-1), P]} in names['rels'] order (None: violations, expected relations, duplicate boxes only); proposals: (images, names) "
-        "of a detector");
+        "of a detector; dismissed: a DATASET.dismissed.json whose findings are left out");
   m.def("rank", &rank, py::arg("ontology"), py::arg("pool"), py::arg("names"), py::arg("scores"), py::arg("annotated"), py::arg("annotated_names"),
         py::arg("policy") = "combined", py::arg("pairs") = 20, py::arg("seed") = 1, py::arg("semantics") = "restrictions",
         "Which pool images to annotate next, best first, as `ogsgg rank`: [{image, score, uncertainty, entropy, coverage, disagreement}]");

@@ -30,6 +30,20 @@ def test_review_equals_the_cli(tmp_path, ontology, sample):
     assert mine["counts"]["duplicate-box"] == manifest["counts"]["duplicate-box"]
     kinds = {f["kind"] for f in mine["findings"]}
     assert {"wrong-predicate", "missing", "duplicate-box"} <= kinds
+    # Dismissed findings (as the studio keeps them beside the dataset) are left out, as with --dismissed.
+    first = mine["findings"][0]
+    entry = {"image": first["image"], "kind": first["kind"], "objects": first["objects"]}
+    if "triplet" in first:
+        entry["triplet"] = first["triplet"]
+    if first["kind"] == "violation":
+        entry["axiom"] = first["evidence"].split(": ")[0]
+    dismissed = tmp_path / "noisy.json.dismissed.json"
+    dismissed.write_text(json.dumps({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [entry]}))
+    left = ogsgg.review(ontology, noisy, names, scores=tables, dismissed=str(dismissed))
+    assert left["findings"] == mine["findings"][1:]
+    run_cli("review", "--ontology", ONTOLOGY, "--dataset", noisy_path, "--scores", tmp_path / "scores.json", "--dismissed", dismissed,
+            "-o", tmp_path / "left.json")
+    assert left == json.loads((tmp_path / "left.json").read_text())
     # Without scores: only what needs no model.
     bare = ogsgg.review(ontology, noisy, names)
     assert {f["kind"] for f in bare["findings"]} <= {"violation", "expected-missing", "duplicate-box"}

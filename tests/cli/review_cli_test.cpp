@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/util/atomic_file.h"
 #include "core/util/text.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/test_paths.h"
@@ -52,6 +53,43 @@ TEST(ReviewCli, NoisySynthReviewedAgainstItsManifest) {
     ASSERT_TRUE(readFile(dir + "/review." + ext, written));
     EXPECT_THAT(written, HasSubstr(std::string(ext) == "csv" ? "rank,kind,image,score" : "# Review: "));
   }
+}
+
+TEST(ReviewCli, DismissedFindingsAreLeftOut) {
+  const std::string dir = test::scratchDir("cli-review-dismissed");
+  ASSERT_EQ(test::ogsgg("synth --profile teresa-like --images 20 --seed 4 --out " + dir + " --noise wrong=0.1,duplicate=0.05 --noise-manifest " + dir + "/m.json").code, 0);
+  const std::string base = "review --ontology " + test::repoPath("ontologies/teresa.owl") + " --dataset " + dir + "/teresa-like.json --model " +
+                           test::repoPath("resources/models/embedded.safetensors");
+  ASSERT_EQ(test::ogsgg(base + " -o " + dir + "/all.json").code, 0);
+  std::string text;
+  ASSERT_TRUE(readFile(dir + "/all.json", text));
+  const nlohmann::json all = nlohmann::json::parse(text);
+  ASSERT_GE(all["findings"].size(), 3u);
+  // Dismiss the first and the third finding, as the studio writes them beside the dataset.
+  nlohmann::json dismissed = nlohmann::json::array();
+  for (size_t i : {0u, 2u}) {
+    const nlohmann::json& f = all["findings"][i];
+    nlohmann::json e{{"image", f["image"]}, {"kind", f["kind"]}, {"objects", f["objects"]}};
+    if (f.contains("triplet")) e["triplet"] = f["triplet"];
+    if (f["kind"] == "violation") e["axiom"] = f["evidence"].get<std::string>().substr(0, f["evidence"].get<std::string>().find(": "));
+    dismissed.push_back(e);
+  }
+  const std::string file = dir + "/teresa-like.json.dismissed.json";
+  ASSERT_TRUE(writeFileAtomic(file, nlohmann::json{{"format", "ogsgg-dismissed-findings"}, {"version", 1}, {"dismissed", dismissed}}.dump()));
+  const test::CliRun r = test::ogsgg(base + " --dismissed " + file + " -o " + dir + "/left.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("(2 dismissed left out)"));
+  ASSERT_TRUE(readFile(dir + "/left.json", text));
+  const nlohmann::json left = nlohmann::json::parse(text);
+  ASSERT_EQ(left["findings"].size(), all["findings"].size() - 2);
+  EXPECT_EQ(left["findings"][0], all["findings"][1]);
+  EXPECT_EQ(left["findings"][1], all["findings"][3]);
+  // A file that is not one is named, with what is wrong.
+  ASSERT_TRUE(writeFileAtomic(dir + "/bad.json", R"({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [{"image": "1", "kind": "typo"}]})"));
+  const test::CliRun bad = test::ogsgg(base + " --dismissed " + dir + "/bad.json");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_THAT(bad.out, HasSubstr("bad.json"));
+  EXPECT_THAT(bad.out, HasSubstr("dismissed[0].kind"));
 }
 
 TEST(RankCli, APoolRankedByEachPolicy) {

@@ -1,5 +1,5 @@
 // The review queue on hand-made cases: each kind of finding, its score as docs/curation.md defines it, its fix, the
-// image's pooled score, determinism; and its scoring against a manifest.
+// image's pooled score, determinism; its scoring against a manifest; dismissed findings kept and read back.
 
 #include <cmath>
 #include <memory>
@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/curate/dismissed_findings.h"
 #include "core/curate/review.h"
 #include "core/curate/review_report.h"
 #include "core/curate/review_scoring.h"
@@ -236,6 +237,67 @@ TEST(ReviewScoring, AveragePrecisionAndRecallAgainstTheManifest) {
   EXPECT_DOUBLE_EQ(s.kinds[3].recallAtCutoff, 0.5);  // within the first 4: only the restated one (place 2); (1 behind 2) is 5th
   EXPECT_NEAR(s.kinds[3].averagePrecision, (1.0 / 2 + 2.0 / 5) / 2, 1e-12);
   EXPECT_THAT(manifestScoreMarkdown(s), HasSubstr("| wrong-predicate | 3 | 3 | 2 | 0.556 |"));
+}
+
+TEST_F(Review, DismissedFindingsStayDismissedOnAnotherRun) {
+  auto first = reviewDataset(ds, *onto, &scores, &proposals);
+  ASSERT_TRUE(first);
+  const Finding* wrong = find(*first, FindingKind::WrongPredicate);
+  const Finding* violation = find(*first, FindingKind::Violation);
+  ASSERT_TRUE(wrong && violation);
+  DismissedFindings d;
+  d.insert(*wrong, ds);
+  d.insert(*violation, ds);
+  const std::string path = test::scratchDir("dismissed") + "/a.json.dismissed.json";
+  ASSERT_TRUE(d.write(path));
+  auto back = DismissedFindings::read(path);
+  ASSERT_TRUE(back) << back.error().what();
+  EXPECT_EQ(back->json(), d.json());
+  // Another model (other scores, so other evidence and scores): the same two errors are still known as dismissed.
+  ScoreSet other = scores;
+  for (auto& [id, t] : other.images)
+    for (int r = 0; r < t.rows(); ++r)
+      for (int q = 0; q < t.predicates(); ++q) t.at(r, q) = 1.5f * t.at(r, q) + 0.2f;
+  auto second = reviewDataset(ds, *onto, &other, &proposals);
+  ASSERT_TRUE(second);
+  size_t dropped = 0;
+  const ReviewReport left = back->without(*second, ds, &dropped);
+  EXPECT_EQ(dropped, 2u);
+  EXPECT_EQ(left.findings.size(), second->findings.size() - 2);
+  for (const Finding& f : left.findings) EXPECT_FALSE(back->contains(f, ds)) << f.evidence;
+  // The image scores are pooled again from what is left: image b's only finding was the violation.
+  for (const ImageReview& i : left.images) {
+    double keep = 1;
+    size_t n = 0;
+    for (const Finding& f : left.findings)
+      if (f.image == i.image) keep *= 1 - f.score, ++n;
+    EXPECT_NEAR(i.score, 1 - keep, 1e-12);
+    EXPECT_EQ(i.findings, n);
+  }
+}
+
+TEST(DismissedFindingsFile, WhatIsWrongIsNamed) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"not json", "d.json"},
+      {"[1]", "is not a JSON object"},
+      {R"({"format": "other", "version": 1, "dismissed": []})", "format"},
+      {R"({"format": "ogsgg-dismissed-findings", "version": 9, "dismissed": []})", "newer than this program reads"},
+      {R"({"format": "ogsgg-dismissed-findings", "version": 1})", "dismissed"},
+      {R"({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [{"kind": "reversed"}]})", "dismissed[0].image"},
+      {R"({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [{"image": "1", "kind": "reversed", "objects": [-1]}]})", "dismissed[0].objects"},
+      {R"({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [{"image": "1", "kind": "reversed", "triplet": [0, 1, 2]}]})", "dismissed[0].triplet"},
+      {R"({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": [{"image": "1", "kind": "missing"}, 3]})", "dismissed[1]"},
+  };
+  for (const auto& [text, said] : cases) {
+    auto d = DismissedFindings::parse(text, "d.json");
+    ASSERT_FALSE(d) << text;
+    EXPECT_THAT(d.error().what(), HasSubstr("d.json")) << text;
+    EXPECT_THAT(d.error().what(), HasSubstr(said)) << text;
+  }
+  auto empty = DismissedFindings::parse(R"({"format": "ogsgg-dismissed-findings", "version": 1, "dismissed": []})", "d.json");
+  ASSERT_TRUE(empty);
+  EXPECT_TRUE(empty->empty());
+  EXPECT_FALSE(DismissedFindings::read("/dev/zero"));
 }
 
 }  // namespace

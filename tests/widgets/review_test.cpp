@@ -1,8 +1,10 @@
 // The Review panel as a user meets it: a noisy copy of the sample set reviewed with the embedded model off the UI
-// thread; a finding chosen shows its image with its objects highlighted; A applies its fix as one undo step, X
-// dismisses it and it stays away on a refresh; the image list sorts by "annotate next".
+// thread; a finding chosen shows its image with its objects highlighted; A applies its fix as one undo step (and the
+// finding is back after an undo), X dismisses it and it stays away on a refresh and when the dataset is opened again;
+// the image list sorts by "annotate next".
 
 #include <QAction>
+#include <QFileInfo>
 #include <QListView>
 #include <QMessageBox>
 #include <QSignalSpy>
@@ -13,6 +15,7 @@
 #include <QUndoStack>
 
 #include "core/curate/annotation_noise.h"
+#include "core/curate/dismissed_findings.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "tests/widgets/gui_test_support.h"
 #include "widgets/annotate/annotate_workspace.h"
@@ -107,17 +110,40 @@ class ReviewTest : public QObject {
     w.document()->undoStack()->undo();
     QCOMPARE(w.document()->image(image), before);
     QVERIFY(done.wait(60000));
+    // The review after the undo finds the wrong predicate again: an applied fix hides its finding only until then.
+    const std::string wrongKey = DismissedFindings::key(wrong, panel->runner()->reviewed());
+    auto isWrong = [&](const Finding* f) { return DismissedFindings::key(*f, panel->runner()->reviewed()) == wrongKey; };
+    shown = panel->shown();
+    QVERIFY(std::any_of(shown.begin(), shown.end(), isWrong));
 
     // X dismisses the current finding; it stays away on a refresh of the same annotation.
     shown = panel->shown();
     const size_t count = shown.size();
     panel->table()->setFocus();
     panel->table()->selectRow(0);
+    const std::string dismissedKey = DismissedFindings::key(*shown[0], panel->runner()->reviewed());
+    auto isDismissed = [&](const Finding* f) { return DismissedFindings::key(*f, panel->runner()->reviewed()) == dismissedKey; };
     QTest::keyClick(panel->table(), Qt::Key_X);
-    QCOMPARE(panel->shown().size(), count - 1);
+    shown = panel->shown();
+    QCOMPARE(shown.size(), count - 1);
+    QVERIFY(std::none_of(shown.begin(), shown.end(), isDismissed));
     panel->refresh();
     QVERIFY(done.wait(60000));
     QCOMPARE(panel->shown().size(), count - 1);
+    // It is kept beside the dataset, and stays dismissed when the dataset is opened again and reviewed anew.
+    const QString kept = QString::fromStdString(DismissedFindings::besideDataset(path.toStdString()));
+    QVERIFY(QFileInfo::exists(kept));
+    w.setRecoveryAnswer([](const QString&) { return false; });
+    QVERIFY(w.openProject({repo("ontologies/teresa.owl"), path, {}}));
+    QVERIFY(panel->shown().empty());  // nothing until the review runs on the reopened dataset
+    panel->refresh();
+    QVERIFY(done.wait(60000));
+    shown = panel->shown();
+    QCOMPARE(shown.size(), count - 1);
+    QVERIFY(std::none_of(shown.begin(), shown.end(), isDismissed));
+    // The command line reads the same file: `ogsgg review --dismissed` (tests/cli/review_cli_test.cpp).
+    auto file = DismissedFindings::read(kept.toStdString());
+    QVERIFY(file && file->size() == 1);
 
     // Filters: one kind; this image only.
     panel->setKindFilter(static_cast<int>(FindingKind::DuplicateBox));

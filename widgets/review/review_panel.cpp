@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QEvent>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QKeyEvent>
@@ -11,6 +12,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "core/curate/dismissed_findings.h"
 #include "widgets/annotate/annotation_document.h"
 #include "widgets/review/review_runner.h"
 #include "widgets/review/review_table_model.h"
@@ -28,7 +30,8 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, PredictionRunner* predict
       m_status(new QLabel),
       m_apply(new QPushButton(tr("Apply fix (A)"))),
       m_dismiss(new QPushButton(tr("Dismiss (X)"))),
-      m_run(new QPushButton(tr("Review dataset"))) {
+      m_run(new QPushButton(tr("Review dataset"))),
+      m_dismissed(std::make_unique<DismissedFindings>()) {
   setObjectName(QStringLiteral("reviewPanel"));
   m_table->setObjectName(QStringLiteral("reviewTable"));
   m_table->setModel(m_model);
@@ -74,6 +77,7 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, PredictionRunner* predict
   connect(m_runner, &ReviewRunner::started, this, [this] { m_status->setText(tr("Reviewing %1 images…").arg(m_document->imageCount())); });
   connect(m_runner, &ReviewRunner::failed, this, [this](const QString& message) { m_status->setText(tr("Review failed: %1").arg(message)); });
   connect(m_runner, &ReviewRunner::finished, this, [this] {
+    m_applied.clear();  // this review saw the fixes: what they fixed is gone from it
     rebuild();
     emit annotateNextReady();
   });
@@ -82,24 +86,38 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, PredictionRunner* predict
     if (m_runner->report() && m_refreshDelay > 0) m_refreshTimer.start(m_refreshDelay);
   });
   connect(m_document, &AnnotationDocument::reset, this, [this] {
-    m_runner->cancel();
-    m_runner->clearCache();
+    m_runner->forget();
     m_refreshTimer.stop();
-    m_dismissed.clear();
+    m_applied.clear();
     m_model->setFindings({}, nullptr);
+    loadDismissed();
   });
+  loadDismissed();
+}
+
+ReviewPanel::~ReviewPanel() = default;
+
+void ReviewPanel::loadDismissed() {
+  m_dismissed->clear();
+  const QString path = m_document->datasetPath();
+  if (path.isEmpty()) return;
+  const std::string file = DismissedFindings::besideDataset(path.toStdString());
+  if (!QFileInfo::exists(QString::fromStdString(file))) return;
+  auto read = DismissedFindings::read(file);
+  if (!read) {
+    m_status->setText(tr("The dismissed findings were not read (they show again): %1").arg(QString::fromStdString(read.error().what())));
+    return;
+  }
+  *m_dismissed = std::move(read).value();
+}
+
+bool ReviewPanel::hidden(const Finding& f) const {
+  return m_dismissed->contains(f, m_runner->reviewed()) || m_applied.contains(QString::fromStdString(DismissedFindings::key(f, m_runner->reviewed())));
 }
 
 void ReviewPanel::refresh() {
   m_refreshTimer.stop();
   m_runner->start();
-}
-
-QString ReviewPanel::keyOf(const Finding& f, const std::string& imageId) {
-  QString key = QString::fromLatin1(findingKindName(f.kind)) + QLatin1Char('|') + QString::fromStdString(imageId);
-  for (int k : f.objects) key += QLatin1Char('|') + QString::number(k);
-  if (f.triplet) key += QStringLiteral("|%1,%2,%3").arg(f.triplet->s).arg(f.triplet->p).arg(f.triplet->o);
-  return key + QStringLiteral("|") + QString::fromStdString(f.evidence.substr(0, f.evidence.find(" (")));
 }
 
 std::vector<const Finding*> ReviewPanel::shown() const {
@@ -109,7 +127,7 @@ std::vector<const Finding*> ReviewPanel::shown() const {
   for (const Finding& f : r->findings) {
     if (m_kind >= 0 && static_cast<int>(f.kind) != m_kind) continue;
     if (m_image >= 0 && static_cast<int>(f.image) != m_image) continue;
-    if (m_dismissed.contains(keyOf(f, m_runner->reviewed().images[f.image].id))) continue;
+    if (hidden(f)) continue;
     out.push_back(&f);
   }
   return out;
@@ -125,7 +143,7 @@ void ReviewPanel::rebuild() {
   if (const ReviewReport* r = m_runner->report()) {
     const QString model = m_runner->modelName().isEmpty() ? tr("no model: violations, expected relations and duplicate boxes only")
                                                           : tr("model %1").arg(m_runner->modelName());
-    m_status->setText(tr("%1 of %2 findings shown (%3 dismissed); %4").arg(rows.size()).arg(r->findings.size()).arg(m_dismissed.size()).arg(model));
+    m_status->setText(tr("%1 of %2 findings shown (%3 dismissed); %4").arg(rows.size()).arg(r->findings.size()).arg(m_dismissed->size()).arg(model));
   }
   if (!rows.empty()) m_table->selectRow(std::clamp(row, 0, static_cast<int>(rows.size()) - 1));
 }
@@ -154,8 +172,9 @@ bool ReviewPanel::applyCurrent(QString* why) {
   const Finding* f = m_model->finding(m_table->currentIndex().row());
   if (!f) return false;
   if (!m_document->applyFinding(*f, m_runner->reviewed(), why)) return false;
-  // Handled: it leaves the queue now (the review that follows the edit gives the image's findings anew).
-  m_dismissed.insert(keyOf(*f, m_runner->reviewed().images[f->image].id));
+  // Handled: it leaves the queue now (the review that follows the edit gives the image's findings anew; after an
+  // undo, that review shows it again).
+  m_applied.insert(QString::fromStdString(DismissedFindings::key(*f, m_runner->reviewed())));
   rebuild();
   return true;
 }
@@ -163,8 +182,12 @@ bool ReviewPanel::applyCurrent(QString* why) {
 bool ReviewPanel::dismissCurrent() {
   const Finding* f = m_model->finding(m_table->currentIndex().row());
   if (!f) return false;
-  m_dismissed.insert(keyOf(*f, m_runner->reviewed().images[f->image].id));
+  m_dismissed->insert(*f, m_runner->reviewed());
   rebuild();
+  const QString path = m_document->datasetPath();
+  if (!path.isEmpty())
+    if (auto saved = m_dismissed->write(DismissedFindings::besideDataset(path.toStdString())); !saved)
+      m_status->setText(tr("Dismissed for this session only: %1").arg(QString::fromStdString(saved.error().what())));
   return true;
 }
 

@@ -1,12 +1,16 @@
 #pragma once
 // The Review panel: the review queue of the document (likely annotation errors, best first), filtered by kind and
 // image. A click (or the arrow keys) shows the finding's image with its objects highlighted; A or Enter applies the fix
-// it suggests as one undo step; X or Delete dismisses it, and a dismissed finding stays away on later refreshes. The
-// review runs off the UI thread (ReviewRunner) and again, after a pause, when the annotation is edited.
+// it suggests as one undo step; X or Delete dismisses it, and a dismissed finding stays away on later refreshes and
+// when the dataset is opened again (DATASET.dismissed.json beside it, core/curate/dismissed_findings.h; `ogsgg review
+// --dismissed` reads the same file). The review runs off the UI thread (ReviewRunner) and again, after a pause, when
+// the annotation is edited.
 
+#include <memory>
 #include <vector>
 
 #include <QSet>
+#include <QString>
 #include <QTimer>
 #include <QWidget>
 
@@ -22,12 +26,14 @@ class AnnotationDocument;
 class PredictionRunner;
 class ReviewRunner;
 class ReviewTableModel;
+class DismissedFindings;
 struct Finding;
 
 class ReviewPanel : public QWidget {
   Q_OBJECT
  public:
   ReviewPanel(AnnotationDocument* document, PredictionRunner* predictions, QWidget* parent = nullptr);
+  ~ReviewPanel() override;
 
   ReviewRunner* runner() const { return m_runner; }
   QTableView* table() const { return m_table; }
@@ -57,7 +63,9 @@ class ReviewPanel : public QWidget {
  private:
   void rebuild();
   void chooseRow(int row);
-  static QString keyOf(const Finding& f, const std::string& imageId);
+  /** The dataset's dismissals from beside it (none if it has no file yet); a file that cannot be read is said. */
+  void loadDismissed();
+  bool hidden(const Finding& f) const;
 
   AnnotationDocument* m_document;
   ReviewRunner* m_runner;
@@ -67,7 +75,8 @@ class ReviewPanel : public QWidget {
   QCheckBox* m_thisImage;
   QLabel* m_status;
   QPushButton *m_apply, *m_dismiss, *m_run;
-  QSet<QString> m_dismissed;
+  std::unique_ptr<DismissedFindings> m_dismissed;
+  QSet<QString> m_applied;  // fixed findings, hidden until the next review says what is left (DismissedFindings keys)
   QTimer m_refreshTimer;
   int m_refreshDelay = 1500;
   int m_kind = -1, m_image = -1, m_currentImage = -1;

@@ -27,6 +27,15 @@ ReviewRunner::ReviewRunner(AnnotationDocument* document, PredictionRunner* predi
 
 ReviewRunner::~ReviewRunner() { cancel(); }
 
+void ReviewRunner::forget() {
+  cancel();
+  m_report.reset();
+  m_reviewed = {};
+  m_next.clear();
+  m_model.clear();
+  m_cache.reset();
+}
+
 void ReviewRunner::cancel() {
   if (m_cancel) m_cancel->store(true);
   m_loader->cancel();

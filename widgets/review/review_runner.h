@@ -37,8 +37,8 @@ class ReviewRunner : public QObject {
   /** A new run on the document as it is now (one in progress is cancelled). */
   void start();
   void cancel();
-  /** Forgets the kept tables (a new dataset: its revisions start again). */
-  void clearCache() { m_cache.reset(); }
+  /** A new dataset: cancels a run and forgets the last one's findings, ranking and tables, which were of the old one. */
+  void forget();
   bool isRunning() const { return m_running; }
   /** The last finished run: its findings, the dataset it saw, and the images without triplets ranked to annotate next. */
   const ReviewReport* report() const { return m_report ? &*m_report : nullptr; }
