@@ -2,8 +2,13 @@
 # synthetic annotation is given on purpose to measure it. Above eval and ontology; no model code (scores come in).
 add_library(ogsgg_curate
   acquisition.cpp
+  agreement.cpp
   annotation_noise.cpp
+  annotator_groups.cpp
+  box_matching.cpp
   dismissed_findings.cpp
+  merge.cpp
+  reliability.cpp
   vocabulary_axioms.cpp
   review.cpp
   review_report.cpp
