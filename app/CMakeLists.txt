@@ -27,6 +27,7 @@ ogsgg_add_command_module(detect SOURCES cli/detect_command.cpp LIBS ogsgg_detect
 ogsgg_add_command_module(vectors SOURCES cli/vectors_command.cpp LIBS ogsgg_model ogsgg_scene)
 ogsgg_add_command_module(synth SOURCES cli/synth_command.cpp LIBS ogsgg_synth ogsgg_curate ogsgg_pipeline ogsgg_scene)
 ogsgg_add_command_module(curate SOURCES cli/review_command.cpp cli/model_paths.cpp LIBS ogsgg_curate ogsgg_model ogsgg_scores ogsgg_ontology ogsgg_scene)
+ogsgg_add_command_module(agree SOURCES cli/agree_command.cpp LIBS ogsgg_curate ogsgg_ontology ogsgg_scene)
 if(OGSGG_WITH_TORCH)
   ogsgg_add_command_module(train SOURCES cli/train_command.cpp cli/experiment_command.cpp cli/distributed_flags.cpp cli/model_paths.cpp LIBS ogsgg_train ogsgg_experiment ogsgg_model ogsgg_eval ogsgg_scene)
 else()

@@ -22,6 +22,8 @@ inline constexpr Command kCommands[] = {
     {"detect", "detect", "Propose object boxes with a YOLO detector (Darknet or ONNX via OpenCV dnn): a pre-annotated dataset"},
     {"review", "curate", "The review queue of a dataset: likely annotation errors, ranked, with evidence and the fix each suggests"},
     {"rank", "curate", "Which images of a pool to annotate next: uncertainty, coverage, disagreement, combined or random"},
+    {"agree", "agree", "Agreement of several annotators of the same images: boxes, classes (κ), triplets (F1, Krippendorff's α) with the ontology"},
+    {"merge", "agree", "Several annotators' annotations merged into one dataset (majority, union or intersection), every difference listed"},
     {"inspect", "inspect", "What the studio's predict view shows for one image, as files: graphs, pruned triplets, metrics, captions, Turtle"},
     {"train", "train", "Train a scene graph network with LibTorch (OG-SGG §4.1-4.3)"},
     {"experiment", "train", "The paper's experiment end to end: prepare, train, evaluate, report (LibTorch)"},

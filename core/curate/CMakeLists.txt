@@ -1,8 +1,10 @@
-# Curation of a test set (DESIGN.md "Curation"): the review queue of likely annotation errors, and the errors a
-# synthetic annotation is given on purpose to measure it. Above eval and ontology; no model code (scores come in).
+# Curation of a test set (DESIGN.md "Curation"): the review queue of likely annotation errors, agreement between
+# annotators and their merge, and the errors a synthetic annotation is given on purpose to measure it. Above eval and
+# ontology; no model code (scores come in).
 add_library(ogsgg_curate
   acquisition.cpp
   agreement.cpp
+  agreement_report.cpp
   annotation_noise.cpp
   annotator_groups.cpp
   box_matching.cpp

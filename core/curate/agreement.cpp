@@ -247,7 +247,7 @@ Result<AgreementReport> measureAgreement(const std::vector<AnnotatorDataset>& an
     r.perPredicate.push_back(std::move(x));
   }
   // Each annotator against the majority merge of all.
-  auto merged = mergeAnnotations(annotators, ontology, MergePolicy::Majority, options);
+  auto merged = mergeJoined(j, axioms, MergePolicy::Majority, options);
   if (!merged) return merged.error();
   std::map<std::string, const SceneGraph*> consensus;  // the images at least two annotated
   for (const SceneGraph& g : merged->merged.images) consensus.emplace(g.id, &g);
@@ -256,14 +256,22 @@ Result<AgreementReport> measureAgreement(const std::vector<AnnotatorDataset>& an
   for (size_t k = 0; k < K; ++k) {
     AnnotatorRating rating;
     rating.annotator = j.names[k];
+    const std::vector<SceneGraph>& own = j.datasets[k].images;
+    std::vector<PairCounts> counts(own.size());
+    std::vector<char> rated(own.size(), 0);  // not vector<bool>: written from several threads
+    parallelFor(own.size(), {options.run.threads, {}}, [&](size_t i) {
+      auto it = consensus.find(own[i].id);
+      if (it == consensus.end()) return;
+      counts[i] = comparePair(*it->second, own[i], axioms, options.iou, options.classAware);
+      rated[i] = 1;
+    });
     PairCounts c;
-    for (const SceneGraph& g : j.datasets[k].images) {
-      auto it = consensus.find(g.id);
-      if (it == consensus.end()) continue;
+    for (size_t i = 0; i < own.size(); ++i) {
+      if (!rated[i]) continue;
       ++rating.images;
-      rating.boxes += g.objects.size();
-      rating.triplets += g.triplets.size();
-      c.add(comparePair(*it->second, g, axioms, options.iou, options.classAware));
+      rating.boxes += own[i].objects.size();
+      rating.triplets += own[i].triplets.size();
+      c.add(counts[i]);
     }
     rating.boxF1 = c.boxF1();
     rating.tripletF1 = c.tripletF1(true);

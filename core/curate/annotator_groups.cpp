@@ -68,22 +68,41 @@ PredicateAxioms::PredicateAxioms(const Ontology& ontology, const Vocabulary& cla
     }
     std::sort(m_ancestors[static_cast<size_t>(p)].begin(), m_ancestors[static_cast<size_t>(p)].end());
   }
+  // Each predicate's forms: the closure of (0, p, 1) under the two rules, to a fixed point.
+  m_forms.resize(static_cast<size_t>(P));
+  for (int p = 0; p < P; ++p) {
+    std::vector<std::pair<int, bool>> forms{{p, false}}, todo{{p, false}};
+    auto add = [&](std::pair<int, bool> f) {
+      if (std::find(forms.begin(), forms.end(), f) == forms.end()) forms.push_back(f), todo.push_back(f);
+    };
+    while (!todo.empty()) {
+      const auto [q, swapped] = todo.back();
+      todo.pop_back();
+      if (const int r = m_restated[static_cast<size_t>(q)]; r >= 0) add({r, !swapped});
+      for (int up : m_ancestors[static_cast<size_t>(q)]) add({up, swapped});
+    }
+    m_forms[static_cast<size_t>(p)] = std::move(forms);
+  }
 }
 
 Statements PredicateAxioms::close(const Statements& s) const {
-  Statements out = s;
-  std::vector<Triplet> todo(s.begin(), s.end());
-  auto add = [&](const Triplet& t) {
-    if (out.insert(t).second) todo.push_back(t);
-  };
-  while (!todo.empty()) {
-    const Triplet t = todo.back();
-    todo.pop_back();
-    if (t.p < 0 || static_cast<size_t>(t.p) >= m_restated.size()) continue;
-    if (const int r = m_restated[static_cast<size_t>(t.p)]; r >= 0) add({t.o, r, t.s});
-    for (int up : m_ancestors[static_cast<size_t>(t.p)]) add({t.s, up, t.o});
+  std::vector<Triplet> all;
+  for (const Triplet& t : s) {
+    if (t.p < 0 || static_cast<size_t>(t.p) >= m_forms.size()) {
+      all.push_back(t);
+      continue;
+    }
+    for (const auto& [q, swapped] : m_forms[static_cast<size_t>(t.p)]) all.push_back(swapped ? Triplet{t.o, q, t.s} : Triplet{t.s, q, t.o});
   }
+  Statements out;
+  out.insert(all.begin(), all.end());
   return out;
+}
+
+Statements PredicateAxioms::close(const Triplet& t) const {
+  Statements one;
+  one.insert(t);
+  return close(one);
 }
 
 double PredicateAxioms::distance(int p, int q) const {

@@ -4,8 +4,8 @@
 // statements, the graded distance of two predicates); one pair of annotators compared on one image; and one image's
 // objects of every annotator grouped into the same things.
 
+#include <algorithm>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -23,7 +23,31 @@ struct JointAnnotations {
 };
 Result<JointAnnotations> joinAnnotations(const std::vector<AnnotatorDataset>& annotators);
 
-using Statements = std::set<Triplet>;
+/** A set of triplets as a sorted vector: the sets here are an image's (tens), where a tree's allocations cost more. */
+class Statements {
+ public:
+  using const_iterator = std::vector<Triplet>::const_iterator;
+  std::pair<const_iterator, bool> insert(const Triplet& t) {
+    auto it = std::lower_bound(m_v.begin(), m_v.end(), t);
+    if (it != m_v.end() && *it == t) return {it, false};
+    return {m_v.insert(it, t), true};
+  }
+  template <class It>
+  void insert(It first, It last) {
+    m_v.insert(m_v.end(), first, last);
+    std::sort(m_v.begin(), m_v.end());
+    m_v.erase(std::unique(m_v.begin(), m_v.end()), m_v.end());
+  }
+  size_t count(const Triplet& t) const { return std::binary_search(m_v.begin(), m_v.end(), t) ? 1 : 0; }
+  const_iterator lower_bound(const Triplet& t) const { return std::lower_bound(m_v.begin(), m_v.end(), t); }
+  const_iterator begin() const { return m_v.begin(); }
+  const_iterator end() const { return m_v.end(); }
+  size_t size() const { return m_v.size(); }
+  bool empty() const { return m_v.empty(); }
+
+ private:
+  std::vector<Triplet> m_v;
+};
 
 class PredicateAxioms {
  public:
@@ -31,6 +55,8 @@ class PredicateAxioms {
   /** The statements with everything the axioms imply of them: the other way round (inverse, symmetric) and every
       super-property, to a fixed point. */
   Statements close(const Statements& s) const;
+  /** What one statement implies, itself included. */
+  Statements close(const Triplet& t) const;
   /** 0 for the same predicate, ½ when one is a (transitive) sub-property of the other, 1 otherwise. */
   double distance(int p, int q) const;
   /** A candidate triplet of the classes: one C does not refuse (unknown names are never refused). */
@@ -40,6 +66,9 @@ class PredicateAxioms {
   VocabularyAxioms m_vocabulary;
   std::vector<int> m_restated;                 // the same fact the other way round, or −1
   std::vector<std::vector<int>> m_ancestors;   // transitive super-properties within the vocabulary
+  // What (s, p, o) implies, p by p: (q, swapped) for (s, q, o) or (o, q, s), itself included. Each axiom here derives a
+  // statement from one statement, so a set's closure is the union of its members'.
+  std::vector<std::vector<std::pair<int, bool>>> m_forms;
 };
 
 /** Two annotators' counts on one image (PairAgreement's, before the ratios). */
@@ -63,6 +92,9 @@ struct ObjectGroups {
   size_t members(size_t g) const;
 };
 ObjectGroups groupObjects(const std::vector<const SceneGraph*>& images, double iou, bool classAware);
+
+/** mergeAnnotations on annotations already joined. */
+Result<MergeResult> mergeJoined(const JointAnnotations& j, const PredicateAxioms& axioms, MergePolicy policy, const AgreementOptions& options);
 
 /** Annotator k's triplets on the groups. */
 Statements groupStatements(const ObjectGroups& groups, size_t k, const SceneGraph& image);

@@ -107,14 +107,17 @@ MergedImage mergeImage(const JointAnnotations& j, size_t index, const PredicateA
     const Triplet& t = candidates[c];
     if (mergedOf[static_cast<size_t>(t.s)] >= 0 && mergedOf[static_cast<size_t>(t.o)] >= 0 && passes(policy, support[c], m)) kept.push_back(c);
   }
-  // One statement of each fact: from the least supported up, drop a kept triplet the other kept ones imply.
+  // One statement of each fact: from the least supported up, drop a kept triplet another kept one implies (a set
+  // implies what one of its members implies: every axiom used derives from one statement).
   std::vector<bool> redundant(candidates.size(), false);
-  for (auto it = kept.rbegin(); it != kept.rend(); ++it) {
-    Statements others;
+  std::vector<Statements> implies(candidates.size());
+  for (size_t c : kept) implies[c] = axioms.close(candidates[c]);
+  for (auto it = kept.rbegin(); it != kept.rend(); ++it)
     for (size_t c : kept)
-      if (c != *it && !redundant[c]) others.insert(candidates[c]);
-    if (axioms.close(others).count(candidates[*it])) redundant[*it] = true;
-  }
+      if (c != *it && !redundant[c] && implies[c].count(candidates[*it])) {
+        redundant[*it] = true;
+        break;
+      }
   std::vector<bool> isKept(candidates.size(), false);
   for (size_t c : kept)
     if (!redundant[c]) isKept[c] = true;
@@ -136,12 +139,7 @@ MergedImage mergeImage(const JointAnnotations& j, size_t index, const PredicateA
 
 }  // namespace
 
-Result<MergeResult> mergeAnnotations(const std::vector<AnnotatorDataset>& annotators, const Ontology& ontology, MergePolicy policy,
-                                     const AgreementOptions& options) {
-  auto joined = joinAnnotations(annotators);
-  if (!joined) return joined.error();
-  const JointAnnotations& j = *joined;
-  const PredicateAxioms axioms(ontology, j.classes, j.predicates, options.semantics);
+Result<MergeResult> mergeJoined(const JointAnnotations& j, const PredicateAxioms& axioms, MergePolicy policy, const AgreementOptions& options) {
   std::vector<MergedImage> parts(j.imageIds.size());
   if (!parallelFor(parts.size(), options.run, [&](size_t i) { parts[i] = mergeImage(j, i, axioms, policy, options); })) return cancelledError("merge");
   MergeResult r;
@@ -152,6 +150,13 @@ Result<MergeResult> mergeAnnotations(const std::vector<AnnotatorDataset>& annota
     std::move(p.conflicts.begin(), p.conflicts.end(), std::back_inserter(r.conflicts));
   }
   return r;
+}
+
+Result<MergeResult> mergeAnnotations(const std::vector<AnnotatorDataset>& annotators, const Ontology& ontology, MergePolicy policy,
+                                     const AgreementOptions& options) {
+  auto joined = joinAnnotations(annotators);
+  if (!joined) return joined.error();
+  return mergeJoined(*joined, PredicateAxioms(ontology, joined->classes, joined->predicates, options.semantics), policy, options);
 }
 
 }  // namespace ogsgg

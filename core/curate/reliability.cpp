@@ -1,9 +1,22 @@
 #include "core/curate/reliability.h"
 
+#include <algorithm>
 #include <map>
 #include <numeric>
 
 namespace ogsgg {
+
+double& Coincidences::at(int c, int k) {
+  const int need = std::max(c, k) + 1;
+  if (need > m_side) {
+    std::vector<double> grown(static_cast<size_t>(need) * static_cast<size_t>(need), 0.0);
+    for (int i = 0; i < m_side; ++i)
+      for (int j = 0; j < m_side; ++j) grown[static_cast<size_t>(i * need + j)] = m_o[static_cast<size_t>(i * m_side + j)];
+    m_o = std::move(grown);
+    m_side = need;
+  }
+  return m_o[static_cast<size_t>(c * m_side + k)];
+}
 
 void Coincidences::addUnit(const std::vector<int>& values) {
   const size_t m = values.size();
@@ -12,32 +25,40 @@ void Coincidences::addUnit(const std::vector<int>& values) {
   const double w = 1.0 / static_cast<double>(m - 1);
   for (size_t i = 0; i < m; ++i)
     for (size_t j = 0; j < m; ++j)
-      if (i != j) m_o[{values[i], values[j]}] += w;
+      if (i != j) at(values[i], values[j]) += w;
 }
 
 void Coincidences::addIdentical(int value, int m, double count) {
   if (m < 2 || count <= 0) return;
   m_units += static_cast<size_t>(count);
-  m_o[{value, value}] += static_cast<double>(m) * count;  // m (m − 1) ordered pairs, each 1 / (m − 1)
+  at(value, value) += static_cast<double>(m) * count;  // m (m − 1) ordered pairs, each 1 / (m − 1)
 }
 
 void Coincidences::add(const Coincidences& other) {
-  for (const auto& [ck, v] : other.m_o) m_o[ck] += v;
+  for (int c = 0; c < other.m_side; ++c)
+    for (int k = 0; k < other.m_side; ++k)
+      if (const double v = other.m_o[static_cast<size_t>(c * other.m_side + k)]; v != 0) at(c, k) += v;
   m_units += other.m_units;
 }
 
 Alpha Coincidences::alpha(const ValueDistance& distance) const {
   const auto delta = [&](int c, int k) { return distance ? distance(c, k) : (c == k ? 0.0 : 1.0); };
-  std::map<int, double> n_c;
-  for (const auto& [ck, v] : m_o) n_c[ck.first] += v;
-  const double n = std::accumulate(n_c.begin(), n_c.end(), 0.0, [](double s, const auto& e) { return s + e.second; });
+  std::vector<double> n_c(static_cast<size_t>(m_side), 0.0);
+  double observed = 0;
+  for (int c = 0; c < m_side; ++c)
+    for (int k = 0; k < m_side; ++k) {
+      const double v = m_o[static_cast<size_t>(c * m_side + k)];
+      n_c[static_cast<size_t>(c)] += v;
+      if (v != 0) observed += v * delta(c, k);
+    }
+  const double n = std::accumulate(n_c.begin(), n_c.end(), 0.0);
   Alpha a;
   a.pairable = n;
   a.units = m_units;
-  double observed = 0, expected = 0;
-  for (const auto& [ck, v] : m_o) observed += v * delta(ck.first, ck.second);
-  for (const auto& [c, nc] : n_c)
-    for (const auto& [k, nk] : n_c) expected += nc * nk * delta(c, k);
+  double expected = 0;
+  for (int c = 0; c < m_side; ++c)
+    for (int k = 0; k < m_side; ++k)
+      if (n_c[static_cast<size_t>(c)] != 0 && n_c[static_cast<size_t>(k)] != 0) expected += n_c[static_cast<size_t>(c)] * n_c[static_cast<size_t>(k)] * delta(c, k);
   if (n < 2 || expected <= 0) {
     a.alpha = observed > 0 ? 0.0 : 1.0;
     return a;
@@ -52,7 +73,7 @@ Alpha krippendorffAlpha(const std::vector<CodedUnit>& units, const ValueDistance
   for (const CodedUnit& u : units) {
     values.clear();
     for (const auto& v : u)
-      if (v) values.push_back(*v);
+      if (v && *v >= 0) values.push_back(*v);  // a negative category is no value
     c.addUnit(values);
   }
   return c.alpha(distance);

@@ -9,7 +9,7 @@
 
 namespace ogsgg {
 
-/** One unit: the value each coder gave it, or none (the coder did not judge it). */
+/** One unit: the value each coder gave it (a category ≥ 0), or none (the coder did not judge it). */
 using CodedUnit = std::vector<std::optional<int>>;
 
 /** δ²(c, k) of two values: 0 for equal ones, 1 for different ones when nominal. */
@@ -25,7 +25,7 @@ struct Alpha {
     the same value) are counted without being listed. */
 class Coincidences {
  public:
-  /** A unit's values (one per coder who judged it); fewer than two: not pairable, nothing added. */
+  /** A unit's values (one per coder who judged it, each ≥ 0); fewer than two: not pairable, nothing added. */
   void addUnit(const std::vector<int>& values);
   /** `count` units that m coders all gave `value`. */
   void addIdentical(int value, int m, double count);
@@ -33,7 +33,10 @@ class Coincidences {
   Alpha alpha(const ValueDistance& distance = {}) const;
 
  private:
-  std::map<std::pair<int, int>, double> m_o;
+  double& at(int c, int k);
+  // Dense over the values 0 … side − 1 (values here are categories: small numbers), grown as values come.
+  std::vector<double> m_o;
+  int m_side = 0;
   size_t m_units = 0;
 };
 

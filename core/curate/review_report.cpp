@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/curate/report_text.h"
 #include "core/util/atomic_file.h"
 #include "core/util/text.h"
 
@@ -12,18 +13,8 @@ namespace ogsgg {
 
 namespace {
 
-std::string percent(double v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+using report::csvField;
+std::string percent(double v) { return report::fixed3(v); }
 
 std::string tripletText(const Dataset& ds, const SceneGraph& g, const Triplet& t) {
   return objectLabel(ds.classes, g, t.s) + " " + ds.predicates.name(t.p) + " " + objectLabel(ds.classes, g, t.o);
@@ -106,11 +97,7 @@ std::string reviewMarkdown(const ReviewReport& r, const Dataset& ds, size_t limi
   for (const Finding& f : r.findings) {
     if (limit && rank >= limit) break;
     const SceneGraph& g = ds.images[f.image];
-    auto cell = [](std::string s) {
-      std::string o;
-      for (char c : s) o += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
-      return o;
-    };
+    const auto cell = report::markdownCell;
     out += "| " + std::to_string(++rank) + " | " + findingKindName(f.kind) + " | " + cell(g.id) + " | " + percent(f.score) + " | " + cell(f.evidence) +
            " | " + cell(fixText(ds, g, f.fix)) + " |\n";
   }
