@@ -149,6 +149,30 @@ NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const Nois
   return manifest;
 }
 
+size_t restateTriplets(Dataset& dataset, const Ontology& ontology, double rate, unsigned seed, Semantics semantics) {
+  const VocabularyAxioms axioms(ontology, dataset.classes, dataset.predicates, semantics);
+  size_t restated = 0;
+  for (size_t i = 0; i < dataset.images.size(); ++i) {
+    SceneGraph& g = dataset.images[i];
+    Draw draw{(static_cast<uint64_t>(seed) << 32) ^ (0x9E3779B97F4A7C15ull * (i + 1))};
+    std::vector<Triplet> out;
+    for (const Triplet& t : g.triplets) {
+      const int r = axioms.restated(t.p);
+      if (draw.unit() < rate && r >= 0) {
+        const Triplet other{t.o, r, t.s};
+        if (std::find(g.triplets.begin(), g.triplets.end(), other) == g.triplets.end() && std::find(out.begin(), out.end(), other) == out.end()) {
+          out.push_back(other);
+          ++restated;
+          continue;
+        }
+      }
+      if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
+    }
+    g.triplets = std::move(out);
+  }
+  return restated;
+}
+
 std::string manifestJson(const NoiseManifest& m, const Dataset& ds) {
   nlohmann::json errors = nlohmann::json::array();
   for (const InjectedError& e : m.errors) {

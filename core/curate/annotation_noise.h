@@ -51,6 +51,11 @@ struct NoiseManifest {
 /** Puts the errors into `dataset` (its vocabularies unchanged; duplicates appended after an image's objects). */
 NoiseManifest injectNoise(Dataset& dataset, const Ontology& ontology, const NoiseRates& rates, unsigned seed, Semantics semantics = Semantics::Restrictions);
 
+/** Not an error: each triplet with probability `rate` written the other way round, (o, inverse of p, s) or for a
+    symmetric p (o, p, s), where the ontology has that form — how a second annotator may say the same facts. Returns
+    how many were restated; deterministic for (dataset, rate, seed). */
+size_t restateTriplets(Dataset& dataset, const Ontology& ontology, double rate, unsigned seed, Semantics semantics = Semantics::Restrictions);
+
 /** {"seed", "rates": {...}, "errors": [{"image", "kind", "s", "p", "o", "truth": [s, p, o]} | {"image", "kind":
  *  "duplicate-box", "object", "of"}]}, predicates by name. */
 std::string manifestJson(const NoiseManifest& manifest, const Dataset& dataset);

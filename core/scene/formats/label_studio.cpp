@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <simdjson.h>
 
@@ -104,6 +105,14 @@ class LabelStudioReader {
       std::string from, to, direction, label, field;
     };
     std::vector<Relation> relations;
+    // A per-region attribute (choices, text, rating ... with perRegion in the labelling config) is a result of its
+    // own that shares its rectangle's id: not part of a scene graph, passed over.
+    std::unordered_set<std::string> rectangles;
+    for (element res : results) {
+      std::string_view type, rid;
+      if (!res["type"].get(v) && !v.get_string().get(type) && type == "rectanglelabels" && !res["id"].get(v) && !v.get_string().get(rid))
+        rectangles.insert(std::string(rid));
+    }
     size_t r = 0;
     for (element res : results) {
       const std::string rf = field + ".result[" + std::to_string(r++) + "]";
@@ -129,7 +138,11 @@ class LabelStudioReader {
         relations.push_back(std::move(rel));
         continue;
       }
-      if (type != "rectanglelabels") return error(rf + ".type", "\"" + printable(std::string(type), 40) + "\" regions are not read (rectangles and relations are)");
+      if (type != "rectanglelabels") {
+        std::string_view rid;
+        if (!res["id"].get(v) && !v.get_string().get(rid) && rectangles.count(std::string(rid))) continue;
+        return error(rf + ".type", "\"" + printable(std::string(type), 40) + "\" regions are not read (rectangles and relations are; per-region attributes that share a rectangle's id are passed over)");
+      }
       std::string_view rid;
       if (res["id"].get(v) || v.get_string().get(rid)) return error(rf + ".id", "missing or not a string");
       int64_t w, h;

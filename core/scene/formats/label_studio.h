@@ -4,7 +4,8 @@
 // width, height in percent of `original_width` / `original_height`, one label) and `relation` results {from_id,
 // to_id, direction right|left|bi, labels}. Several annotators are kept apart: one dataset each, named by
 // `completed_by` (a number, or the user object's email). Rotated rectangles, regions of other types and relations
-// without a label are refused with their field, never guessed. An image's id is the file name of `data.image`
+// without a label are refused with their field, never guessed; a per-region attribute (a `choices`, `textarea` ...
+// result sharing a rectangle's `id`) is passed over. An image's id is the file name of `data.image`
 // without folder and extension (and without the 8-hex prefix Label Studio gives an upload, "2b3c4d5e-0007.jpg").
 // Written as one annotation a task, with a labelling config (`<RectangleLabels>`, `<Relations>` of the dataset's
 // classes and predicates) beside it as <stem>-config.xml, so that a team can go on in Label Studio; that config, when
