@@ -26,8 +26,8 @@ set_target_properties(ogsgg_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_D
 target_link_options(ogsgg_python PRIVATE LINKER:--exclude-libs,ALL)
 # pybind11's headers trip the project's stricter warnings.
 target_compile_options(ogsgg_python PRIVATE -Wno-old-style-cast -Wno-shadow)
-add_custom_command(TARGET ogsgg_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/ogsgg/__init__.py ${OGSGG_PYTHON_DIR}/ogsgg/__init__.py)
+# Copied at configure time, and again whenever it changes (configure_file makes the build re-run CMake then).
+configure_file(ogsgg/__init__.py ${OGSGG_PYTHON_DIR}/ogsgg/__init__.py COPYONLY)
 
 install(TARGETS ogsgg_python LIBRARY DESTINATION ${OGSGG_PYTHON_INSTALL_DIR}/ogsgg COMPONENT python)
 install(FILES ogsgg/__init__.py DESTINATION ${OGSGG_PYTHON_INSTALL_DIR}/ogsgg COMPONENT python)

@@ -41,6 +41,15 @@ struct Triplet {
   auto operator<=>(const Triplet&) const = default;
 };
 
+/** Who annotated an image and when: og-sgg JSON's optional "annotator" and "annotated" (ISO 8601, UTC) of an image,
+    which older readers pass over; empty when not recorded. */
+struct Provenance {
+  std::string annotator;
+  std::string time;
+  bool empty() const { return annotator.empty() && time.empty(); }
+  bool operator==(const Provenance&) const = default;
+};
+
 struct SceneGraph {
   std::string id;
   int width = 0;
@@ -48,6 +57,7 @@ struct SceneGraph {
   std::vector<SceneObject> objects;
   std::vector<Triplet> triplets;
   std::map<std::string, std::string> tags;  // optional per-image tags, e.g. GQA's location = indoors
+  Provenance provenance;
 
   bool operator==(const SceneGraph&) const = default;
   bool hasTriplet(const Triplet& t) const;

@@ -7,6 +7,8 @@
 #include <pybind11/stl.h>
 
 #include "core/curate/acquisition.h"
+#include "core/curate/agreement.h"
+#include "core/curate/agreement_report.h"
 #include "core/curate/annotation_noise.h"
 #include "core/curate/dismissed_findings.h"
 #include "core/curate/review.h"
@@ -113,6 +115,66 @@ py::tuple injectNoisePy(const py::object& ontology, const py::handle& images, co
   return py::make_tuple(imagesToPython(ds), parseJson(manifestJson(m, ds)));
 }
 
+std::vector<AnnotatorDataset> annotatorsArg(const py::handle& annotations) {
+  if (!py::isinstance<py::dict>(annotations))
+    throw py::type_error("annotations: expected {annotator name: (images, names)}, one entry per annotator");
+  std::vector<AnnotatorDataset> out;
+  for (const auto& [key, value] : py::cast<py::dict>(annotations)) {
+    if (!py::isinstance<py::str>(key)) throw py::type_error("annotations: the keys are the annotators' names (strings)");
+    const std::string name = py::cast<std::string>(key);
+    if (!py::isinstance<py::tuple>(value) || py::cast<py::tuple>(value).size() != 2)
+      throw py::type_error("annotations[\"" + name + "\"]: expected (images, names), as read_dataset returns them");
+    const py::tuple t = py::cast<py::tuple>(value);
+    out.push_back({name, datasetFromPython(t[0], t[1], "annotations[\"" + name + "\"]")});
+  }
+  return out;
+}
+
+AgreementOptions agreementOptions(double iou, bool classAware, const std::string& semantics) {
+  if (!(iou >= 0 && iou <= 1)) throw py::value_error("iou: expected a number from 0 to 1");
+  AgreementOptions o;
+  o.iou = iou;
+  o.classAware = classAware;
+  o.semantics = unwrap(parseSemantics(semantics));
+  return o;
+}
+
+py::object agreementPy(const py::object& ontology, const py::handle& annotations, double iou, bool classAware, const std::string& semantics) {
+  const auto onto = ontologyArg(ontology, "ontology");
+  const std::vector<AnnotatorDataset> all = annotatorsArg(annotations);
+  const AgreementOptions o = agreementOptions(iou, classAware, semantics);
+  std::string text;
+  {
+    py::gil_scoped_release unlocked;
+    auto r = measureAgreement(all, *onto, o);
+    if (!r) {
+      py::gil_scoped_acquire locked;
+      raise(r.error());
+    }
+    text = agreementJson(*r);
+  }
+  return parseJson(text);
+}
+
+py::tuple mergePy(const py::object& ontology, const py::handle& annotations, const std::string& policy, double iou, bool classAware,
+                  const std::string& semantics) {
+  const auto onto = ontologyArg(ontology, "ontology");
+  const std::vector<AnnotatorDataset> all = annotatorsArg(annotations);
+  const AgreementOptions o = agreementOptions(iou, classAware, semantics);
+  const MergePolicy p = unwrap(parseMergePolicy(policy));
+  std::optional<MergeResult> merged;
+  {
+    py::gil_scoped_release unlocked;
+    auto r = mergeAnnotations(all, *onto, p, o);
+    if (!r) {
+      py::gil_scoped_acquire locked;
+      raise(r.error());
+    }
+    merged = std::move(r).value();
+  }
+  return py::make_tuple(imagesToPython(merged->merged), namesToPython(merged->merged), parseJson(conflictsJson(merged->conflicts, p)));
+}
+
 }  // namespace
 
 void bindCuration(py::module_& m) {
@@ -126,6 +188,13 @@ void bindCuration(py::module_& m) {
   m.def("rank", &rank, py::arg("ontology"), py::arg("pool"), py::arg("names"), py::arg("scores"), py::arg("annotated"), py::arg("annotated_names"),
         py::arg("policy") = "combined", py::arg("pairs") = 20, py::arg("seed") = 1, py::arg("semantics") = "restrictions",
         "Which pool images to annotate next, best first, as `ogsgg rank`: [{image, score, uncertainty, entropy, coverage, disagreement}]");
+  m.def("agreement", &agreementPy, py::arg("ontology"), py::arg("annotations"), py::arg("iou") = 0.5, py::arg("class_aware") = false,
+        py::arg("semantics") = "restrictions",
+        "Agreement of several annotators of the same images, the document `ogsgg agree -o agreement.json` writes; annotations: "
+        "{annotator: (images, names)}");
+  m.def("merge", &mergePy, py::arg("ontology"), py::arg("annotations"), py::arg("policy") = "majority", py::arg("iou") = 0.5,
+        py::arg("class_aware") = false, py::arg("semantics") = "restrictions",
+        "Their annotations merged, as `ogsgg merge`: (images, names, {policy, conflicts}); policy majority, union or intersection");
   m.def("inject_noise", &injectNoisePy, py::arg("ontology"), py::arg("images"), py::arg("names"), py::arg("wrong") = 0.0, py::arg("reversed") = 0.0,
         py::arg("missing") = 0.0, py::arg("duplicate") = 0.0, py::arg("seed") = 1,
         "Known annotation errors, as `ogsgg synth --noise`: returns (noisy images, manifest dict)");

@@ -94,6 +94,29 @@ INSTANTIATE_TEST_SUITE_P(Writable, FormatRoundTrip,
                                            RoundTripCase{"LabelStudio", "label-studio", "tasks.json"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
+TEST(Provenance, KeptByOgsggJsonAndLabelStudio) {
+  Dataset ds = sample();
+  ds.images[0].provenance = {"Ana \"the lead\" Ruiz", "2026-12-20T06:50:00Z"};
+  ds.images[1].provenance = {"b@example.org", ""};
+  const std::string dir = test::scratchDir("provenance");
+  for (const char* format : {"ogsgg-json", "label-studio"}) {
+    const std::string path = dir + "/" + format + ".json";
+    ASSERT_TRUE(writeDataset(ds, path, format)) << format;
+    auto back = readDataset(path);
+    ASSERT_TRUE(back) << format << ": " << back.error().what();
+    for (size_t i = 0; i < ds.images.size(); ++i) EXPECT_EQ(back->images[i].provenance, ds.images[i].provenance) << format << " image " << i;
+  }
+  // An image object with the fields an older reader does not know still reads; one that is not a string is named.
+  const std::string names = writeOgsggJsonNames(ds);
+  auto older = parseOgsggJson(R"([{"id": 1, "w": 10, "h": 10, "objs": [], "rels": [], "reviewed_by": "x", "annotated": "2026-01-01"}])", names, "d.json",
+                              "d-names.json");
+  ASSERT_TRUE(older) << older.error().what();
+  EXPECT_EQ(older->images[0].provenance.time, "2026-01-01");
+  auto bad = parseOgsggJson(R"([{"id": 1, "w": 10, "h": 10, "objs": [], "rels": [], "annotator": 7}])", names, "d.json", "d-names.json");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(std::string(bad.error().what()).find("[0].annotator"), std::string::npos) << bad.error().what();
+}
+
 TEST(FormatRegistry, FiltersAndReadOnlyFormats) {
   EXPECT_EQ(datasetFileFilters(true), "og-sgg JSON (*.json *.json.xz);;SGG-Benchmark COCO with relations (*.json);;OpenPSG psg.json (*.json);;Label Studio JSON export (*.json);;TERESA folder (labels.txt)");
   EXPECT_NE(datasetFileFilters(false).find("VG-SGG"), std::string::npos);

@@ -174,6 +174,8 @@ void AnnotationDocument::revalidateAll() {
 }
 
 void AnnotationDocument::pushEdit(int i, Draft after, const QString& text, qint64 mergeId) {
+  if (!m_annotator.isEmpty())
+    after.image.provenance = {m_annotator.toStdString(), QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString()};
   m_undo.push(new ImageEditCommand(this, i, {image(i), m_dataset.classes, m_dataset.predicates, assist(i)},
                                    {std::move(after.image), std::move(after.classes), std::move(after.predicates), std::move(after.assist)}, text,
                                    mergeId));

@@ -31,6 +31,10 @@ class AnnotationDocument : public QObject {
   /** An og-sgg JSON (or any readable) dataset; images are looked up in imagesDir by id. */
   /** `annotator`: whose annotations of a Label Studio export with several ("" when it has one). */
   bool open(const QString& datasetPath, const QString& imagesDir, QString* error, bool useAutosave = false, const QString& annotator = {});
+  /** Who edits: each image they edit records the name and the time (SceneGraph::provenance, part of the edit's undo
+      step); empty: nothing recorded. */
+  void setAnnotator(const QString& name) { m_annotator = name; }
+  const QString& annotator() const { return m_annotator; }
   /** A new dataset of every readable image in a folder, in natural order (no annotations yet); it saves to
    *  <folder>/annotations.json. Files that cannot be read as images are left out, each listed in `skipped`
    *  with the reason; false only when no image is left. */
@@ -153,6 +157,7 @@ class AnnotationDocument : public QObject {
   std::vector<int> m_revisions;       // per image, see revision()
   int m_generation = 0;
   QString m_path, m_namesPath, m_imagesDir;
+  QString m_annotator;
   // The format the dataset came in, when Save may write it in place ("ogsgg-json", "sgg-coco"); "" when it came
   // from a format Save does not write over (VG-SGG .h5, a TERESA folder): Save As then writes og-sgg JSON.
   std::string m_format = "ogsgg-json";

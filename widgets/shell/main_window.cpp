@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -47,6 +48,8 @@ MainWindow::MainWindow(QWidget* parent)
       m_assist(new AssistController(m_document, m_predict->runner(), this)), m_tabs(new QTabWidget),
       m_errorBanner(new QLabel) {
   setWindowTitle(tr("OG-SGG Studio"));
+  m_project.annotator = QSettings().value(QStringLiteral("annotator")).toString();  // a person's name outlives projects
+  m_document->setAnnotator(m_project.annotator);
   m_errorBanner->setObjectName(QStringLiteral("errorBanner"));
   m_errorBanner->setWordWrap(true);
   m_errorBanner->setStyleSheet(QStringLiteral("background:#fde2e1; color:#8a1c12; padding:6px;"));
@@ -164,7 +167,14 @@ void MainWindow::buildMenus() {
   refreshRecentMenu();
   file->addSeparator();
   add(file, tr("&Save"), QKeySequence::Save, tr("Write the dataset atomically, in the format it came in (og-sgg JSON, SGG-Benchmark COCO); others need Save As"), [this] { save(); });
-  add(file, tr("Save Project &As..."), QKeySequence(), tr("Write a project file that remembers ontology, dataset and images"), [this] {
+  add(file, tr("Annotator &Name..."), QKeySequence(), tr("Who annotates: each image you edit records your name and the time"), [this] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Annotator Name"), tr("Your name, written into each image you edit (and into the project file):"),
+                                               QLineEdit::Normal, m_project.annotator, &ok)
+                             .trimmed();
+    if (ok) setAnnotator(name);
+  });
+  add(file, tr("Save Project &As..."), QKeySequence(), tr("Write a project file that remembers ontology, dataset, images and annotator"), [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Save Project"), {}, tr("OG-SGG projects (*.ogsgg-project)"));
     QString error;
     if (!p.isEmpty() && !m_project.write(p, &error)) showError(error);
@@ -414,11 +424,21 @@ bool MainWindow::openProject(const Project& project) {
                   .arg(missing)
                   .arg(m_document->imageCount())
                   .arg(images));
-  m_project = {m_project.ontology, project.dataset, images};
+  m_project = {m_project.ontology, project.dataset, images, project.annotator.isEmpty() ? m_project.annotator : project.annotator};
+  m_document->setAnnotator(m_project.annotator);
   rememberProject(m_project);
   m_tabs->setCurrentWidget(m_workspace);
   updateTitle();
   return true;
+}
+
+void MainWindow::setAnnotator(const QString& name) {
+  QString clean = name.left(200);
+  clean.erase(std::remove_if(clean.begin(), clean.end(), [](QChar c) { return c.unicode() < 0x20 || c.unicode() == 0x7f; }), clean.end());
+  m_project.annotator = clean;
+  m_document->setAnnotator(clean);
+  QSettings().setValue(QStringLiteral("annotator"), clean);
+  statusBar()->showMessage(clean.isEmpty() ? tr("No annotator name: edits record nobody") : tr("Edits now record %1 as their annotator").arg(clean), 8000);
 }
 
 bool MainWindow::openProjectFile(const QString& path) {
@@ -442,7 +462,7 @@ bool MainWindow::openImageFolder(const QString& dir) {
   clearError();
   if (!skipped.isEmpty())
     showError(tr("%1 left out of %2: %3").arg(counted(skipped.size(), tr("file"), tr("files")), dir, skipped.join(QStringLiteral("; "))));
-  m_project = {m_project.ontology, m_document->datasetPath(), dir};
+  m_project = {m_project.ontology, m_document->datasetPath(), dir, m_project.annotator};
   updateTitle();
   return true;
 }

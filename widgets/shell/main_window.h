@@ -37,6 +37,8 @@ class MainWindow : public QMainWindow {
   /** Ontology + dataset (+ image folder; default: images/ beside the dataset). Offers a newer autosave. */
   bool openProject(const Project& project);
   bool openProjectFile(const QString& path);
+  /** Who annotates (File → Annotator Name): kept in the project and the settings, recorded in each edited image. */
+  void setAnnotator(const QString& name);
   bool openImageFolder(const QString& dir);
   bool save();
 

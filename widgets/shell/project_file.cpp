@@ -61,6 +61,12 @@ std::optional<Project> Project::read(const QString& path, QString* error) {
     }
     *out = QDir::cleanPath(base.absoluteFilePath(s));
   }
+  if (const QJsonValue v = o.value(QLatin1String("annotator")); !v.isUndefined() && !v.isNull()) {
+    if (!v.isString()) return fail(QObject::tr("field \"annotator\": expected a name (a string)"));
+    if (hasControl(v.toString())) return fail(QObject::tr("field \"annotator\": the name holds a control character"));
+    if (v.toString().size() > 200) return fail(QObject::tr("field \"annotator\": the name is longer than 200 characters"));
+    p.annotator = v.toString();
+  }
   return p;
 }
 
@@ -70,6 +76,7 @@ bool Project::write(const QString& path, QString* error) const {
   QJsonObject o{{QStringLiteral("ontology"), relative(ontology)},
                 {QStringLiteral("dataset"), relative(dataset)},
                 {QStringLiteral("images"), relative(images)}};
+  if (!annotator.isEmpty()) o.insert(QStringLiteral("annotator"), annotator);
   // Through core's atomic writer, as every save: a symlink's target is written, a device is never replaced.
   const QByteArray bytes = QJsonDocument(o).toJson();
   if (auto st = writeFileAtomic(path.toStdString(), std::string_view(bytes.constData(), static_cast<size_t>(bytes.size()))); !st) {

@@ -1,6 +1,7 @@
 #pragma once
 // The studio's project file (.ogsgg-project): a small JSON object naming the ontology, the dataset and
-// the image folder, stored relative to the project file so a project folder can be moved whole.
+// the image folder, stored relative to the project file so a project folder can be moved whole, and the
+// annotator's name.
 
 #include <optional>
 
@@ -10,6 +11,7 @@ namespace ogsgg {
 
 struct Project {
   QString ontology, dataset, images;  // absolute paths; ontology and images may be empty
+  QString annotator;                  // who annotates: written into each image they edit (og-sgg JSON "annotator"); may be empty
   bool operator==(const Project&) const = default;
   /** Reads a project file. Refused, with a sentence naming the file and the field: anything but a
    *  regular file, more than kMaxBytes, invalid JSON or trailing data, a missing "dataset", a field

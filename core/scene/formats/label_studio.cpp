@@ -62,6 +62,15 @@ class LabelStudioReader {
         if (!who) return who.error();
         auto g = scene(ann, af, imageIdOf(std::string(image)));
         if (!g) return g.error();
+        // Who and when, as the export says: the time of the annotation's last update (else its creation); the
+        // annotator as this program wrote it, else (in an export of Label Studio's own, which has the times)
+        // completed_by. An export this program wrote without provenance comes back without.
+        element when;
+        std::string_view time, name;
+        if ((!ann["updated_at"].get(when) && !when.get_string().get(time)) || (!ann["created_at"].get(when) && !when.get_string().get(time)))
+          g->provenance.time = std::string(time.substr(0, 100));
+        if (!ann["ogsgg_annotator"].get(when) && !when.get_string().get(name)) g->provenance.annotator = std::string(name.substr(0, 1000));
+        else if (!g->provenance.time.empty()) g->provenance.annotator = *who;
         datasetOf(*who).images.push_back(std::move(g).value());
       }
     }
@@ -296,7 +305,19 @@ std::string labelStudioText(const Dataset& ds) {
     appendJsonString(s, g.id + ".jpg");
     s += "}, \"annotations\": [{\"id\": ";
     appendInt(s, static_cast<long long>(i) + 1);
-    s += ", \"completed_by\": 1, \"was_cancelled\": false, \"result\": [";
+    s += ", \"completed_by\": 1, ";
+    // Who and when, kept through Label Studio: the annotator's name in a field of ours, the time in its own.
+    if (!g.provenance.annotator.empty()) {
+      s += "\"ogsgg_annotator\": ";
+      appendJsonString(s, g.provenance.annotator);
+      s += ", ";
+    }
+    if (!g.provenance.time.empty()) {
+      s += "\"updated_at\": ";
+      appendJsonString(s, g.provenance.time);
+      s += ", ";
+    }
+    s += "\"was_cancelled\": false, \"result\": [";
     const double W = g.width > 0 ? g.width : 1, H = g.height > 0 ? g.height : 1;
     for (size_t k = 0; k < g.objects.size(); ++k) {
       const SceneObject& o = g.objects[k];

@@ -168,6 +168,11 @@ struct ImageReader {
           if (!haveV) return fieldError(file, rw() + ".v", "missing list of predicates");
           rels.push_back(std::move(rel));
         }
+      } else if (key == "annotator" || key == "annotated") {
+        std::string_view text;
+        if (v.get_string().get(text) != simdjson::SUCCESS) return fieldError(file, where() + "." + std::string(key), "is not a string");
+        if (text.size() > 1000) return fieldError(file, where() + "." + std::string(key), "is longer than 1,000 bytes");
+        (key == "annotator" ? g.provenance.annotator : g.provenance.time) = std::string(text);
       } else if (key == "tags") {
         simdjson::ondemand::object tags;
         if (v.get_object().get(tags) != simdjson::SUCCESS) continue;
@@ -370,6 +375,9 @@ void appendImage(std::string& out, const SceneGraph& g) {
   }
   out += "]";
   if (!g.tags.empty()) out += ",\"tags\":" + nlohmann::json(g.tags).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (!g.provenance.annotator.empty())
+    out += ",\"annotator\":" + nlohmann::json(g.provenance.annotator).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (!g.provenance.time.empty()) out += ",\"annotated\":" + nlohmann::json(g.provenance.time).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out += "}";
 }
 
