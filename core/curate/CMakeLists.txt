@@ -5,6 +5,7 @@ add_library(ogsgg_curate
   acquisition.cpp
   agreement.cpp
   agreement_report.cpp
+  annotation_diff.cpp
   annotation_noise.cpp
   annotator_groups.cpp
   box_matching.cpp

@@ -130,6 +130,7 @@ ConstraintTensor ConstraintTensor::build(const Ontology& ontology, const std::ve
     const uint64_t bit = uint64_t{1} << (k & 63);
     for (int i = 0; i < n; ++i) {
       const int c = classes[static_cast<size_t>(i)];
+      if (c < 0) continue;  // a name the ontology does not know: no domain, no range, nothing allowed
       const size_t at = static_cast<size_t>(i) * W + (static_cast<size_t>(k) >> 6);
       if (test(d, c)) t.m_domain[at] |= bit;
       if (test(r, c)) t.m_range[at] |= bit;
@@ -166,6 +167,7 @@ void ConstraintTensor::addRestrictions(const Ontology& ontology, const std::vect
     bool anyUnder = false;
     for (int i = 0; i < n; ++i) {
       const int c = m_classes[static_cast<size_t>(i)];
+      if (c < 0) continue;
       if (rule.filler >= 0 && test(fill, c) != rule.negated) r.admitted[static_cast<size_t>(i) >> 6] |= uint64_t{1} << (i & 63);
       if (ontology.isSubClassOf(c, rule.cls)) {
         under[static_cast<size_t>(i)].push_back(static_cast<uint32_t>(m_rules.size()));

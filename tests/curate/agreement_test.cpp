@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/curate/agreement.h"
+#include "core/curate/annotation_diff.h"
 #include "core/curate/box_matching.h"
 #include "core/curate/reliability.h"
 #include "core/ontology/rdf_graph.h"
@@ -242,6 +243,60 @@ TEST_F(Agreement, ThreeAnnotatorsFleissAndAClassConflict) {
   ASSERT_EQ(r->perAnnotator.size(), 3u);
   EXPECT_LT(r->perAnnotator[1].tripletF1, r->perAnnotator[0].tripletF1);
   EXPECT_DOUBLE_EQ(r->perAnnotator[0].tripletF1, 1.0);
+}
+
+TEST_F(Agreement, TwoAnnotationsOfAnImageComparedAndSettled) {
+  Dataset mine = annotators[0].dataset;
+  const Dataset& theirs = annotators[1].dataset;
+  mine.images[0].objects.push_back({2, {80, 0, 10, 10}, {}});  // a second cup, mine only
+  const AnnotationComparer comparer(*onto);
+  auto compare = [&] { return comparer.compare(mine.images[0], mine.classes, mine.predicates, theirs.images[0], theirs.classes, theirs.predicates); };
+  ImageComparison c = compare();
+  // cup on table / table under cup and person next to chair / chair next to person are the same facts: no difference.
+  // The person and the chair: mine "sitting on", theirs "on" (which "sitting on" implies, but not the other way).
+  ASSERT_EQ(c.differences.size(), 2u);
+  const ImageDifference box = c.differences[0];
+  EXPECT_EQ(box.kind, ImageDifference::Kind::BoxOnlyMine);
+  EXPECT_EQ(box.text, "cup 2: only mine");
+  const ImageDifference pred = c.differences[1];
+  EXPECT_EQ(pred.kind, ImageDifference::Kind::PredicatesDiffer);
+  EXPECT_EQ(pred.text, "person 1 – chair 1: mine person 1 sitting on chair 1; theirs person 1 on chair 1");
+  EXPECT_EQ(pred.myTriplets, (std::vector<Triplet>{{0, p("sitting on"), 1}}));
+  // Theirs: "on" replaces "sitting on"; then only the box differs, and Neither drops it.
+  mine.images[0] = settleDifference(mine.images[0], mine.classes, mine.predicates, theirs.images[0], theirs.classes, theirs.predicates, pred, SettleChoice::Theirs);
+  EXPECT_TRUE(mine.images[0].hasTriplet({0, p("on"), 1}));
+  EXPECT_FALSE(mine.images[0].hasTriplet({0, p("sitting on"), 1}));
+  c = compare();
+  ASSERT_EQ(c.differences.size(), 1u);
+  EXPECT_EQ(c.differences[0].key, box.key);  // the same box, the same key
+  mine.images[0] = settleDifference(mine.images[0], mine.classes, mine.predicates, theirs.images[0], theirs.classes, theirs.predicates, c.differences[0],
+                                    SettleChoice::Neither);
+  c = compare();
+  EXPECT_TRUE(c.differences.empty());
+  EXPECT_DOUBLE_EQ(c.boxF1, 1.0);
+  EXPECT_DOUBLE_EQ(c.tripletF1, 1.0);
+  // A class they gave differently: theirs takes their class; Both adds their box beside mine.
+  Dataset other = theirs;
+  other.images[0].objects[2].cls = *vocab.classes.find("table");  // their chair is a table
+  c = comparer.compare(mine.images[0], mine.classes, mine.predicates, other.images[0], other.classes, other.predicates);
+  ASSERT_EQ(c.differences.size(), 1u);
+  EXPECT_EQ(c.differences[0].kind, ImageDifference::Kind::ClassDiffers);
+  EXPECT_EQ(c.differences[0].text, "chair 1: mine chair, theirs table");
+  const SceneGraph taken = settleDifference(mine.images[0], mine.classes, mine.predicates, other.images[0], other.classes, other.predicates, c.differences[0],
+                                            SettleChoice::Theirs);
+  EXPECT_EQ(taken.objects[1].cls, *vocab.classes.find("table"));
+  const SceneGraph both = settleDifference(mine.images[0], mine.classes, mine.predicates, other.images[0], other.classes, other.predicates, c.differences[0],
+                                           SettleChoice::Both);
+  EXPECT_EQ(both.objects.size(), mine.images[0].objects.size() + 1);
+  // A box only theirs, taken: it is added with their class, a name my vocabulary lacks added to it.
+  other.images[0].objects.push_back({0, {0, 15, 5, 5}, {}});
+  other.classes = Vocabulary({"robot", "cup", "chair", "table"});  // their class 0 is a robot
+  c = comparer.compare(mine.images[0], mine.classes, mine.predicates, other.images[0], other.classes, other.predicates);
+  const auto added = std::find_if(c.differences.begin(), c.differences.end(), [](const ImageDifference& d) { return d.kind == ImageDifference::Kind::BoxOnlyTheirs; });
+  ASSERT_NE(added, c.differences.end());
+  const SceneGraph withRobot = settleDifference(mine.images[0], mine.classes, mine.predicates, other.images[0], other.classes, other.predicates, *added,
+                                                SettleChoice::Theirs);
+  EXPECT_EQ(mine.classes.name(withRobot.objects.back().cls), "robot");
 }
 
 TEST_F(Agreement, ImagesOfOneAnnotatorAreCountedAndLeftOut) {

@@ -51,6 +51,22 @@ TEST(ConstraintTensor, PackedCellsMatchTheOntologyForManyPredicates) {
   EXPECT_EQ(c.countAllowed(), expected);
 }
 
+TEST(ConstraintTensor, AClassTheOntologyDoesNotKnowAllowsNothing) {
+  // A dataset's class without an ontology class (index −1): no cell, with or without class restrictions; it crashed
+  // building the tensor before (found by the agreement tests: a second annotator's class of another vocabulary).
+  for (const char* extra : {"", ":C0 rdfs:subClassOf [ a owl:Restriction ; owl:onProperty :P0 ; owl:allValuesFrom :C1 ] .\n"}) {
+    auto onto = test::turtleOntology(generated(3, 4) + extra);
+    ASSERT_TRUE(onto) << onto.error().what();
+    const ConstraintTensor c = ConstraintTensor::build(*onto, {0, -1, 1});
+    for (int p = 0; p < 4; ++p)
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_FALSE(c.allowed(1, k, p));
+        EXPECT_FALSE(c.allowed(k, 1, p));
+      }
+    EXPECT_TRUE(c.allowed(0, 2, 0));  // P0: C0 → C1
+  }
+}
+
 TEST(ConstraintTensor, RowHoldsEveryPredicateOfAPair) {
   auto onto = test::turtleOntology(generated(3, 7));
   ASSERT_TRUE(onto);
