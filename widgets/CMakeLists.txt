@@ -15,6 +15,8 @@ add_library(ogsgg_widgets
   annotate/choice_popup.cpp
   assist/assist_actions.cpp
   assist/assist_controller.cpp
+  compare/compare_actions.cpp
+  compare/compare_panel.cpp
   predict/comparison_view.cpp
   predict/dataset_evaluation_view.cpp
   predict/import_predictions_dialog.cpp

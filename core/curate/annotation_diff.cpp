@@ -33,15 +33,20 @@ std::string boxKey(const Box& b) {
 
 }  // namespace
 
-ImageComparison AnnotationComparer::compare(const SceneGraph& mine, const Vocabulary& myClasses, const Vocabulary& myPredicates, const SceneGraph& theirs,
+AnnotationComparison AnnotationComparer::compare(const SceneGraph& mine, const Vocabulary& myClasses, const Vocabulary& myPredicates, const SceneGraph& theirs,
                                             const Vocabulary& theirClasses, const Vocabulary& theirPredicates) const {
   // One vocabulary: mine, then their names I lack; their image on it.
   Vocabulary classes = myClasses, predicates = myPredicates;
   SceneGraph their = theirs;
   for (SceneObject& o : their.objects) o.cls = classes.add(theirClasses.name(o.cls));
   for (Triplet& t : their.triplets) t.p = predicates.add(theirPredicates.name(t.p));
-  const PredicateAxioms axioms(m_ontology, classes, predicates, m_semantics);
-  ImageComparison c;
+  if (!m_axioms || !(m_classes == classes) || !(m_predicates == predicates)) {
+    m_axioms = std::make_shared<const PredicateAxioms>(m_ontology, classes, predicates, m_semantics);
+    m_classes = classes;
+    m_predicates = predicates;
+  }
+  const PredicateAxioms& axioms = *m_axioms;
+  AnnotationComparison c;
   c.matches = matchBoxes(mine.objects, their.objects, m_iou, false);
   const PairCounts counts = comparePair(mine, their, axioms, m_iou, false);
   c.boxF1 = counts.boxF1();

@@ -5,6 +5,7 @@
 // sub-property axiom is no difference), and a pair of objects for which both state something the other does not (the
 // predicates differ). Each difference is settled by taking mine, theirs, both or neither, applied to mine.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@
 #include "core/scene/dataset.h"
 
 namespace ogsgg {
+
+class PredicateAxioms;
 
 struct ImageDifference {
   enum class Kind { BoxOnlyMine, BoxOnlyTheirs, ClassDiffers, TripletsOnlyMine, TripletsOnlyTheirs, PredicatesDiffer };
@@ -29,7 +32,7 @@ const char* differenceKindName(ImageDifference::Kind k);
 
 enum class SettleChoice { Mine, Theirs, Both, Neither };
 
-struct ImageComparison {
+struct AnnotationComparison {
   std::vector<BoxMatch> matches;
   std::vector<ImageDifference> differences;
   double boxF1 = 1, tripletF1 = 1;  // triplets implied-aware
@@ -40,13 +43,17 @@ struct ImageComparison {
 class AnnotationComparer {
  public:
   AnnotationComparer(const Ontology& ontology, Semantics semantics = Semantics::Restrictions, double iou = 0.5);
-  ImageComparison compare(const SceneGraph& mine, const Vocabulary& myClasses, const Vocabulary& myPredicates, const SceneGraph& theirs,
+  AnnotationComparison compare(const SceneGraph& mine, const Vocabulary& myClasses, const Vocabulary& myPredicates, const SceneGraph& theirs,
                           const Vocabulary& theirClasses, const Vocabulary& theirPredicates) const;
 
  private:
   const Ontology& m_ontology;
   Semantics m_semantics;
   double m_iou;
+  // The axioms over the last joint vocabularies (a dataset compares image after image on the same ones). Not for
+  // use from several threads at once.
+  mutable Vocabulary m_classes, m_predicates;
+  mutable std::shared_ptr<const PredicateAxioms> m_axioms;
 };
 
 /** `mine` with the difference settled: Mine keeps it as it is; Theirs takes their side (adds their box or triplets,

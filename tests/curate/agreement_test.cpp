@@ -251,7 +251,7 @@ TEST_F(Agreement, TwoAnnotationsOfAnImageComparedAndSettled) {
   mine.images[0].objects.push_back({2, {80, 0, 10, 10}, {}});  // a second cup, mine only
   const AnnotationComparer comparer(*onto);
   auto compare = [&] { return comparer.compare(mine.images[0], mine.classes, mine.predicates, theirs.images[0], theirs.classes, theirs.predicates); };
-  ImageComparison c = compare();
+  AnnotationComparison c = compare();
   // cup on table / table under cup and person next to chair / chair next to person are the same facts: no difference.
   // The person and the chair: mine "sitting on", theirs "on" (which "sitting on" implies, but not the other way).
   ASSERT_EQ(c.differences.size(), 2u);

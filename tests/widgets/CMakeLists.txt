@@ -17,6 +17,7 @@ ogsgg_add_gui_test(assist_document)
 ogsgg_add_gui_test(assisted_annotation)
 ogsgg_add_gui_test(first_hour)
 ogsgg_add_gui_test(review)
+ogsgg_add_gui_test(compare)
 target_link_libraries(test_widgets_assisted_annotation PRIVATE ogsgg_test_networks)
 # It measures the UI thread's longest pause: alone, so another test's threads do not take its cores.
 set_tests_properties(widgets/assisted_annotation PROPERTIES RUN_SERIAL TRUE)

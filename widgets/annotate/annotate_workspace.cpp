@@ -277,6 +277,8 @@ void AnnotateWorkspace::showPredicatePicker(int subject, int object, const QPoin
   m_predicatePicker->showAt(m_canvas->mapTo(this, at));
 }
 
+void AnnotateWorkspace::setAgreement(std::vector<double> agreement) { m_imageModel->setAgreement(std::move(agreement)); }
+
 void AnnotateWorkspace::setAnnotateNext(std::vector<int> place) {
   const bool on = !place.empty();
   m_imageModel->setAnnotateNext(std::move(place));

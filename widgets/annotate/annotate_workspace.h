@@ -44,6 +44,8 @@ class AnnotateWorkspace : public QWidget {
   void showViolation(int row);
   /** The image list in "annotate next" order (place per image, -1: not ranked), or, empty, in the dataset's. */
   void setAnnotateNext(std::vector<int> place);
+  /** Per image its agreement with a compared annotation, shown in the image list (empty: none). */
+  void setAgreement(std::vector<double> agreement);
 
   AnnotationCanvas* canvas() const { return m_canvas; }
   /** The class picker for something other than a drawn box (relabelling a proposal as it is accepted). */

@@ -276,6 +276,52 @@ void AnnotationCanvas::setReview(const CanvasReview& review) {
   drawReview();
 }
 
+void AnnotationCanvas::setComparison(const CanvasComparison& comparison) {
+  m_comparison = comparison;
+  drawReview();
+}
+
+void AnnotationCanvas::drawComparison() {
+  if (m_comparison.image != m_image) return;
+  QGraphicsScene* s = scene();
+  const QColor theirs(0, 150, 160), mine(214, 39, 40);
+  const int n = static_cast<int>(m_document->image(m_image).objects.size());
+  for (const CanvasComparison::TheirBox& b : m_comparison.theirs) {
+    auto* box = s->addRect(QRectF(b.box.x, b.box.y, b.box.w, b.box.h), cosmetic(theirs, b.current ? 3.5 : 1.8, Qt::DashLine),
+                           b.current ? QBrush(QColor(0, 150, 160, 45)) : QBrush(Qt::NoBrush));
+    box->setZValue(b.current ? 7.5 : 7);
+    box->setToolTip(tr("Theirs: %1 (M: mine, T: theirs, B: both, N: neither)").arg(QString::fromStdString(b.label)));
+    m_reviewItems.push_back(box);
+    QGraphicsRectItem* text = label(s, QString::fromStdString(b.label), theirs, QPointF(b.box.x, b.box.y + b.box.h));
+    text->setZValue(b.current ? 9 : 8);
+    m_reviewItems.push_back(text);
+    m_reviewLabels.push_back({text, QPointF(b.box.x, b.box.y + b.box.h), b.current ? 0 : 3});
+  }
+  for (int o : m_comparison.mineOnly) {
+    if (o < 0 || o >= n) continue;
+    auto* frame = s->addRect(boxRect(o).adjusted(-3, -3, 3, 3), cosmetic(mine, 2.5, Qt::DashLine));
+    frame->setZValue(7.4);
+    frame->setToolTip(tr("Only mine: %1").arg(m_document->objectName(m_image, o)));
+    m_reviewItems.push_back(frame);
+  }
+  for (const CanvasComparison::Edge& e : m_comparison.edges) {
+    if (e.triplet.s < 0 || e.triplet.o < 0 || e.triplet.s >= n || e.triplet.o >= n) continue;
+    const QLineF line = arrowLine(boxRect(e.triplet.s), boxRect(e.triplet.o));
+    if (line.length() < 1) continue;
+    auto* item = s->addLine(line, cosmetic(theirs, e.current ? 3.5 : 1.8, Qt::DashDotLine));
+    item->setZValue(e.current ? 7.5 : 7);
+    item->setToolTip(QString::fromStdString(e.label));
+    QGraphicsPathItem* tip = arrowHead(s, cosmetic(theirs, e.current ? 3.5 : 1.8), line);
+    tip->setZValue(item->zValue());
+    m_reviewItems.push_back(item);
+    m_reviewItems.push_back(tip);
+    QGraphicsRectItem* l = label(s, QString::fromStdString(e.label), theirs, line.center() + QPointF(0, 8));
+    l->setZValue(e.current ? 9 : 8);
+    m_reviewItems.push_back(l);
+    m_reviewLabels.push_back({l, line.center() + QPointF(0, 8), e.current ? 0 : 3});
+  }
+}
+
 void AnnotationCanvas::drawReview() {
   for (QGraphicsItem* item : m_reviewItems) delete item;
   m_reviewItems.clear();
@@ -332,6 +378,7 @@ void AnnotationCanvas::drawReview() {
       m_reviewLabels.push_back({l, line.center() + QPointF(0, 8), current ? 0 : 3});
     }
   }
+  drawComparison();
   layoutLabels();
 }
 

@@ -53,6 +53,10 @@ class AnnotationCanvas : public QGraphicsView {
   /** Proposals and suggestions under review, drawn over the annotation (dashed, "?" labels); the current one stands out. */
   void setReview(const CanvasReview& review);
   const CanvasReview& review() const { return m_review; }
+  /** A second annotation's differences, drawn over the annotation in their own colour (dashed: theirs; red frames:
+      mine only). */
+  void setComparison(const CanvasComparison& comparison);
+  const CanvasComparison& comparison() const { return m_comparison; }
   /** How many times the drawing was rebuilt (tests: zoom and selection must not rebuild). */
   int rebuildCount() const { return m_rebuilds; }
   bool userZoomed() const { return m_userZoom; }
@@ -95,6 +99,7 @@ class AnnotationCanvas : public QGraphicsView {
   void applyStyles();
   void clearDrawing();
   void drawReview();
+  void drawComparison();  // part of drawReview: the same items and labels
   /** Moves the labels (constant screen size) so that none covers another: the current review item's first,
    *  then the objects', then the arrows'. Called after each drawing and zoom; it creates no item. */
   void layoutLabels();
@@ -136,6 +141,7 @@ class AnnotationCanvas : public QGraphicsView {
   bool m_userZoom = false;
   int m_rebuilds = 0;
   CanvasReview m_review;
+  CanvasComparison m_comparison;
   std::vector<QGraphicsItem*> m_reviewItems;
   struct PlacedLabel {
     QGraphicsRectItem* item;

@@ -266,6 +266,14 @@ void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predic
   pushEdit(i, std::move(d), tr("Change predicate to %1").arg(predicate));
 }
 
+void AnnotationDocument::settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset) {
+  Draft d = draft(image);
+  d.image = ogsgg::settleDifference(d.image, d.classes, d.predicates, theirs, theirDataset.classes, theirDataset.predicates, difference, choice);
+  d.assist.settled.insert(difference.key);
+  static const char* const words[] = {"mine", "theirs", "both", "neither"};
+  pushEdit(image, std::move(d), tr("Settle %1 (%2)").arg(QString::fromLatin1(differenceKindName(difference.kind)), QLatin1String(words[static_cast<int>(choice)])));
+}
+
 bool AnnotationDocument::applyFinding(const Finding& f, const Dataset& reviewed, QString* why) {
   auto fail = [&](const QString& reason) {
     if (why) *why = reason;

@@ -18,6 +18,7 @@
 #include "core/ontology/reasoner.h"
 #include "core/scene/dataset.h"
 #include "widgets/annotate/edit_command.h"
+#include "core/curate/annotation_diff.h"
 #include "widgets/annotate/image_assist.h"
 
 namespace ogsgg {
@@ -76,6 +77,10 @@ class AnnotationDocument : public QObject {
    *  change the class) as one undo step. `reviewed`: the dataset the review saw, for the names. False, with `why`,
    *  when the image has changed since so that the finding no longer fits (or it suggests nothing). */
   bool applyFinding(const Finding& finding, const Dataset& reviewed, QString* why = nullptr);
+  /** A difference from a second annotation of image `image` (`theirs`, on `theirDataset`'s vocabularies) settled as
+      one undo step: the image as settleDifference makes it, and the difference marked settled (so Mine, which
+      changes nothing, is an undo step too). */
+  void settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset);
 
   // Model assistance (each step undoable): proposals to accept or reject, suggestions to accept or reject.
   const ImageAssist& assist(int image) const;

@@ -25,6 +25,11 @@ void ImageListModel::setAnnotateNext(std::vector<int> place) {
 
 int ImageListModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : m_document->imageCount(); }
 
+void ImageListModel::setAgreement(std::vector<double> agreement) {
+  m_agreement = std::move(agreement);
+  if (rowCount() > 0) emit dataChanged(index(0), index(rowCount() - 1), {Qt::DisplayRole});
+}
+
 QVariant ImageListModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= m_document->imageCount()) return {};
   const SceneGraph& g = m_document->image(index.row());
@@ -32,12 +37,15 @@ QVariant ImageListModel::data(const QModelIndex& index, int role) const {
   const size_t proposals = m_document->assist(index.row()).proposals.size();
   const QString state = problems ? tr("has violations") : !g.triplets.empty() ? tr("annotated") : tr("not started");
   switch (role) {
-    case Qt::DisplayRole:
-      return tr("%1   %2, %3%4%5")
+    case Qt::DisplayRole: {
+      const double agree = static_cast<size_t>(index.row()) < m_agreement.size() ? m_agreement[static_cast<size_t>(index.row())] : -1;
+      return tr("%1   %2, %3%4%5%6")
           .arg(QString::fromStdString(g.id), counted(static_cast<qsizetype>(g.objects.size()), tr("object"), tr("objects")),
                counted(static_cast<qsizetype>(g.triplets.size()), tr("triplet"), tr("triplets")),
                problems ? QStringLiteral(", ") + counted(static_cast<qsizetype>(problems), tr("violation"), tr("violations")) : QString(),
-               proposals ? QStringLiteral(", ") + counted(static_cast<qsizetype>(proposals), tr("proposal"), tr("proposals")) : QString());
+               proposals ? QStringLiteral(", ") + counted(static_cast<qsizetype>(proposals), tr("proposal"), tr("proposals")) : QString(),
+               agree >= 0 ? tr(", agreement %1").arg(agree, 0, 'f', 2) : QString());
+    }
     case Qt::DecorationRole: return problems ? QColor(214, 39, 40) : !g.triplets.empty() ? QColor(44, 160, 44) : QColor(170, 170, 170);
     case Qt::ToolTipRole: {
       const int place = static_cast<size_t>(index.row()) < m_place.size() ? m_place[static_cast<size_t>(index.row())] : -1;

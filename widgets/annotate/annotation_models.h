@@ -27,12 +27,15 @@ class ImageListModel : public QAbstractListModel {
    *  dataset's order); empty: the dataset's order. */
   void setAnnotateNext(std::vector<int> place);
   bool sortsByAnnotateNext() const { return !m_place.empty(); }
+  /** Per image its agreement with a compared annotation (Compare With…), shown in its line; −1 or empty: none. */
+  void setAgreement(std::vector<double> agreement);
   int rowCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
 
  private:
   AnnotationDocument* m_document;
   std::vector<int> m_place;
+  std::vector<double> m_agreement;
 };
 
 /** What an item model over one image of the document shares: the image shown (setImage), and a reset when a

@@ -1,7 +1,8 @@
 #pragma once
 // What model assistance leaves on an image for the annotator to review, beside the annotation itself:
-// a detector's proposals (not annotations until accepted) and the triplet suggestions already rejected
-// (not offered again). Part of each undo step, so accepting and rejecting are undone like any edit.
+// a detector's proposals (not annotations until accepted), the triplet suggestions already rejected
+// (not offered again), and the differences from a second annotation already settled. Part of each undo
+// step, so accepting, rejecting and settling are undone like any edit.
 
 #include <set>
 #include <string>
@@ -22,6 +23,7 @@ struct Proposal {
 struct ImageAssist {
   std::vector<Proposal> proposals;    // most confident first
   std::set<Triplet> rejected;         // rejected triplet suggestions (object indices of the image)
+  std::set<std::string> settled;      // differences from a compared annotation the lead settled (ImageDifference::key)
   bool operator==(const ImageAssist&) const = default;
 };
 
@@ -34,6 +36,26 @@ struct CanvasReview {
   };
   std::vector<Edge> suggestions;
   int current = -1;  // flat: proposals first, then suggestions; −1 none
+};
+
+/** What the canvas draws of a second annotation under comparison (the Compare panel): their boxes I lack, my boxes
+    they lack, and their triplets I lack or whose predicates differ from mine (on my objects); the current
+    difference's stand out. Drawn only over image `image`. */
+struct CanvasComparison {
+  int image = -1;
+  struct TheirBox {
+    Box box;
+    std::string label;
+    bool current = false;
+  };
+  std::vector<TheirBox> theirs;
+  std::vector<int> mineOnly;
+  struct Edge {
+    Triplet triplet;  // my objects; the predicate is not used
+    std::string label;
+    bool current = false;
+  };
+  std::vector<Edge> edges;
 };
 
 }  // namespace ogsgg

@@ -36,6 +36,8 @@
 #include "widgets/predict/predict_panel.h"
 #include "widgets/predict/prediction_runner.h"
 #include "widgets/predict/scene_graph_view.h"
+#include "widgets/compare/compare_actions.h"
+#include "widgets/compare/compare_panel.h"
 #include "widgets/review/review_panel.h"
 #include "widgets/review/review_runner.h"
 #include "widgets/shell/key_sheet.h"
@@ -84,6 +86,12 @@ MainWindow::MainWindow(QWidget* parent)
   review->setWidget(m_review);
   addDockWidget(Qt::BottomDockWidgetArea, review);
   tabifyDockWidget(graphs, review);
+  m_compare = new ComparePanel(m_document);
+  auto* compare = new QDockWidget(tr("Compare"), this);
+  compare->setObjectName(QStringLiteral("compareDock"));
+  compare->setWidget(m_compare);
+  addDockWidget(Qt::BottomDockWidgetArea, compare);
+  tabifyDockWidget(graphs, compare);
   graphs->raise();
   connect(m_review, &ReviewPanel::showFinding, this, [this](int image, const std::vector<int>& highlighted) {
     if (image != m_workspace->currentImage()) m_workspace->setImage(image);
@@ -293,6 +301,8 @@ void MainWindow::buildMenus() {
         m_review->table()->setFocus();
       });
   file->addSeparator();
+  addCompareActions(file, compareContext());
+  file->addSeparator();
   addAssistActions(file, tools,
                    {m_assist, m_workspace, m_workspace->canvas(), m_document, this, [this](const QString& m) { showError(m); },
                     [this](const QString& m) { statusBar()->showMessage(m, 8000); }});
@@ -309,6 +319,7 @@ void MainWindow::buildMenus() {
   view->addAction(findChild<QDockWidget*>(QStringLiteral("predictDock"))->toggleViewAction());
   view->addAction(findChild<QDockWidget*>(QStringLiteral("objectDock"))->toggleViewAction());
   view->addAction(findChild<QDockWidget*>(QStringLiteral("reviewDock"))->toggleViewAction());
+  addCompareViewActions(view, compareContext());
   view->addSeparator();
   m_sortAnnotateNext = add(view, tr("Sort Images by &Annotate Next"), QKeySequence(),
                            tr("The images without triplets first, those the model and the ontology say are most worth annotating next"),
@@ -321,6 +332,13 @@ void MainWindow::buildMenus() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   add(help, tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1), tr("Every key of the studio"), [this] { showShortcuts(); });
 }
+
+CompareActionsContext MainWindow::compareContext() {
+  return {m_compare, m_workspace, findChild<QDockWidget*>(QStringLiteral("compareDock")), this, [this](const QString& m) { showError(m); },
+          [this](const QString& m) { statusBar()->showMessage(m, 8000); }};
+}
+
+bool MainWindow::compareWith(const QString& path, const QString& annotator) { return openComparison(compareContext(), path, annotator); }
 
 void MainWindow::applyAnnotateNext() {
   std::vector<int> place(static_cast<size_t>(m_document->imageCount()), -1);

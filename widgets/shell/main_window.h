@@ -24,7 +24,9 @@ class AssistController;
 class KeySheet;
 class OntologyPanel;
 class PredictPanel;
+class ComparePanel;
 class ReviewPanel;
+struct CompareActionsContext;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -47,6 +49,9 @@ class MainWindow : public QMainWindow {
   PredictPanel* predictPanel() const { return m_predict; }
   AssistController* assist() const { return m_assist; }
   ReviewPanel* reviewPanel() const { return m_review; }
+  ComparePanel* comparePanel() const { return m_compare; }
+  /** File → Compare With… on this file (a Label Studio export: `annotator`'s annotation). */
+  bool compareWith(const QString& path, const QString& annotator = {});
   AnnotationDocument* document() const { return m_document; }
   QTabWidget* tabs() const { return m_tabs; }
   std::shared_ptr<const Ontology> ontology() const { return m_ontology; }
@@ -73,6 +78,7 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void showShortcuts();
   void applyAnnotateNext();
+  CompareActionsContext compareContext();
   bool confirmDiscard();
 
   AnnotationDocument* m_document;
@@ -81,6 +87,7 @@ class MainWindow : public QMainWindow {
   PredictPanel* m_predict;
   AssistController* m_assist;
   ReviewPanel* m_review = nullptr;
+  ComparePanel* m_compare = nullptr;
   QAction* m_sortAnnotateNext = nullptr;
   QTabWidget* m_tabs;
   QLabel* m_errorBanner;
