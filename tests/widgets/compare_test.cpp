@@ -1,7 +1,7 @@
 // Compare With… as a lead uses it: a second annotation of the sample set with three known differences on the first
 // image (a box only they drew, a triplet only I wrote, a pair whose predicates differ); each settled with its key
 // (T, N, M) as one undo step, undone and redone; the image list shows the agreement; the settled dataset is saved
-// with the lead's name and the time in each image they settled.
+// with the lead's name and the time in each image they settled; "neither" leaves nothing behind to settle.
 
 #include <QAbstractItemModel>
 #include <QListView>
@@ -88,9 +88,9 @@ class CompareTest : public QObject {
       QVERIFY(row >= 0);
       panel->list()->setFocus();
       panel->list()->setCurrentRow(row);
-      const int steps = w.document()->undoStack()->count();
+      const int steps = w.document()->undoStack()->index();
       QTest::keyClick(panel->list(), key);
-      QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+      QCOMPARE(w.document()->undoStack()->index(), steps + 1);
     };
     const size_t objects = w.document()->image(0).objects.size();
     settle(ImageDifference::Kind::BoxOnlyTheirs, Qt::Key_T);  // theirs: their cup is added
@@ -121,6 +121,15 @@ class CompareTest : public QObject {
     QCOMPARE(s.provenance.annotator, std::string("Lead Annotator"));
     QVERIFY(s.provenance.time.size() >= 19);  // 2026-12-20T07:00:00Z
     QVERIFY(saved->images[1].provenance.empty());  // not edited
+
+    // Neither, on the pair whose predicates differ, takes neither side and leaves nothing to settle behind (their
+    // triplet does not come back as "only theirs").
+    for (int k = 0; k < 3; ++k) w.document()->undoStack()->undo();
+    QCOMPARE(panel->shown().size(), size_t(3));
+    settle(ImageDifference::Kind::PredicatesDiffer, Qt::Key_N);
+    QCOMPARE(panel->shown().size(), size_t(2));
+    QVERIFY(!w.document()->image(0).hasTriplet(changed));
+    QVERIFY(!w.document()->image(0).hasTriplet({changed.s, otherPredicate, changed.o}));
   }
 };
 

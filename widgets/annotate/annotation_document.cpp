@@ -266,10 +266,12 @@ void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predic
   pushEdit(i, std::move(d), tr("Change predicate to %1").arg(predicate));
 }
 
-void AnnotationDocument::settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset) {
+void AnnotationDocument::settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset,
+                                          const std::vector<std::string>& alsoSettled) {
   Draft d = draft(image);
   d.image = ogsgg::settleDifference(d.image, d.classes, d.predicates, theirs, theirDataset.classes, theirDataset.predicates, difference, choice);
   d.assist.settled.insert(difference.key);
+  d.assist.settled.insert(alsoSettled.begin(), alsoSettled.end());
   static const char* const words[] = {"mine", "theirs", "both", "neither"};
   pushEdit(image, std::move(d), tr("Settle %1 (%2)").arg(QString::fromLatin1(differenceKindName(difference.kind)), QLatin1String(words[static_cast<int>(choice)])));
 }

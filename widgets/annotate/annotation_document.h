@@ -79,8 +79,9 @@ class AnnotationDocument : public QObject {
   bool applyFinding(const Finding& finding, const Dataset& reviewed, QString* why = nullptr);
   /** A difference from a second annotation of image `image` (`theirs`, on `theirDataset`'s vocabularies) settled as
       one undo step: the image as settleDifference makes it, and the difference marked settled (so Mine, which
-      changes nothing, is an undo step too). */
-  void settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset);
+      changes nothing, is an undo step too), with `alsoSettled`: the differences the decision leaves behind. */
+  void settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset,
+                        const std::vector<std::string>& alsoSettled = {});
 
   // Model assistance (each step undoable): proposals to accept or reject, suggestions to accept or reject.
   const ImageAssist& assist(int image) const;

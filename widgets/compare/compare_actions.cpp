@@ -82,7 +82,8 @@ void addCompareActions(QMenu* file, const CompareActionsContext& c) {
   open->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
   open->setToolTip(QObject::tr("A second annotation of these images: its differences, settled one key each (M mine, T theirs, B both, N neither)"));
   QObject::connect(open, &QAction::triggered, c.window, [c] {
-    const QString path = QFileDialog::getOpenFileName(c.window, QObject::tr("Compare With"), {}, QObject::tr("Datasets (*.json *.xz *.h5);;All files (*)"));
+    const QString start = c.panel->documentPath().isEmpty() ? QString() : QFileInfo(c.panel->documentPath()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(c.window, QObject::tr("Compare With"), start, QObject::tr("Datasets (*.json *.xz *.h5);;All files (*)"));
     if (!path.isEmpty()) openComparison(c, path);
   });
   auto* stop = file->addAction(QObject::tr("Stop Comparing"));

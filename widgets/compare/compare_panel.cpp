@@ -1,5 +1,7 @@
 #include "widgets/compare/compare_panel.h"
 
+#include <set>
+
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -58,6 +60,8 @@ ComparePanel::ComparePanel(AnnotationDocument* document, QWidget* parent)
 }
 
 ComparePanel::~ComparePanel() = default;
+
+QString ComparePanel::documentPath() const { return m_document->datasetPath(); }
 
 void ComparePanel::compareWith(Dataset theirs, const QString& name) {
   m_theirs = std::move(theirs);
@@ -173,7 +177,17 @@ bool ComparePanel::settleCurrent(SettleChoice choice) {
   const SceneGraph* their = theirImage(m_image);
   if (row < 0 || static_cast<size_t>(row) >= m_shown.size() || !their) return false;
   const ImageDifference d = m_shown[static_cast<size_t>(row)];
-  m_document->settleDifference(m_image, d, choice, *their, *m_theirs);  // imageEdited rebuilds the list
+  // What the decision leaves behind is decided with it: "neither" on differing predicates leaves theirs, which would
+  // come back as "only theirs". The differences the settled image has that this one has not are settled too.
+  const AnnotationComparison* before = comparison(m_image);
+  std::set<std::string> had;
+  for (const ImageDifference& x : before->differences) had.insert(x.key);
+  Vocabulary classes = m_document->dataset().classes, predicates = m_document->dataset().predicates;
+  const SceneGraph after = ogsgg::settleDifference(m_document->image(m_image), classes, predicates, *their, m_theirs->classes, m_theirs->predicates, d, choice);
+  std::vector<std::string> left;
+  for (const ImageDifference& x : m_comparer->compare(after, classes, predicates, *their, m_theirs->classes, m_theirs->predicates).differences)
+    if (!had.count(x.key)) left.push_back(x.key);
+  m_document->settleDifference(m_image, d, choice, *their, *m_theirs, left);  // imageEdited rebuilds the list
   return true;
 }
 

@@ -33,6 +33,8 @@ class ComparePanel : public QWidget {
   void compareWith(Dataset theirs, const QString& name);
   void stop();
   bool comparing() const { return m_theirs.has_value(); }
+  /** The document's dataset file (where Compare With… starts looking). */
+  QString documentPath() const;
   QListWidget* list() const { return m_list; }
   /** The current image's differences not yet settled, in the list's order. */
   const std::vector<ImageDifference>& shown() const { return m_shown; }
