@@ -151,18 +151,6 @@ AnnotationComparison AnnotationComparer::compare(const SceneGraph& mine, const V
 
 namespace {
 
-void removeObject(SceneGraph& g, int object) {
-  std::vector<Triplet> kept;
-  for (Triplet t : g.triplets) {
-    if (t.s == object || t.o == object) continue;
-    if (t.s > object) --t.s;
-    if (t.o > object) --t.o;
-    kept.push_back(t);
-  }
-  g.triplets = std::move(kept);
-  g.objects.erase(g.objects.begin() + object);
-}
-
 void removeTriplets(SceneGraph& g, const std::vector<Triplet>& ts) {
   g.triplets.erase(std::remove_if(g.triplets.begin(), g.triplets.end(), [&](const Triplet& t) { return std::find(ts.begin(), ts.end(), t) != ts.end(); }),
                    g.triplets.end());
@@ -185,7 +173,7 @@ SceneGraph settleDifference(const SceneGraph& mine, Vocabulary& myClasses, Vocab
   };
   switch (d.kind) {
     case K::BoxOnlyMine:
-      if (dropMine) removeObject(g, d.mine);
+      if (dropMine) g.removeObject(d.mine);
       break;
     case K::BoxOnlyTheirs:
       if (takeTheirs) addTheirBox();
@@ -196,7 +184,7 @@ SceneGraph settleDifference(const SceneGraph& mine, Vocabulary& myClasses, Vocab
       else if (choice == SettleChoice::Both)
         addTheirBox();
       else if (choice == SettleChoice::Neither)
-        removeObject(g, d.mine);
+        g.removeObject(d.mine);
       break;
     case K::TripletsOnlyMine:
     case K::TripletsOnlyTheirs:

@@ -40,4 +40,16 @@ std::string objectLabel(const Vocabulary& classes, const SceneGraph& image, int 
   return name + " " + std::to_string(objectNumber(image, object));
 }
 
+void SceneGraph::removeObject(int object) {
+  std::vector<Triplet> kept;
+  for (Triplet t : triplets) {
+    if (t.s == object || t.o == object) continue;
+    if (t.s > object) --t.s;
+    if (t.o > object) --t.o;
+    kept.push_back(t);
+  }
+  triplets = std::move(kept);
+  objects.erase(objects.begin() + object);
+}
+
 }  // namespace ogsgg

@@ -63,6 +63,8 @@ struct SceneGraph {
   bool hasTriplet(const Triplet& t) const;
   /** Adds t unless present; returns whether it was added. */
   bool addTriplet(const Triplet& t);
+  /** Removes an object and its triplets; the later objects' indices (in the triplets too) shift down by one. */
+  void removeObject(int object);
 };
 
 /** The object's number among the image's objects of its class, 1-based (the "2" of "chair 2"): the one

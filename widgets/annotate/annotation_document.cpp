@@ -208,27 +208,27 @@ int AnnotationDocument::addObject(int i, const QString& className, const Box& bo
   return index;
 }
 
+namespace {
+
+/** The rejected suggestions once `object` is gone: its own dropped, the later objects' indices one down. */
+std::set<Triplet> withoutObject(const std::set<Triplet>& rejected, int object) {
+  std::set<Triplet> out;
+  for (Triplet t : rejected) {
+    if (t.s == object || t.o == object) continue;
+    if (t.s > object) --t.s;
+    if (t.o > object) --t.o;
+    out.insert(t);
+  }
+  return out;
+}
+
+}  // namespace
+
 void AnnotationDocument::removeObject(int i, int object) {
   const QString name = objectName(i, object);
   Draft d = draft(i);
-  SceneGraph& g = d.image;
-  g.objects.erase(g.objects.begin() + object);
-  std::vector<Triplet> kept;
-  for (Triplet t : g.triplets) {
-    if (t.s == object || t.o == object) continue;
-    if (t.s > object) --t.s;
-    if (t.o > object) --t.o;
-    kept.push_back(t);
-  }
-  g.triplets = std::move(kept);
-  std::set<Triplet> rejected;  // object indices after the removed one shift down
-  for (Triplet t : d.assist.rejected) {
-    if (t.s == object || t.o == object) continue;
-    if (t.s > object) --t.s;
-    if (t.o > object) --t.o;
-    rejected.insert(t);
-  }
-  d.assist.rejected = std::move(rejected);
+  d.image.removeObject(object);
+  d.assist.rejected = withoutObject(d.assist.rejected, object);
   pushEdit(i, std::move(d), tr("Delete %1").arg(name));
 }
 
@@ -269,7 +269,9 @@ void AnnotationDocument::setTripletPredicate(int i, int t, const QString& predic
 void AnnotationDocument::settleDifference(int image, const ImageDifference& difference, SettleChoice choice, const SceneGraph& theirs, const Dataset& theirDataset,
                                           const std::vector<std::string>& alsoSettled) {
   Draft d = draft(image);
+  const size_t objects = d.image.objects.size();
   d.image = ogsgg::settleDifference(d.image, d.classes, d.predicates, theirs, theirDataset.classes, theirDataset.predicates, difference, choice);
+  if (d.image.objects.size() < objects && difference.mine >= 0) d.assist.rejected = withoutObject(d.assist.rejected, difference.mine);
   d.assist.settled.insert(difference.key);
   d.assist.settled.insert(alsoSettled.begin(), alsoSettled.end());
   static const char* const words[] = {"mine", "theirs", "both", "neither"};

@@ -39,12 +39,15 @@ KeySheet::KeySheet(QWidget* parent) : QDialog(parent) {
                     "<h3>Review</h3><table cellpadding=3>"
                     "<tr><td><b>Ctrl+Shift+R</b></td><td>review the dataset: likely annotation errors, best first (Review panel)</td></tr>"
                     "<tr><td><b>A, Enter</b> (in the Review panel)</td><td>apply the fix the finding suggests (one undo step)</td></tr>"
-                    "<tr><td><b>X, Delete</b> (in the Review panel)</td><td>dismiss the finding (it stays away after a refresh)</td></tr></table>"
+                    "<tr><td><b>X, Delete</b> (in the Review panel)</td><td>dismiss the finding (it stays dismissed, kept beside the dataset)</td></tr></table>"
+                    "<h3>Compare</h3><table cellpadding=3>"
+                    "<tr><td><b>Ctrl+Shift+M</b></td><td>compare with a second annotation of these images (Compare panel)</td></tr>"
+                    "<tr><td><b>M / T / B / N</b> (in the Compare panel)</td><td>settle the difference: mine, theirs, both, neither (one undo step)</td></tr></table>"
                     "<h3>Files</h3><table cellpadding=3>"
                     "<tr><td><b>Ctrl+S</b></td><td>save the dataset (atomic; an autosave is kept between saves)</td></tr>"
                     "<tr><td><b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo (View → Undo history)</td></tr>"
                     "<tr><td><b>Ctrl+O</b></td><td>open a project</td></tr></table>"));
-  resize(620, 740);
+  resize(620, 820);
 }
 
 bool KeySheet::event(QEvent* event) {
