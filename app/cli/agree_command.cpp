@@ -3,6 +3,7 @@
 // Each input is a dataset file (its annotator named by the file's stem) or a Label Studio export, whose annotators
 // (completed_by) each count as one.
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -33,7 +34,13 @@ struct Options {
 Result<std::vector<AnnotatorDataset>> readAnnotators(const std::vector<std::string>& inputs) {
   std::vector<AnnotatorDataset> all;
   std::vector<std::string> from;
+  std::vector<std::filesystem::path> seen;
   for (const std::string& path : inputs) {
+    std::error_code ec;
+    const std::filesystem::path same = std::filesystem::weakly_canonical(path, ec);
+    if (!ec && std::find(seen.begin(), seen.end(), same) != seen.end())
+      return makeFileError(path, "is given twice: the same annotations would count as two annotators");
+    seen.push_back(same);
     const DatasetFormat* format = datasetFormatFor(path);
     const std::string stem = std::filesystem::path(path).stem().string();
     if (format && format->name() == "label-studio") {
@@ -63,9 +70,31 @@ Result<std::vector<AnnotatorDataset>> readAnnotators(const std::vector<std::stri
 
 Result<Ontology> loadFor(const Options& o) { return Ontology::load(o.ontology); }
 
+/** An output must not be one of the inputs (nor two outputs one file). */
+Status checkOutputs(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code e1, e2;
+    const auto x = std::filesystem::weakly_canonical(a, e1), y = std::filesystem::weakly_canonical(b, e2);
+    return !e1 && !e2 && x == y;
+  };
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i].empty()) continue;
+    for (const std::string& in : inputs)
+      if (same(outputs[i], in)) return makeFileError(outputs[i], "is one of the annotations read: it would be overwritten");
+    for (size_t k = i + 1; k < outputs.size(); ++k)
+      if (!outputs[k].empty() && same(outputs[i], outputs[k])) return makeFileError(outputs[i], "is given for two outputs");
+  }
+  return okStatus();
+}
+
+bool reportName(const std::string& path) { return path.ends_with(".md") || path.ends_with(".json") || path.ends_with(".csv"); }
+
 int runAgree(Options o) {
   const auto start = std::chrono::steady_clock::now();
   if (o.inputs.size() < 1) return fail(makeError("give the annotations to compare: two or more datasets, or a Label Studio export"));
+  if (auto s = checkOutputs(o.inputs, {o.output}); !s) return fail(s.error());
+  if (!o.output.empty() && !reportName(o.output))
+    return fail(makeFileError(o.output, "is not a .md, .json or .csv name: agreement reports are written as one of those"));
   auto onto = loadFor(o);
   if (!onto) return fail(onto.error());
   auto annotators = readAnnotators(o.inputs);
@@ -88,6 +117,12 @@ int runMerge(Options o) {
   const auto start = std::chrono::steady_clock::now();
   auto policy = parseMergePolicy(o.policy);
   if (!policy) return fail(policy.error());
+  // Every output checked before anything is written.
+  if (auto s = checkOutputs(o.inputs, {o.output, o.conflicts}); !s) return fail(s.error());
+  if (!o.conflicts.empty() && !reportName(o.conflicts))
+    return fail(makeFileError(o.conflicts, "is not a .md, .json or .csv name: the conflicts are written as one of those"));
+  if (const std::string ext = std::filesystem::path(o.output).extension().string(); ext == ".md" || ext == ".csv" || ext == ".txt")
+    return fail(makeFileError(o.output, "is the name of a report, not of a dataset (.json, .json.xz, or a folder for TERESA)"));
   auto onto = loadFor(o);
   if (!onto) return fail(onto.error());
   auto annotators = readAnnotators(o.inputs);

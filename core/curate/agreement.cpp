@@ -63,7 +63,17 @@ ImagePart measureImage(const JointAnnotations& j, size_t image, const PredicateA
     implied.push_back(axioms.close(literal.back()));
   }
   auto has = [&](size_t i, size_t g) { return groups.member[g][i] >= 0; };
-  for (size_t g = 0; g < groups.member.size(); ++g) part.summary.differences += groups.members(g) < present.size();
+  for (size_t g = 0; g < groups.member.size(); ++g) {
+    // A box not every annotator drew, or one they gave different classes.
+    bool differs = groups.members(g) < present.size();
+    int cls = -1;
+    for (size_t i = 0; i < present.size() && !differs; ++i) {
+      const int c = images[i]->objects[static_cast<size_t>(groups.member[g][i])].cls;
+      differs = cls >= 0 && c != cls;
+      cls = c;
+    }
+    part.summary.differences += differs;
+  }
   // Differences: a triplet someone states that another annotator with both boxes does not (implied-aware).
   Statements stated;
   for (const Statements& l : literal) stated.insert(l.begin(), l.end());
@@ -197,6 +207,9 @@ Result<AgreementReport> measureAgreement(const std::vector<AnnotatorDataset>& an
     std::move(part.fleiss.begin(), part.fleiss.end(), std::back_inserter(fleiss));
     r.perImage.push_back(part.summary);
   }
+  if (r.images == 0)
+    return makeError("no image is annotated by two of the " + std::to_string(K) + " annotators (" + std::to_string(r.single) +
+                     " images, each by one only): there is nothing to compare — are they annotations of the same images (the same ids)?");
   for (size_t a = 0; a < K; ++a)
     for (size_t b = a + 1; b < K; ++b) {
       const PairCounts& c = pairs[pairIndex(a, b, K)];

@@ -29,6 +29,16 @@ std::string DismissedFindings::key(const Finding& f, const Dataset& reviewed) {
   return keyArray(reviewed.images.at(f.image).id, findingKindName(f.kind), f.objects, triplet, axiom).dump();
 }
 
+bool DismissedFindings::contains(const Finding& f, const Dataset& reviewed) const {
+  if (m_keys.count(key(f, reviewed))) return true;
+  if (f.kind != FindingKind::Violation) return false;
+  Finding any = f;
+  any.kind = FindingKind::WrongPredicate;  // the key without an axiom, then named a violation again
+  nlohmann::json k = nlohmann::json::parse(key(any, reviewed));
+  k[1] = findingKindName(FindingKind::Violation);
+  return m_keys.count(k.dump()) > 0;
+}
+
 Result<DismissedFindings> DismissedFindings::read(const std::string& path) {
   std::string text;
   if (!readTextFile(path, text)) return makeFileError(path, readProblem(path));

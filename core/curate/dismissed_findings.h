@@ -5,7 +5,9 @@
 // triplet it is about (by predicate name) and, for a violation, the axiom.
 //
 //   {"format": "ogsgg-dismissed-findings", "version": 1,
-//    "dismissed": [{"image": "12", "kind": "wrong-predicate", "objects": [0, 1], "triplet": [0, "on", 1]}, ...]}
+//    "dismissed": [{"image": "12", "kind": "wrong-predicate", "objects": [0, 1], "triplet": [0, "on", 1]},
+//                  {"image": "3", "kind": "violation", "objects": [2, 0], "triplet": [2, "holding", 0], "axiom": "domain of holding"}]}
+// (a violation's "axiom" is the evidence before its first ": "; without it, every violation of the triplet is meant).
 
 #include <set>
 #include <string>
@@ -28,7 +30,8 @@ class DismissedFindings {
 
   /** The finding's identity (a compact JSON array), the same for the same error on any run. */
   static std::string key(const Finding& f, const Dataset& reviewed);
-  bool contains(const Finding& f, const Dataset& reviewed) const { return m_keys.count(key(f, reviewed)) > 0; }
+  /** Also true for a violation dismissed without its axiom (an entry written by hand): any violation of that triplet. */
+  bool contains(const Finding& f, const Dataset& reviewed) const;
   void insert(const Finding& f, const Dataset& reviewed) { m_keys.insert(key(f, reviewed)); }
   size_t size() const { return m_keys.size(); }
   bool empty() const { return m_keys.empty(); }

@@ -42,6 +42,12 @@ MergedImage mergeImage(const JointAnnotations& j, size_t index, const PredicateA
   out.image.width = images[0]->width;
   out.image.height = images[0]->height;
   out.image.tags = images[0]->tags;
+  if (m < by.size()) {  // not every annotator annotated it: said, with what was done
+    std::vector<std::string> said;
+    for (size_t k = 0; k < by.size(); ++k) said.push_back(j.names[k] + ": " + (by[k] ? "annotated" : "—"));
+    out.conflicts.push_back({out.image.id, "image", "", "", "", said,
+                             m == 1 ? "kept as " + j.names[present[0]] + "'s, the only annotation of it" : "merged from the " + std::to_string(m) + " who annotated it"});
+  }
   const ObjectGroups groups = groupObjects(images, o.iou, o.classAware);
   // Kept groups become the merged objects.
   std::vector<int> mergedOf(groups.member.size(), -1);

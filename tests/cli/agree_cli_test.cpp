@@ -5,6 +5,7 @@
 // image, a task with one annotator), scored with numbers computed here from the file's own values.
 
 #include <cmath>
+#include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -165,7 +166,9 @@ TEST(AgreeCli, LabelStudioExportWithSeveralAnnotators) {
   ASSERT_TRUE(readFile(dir + "/conflicts.json", text));
   const nlohmann::json conflicts = nlohmann::json::parse(text);
   EXPECT_EQ(conflicts["policy"], "union");
-  EXPECT_EQ(conflicts["conflicts"].size(), 2u);  // the cup, and "cup next to chair"
+  EXPECT_EQ(conflicts["conflicts"].size(), 3u);  // the cup, "cup next to chair", and the hall only one annotated
+  EXPECT_EQ(conflicts["conflicts"][2]["what"], "image");
+  EXPECT_EQ(conflicts["conflicts"][2]["decision"], "kept as 1's, the only annotation of it");
   const test::CliRun m = test::ogsgg("merge --ontology " + onto + " " + dir + "/export.json -o " + dir + "/majority.json");
   ASSERT_EQ(m.code, 0) << m.out;
   auto majority = readOgsggJson(dir + "/majority.json", dir + "/majority-names.json");
@@ -189,6 +192,26 @@ TEST(AgreeCli, ClearErrors) {
                                        test::repoPath("sample_data/teresa-like/teresa-like.json") + " -o " + dir + "/report.txt");
   EXPECT_NE(ext.code, 0);
   EXPECT_THAT(ext.out, HasSubstr("report.txt"));
+  // The same file twice, an output over an input, a report name for the merged dataset, annotations of other images.
+  const std::string sample = test::repoPath("sample_data/teresa-like/teresa-like.json");
+  const test::CliRun twice = test::ogsgg("agree --ontology " + onto + " " + sample + " " + sample);
+  EXPECT_NE(twice.code, 0);
+  EXPECT_THAT(twice.out, HasSubstr("is given twice"));
+  ASSERT_TRUE(writeFileAtomic(dir + "/two.json", kExport));
+  const test::CliRun over = test::ogsgg("agree --ontology " + onto + " " + dir + "/two.json -o " + dir + "/two.json");
+  EXPECT_NE(over.code, 0);
+  EXPECT_THAT(over.out, HasSubstr("is one of the annotations read"));
+  const test::CliRun asReport = test::ogsgg("merge --ontology " + onto + " " + dir + "/two.json -o " + dir + "/merged.md");
+  EXPECT_NE(asReport.code, 0);
+  EXPECT_THAT(asReport.out, HasSubstr("merged.md"));
+  const test::CliRun badConflicts = test::ogsgg("merge --ontology " + onto + " " + dir + "/two.json -o " + dir + "/m2.json --conflicts " + dir + "/c.txt");
+  EXPECT_NE(badConflicts.code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m2.json"));  // nothing written before every output is known good
+  ASSERT_TRUE(writeFileAtomic(dir + "/other.json", R"([{"id": 1, "data": {"image": "x.jpg"}, "annotations": [{"completed_by": 1, "result": []}]},
+    {"id": 2, "data": {"image": "y.jpg"}, "annotations": [{"completed_by": 2, "result": []}]}])"));
+  const test::CliRun apart = test::ogsgg("agree --ontology " + onto + " " + dir + "/other.json");
+  EXPECT_NE(apart.code, 0);
+  EXPECT_THAT(apart.out, HasSubstr("no image is annotated by two"));
   const test::CliRun policy = test::ogsgg("merge --ontology " + onto + " a b --policy vote -o " + dir + "/m.json");
   EXPECT_NE(policy.code, 0);
   EXPECT_THAT(policy.out, HasSubstr("--policy"));

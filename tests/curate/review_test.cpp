@@ -276,6 +276,23 @@ TEST_F(Review, DismissedFindingsStayDismissedOnAnotherRun) {
   }
 }
 
+TEST_F(Review, AViolationDismissedWithoutItsAxiomIsEveryViolationOfTheTriplet) {
+  auto r = reviewDataset(ds, *onto, &scores, &proposals);
+  ASSERT_TRUE(r);
+  const Finding* violation = find(*r, FindingKind::Violation);
+  ASSERT_TRUE(violation && violation->triplet);
+  const SceneGraph& g = ds.images[violation->image];
+  nlohmann::json entry{{"image", g.id}, {"kind", "violation"}, {"objects", violation->objects},
+                       {"triplet", {violation->triplet->s, ds.predicates.name(violation->triplet->p), violation->triplet->o}}};
+  auto d = DismissedFindings::parse(nlohmann::json{{"format", "ogsgg-dismissed-findings"}, {"version", 1}, {"dismissed", {entry}}}.dump(), "d.json");
+  ASSERT_TRUE(d) << d.error().what();
+  EXPECT_TRUE(d->contains(*violation, ds));
+  entry["axiom"] = "another axiom";  // with an axiom, only that one
+  auto other = DismissedFindings::parse(nlohmann::json{{"format", "ogsgg-dismissed-findings"}, {"version", 1}, {"dismissed", {entry}}}.dump(), "d.json");
+  ASSERT_TRUE(other);
+  EXPECT_FALSE(other->contains(*violation, ds));
+}
+
 TEST(DismissedFindingsFile, WhatIsWrongIsNamed) {
   const std::pair<const char*, const char*> cases[] = {
       {"not json", "d.json"},

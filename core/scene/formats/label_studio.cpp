@@ -90,8 +90,12 @@ class LabelStudioReader {
     int64_t id;
     if (jsonInteger(v, id)) return std::to_string(id);
     std::string_view text;
-    if (!v.get_string().get(text)) return std::string(text);
-    if (!v["email"].get_string().get(text)) return std::string(text);
+    const auto named = [&](std::string_view t) -> Result<std::string> {
+      if (t.size() > 1000) return error(field + ".completed_by", "is longer than 1,000 bytes");
+      return std::string(t);
+    };
+    if (!v.get_string().get(text)) return named(text);
+    if (!v["email"].get_string().get(text)) return named(text);
     if (!v["id"].get(v) && jsonInteger(v, id)) return std::to_string(id);
     return error(field + ".completed_by", "is neither a user id nor a user with an email");
   }
