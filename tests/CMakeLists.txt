@@ -38,6 +38,7 @@ ogsgg_add_test(curate annotation_noise SOURCES curate/annotation_noise_test.cpp 
 ogsgg_add_test(curate review SOURCES curate/review_test.cpp LIBS ogsgg_curate nlohmann_json::nlohmann_json)
 ogsgg_add_test(curate acquisition SOURCES curate/acquisition_test.cpp LIBS ogsgg_curate)
 ogsgg_add_test(curate agreement SOURCES curate/agreement_test.cpp LIBS ogsgg_curate)
+ogsgg_add_test(curate axiom_suggestions SOURCES curate/axiom_suggestions_test.cpp LIBS ogsgg_curate)
 ogsgg_add_test(eval metrics SOURCES eval/metrics_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval metric_properties SOURCES eval/metrics_property_test.cpp LIBS ogsgg_eval)
 ogsgg_add_test(eval post_processor SOURCES eval/post_processor_test.cpp LIBS ogsgg_eval)

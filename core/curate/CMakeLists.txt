@@ -8,6 +8,7 @@ add_library(ogsgg_curate
   annotation_diff.cpp
   annotation_noise.cpp
   annotator_groups.cpp
+  axiom_suggestions.cpp
   box_matching.cpp
   dismissed_findings.cpp
   merge.cpp

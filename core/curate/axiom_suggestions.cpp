@@ -1,0 +1,135 @@
+#include "core/curate/axiom_suggestions.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/ontology/reasoner.h"
+#include "core/ontology/scene_binding.h"
+
+namespace ogsgg {
+
+const char* proposalKindName(AxiomProposal::Kind k) {
+  switch (k) {
+    case AxiomProposal::Kind::WidenDomain: return "widen-domain";
+    case AxiomProposal::Kind::WidenRange: return "widen-range";
+    case AxiomProposal::Kind::DropCharacteristic: return "drop-characteristic";
+  }
+  return "";
+}
+
+int lowestCommonAncestor(const Ontology& ontology, const std::vector<int>& classes) {
+  if (classes.empty()) return -1;
+  int best = -1;
+  size_t bestDepth = 0;
+  for (int c = 0; c < ontology.classCount(); ++c) {
+    if (!std::all_of(classes.begin(), classes.end(), [&](int x) { return x >= 0 && ontology.isSubClassOf(x, c); })) continue;
+    size_t depth = 0;  // its ancestors: the more, the lower it is
+    for (int a = 0; a < ontology.classCount(); ++a) depth += a != c && ontology.isSubClassOf(c, a);
+    if (best < 0 || depth > bestDepth) best = c, bestDepth = depth;
+  }
+  return best;
+}
+
+namespace {
+
+/** The named classes of a domain or range expression (a class, or a union of classes); empty for anything else. */
+std::vector<int> namedClasses(const Ontology& o, ExprId e) {
+  const ClassExpression& x = o.expr(e);
+  if (x.kind == ClassExpression::Kind::Named) return {x.cls};
+  std::vector<int> out;
+  if (x.kind != ClassExpression::Kind::Union) return out;
+  for (ExprId op : x.operands) {
+    const ClassExpression& y = o.expr(op);
+    if (y.kind != ClassExpression::Kind::Named) return {};
+    out.push_back(y.cls);
+  }
+  return out;
+}
+
+struct Evidence {
+  std::set<std::pair<size_t, int>> triplets;  // (image, triplet index): counted once
+  std::set<int> classes;                      // Widen: the classes at the refused end
+  std::set<size_t> images;
+};
+
+}  // namespace
+
+std::vector<AxiomProposal> suggestAxiomChanges(const Dataset& dataset, const Ontology& ontology, const SuggestOptions& options) {
+  const SceneBinding binding = SceneBinding::bind(ontology, dataset.classes, dataset.predicates);
+  const Reasoner reasoner(ontology, binding, options.semantics);
+  std::vector<std::vector<Violation>> found(dataset.images.size());
+  parallelFor(dataset.images.size(), options.run, [&](size_t i) { found[i] = reasoner.violations(dataset.images[i]); });
+  // Per (kind, property[, characteristic]): the evidence.
+  std::map<std::tuple<int, int, int>, Evidence> evidence;
+  std::vector<size_t> uses(static_cast<size_t>(ontology.propertyCount()), 0);  // asserted triplets of each property
+  for (size_t i = 0; i < dataset.images.size(); ++i) {
+    const SceneGraph& g = dataset.images[i];
+    for (const Triplet& t : g.triplets)
+      if (const int p = binding.ontologyProperty(t.p); p >= 0) ++uses[static_cast<size_t>(p)];
+    for (const Violation& v : found[i]) {
+      if (v.property < 0) continue;
+      int kind = -1, characteristic = 0;
+      switch (v.kind) {
+        case Violation::Kind::Domain: kind = 0; break;
+        case Violation::Kind::Range: kind = 1; break;
+        case Violation::Kind::Functional: kind = 2, characteristic = static_cast<int>(Characteristic::Functional); break;
+        case Violation::Kind::InverseFunctional: kind = 2, characteristic = static_cast<int>(Characteristic::InverseFunctional); break;
+        case Violation::Kind::Asymmetric: kind = 2, characteristic = static_cast<int>(Characteristic::Asymmetric); break;
+        case Violation::Kind::Irreflexive: kind = 2, characteristic = static_cast<int>(Characteristic::Irreflexive); break;
+        default: break;
+      }
+      if (kind < 0) continue;
+      Evidence& e = evidence[{kind, v.property, characteristic}];
+      e.images.insert(i);
+      for (const Fact& f : v.facts) {
+        if (!f.asserted) continue;
+        for (size_t k = 0; k < g.triplets.size(); ++k)
+          if (g.triplets[k].s == f.s && g.triplets[k].o == f.o && binding.ontologyProperty(g.triplets[k].p) == f.property) e.triplets.insert({i, static_cast<int>(k)});
+        const int end = kind == 1 ? f.o : f.s;
+        if (kind < 2 && end >= 0 && static_cast<size_t>(end) < g.objects.size())
+          if (const int c = binding.ontologyClass(g.objects[static_cast<size_t>(end)].cls); c >= 0) e.classes.insert(c);
+      }
+    }
+  }
+  std::vector<AxiomProposal> out;
+  for (const auto& [key, e] : evidence) {
+    const auto [kind, property, characteristic] = key;
+    AxiomProposal p;
+    p.property = property;
+    p.support = e.triplets.size();
+    for (size_t i : e.images) p.images.push_back(dataset.images[i].id);
+    const size_t used = std::max<size_t>(1, uses[static_cast<size_t>(property)]);
+    p.confidence = static_cast<double>(p.support) / static_cast<double>(used);
+    if (p.support < options.minSupport || p.confidence < options.minConfidence) continue;
+    const ObjectProperty& prop = ontology.property(property);
+    if (kind < 2) {
+      p.kind = kind == 0 ? AxiomProposal::Kind::WidenDomain : AxiomProposal::Kind::WidenRange;
+      for (const AxiomSource& src : kind == 0 ? prop.domains : prop.ranges)
+        if (src.via.empty())
+          for (int c : namedClasses(ontology, src.expr)) p.from.push_back(c);
+      std::vector<int> all(e.classes.begin(), e.classes.end());
+      all.insert(all.end(), p.from.begin(), p.from.end());
+      p.to = lowestCommonAncestor(ontology, all);
+      std::string from;
+      for (int c : p.from) from += (from.empty() ? "" : " ⊔ ") + ontology.classes()[static_cast<size_t>(c)].label;
+      p.summary = std::string("widen the ") + (kind == 0 ? "domain" : "range") + " of " + prop.label + " from " + (from.empty() ? "its expression" : from) +
+                  " to " + (p.to >= 0 ? ontology.classes()[static_cast<size_t>(p.to)].label : std::string("owl:Thing")) + ": " +
+                  std::to_string(p.support) + " triplets in " + std::to_string(p.images.size()) + " images";
+    } else {
+      p.kind = AxiomProposal::Kind::DropCharacteristic;
+      p.characteristic = static_cast<Characteristic>(characteristic);
+      const char* name = characteristic == static_cast<int>(Characteristic::Functional)          ? "functional"
+                         : characteristic == static_cast<int>(Characteristic::InverseFunctional) ? "inverse-functional"
+                         : characteristic == static_cast<int>(Characteristic::Asymmetric)        ? "asymmetric"
+                                                                                                  : "irreflexive";
+      p.summary = std::string("drop ") + name + " from " + prop.label + ": " + std::to_string(p.support) + " triplets in " +
+                  std::to_string(p.images.size()) + " images break it";
+    }
+    out.push_back(std::move(p));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const AxiomProposal& a, const AxiomProposal& b) { return a.support > b.support; });
+  return out;
+}
+
+}  // namespace ogsgg
