@@ -132,4 +132,83 @@ std::vector<AxiomProposal> suggestAxiomChanges(const Dataset& dataset, const Ont
   return out;
 }
 
+namespace {
+
+constexpr const char* kRdfsDomain = "http://www.w3.org/2000/01/rdf-schema#domain";
+constexpr const char* kRdfsRange = "http://www.w3.org/2000/01/rdf-schema#range";
+constexpr const char* kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
+constexpr const char* kThing = "http://www.w3.org/2002/07/owl#Thing";
+
+std::string iri(const std::string& s) { return "<" + s + ">"; }
+
+const char* characteristicIri(Characteristic c) {
+  switch (c) {
+    case Characteristic::Functional: return "http://www.w3.org/2002/07/owl#FunctionalProperty";
+    case Characteristic::InverseFunctional: return "http://www.w3.org/2002/07/owl#InverseFunctionalProperty";
+    case Characteristic::Asymmetric: return "http://www.w3.org/2002/07/owl#AsymmetricProperty";
+    case Characteristic::Irreflexive: return "http://www.w3.org/2002/07/owl#IrreflexiveProperty";
+    default: return "";
+  }
+}
+
+struct Change {
+  std::vector<std::string> remove, add;  // triples, one line each, without the final " ."
+  bool simple = true;
+};
+
+Change changeOf(const AxiomProposal& p, const Ontology& o) {
+  Change c;
+  const ObjectProperty& prop = o.property(p.property);
+  const std::string s = iri(prop.iri);
+  if (p.kind == AxiomProposal::Kind::DropCharacteristic) {
+    c.remove.push_back(s + " " + iri(kRdfType) + " " + iri(characteristicIri(p.characteristic)));
+    return c;
+  }
+  const bool domain = p.kind == AxiomProposal::Kind::WidenDomain;
+  const std::vector<ExprId>& declared = domain ? prop.declaredDomains : prop.declaredRanges;
+  if (declared.size() != 1 || o.expr(declared[0]).kind != ClassExpression::Kind::Named) {
+    c.simple = false;
+    return c;
+  }
+  const std::string predicate = iri(domain ? kRdfsDomain : kRdfsRange);
+  c.remove.push_back(s + " " + predicate + " " + iri(o.classes()[static_cast<size_t>(o.expr(declared[0]).cls)].iri));
+  c.add.push_back(s + " " + predicate + " " + iri(p.to >= 0 ? o.classes()[static_cast<size_t>(p.to)].iri : std::string(kThing)));
+  return c;
+}
+
+}  // namespace
+
+std::string turtlePatch(const std::vector<AxiomProposal>& proposals, const Ontology& ontology) {
+  std::string out = "# OG-SGG ontology patch: " + std::to_string(proposals.size()) + " proposals from annotation evidence\n";
+  for (const AxiomProposal& p : proposals) {
+    const Change c = changeOf(p, ontology);
+    out += "\n# " + std::string(proposalKindName(p.kind)) + ": " + p.summary + "\n";
+    if (!c.simple) {
+      out += "# (its " + std::string(p.kind == AxiomProposal::Kind::WidenDomain ? "domain" : "range") +
+             " is not one named class on the property: left out, to be changed by hand)\n";
+      continue;
+    }
+    out += "# remove\n";
+    for (const std::string& t : c.remove) out += t + " .\n";
+    out += "# add\n";
+    for (const std::string& t : c.add) out += t + " .\n";
+  }
+  return out;
+}
+
+std::string sparqlUpdate(const std::vector<AxiomProposal>& proposals, const Ontology& ontology) {
+  std::vector<std::string> remove, add;
+  for (const AxiomProposal& p : proposals) {
+    const Change c = changeOf(p, ontology);
+    if (!c.simple) continue;
+    remove.insert(remove.end(), c.remove.begin(), c.remove.end());
+    add.insert(add.end(), c.add.begin(), c.add.end());
+  }
+  std::string out = "DELETE DATA {\n";
+  for (const std::string& t : remove) out += "  " + t + " .\n";
+  out += "} ;\nINSERT DATA {\n";
+  for (const std::string& t : add) out += "  " + t + " .\n";
+  return out + "}\n";
+}
+
 }  // namespace ogsgg

@@ -41,6 +41,13 @@ struct SuggestOptions {
 /** Proposals, the best supported first. Classes and predicates the ontology does not know are left out. */
 std::vector<AxiomProposal> suggestAxiomChanges(const Dataset& dataset, const Ontology& ontology, const SuggestOptions& options = {});
 
+/** The proposals as a Turtle patch: per proposal a comment, then `# remove` and `# add` blocks of triples (full
+    IRIs), for the simple forms — a domain or range stated as one named class on the property itself, a declared
+    characteristic. A proposal of another form is said in its comment and left out of the blocks. */
+std::string turtlePatch(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
+/** The same as SPARQL 1.1 Update: DELETE DATA { … } ; INSERT DATA { … }. */
+std::string sparqlUpdate(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
+
 /** The lowest named class every one of `classes` is a subclass of (itself included), or −1 for owl:Thing; among
     several such, the one with the most ancestors (the deepest), then the lowest index. */
 int lowestCommonAncestor(const Ontology& ontology, const std::vector<int>& classes);

@@ -81,5 +81,40 @@ TEST(AxiomSuggestions, WidenTheDomainAndDropTheCharacteristicTheDataBreaks) {
   EXPECT_TRUE(suggestAxiomChanges(clean, o).empty());
 }
 
+TEST(AxiomSuggestions, TurtlePatchAndSparqlUpdateApplyToTheOntology) {
+  const Ontology o = ontology();
+  Dataset ds;
+  ds.classes = Vocabulary({"person", "robot", "chair", "cup"});
+  ds.predicates = Vocabulary({"sitting on", "holding"});
+  for (int i = 0; i < 3; ++i)
+    ds.images.push_back({"r" + std::to_string(i), 100, 100, {{1, {0, 0, 10, 10}, {}}, {2, {20, 0, 10, 10}, {}}, {2, {40, 0, 10, 10}, {}}},
+                         {{0, 0, 1}, {0, 0, 2}}, {}});
+  const std::vector<AxiomProposal> proposals = suggestAxiomChanges(ds, o);
+  ASSERT_EQ(proposals.size(), 2u);
+  const std::string patch = turtlePatch(proposals, o);
+  EXPECT_NE(patch.find("# remove\n<http://ex.org/s#sittingOn> <http://www.w3.org/2000/01/rdf-schema#domain> <http://ex.org/s#Person> .\n"
+                       "# add\n<http://ex.org/s#sittingOn> <http://www.w3.org/2000/01/rdf-schema#domain> <http://ex.org/s#Agent> .\n"),
+            std::string::npos)
+      << patch;
+  EXPECT_NE(patch.find("<http://ex.org/s#sittingOn> <http://www.w3.org/1999/02/22-rdf-syntax-ns#type> <http://www.w3.org/2002/07/owl#FunctionalProperty> ."),
+            std::string::npos);
+  // The patch applied by hand to the ontology's text (its triples, as a patch tool would): the evidence is no longer refused.
+  std::string patched = kTurtle;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {":sittingOn a owl:ObjectProperty, owl:FunctionalProperty ; rdfs:label \"sitting on\" ; rdfs:domain :Person ;",
+            ":sittingOn a owl:ObjectProperty ; rdfs:label \"sitting on\" ; rdfs:domain :Agent ;"}})
+    patched.replace(patched.find(from), from.size(), to);
+  RdfGraph graph;
+  ASSERT_TRUE(graph.addText(patched, "patched.ttl", {RdfSyntax::Turtle, "http://ex.org/s"}));
+  auto fixed = Ontology::fromGraph(graph);
+  ASSERT_TRUE(fixed);
+  EXPECT_TRUE(suggestAxiomChanges(ds, *fixed).empty());
+  const std::string update = sparqlUpdate(proposals, o);
+  EXPECT_EQ(update.rfind("DELETE DATA {\n", 0), 0u);
+  EXPECT_NE(update.find("} ;\nINSERT DATA {\n  <http://ex.org/s#sittingOn> <http://www.w3.org/2000/01/rdf-schema#domain> <http://ex.org/s#Agent> .\n}"),
+            std::string::npos)
+      << update;
+}
+
 }  // namespace
 }  // namespace ogsgg
