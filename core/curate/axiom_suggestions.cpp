@@ -1,9 +1,11 @@
 #include "core/curate/axiom_suggestions.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <set>
 
+#include "core/ontology/constraint_tensor.h"
 #include "core/ontology/reasoner.h"
 #include "core/ontology/scene_binding.h"
 
@@ -209,6 +211,60 @@ std::string sparqlUpdate(const std::vector<AxiomProposal>& proposals, const Onto
   out += "} ;\nINSERT DATA {\n";
   for (const std::string& t : add) out += "  " + t + " .\n";
   return out + "}\n";
+}
+
+Result<RdfGraph> patchedGraph(const RdfGraph& graph, const std::vector<AxiomProposal>& proposals, const Ontology& ontology) {
+  RdfGraph g = graph;
+  std::vector<std::array<std::string, 3>> remove;
+  std::string add;
+  auto unwrap = [](const std::string& t) {  // "<s> <p> <o>" -> {s, p, o}
+    std::array<std::string, 3> out;
+    size_t at = 0;
+    for (std::string& part : out) {
+      const size_t a = t.find('<', at), b = t.find('>', a);
+      part = t.substr(a + 1, b - a - 1);
+      at = b + 1;
+    }
+    return out;
+  };
+  for (const AxiomProposal& p : proposals) {
+    const Change c = changeOf(p, ontology);
+    for (const std::string& t : c.remove) remove.push_back(unwrap(t));
+    for (const std::string& t : c.add) add += t + " .\n";
+  }
+  g.removeIriTriples(remove);
+  if (!add.empty())
+    if (auto s = g.addText(add, "patch", {RdfSyntax::NTriples, ""}); !s) return s.error();
+  return g;
+}
+
+Status measureEffects(std::vector<AxiomProposal>& proposals, const RdfGraph& graph, const Ontology& ontology, const Dataset& dataset, Semantics semantics) {
+  auto cells = [&](const Ontology& o) {
+    const SceneBinding b = SceneBinding::bind(o, dataset.classes, dataset.predicates);
+    return std::make_pair(b, ConstraintTensor::build(o, b.classes, semantics));
+  };
+  const auto [binding, before] = cells(ontology);
+  for (AxiomProposal& p : proposals) {
+    auto patched = patchedGraph(graph, {p}, ontology);
+    if (!patched) return patched.error();
+    auto changed = Ontology::fromGraph(*patched);
+    if (!changed) return changed.error();
+    const auto [b2, after] = cells(*changed);
+    p.cellsAdded = p.cellsRemoved = 0;
+    const int K = dataset.classes.size();
+    for (int v = 0; v < dataset.predicates.size(); ++v) {
+      const int q1 = binding.ontologyProperty(v), q2 = b2.ontologyProperty(v);
+      if (q1 < 0 || q2 < 0) continue;
+      for (int s = 0; s < K; ++s)
+        for (int o = 0; o < K; ++o) {
+          if (binding.ontologyClass(s) < 0 || binding.ontologyClass(o) < 0) continue;
+          const bool was = before.allowed(s, o, q1), now = after.allowed(s, o, q2);
+          p.cellsAdded += now && !was;
+          p.cellsRemoved += was && !now;
+        }
+    }
+  }
+  return okStatus();
 }
 
 }  // namespace ogsgg

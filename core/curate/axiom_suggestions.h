@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/ontology/ontology.h"
+#include "core/ontology/rdf_graph.h"
 #include "core/scene/dataset.h"
 #include "core/util/parallel.h"
 
@@ -28,6 +29,8 @@ struct AxiomProposal {
   std::vector<std::string> images;      // the images they are in
   double confidence = 0;
   std::string summary;                  // one sentence for people
+  // Its effect on C over the dataset's classes and predicates (measureEffects; −1: not measured).
+  long cellsAdded = -1, cellsRemoved = -1;
 };
 const char* proposalKindName(AxiomProposal::Kind k);
 
@@ -47,6 +50,13 @@ std::vector<AxiomProposal> suggestAxiomChanges(const Dataset& dataset, const Ont
 std::string turtlePatch(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
 /** The same as SPARQL 1.1 Update: DELETE DATA { … } ; INSERT DATA { … }. */
 std::string sparqlUpdate(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
+
+/** The ontology graph with the proposals' patch applied (their # remove triples taken out, # add put in). */
+Result<RdfGraph> patchedGraph(const RdfGraph& graph, const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
+/** Each proposal's cells of C added and removed, over the dataset's vocabularies: C of the ontology with that one
+    proposal's patch applied against C of `graph`'s. */
+Status measureEffects(std::vector<AxiomProposal>& proposals, const RdfGraph& graph, const Ontology& ontology, const Dataset& dataset,
+                      Semantics semantics = Semantics::Restrictions);
 
 /** The lowest named class every one of `classes` is a subclass of (itself included), or −1 for owl:Thing; among
     several such, the one with the most ancestors (the deepest), then the lowest index. */

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <unordered_set>
 
 #include <raptor2.h>
@@ -391,6 +392,19 @@ const std::vector<TermId>* RdfGraph::list(TermId head) const {
 
 // Lists are resolved only once every triple is in: Turtle writes a list's cells before the triple that
 // uses it, and RDF/XML collections may be split across the file.
+size_t RdfGraph::removeIriTriples(const std::vector<std::array<std::string, 3>>& triples) {
+  std::set<std::array<TermId, 3>> gone;
+  for (const auto& [s, p, o] : triples) {
+    const TermId a = findIri(s), b = findIri(p), c = findIri(o);
+    if (a != kNoTerm && b != kNoTerm && c != kNoTerm) gone.insert({a, b, c});
+  }
+  const size_t before = m_triples.size();
+  m_triples.erase(std::remove_if(m_triples.begin(), m_triples.end(), [&](const RdfTriple& t) { return gone.count({t.s, t.p, t.o}) > 0; }),
+                  m_triples.end());
+  if (m_triples.size() != before) rebuildIndex();
+  return before - m_triples.size();
+}
+
 void RdfGraph::rebuildIndex() {
   m_bySubject.clear();
   for (size_t i = 0; i < m_triples.size(); ++i) m_bySubject[m_triples[i].s].push_back(static_cast<int>(i));

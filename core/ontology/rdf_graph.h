@@ -3,6 +3,7 @@
 // with terms interned, a subject index, and RDF lists (rdf:first/rdf:rest) resolved after parsing.
 // Parsing is strictly local: Raptor's network access and external XML entities are switched off.
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -53,6 +54,9 @@ class RdfGraph {
   Status addFile(const std::string& path, const RdfParseOptions& options = {});
   /** Adds triples from text; `name` stands for the file in messages. Syntax Auto sniffs the content. */
   Status addText(std::string_view text, const std::string& name, const RdfParseOptions& options = {});
+
+  /** Removes every triple (s, p, o) of the three IRIs given, each (s, p, o) a triple of IRIs; how many went. */
+  size_t removeIriTriples(const std::vector<std::array<std::string, 3>>& triples);
 
   /** Syntax chosen for a file: by extension (.ttl, .nt), else by content. */
   static RdfSyntax detectSyntax(const std::string& path, std::string_view content);

@@ -109,6 +109,23 @@ TEST(AxiomSuggestions, TurtlePatchAndSparqlUpdateApplyToTheOntology) {
   auto fixed = Ontology::fromGraph(graph);
   ASSERT_TRUE(fixed);
   EXPECT_TRUE(suggestAxiomChanges(ds, *fixed).empty());
+  // The same through the graph: the patch applied to it, and each proposal's effect on C over the dataset's classes:
+  // widening sitting on's domain to agent admits one cell, robot sitting on chair (the range stays furniture, and
+  // person sitting on chair was allowed already).
+  RdfGraph original;
+  ASSERT_TRUE(original.addText(kTurtle, "s.ttl", {RdfSyntax::Turtle, "http://ex.org/s"}));
+  auto viaGraph = patchedGraph(original, proposals, o);
+  ASSERT_TRUE(viaGraph) << viaGraph.error().what();
+  auto again = Ontology::fromGraph(*viaGraph);
+  ASSERT_TRUE(again);
+  EXPECT_TRUE(suggestAxiomChanges(ds, *again).empty());
+  std::vector<AxiomProposal> measured = proposals;
+  ASSERT_TRUE(measureEffects(measured, original, o, ds));
+  for (const AxiomProposal& p : measured) {
+    if (p.kind == AxiomProposal::Kind::WidenDomain) EXPECT_EQ(p.cellsAdded, 1) << p.summary;
+    if (p.kind == AxiomProposal::Kind::DropCharacteristic) EXPECT_EQ(p.cellsAdded, 0) << p.summary;  // characteristics are not cells
+    EXPECT_EQ(p.cellsRemoved, 0) << p.summary;
+  }
   const std::string update = sparqlUpdate(proposals, o);
   EXPECT_EQ(update.rfind("DELETE DATA {\n", 0), 0u);
   EXPECT_NE(update.find("} ;\nINSERT DATA {\n  <http://ex.org/s#sittingOn> <http://www.w3.org/2000/01/rdf-schema#domain> <http://ex.org/s#Agent> .\n}"),
