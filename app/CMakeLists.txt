@@ -18,7 +18,7 @@ function(ogsgg_add_command_module group)
   set_property(GLOBAL APPEND PROPERTY OGSGG_COMMAND_MODULES ${target})  # installed by cmake/OgsggInstall.cmake
 endfunction()
 
-ogsgg_add_command_module(ontology SOURCES cli/ontology_command.cpp LIBS ogsgg_ontology ogsgg_scene)
+ogsgg_add_command_module(ontology SOURCES cli/ontology_command.cpp LIBS ogsgg_curate ogsgg_ontology ogsgg_scene)
 ogsgg_add_command_module(dataset SOURCES cli/dataset_command.cpp LIBS ogsgg_pipeline ogsgg_ontology ogsgg_scene)
 ogsgg_add_command_module(evaluate SOURCES cli/evaluate_command.cpp cli/model_paths.cpp LIBS ogsgg_eval ogsgg_model ogsgg_ontology ogsgg_pipeline ogsgg_scene)
 ogsgg_add_command_module(inspect SOURCES cli/inspect_command.cpp cli/model_paths.cpp LIBS ogsgg_inspect ogsgg_pipeline ogsgg_scene ogsgg_ontology ogsgg_util)

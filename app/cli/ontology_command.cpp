@@ -9,11 +9,14 @@
 #include <iostream>
 #include <memory>
 
+#include "core/curate/axiom_suggestions.h"
 #include "core/ontology/constraint_export.h"
 #include "core/ontology/constraint_tensor.h"
 #include "core/ontology/dataset_reasoning.h"
 #include "core/ontology/ontology_report.h"
+#include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
+#include "core/util/atomic_file.h"
 #include "core/util/buffered_output.h"
 #include "core/util/text.h"
 
@@ -35,6 +38,8 @@ struct Options {
   std::vector<std::string> importPaths;
   bool strictImports = false;
   std::string semantics = "restrictions";
+  std::string dataset;
+  SuggestOptions suggest;
   Semantics semanticsValue() const { return semantics == "paper" ? Semantics::Paper : Semantics::Restrictions; }  // CLI11 checked the name
 };
 
@@ -146,6 +151,32 @@ int runClosure(const Options& o) {
   return 0;
 }
 
+int runSuggest(Options o) {
+  auto onto = loadOntology(o);
+  if (!onto) return fail(onto.error());
+  auto ds = readDataset(o.dataset);
+  if (!ds) return fail(ds.error());
+  o.suggest.semantics = o.semanticsValue();
+  std::vector<AxiomProposal> proposals = suggestAxiomChanges(*ds, *onto, o.suggest);
+  RdfParseOptions rdf;
+  rdf.baseIri = o.base;
+  auto graph = RdfGraph::parseFile(o.file, rdf);
+  if (!graph) return fail(graph.error());
+  if (auto s = measureEffects(proposals, *graph, *onto, *ds, o.suggest.semantics); !s) return fail(s.error());
+  const std::string md = proposalsMarkdown(proposals, *onto);
+  if (!o.output.empty()) {
+    const std::string text = o.output.ends_with(".ttl") ? turtlePatch(proposals, *onto)
+                             : o.output.ends_with(".rq") ? sparqlUpdate(proposals, *onto)
+                             : o.output.ends_with(".md") ? md
+                                                          : std::string();
+    if (text.empty()) return fail(makeFileError(o.output, "is not a .ttl (Turtle patch), .rq (SPARQL Update) or .md name"));
+    if (auto s = writeFileAtomic(o.output, text); !s) return fail(s.error());
+  }
+  std::cout << md << std::flush;
+  std::cerr << proposals.size() << " changes proposed" << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void addOntologyCommand(CLI::App& app, int& exitCode) {
@@ -176,6 +207,16 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
                         "np.unpackbits(a, axis=-1, count=P) restores the paper's bool array");
   addSemanticsOption(constraints, opts->semantics);
   constraints->callback([opts, &exitCode] { exitCode = runConstraints(*opts); });
+
+  CLI::App* suggest = cmd->add_subcommand("suggest", "Axiom changes an annotated dataset asks for (widen a domain or range, drop a characteristic), as a patch");
+  common(suggest);
+  suggest->add_option("--dataset", opts->dataset, "the annotated dataset (any readable format)")->required();
+  suggest->add_option("-o,--output", opts->output, "patch.ttl (Turtle # remove / # add), patch.rq (SPARQL Update) or summary.md");
+  suggest->add_option("--min-support", opts->suggest.minSupport, "evidence triplets a change needs (default 3)");
+  suggest->add_option("--min-confidence", opts->suggest.minConfidence,
+                      "share of the property's annotated triplets that are evidence (default 0.1)")->check(CLI::Range(0.0, 1.0));
+  addSemanticsOption(suggest, opts->semantics);
+  suggest->callback([opts, &exitCode] { exitCode = runSuggest(*opts); });
 
   for (const char* name : {"check", "closure"}) {
     const bool isCheck = std::string(name) == "check";

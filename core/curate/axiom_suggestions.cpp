@@ -1,6 +1,7 @@
 #include "core/curate/axiom_suggestions.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <array>
 #include <map>
 #include <set>
@@ -243,7 +244,11 @@ Status measureEffects(std::vector<AxiomProposal>& proposals, const RdfGraph& gra
     const SceneBinding b = SceneBinding::bind(o, dataset.classes, dataset.predicates);
     return std::make_pair(b, ConstraintTensor::build(o, b.classes, semantics));
   };
-  const auto [binding, before] = cells(ontology);
+  // Before and after both from the graph (an ontology loaded with its imports would differ from its main file's
+  // graph by more than the patch).
+  auto original = Ontology::fromGraph(graph);
+  if (!original) return original.error();
+  const auto [binding, before] = cells(*original);
   for (AxiomProposal& p : proposals) {
     auto patched = patchedGraph(graph, {p}, ontology);
     if (!patched) return patched.error();
@@ -265,6 +270,24 @@ Status measureEffects(std::vector<AxiomProposal>& proposals, const RdfGraph& gra
     }
   }
   return okStatus();
+}
+
+std::string proposalsMarkdown(const std::vector<AxiomProposal>& proposals, const Ontology& ontology) {
+  (void)ontology;
+  std::string out = "# Suggested ontology changes: " + std::to_string(proposals.size()) + "\n\n";
+  if (proposals.empty()) return out + "Nothing the annotation asks for above the thresholds.\n";
+  out += "| # | change | support | images | confidence | cells of C added / removed |\n|---:|---|---:|---|---:|---|\n";
+  size_t n = 0;
+  for (const AxiomProposal& p : proposals) {
+    std::string images;
+    for (size_t k = 0; k < p.images.size() && k < 5; ++k) images += (k ? ", " : "") + p.images[k];
+    if (p.images.size() > 5) images += ", … (" + std::to_string(p.images.size()) + ")";
+    char conf[16];
+    std::snprintf(conf, sizeof conf, "%.2f", p.confidence);
+    out += "| " + std::to_string(++n) + " | " + p.summary + " | " + std::to_string(p.support) + " | " + images + " | " + conf + " | " +
+           (p.cellsAdded < 0 ? std::string("—") : "+" + std::to_string(p.cellsAdded) + " / −" + std::to_string(p.cellsRemoved)) + " |\n";
+  }
+  return out;
 }
 
 }  // namespace ogsgg

@@ -50,6 +50,8 @@ std::vector<AxiomProposal> suggestAxiomChanges(const Dataset& dataset, const Ont
 std::string turtlePatch(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
 /** The same as SPARQL 1.1 Update: DELETE DATA { … } ; INSERT DATA { … }. */
 std::string sparqlUpdate(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
+/** A table for people: each change with its support, images, confidence and effect on C. */
+std::string proposalsMarkdown(const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
 
 /** The ontology graph with the proposals' patch applied (their # remove triples taken out, # add put in). */
 Result<RdfGraph> patchedGraph(const RdfGraph& graph, const std::vector<AxiomProposal>& proposals, const Ontology& ontology);
