@@ -14,7 +14,6 @@
 #include "core/ontology/constraint_tensor.h"
 #include "core/ontology/dataset_reasoning.h"
 #include "core/ontology/ontology_report.h"
-#include "core/scene/formats/dataset_format.h"
 #include "core/scene/formats/ogsgg_json.h"
 #include "core/util/atomic_file.h"
 #include "core/util/buffered_output.h"
@@ -38,7 +37,6 @@ struct Options {
   std::vector<std::string> importPaths;
   bool strictImports = false;
   std::string semantics = "restrictions";
-  std::string dataset;
   SuggestOptions suggest;
   Semantics semanticsValue() const { return semantics == "paper" ? Semantics::Paper : Semantics::Restrictions; }  // CLI11 checked the name
 };
@@ -154,7 +152,7 @@ int runClosure(const Options& o) {
 int runSuggest(Options o) {
   auto onto = loadOntology(o);
   if (!onto) return fail(onto.error());
-  auto ds = readDataset(o.dataset);
+  auto ds = loadScene(o);
   if (!ds) return fail(ds.error());
   o.suggest.semantics = o.semanticsValue();
   std::vector<AxiomProposal> proposals = suggestAxiomChanges(*ds, *onto, o.suggest);
@@ -210,7 +208,9 @@ void addOntologyCommand(CLI::App& app, int& exitCode) {
 
   CLI::App* suggest = cmd->add_subcommand("suggest", "Axiom changes an annotated dataset asks for (widen a domain or range, drop a characteristic), as a patch");
   common(suggest);
-  suggest->add_option("--dataset", opts->dataset, "the annotated dataset (any readable format)")->required();
+  // og-sgg JSON, as `ontology check` reads: the module stays without the other formats' libraries (HDF5).
+  suggest->add_option("--dataset", opts->scene, "the annotated og-sgg JSON dataset (.json or .json.xz)")->required();
+  suggest->add_option("--names", opts->names, "names file (default: beside the dataset)");
   suggest->add_option("-o,--output", opts->output, "patch.ttl (Turtle # remove / # add), patch.rq (SPARQL Update) or summary.md");
   suggest->add_option("--min-support", opts->suggest.minSupport, "evidence triplets a change needs (default 3)");
   suggest->add_option("--min-confidence", opts->suggest.minConfidence,
