@@ -87,6 +87,22 @@ Status checkOutputs(const std::vector<std::string>& inputs, const std::vector<st
   return okStatus();
 }
 
+/** The ontology and every annotator of the inputs (two or more), and the options set for a run called `work`. */
+struct Loaded {
+  Ontology ontology;
+  std::vector<AnnotatorDataset> annotators;
+};
+Result<Loaded> load(Options& o, const char* work, const std::string& needs) {
+  auto onto = loadFor(o);
+  if (!onto) return onto.error();
+  auto annotators = readAnnotators(o.inputs);
+  if (!annotators) return annotators.error();
+  if (annotators->size() < 2) return makeError(o.inputs[0] + " holds one annotator's annotation only: " + needs + " needs two or more");
+  o.agreement.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;
+  o.agreement.run = {o.threads, progressBar(work)};
+  return Loaded{std::move(onto).value(), std::move(annotators).value()};
+}
+
 bool reportName(const std::string& path) { return path.ends_with(".md") || path.ends_with(".json") || path.ends_with(".csv"); }
 
 int runAgree(Options o) {
@@ -95,20 +111,15 @@ int runAgree(Options o) {
   if (auto s = checkOutputs(o.inputs, {o.output}); !s) return fail(s.error());
   if (!o.output.empty() && !reportName(o.output))
     return fail(makeFileError(o.output, "is not a .md, .json or .csv name: agreement reports are written as one of those"));
-  auto onto = loadFor(o);
-  if (!onto) return fail(onto.error());
-  auto annotators = readAnnotators(o.inputs);
-  if (!annotators) return fail(annotators.error());
-  if (annotators->size() < 2) return fail(makeError(o.inputs[0] + " holds one annotator's annotation only: agreement needs two or more"));
-  o.agreement.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;
-  o.agreement.run = {o.threads, progressBar("agree")};
-  auto report = measureAgreement(*annotators, *onto, o.agreement);
+  auto in = load(o, "agree", "agreement");
+  if (!in) return fail(in.error());
+  auto report = measureAgreement(in->annotators, in->ontology, o.agreement);
   if (!report) return fail(report.error());
   if (!o.output.empty())
     if (auto s = writeAgreement(*report, o.output); !s) return fail(s.error());
   std::cout << agreementMarkdown(*report) << std::flush;
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "compared " << annotators->size() << " annotators on " << report->images << " images in " << secs << " s"
+  std::cerr << "compared " << in->annotators.size() << " annotators on " << report->images << " images in " << secs << " s"
             << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
   return 0;
 }
@@ -123,21 +134,16 @@ int runMerge(Options o) {
     return fail(makeFileError(o.conflicts, "is not a .md, .json or .csv name: the conflicts are written as one of those"));
   if (const std::string ext = std::filesystem::path(o.output).extension().string(); ext == ".md" || ext == ".csv" || ext == ".txt")
     return fail(makeFileError(o.output, "is the name of a report, not of a dataset (.json, .json.xz, or a folder for TERESA)"));
-  auto onto = loadFor(o);
-  if (!onto) return fail(onto.error());
-  auto annotators = readAnnotators(o.inputs);
-  if (!annotators) return fail(annotators.error());
-  if (annotators->size() < 2) return fail(makeError(o.inputs[0] + " holds one annotator's annotation only: a merge needs two or more"));
-  o.agreement.semantics = o.semantics == "paper" ? Semantics::Paper : Semantics::Restrictions;
-  o.agreement.run = {o.threads, progressBar("merge")};
-  auto merged = mergeAnnotations(*annotators, *onto, *policy, o.agreement);
+  auto in = load(o, "merge", "a merge");
+  if (!in) return fail(in.error());
+  auto merged = mergeAnnotations(in->annotators, in->ontology, *policy, o.agreement);
   if (!merged) return fail(merged.error());
   if (auto s = writeDataset(merged->merged, o.output); !s) return fail(s.error());
   if (!o.conflicts.empty())
     if (auto s = writeConflicts(merged->conflicts, *policy, o.conflicts); !s) return fail(s.error());
   std::cout << conflictsMarkdown(merged->conflicts, *policy, o.show) << std::flush;
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "merged " << annotators->size() << " annotators' " << merged->merged.images.size() << " images (" << mergePolicyName(*policy)
+  std::cerr << "merged " << in->annotators.size() << " annotators' " << merged->merged.images.size() << " images (" << mergePolicyName(*policy)
             << ") into " << o.output << ": " << merged->conflicts.size() << " differences decided in " << secs << " s\n";
   return 0;
 }

@@ -21,22 +21,18 @@ nlohmann::json keyArray(const std::string& image, const std::string& kind, const
 
 }  // namespace
 
-std::string DismissedFindings::key(const Finding& f, const Dataset& reviewed) {
+std::string DismissedFindings::key(const Finding& f, const Dataset& reviewed) { return keyOf(f, reviewed, true); }
+
+std::string DismissedFindings::keyOf(const Finding& f, const Dataset& reviewed, bool withAxiom) {
   nlohmann::json triplet = nullptr, axiom = nullptr;
   if (f.triplet) triplet = {f.triplet->s, reviewed.predicates.name(f.triplet->p), f.triplet->o};
   // A violation's evidence is "AXIOM: explanation"; the axiom tells two violations of one triplet apart.
-  if (f.kind == FindingKind::Violation) axiom = f.evidence.substr(0, f.evidence.find(": "));
+  if (withAxiom && f.kind == FindingKind::Violation) axiom = f.evidence.substr(0, f.evidence.find(": "));
   return keyArray(reviewed.images.at(f.image).id, findingKindName(f.kind), f.objects, triplet, axiom).dump();
 }
 
 bool DismissedFindings::contains(const Finding& f, const Dataset& reviewed) const {
-  if (m_keys.count(key(f, reviewed))) return true;
-  if (f.kind != FindingKind::Violation) return false;
-  Finding any = f;
-  any.kind = FindingKind::WrongPredicate;  // the key without an axiom, then named a violation again
-  nlohmann::json k = nlohmann::json::parse(key(any, reviewed));
-  k[1] = findingKindName(FindingKind::Violation);
-  return m_keys.count(k.dump()) > 0;
+  return m_keys.count(key(f, reviewed)) || (f.kind == FindingKind::Violation && m_keys.count(keyOf(f, reviewed, false)));
 }
 
 Result<DismissedFindings> DismissedFindings::read(const std::string& path) {

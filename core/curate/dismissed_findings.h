@@ -40,6 +40,8 @@ class DismissedFindings {
   ReviewReport without(const ReviewReport& report, const Dataset& reviewed, size_t* dropped = nullptr) const;
 
  private:
+  /** The key, with the violation's axiom or (written by hand) without it. */
+  static std::string keyOf(const Finding& f, const Dataset& reviewed, bool withAxiom);
   std::set<std::string> m_keys;
 };
 
